@@ -1,0 +1,9 @@
+# Each part of the server has its own folder and CMakeLists; the executable stays thin.
+add_subdirectory(results)   # HDF5 + XDMF + summary.json writer, run_job
+add_subdirectory(cli)       # run, validate
+add_subdirectory(bench)     # bench
+add_subdirectory(service)   # serve: HTTP, SQLite store, workers
+
+add_executable(slopesph main.cc)
+target_include_directories(slopesph PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph PRIVATE slopesph_cli slopesph_bench slopesph_service slopesph_warnings)

@@ -1,0 +1,3 @@
+add_library(slopesph_bench bench_command.cc)
+target_include_directories(slopesph_bench PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_bench PUBLIC slopesph_solver PRIVATE slopesph_warnings)

@@ -1,0 +1,1 @@
+add_library(slopesph_results INTERFACE)

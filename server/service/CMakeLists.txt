@@ -1,0 +1,3 @@
+add_library(slopesph_service serve_command.cc)
+target_include_directories(slopesph_service PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_service PUBLIC slopesph_api PRIVATE slopesph_warnings)

@@ -1,0 +1,13 @@
+# The SPH library: Eigen and OpenMP only (no JSON, HTTP, SQLite or HDF5 here).
+add_library(slopesph_solver
+  kernel.cc
+  geometry.cc
+  ground_motion.cc
+  damping.cc
+  estimate.cc
+  observer.cc
+)
+target_include_directories(slopesph_solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE slopesph_warnings)
+# errno-free maths makes sqrt/atan2 inline in the per-particle stress update.
+target_compile_options(slopesph_solver PRIVATE -fno-math-errno)

@@ -1,0 +1,36 @@
+#include "solver/damping.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/elasticity.h"
+
+namespace slopesph {
+
+RayleighDamping rayleigh_from_ratio(double ratio, double f1_hz, double f2_hz) {
+  const double w1 = 2.0 * kPi * f1_hz, w2 = 2.0 * kPi * f2_hz;
+  return {2.0 * ratio * w1 * w2 / (w1 + w2), 2.0 * ratio / (w1 + w2)};
+}
+
+double rayleigh_ratio(const RayleighDamping& d, double omega) {
+  return d.alpha / (2.0 * omega) + d.beta * omega / 2.0;
+}
+
+double max_lattice_frequency(const Scenario& s) {
+  return 2.0 * p_wave_speed(s.material) / s.discretization.particle_spacing;  // rad/s
+}
+
+double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_active) {
+  const double h = s.discretization.particle_spacing * s.discretization.smoothing_length_ratio;
+  double dt = s.time_integration.cfl * h / (p_wave_speed(s.material) + max_speed);
+  if (rayleigh_active && s.damping.beta > 0.0) {
+    const double w_max = max_lattice_frequency(s);
+    const double xi = s.damping.beta * w_max / 2.0;
+    // 0.8: margin for the estimate of w_max, which is not an exact eigenvalue of the SPH operator.
+    const double damped_limit = 0.8 * (2.0 / w_max) * (std::sqrt(1.0 + xi * xi) - xi);
+    dt = std::min(dt, damped_limit);
+  }
+  return dt;  // s
+}
+
+}  // namespace slopesph

@@ -1,0 +1,44 @@
+// Cost estimate of a scenario without building its state: particle counts from the lattice
+// (or from the area when the lattice would be huge), steps from the stable time step.
+#include <cmath>
+
+#include "solver/damping.h"
+#include "solver/geometry.h"
+#include "solver/ground_motion.h"
+#include "solver/simulation.h"
+
+namespace slopesph {
+
+namespace {
+
+constexpr double kBytesPerParticle = 1024.0;       // state, neighbour lists and pair caches
+constexpr double kParticleStepsPerSecond = 1.0e7;  // 2 cores, see docs/performance.md
+
+long count_soil_particles(const Polygon& polygon, double spacing) {
+  const double by_area = std::abs(signed_area(polygon)) / (spacing * spacing);
+  if (by_area > 4.0e6) return std::lround(by_area);  // too many to enumerate cheaply
+  return static_cast<long>(fill_lattice(polygon, spacing).size());
+}
+
+}  // namespace
+
+Estimate estimate(const Scenario& s) {
+  const Polygon polygon = soil_polygon(s.geometry);
+  const double spacing = s.discretization.particle_spacing;
+  Estimate e;
+  e.soil_particles = count_soil_particles(polygon, spacing);
+  const BoundingBox box = bounding_box(polygon);
+  e.boundary_particles =
+      std::lround(std::floor((box.max.x() - box.min.x()) / spacing)) * s.discretization.boundary_layers;
+  const double gravity_dt = stable_time_step(s, 0.0, false);
+  e.time_step = stable_time_step(s, 0.0, true);
+  e.gravity_steps = std::lround(std::ceil(s.gravity_loading.duration / gravity_dt));
+  e.shaking_steps = std::lround(std::ceil(shaking_duration(s.ground_motion) / e.time_step));
+  const double particles = static_cast<double>(e.soil_particles + e.boundary_particles);
+  e.memory_bytes = particles * kBytesPerParticle;
+  e.wall_time_s = particles * static_cast<double>(e.gravity_steps + e.shaking_steps) /
+                  kParticleStepsPerSecond;
+  return e;
+}
+
+}  // namespace slopesph

@@ -1,0 +1,12 @@
+// Horizontal base acceleration a_g(t) during shaking: a ramped sine (seed Figure 5) or a recorded
+// series (e.g. JMA Kobe 1995, seed Figure 1c). t is measured from the start of shaking.
+#pragma once
+
+#include "solver/scenario.h"
+
+namespace slopesph {
+
+double shaking_duration(const GroundMotion& motion);               // s
+double base_acceleration(const GroundMotion& motion, double time);  // m/s^2
+
+}  // namespace slopesph

@@ -1,0 +1,126 @@
+// The typed, already-validated input of one simulation, in SI units.
+// api/ builds it from JSON; the solver never sees JSON. Defaults are the seed paper's values
+// (seed Table 1 for the soil, section 3 for the model set-up).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace slopesph {
+
+using Vec2 = Eigen::Vector2d;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStandardGravity = 9.80665;  // m/s^2
+constexpr double kGal = 0.01;                 // m/s^2 per gal
+
+inline double degrees_to_radians(double degrees) { return degrees * kPi / 180.0; }
+
+// Parametric slope of seed Figure 2: base at y = 0, toe platform, face, crest platform.
+struct SlopeGeometry {
+  double height = 40.0;            // m, crest above toe
+  double face_angle = 0.785398163; // rad (45 deg)
+  double crest_width = 30.0;       // m
+  double toe_width = 30.0;         // m
+  double foundation_depth = 10.0;  // m, toe platform above the rigid base
+};
+
+struct Geometry {
+  enum class Type { slope, polygon };
+  Type type = Type::slope;
+  SlopeGeometry slope;
+  std::vector<Vec2> vertices;  // m; for Type::polygon, counter-clockwise or not, simple
+};
+
+// Elastic + Mohr-Coulomb soil with a peak -> residual strength drop (seed eq. 17, Table 1).
+struct Material {
+  double density = 1610.0;                     // kg/m^3
+  double youngs_modulus = 3.89e8;              // Pa
+  double poisson_ratio = 0.466;                // -
+  double cohesion_peak = 143300.0;             // Pa
+  double friction_angle_peak = 0.102974426;    // rad (5.9 deg)
+  double cohesion_residual = 103100.0;         // Pa
+  double friction_angle_residual = 0.102974426;  // rad (5.9 deg)
+  double dilation_angle = 0.0;                 // rad
+};
+
+struct Discretization {
+  double particle_spacing = 0.5;        // m
+  double smoothing_length_ratio = 1.2;  // h / spacing
+  int boundary_layers = 3;              // lines of fixed particles below the soil
+};
+
+// Seed eqs. 18-19: quarter-sine gravity ramp to g over `duration`, velocity damping (xi/dt) v.
+struct GravityLoading {
+  double duration = 5.0;          // s
+  double damping_ratio = 0.005;   // xi, dimensionless
+  double gravity = kStandardGravity;  // m/s^2
+};
+
+// Horizontal base acceleration.
+struct GroundMotion {
+  enum class Type { none, sine, record };
+  Type type = Type::sine;
+  // sine
+  double frequency = 1.2;    // Hz
+  double amplitude = 6.0;    // m/s^2 (600 gal)
+  double duration = 20.0;    // s of shaking
+  double ramp = 2.0;         // s, linear ramp in and out
+  // record
+  double time_step = 0.02;               // s
+  std::vector<double> acceleration;      // m/s^2, already scaled
+};
+
+// Rayleigh damping for SPH (seed eqs. 8-11), active during shaking only.
+struct RayleighDamping {
+  double alpha = 0.0;  // 1/s, mass-proportional
+  double beta = 0.0;   // s, stiffness-proportional
+};
+
+// Monaghan (1989) artificial viscosity (seed eqs. 12-14): alpha linear, beta quadratic.
+struct ArtificialViscosity {
+  double alpha = 0.01;
+  double beta = 0.001;
+  double eta = 0.1;  // phi = eta h in eq. 13, keeps the denominator positive
+};
+
+// Monaghan (2000) / Gray, Monaghan & Swift (2001) artificial stress against tensile instability.
+struct ArtificialStress {
+  bool enabled = true;
+  double coefficient = 0.3;  // epsilon
+  double exponent = 4.0;     // n in f_ij^n
+};
+
+struct TimeIntegration {
+  double cfl = 0.2;  // dt = cfl h / (Vp + |v|max)
+};
+
+struct Monitor {
+  std::string name;
+  Vec2 position;  // m
+};
+
+struct Output {
+  double frame_interval = 0.5;     // s between full particle frames
+  double sample_interval = 0.01;   // s between monitor / energy / input-motion samples
+  std::vector<Monitor> monitors;
+  double displacement_threshold = 0.1;  // m, |u| above it counts as displaced
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  Geometry geometry;
+  Material material;
+  Discretization discretization;
+  GravityLoading gravity_loading;
+  GroundMotion ground_motion;
+  RayleighDamping damping;
+  ArtificialViscosity artificial_viscosity;
+  ArtificialStress artificial_stress;
+  TimeIntegration time_integration;
+  Output output;
+};
+
+}  // namespace slopesph

@@ -1,0 +1,66 @@
+// One SPH simulation of a slope: gravity loading (seed eqs. 18-19), then base shaking.
+// Simulation::run calls the named stages in order; Simulation::step is the algorithm of one step.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "solver/observer.h"
+#include "solver/scenario.h"
+#include "solver/summary.h"
+
+namespace slopesph {
+
+// The run diverged: a NaN/Inf or runaway kinetic energy. Carries where and when.
+class NumericalInstability : public std::runtime_error {
+ public:
+  NumericalInstability(const std::string& what, long at_step, double at_time, long at_particle)
+      : std::runtime_error(what), step(at_step), time(at_time), particle(at_particle) {}
+  long step;
+  double time;    // s since the start of the run
+  long particle;  // index, -1 when not one particle
+};
+
+// The CancelToken was set; thrown out of run() within one step.
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("simulation cancelled") {}
+};
+
+struct RunOptions {
+  int threads = 1;  // OpenMP threads for this run; results do not depend on it
+};
+
+class SimulationImpl;
+
+class Simulation {
+ public:
+  Simulation(const Scenario& scenario, const RunOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Runs gravity loading then shaking, reporting to `observer`. Throws NumericalInstability
+  // or Cancelled. Returns the engineering summary.
+  Summary run(Observer& observer, const CancelToken& cancel);
+
+  long particle_count() const;  // soil + boundary
+
+ private:
+  std::unique_ptr<SimulationImpl> impl_;
+};
+
+// Estimates for budgets and `slopesph validate`, without building the particles' state.
+struct Estimate {
+  long soil_particles = 0;
+  long boundary_particles = 0;
+  double time_step = 0.0;  // s, first shaking step
+  long gravity_steps = 0;
+  long shaking_steps = 0;
+  double memory_bytes = 0.0;
+  double wall_time_s = 0.0;  // rough, on 2 cores
+};
+Estimate estimate(const Scenario& scenario);
+
+}  // namespace slopesph
