@@ -1,1 +1,17 @@
-add_library(slopesph_results INTERFACE)
+# Result files (HDF5 + XDMF + summary.json) and the job runner shared by `slopesph run` and the service.
+add_library(slopesph_results
+  atomic_file.cc
+  h5_file.cc
+  hdf5_lock.cc
+  hdf5_writer.cc
+  result_metadata.cc
+  run_job.cc
+  summary_fields.cc
+  xdmf_writer.cc
+)
+target_include_directories(slopesph_results PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_results
+  PUBLIC slopesph_solver hdf5::hdf5
+  PRIVATE nlohmann_json::nlohmann_json slopesph_warnings)
+target_compile_definitions(slopesph_results
+  PRIVATE SLOPESPH_GIT_COMMIT="${SLOPESPH_GIT_COMMIT}")

@@ -1,0 +1,249 @@
+#include "server/results/hdf5_writer.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+
+#include "server/results/atomic_file.h"
+#include "server/results/h5_file.h"
+#include "server/results/hdf5_lock.h"
+#include "server/results/result_metadata.h"
+#include "server/results/summary_fields.h"
+
+namespace slopesph::results {
+
+struct Hdf5ResultWriter::OpenFile {
+  h5::Handle file;
+  h5::Handle frames;
+};
+
+struct Hdf5ResultWriter::Series {
+  std::vector<double> time;                              // s
+  std::vector<double> input_acceleration;                // m/s^2
+  std::vector<double> kinetic, strain, plastic, damped;  // J/m
+  struct MonitorSeries {
+    std::vector<double> displacement, velocity, acceleration;  // T x 2, row-major
+  };
+  std::vector<MonitorSeries> monitors;
+};
+
+namespace {
+
+using h5::Shape;
+
+std::vector<double> flatten(const std::vector<Vec2>& points, int columns = 2) {
+  std::vector<double> values;
+  values.reserve(points.size() * static_cast<std::size_t>(columns));
+  for (const Vec2& p : points) {
+    values.push_back(p.x());
+    values.push_back(p.y());
+    if (columns == 3) values.push_back(0.0);  // z of the ParaView-ready copy
+  }
+  return values;
+}
+
+std::vector<double> flatten(const std::vector<Stress>& stresses) {
+  std::vector<double> values;
+  values.reserve(stresses.size() * 4);
+  for (const Stress& s : stresses) values.insert(values.end(), {s.xx, s.yy, s.zz, s.xy});
+  return values;
+}
+
+void append(std::vector<double>& series, const Vec2& value) {
+  series.push_back(value.x());
+  series.push_back(value.y());
+}
+
+template <typename T>
+const std::vector<T>& require(const std::vector<T>* field, std::size_t count, const char* name) {
+  if (field == nullptr) throw std::logic_error(std::string("frame without ") + name);
+  if (field->size() != count) {
+    throw std::logic_error(std::string("frame field ") + name + " has " +
+                           std::to_string(field->size()) + " values for " + std::to_string(count) +
+                           " particles");
+  }
+  return *field;
+}
+
+std::string frame_group_name(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu", index);
+  return name;
+}
+
+}  // namespace
+
+std::string monitor_group_name(const std::string& name, std::size_t index) {
+  const bool usable = !name.empty() && name != "." && name.find('/') == std::string::npos;
+  return usable ? name : "monitor_" + std::to_string(index);
+}
+
+Hdf5ResultWriter::Hdf5ResultWriter(std::filesystem::path final_path, const Scenario& scenario,
+                                   const std::string& scenario_json)
+    : final_path_(std::move(final_path)),
+      temporary_path_(results::temporary_path(final_path_)),
+      monitors_(scenario.output.monitors),
+      series_(std::make_unique<Series>()) {
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    std::string group = monitor_group_name(monitors_[i].name, i);
+    // Two monitors of one name would collide in /monitors; the second keeps its index instead.
+    if (std::find(monitor_groups_.begin(), monitor_groups_.end(), group) != monitor_groups_.end()) {
+      group = "monitor_" + std::to_string(i);
+    }
+    monitor_groups_.push_back(group);
+  }
+  series_->monitors.resize(monitors_.size());
+  std::lock_guard lock(hdf5_mutex());
+  file_ = std::make_unique<OpenFile>();
+  file_->file = h5::create_file(temporary_path_);
+  h5::Handle metadata = h5::create_group(file_->file.id(), "metadata");
+  write_metadata(metadata.id(), scenario, scenario_json);
+  file_->frames = h5::create_group(file_->file.id(), "frames");
+}
+
+Hdf5ResultWriter::~Hdf5ResultWriter() {
+  if (finished_) return;
+  {
+    std::lock_guard lock(hdf5_mutex());
+    file_.reset();
+  }
+  remove_quietly(temporary_path_);
+}
+
+void Hdf5ResultWriter::on_start(const ParticleTable& particles) {
+  if (started_) throw std::logic_error("on_start called twice");
+  started_ = true;
+  particle_count_ = particles.initial_position.size();
+  const std::size_t n = particle_count_;
+  std::vector<std::uint8_t> kind;
+  for (ParticleKind k : particles.kind) kind.push_back(static_cast<std::uint8_t>(k));
+  const std::vector<std::int32_t> material(particles.material.begin(), particles.material.end());
+  if (kind.size() != n || material.size() != n) {
+    throw std::logic_error("particle table: kind/material/position sizes differ");
+  }
+  std::lock_guard lock(hdf5_mutex());
+  h5::Handle group = h5::create_group(file_->file.id(), "particles");
+  h5::write_dataset(group.id(), "position", flatten(particles.initial_position), Shape{n, 2}, "m");
+  h5::write_dataset(group.id(), "kind", kind, Shape{n, 0}, "1");
+  h5::write_dataset(group.id(), "material", material, Shape{n, 0}, "1");
+  h5::set_attribute(group.id(), "count", static_cast<std::int64_t>(n));
+  h5::set_attribute(group.id(), "kind_values", "0 soil, 1 boundary");
+  h5::set_attribute(group.id(), "spacing_m", particles.spacing);
+  h5::set_attribute(group.id(), "smoothing_length_m", particles.smoothing_length);
+}
+
+void Hdf5ResultWriter::on_frame(const FrameView& frame) {
+  if (!started_) throw std::logic_error("on_frame before on_start");
+  const std::size_t n = particle_count_;
+  const auto& position = require(frame.position, n, "position");
+  const auto& velocity = require(frame.velocity, n, "velocity");
+  const auto& displacement = require(frame.displacement, n, "displacement");
+  const auto& stress = require(frame.stress, n, "stress");
+  const auto& plastic_strain = require(frame.plastic_strain, n, "plastic_strain");
+  const auto& failed = require(frame.failed, n, "failed");
+
+  const std::string name = frame_group_name(frames_.size());
+  std::lock_guard lock(hdf5_mutex());
+  h5::Handle group = h5::create_group(file_->frames.id(), name);
+  h5::set_attribute(group.id(), "time_s", frame.time);
+  const hid_t g = group.id();
+  h5::write_dataset(g, "position", flatten(position), Shape{n, 2}, "m");
+  h5::write_dataset(g, "velocity", flatten(velocity), Shape{n, 2}, "m/s");
+  h5::write_dataset(g, "displacement", flatten(displacement), Shape{n, 2}, "m");
+  // XDMF vectors are three-component; these copies (z = 0, nearly free once deflated) let
+  // ParaView's Glyph and Warp By Vector use them without a Calculator.
+  h5::write_dataset(g, "velocity_xyz", flatten(velocity, 3), Shape{n, 3}, "m/s");
+  h5::write_dataset(g, "displacement_xyz", flatten(displacement, 3), Shape{n, 3}, "m");
+  h5::write_dataset(g, "stress", flatten(stress), Shape{n, 4}, "Pa");
+  h5::write_dataset(g, "plastic_strain", plastic_strain, Shape{n, 0}, "1");
+  h5::write_dataset(g, "failed", failed, Shape{n, 0}, "1");
+  frames_.push_back({"/frames/" + name, frame.time});
+}
+
+void Hdf5ResultWriter::on_sample(const Sample& sample) {
+  if (sample.monitors.size() != monitors_.size()) {
+    throw std::logic_error("sample has " + std::to_string(sample.monitors.size()) +
+                           " monitors, the scenario " + std::to_string(monitors_.size()));
+  }
+  Series& s = *series_;
+  s.time.push_back(sample.time);
+  s.input_acceleration.push_back(sample.input_acceleration);
+  s.kinetic.push_back(sample.energies.kinetic);
+  s.strain.push_back(sample.energies.strain);
+  s.plastic.push_back(sample.energies.plastic);
+  s.damped.push_back(sample.energies.damped);
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    append(s.monitors[i].displacement, sample.monitors[i].displacement);
+    append(s.monitors[i].velocity, sample.monitors[i].velocity);
+    append(s.monitors[i].acceleration, sample.monitors[i].acceleration);
+  }
+}
+
+void Hdf5ResultWriter::finish(const Summary& summary) {
+  if (finished_) throw std::logic_error("finish called twice");
+  {
+    std::lock_guard lock(hdf5_mutex());
+    h5::set_attribute(file_->frames.id(), "count", static_cast<std::int64_t>(frames_.size()));
+    write_series();
+    write_summary(summary);
+    file_->frames.close();
+    file_->file.close();
+    file_.reset();
+  }
+  commit_file(temporary_path_, final_path_);
+  finished_ = true;
+}
+
+// Caller holds hdf5_mutex().
+void Hdf5ResultWriter::write_series() {
+  const Series& s = *series_;
+  const hid_t file = file_->file.id();
+  const std::size_t t = s.time.size();
+  {
+    h5::Handle motion = h5::create_group(file, "input_motion");
+    h5::write_dataset(motion.id(), "time_s", s.time, Shape{t, 0}, "s");
+    h5::write_dataset(motion.id(), "acceleration", s.input_acceleration, Shape{t, 0}, "m/s^2");
+    h5::set_attribute(motion.id(), "direction", "horizontal (x), absolute base acceleration");
+  }
+  {
+    h5::Handle energy = h5::create_group(file, "energy");
+    h5::write_dataset(energy.id(), "time_s", s.time, Shape{t, 0}, "s");
+    h5::write_dataset(energy.id(), "kinetic", s.kinetic, Shape{t, 0}, "J/m");
+    h5::write_dataset(energy.id(), "strain", s.strain, Shape{t, 0}, "J/m");
+    h5::write_dataset(energy.id(), "plastic", s.plastic, Shape{t, 0}, "J/m");
+    h5::write_dataset(energy.id(), "damped", s.damped, Shape{t, 0}, "J/m");
+  }
+  h5::Handle monitors = h5::create_group(file, "monitors");
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    h5::Handle group = h5::create_group(monitors.id(), monitor_groups_[i]);
+    const hid_t g = group.id();
+    h5::set_attribute(g, "name", monitors_[i].name);
+    h5::set_attribute(g, "x_m", monitors_[i].position.x());
+    h5::set_attribute(g, "y_m", monitors_[i].position.y());
+    h5::write_dataset(g, "time_s", s.time, Shape{t, 0}, "s");
+    h5::write_dataset(g, "displacement", s.monitors[i].displacement, Shape{t, 2}, "m");
+    h5::write_dataset(g, "velocity", s.monitors[i].velocity, Shape{t, 2}, "m/s");
+    h5::write_dataset(g, "acceleration", s.monitors[i].acceleration, Shape{t, 2}, "m/s^2");
+  }
+}
+
+// Caller holds hdf5_mutex().
+void Hdf5ResultWriter::write_summary(const Summary& summary) {
+  h5::Handle group = h5::create_group(file_->file.id(), "summary");
+  for (const SummaryField& field : summary_fields(summary)) {
+    std::visit(
+        [&](const auto& value) {
+          using T = std::decay_t<decltype(value)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            h5::set_attribute(group.id(), field.name, static_cast<std::uint8_t>(value));
+          } else {
+            h5::set_attribute(group.id(), field.name, value);
+          }
+        },
+        field.value);
+  }
+}
+
+}  // namespace slopesph::results

@@ -1,0 +1,47 @@
+#include "server/results/summary_fields.h"
+
+#include <nlohmann/json.hpp>
+
+#include "server/results/run_job.h"
+
+namespace slopesph::results {
+
+std::vector<SummaryField> summary_fields(const Summary& s) {
+  using I = std::int64_t;
+  return {
+      {"crest_displacement_x_m", s.crest_displacement_x,
+       "permanent horizontal displacement of the crest monitor"},
+      {"crest_displacement_y_m", s.crest_displacement_y,
+       "permanent vertical displacement of the crest monitor (settlement negative)"},
+      {"crest_displacement_m", s.crest_displacement, "magnitude of the crest displacement"},
+      {"max_displacement_m", s.max_displacement, "largest |u| of any soil particle"},
+      {"displaced_area_m2", s.displaced_area,
+       "area of soil whose |u| exceeds displacement_threshold_m"},
+      {"displacement_threshold_m", s.displacement_threshold, "threshold of displaced_area_m2"},
+      {"runout_distance_m", s.runout_distance,
+       "how far displaced soil travelled past the toe, toward the face"},
+      {"slip_surface_formed", s.slip_surface_formed,
+       "a connected band of plastic shear crosses the slope"},
+      {"max_plastic_strain", s.max_plastic_strain, "largest accumulated plastic shear strain"},
+      {"failed_particles", I{s.failed_particles}, "particles on residual strength"},
+      {"gravity_kinetic_energy_ratio", s.gravity.kinetic_energy_ratio,
+       "kinetic energy / work of gravity at the end of gravity loading"},
+      {"gravity_max_velocity_m_s", s.gravity.max_velocity,
+       "largest particle speed at the end of gravity loading"},
+      {"gravity_steps", I{s.gravity.steps}, "time steps of gravity loading"},
+      {"steps", I{s.steps}, "time steps, gravity loading and shaking"},
+      {"simulated_time_s", s.simulated_time, "shaking time simulated"},
+      {"csph_fallbacks", I{s.csph_fallbacks},
+       "particle-steps whose CSPH matrix was near-singular (plain SPH gradient used)"},
+  };
+}
+
+std::string summary_to_json(const Summary& summary) {
+  nlohmann::ordered_json document;
+  for (const SummaryField& field : summary_fields(summary)) {
+    std::visit([&](const auto& value) { document[field.name] = value; }, field.value);
+  }
+  return document.dump(2) + "\n";
+}
+
+}  // namespace slopesph::results
