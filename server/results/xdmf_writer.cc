@@ -83,7 +83,8 @@ class GridWriter {
 
   void frame(const FrameRecord& frame) {
     const std::string& f = frame.group;
-    out_ << "      <Grid Name=\"" << f.substr(f.rfind('/') + 1) << "\" GridType=\"Uniform\">\n"
+    out_ << "      <Grid Name=\"frame_" << f.substr(f.rfind('/') + 1)
+         << "\" GridType=\"Uniform\">\n"
          << "        <Time Value=\"" << exact(frame.time) << "\"/>\n"
          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_
          << "\" NodesPerElement=\"1\"/>\n"

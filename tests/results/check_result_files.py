@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Reads a SlopeSPH result folder as a user would (h5py, xml.etree) and checks it.
+
+usage: check_result_files.py DIR [-- COMMAND ...]
+With a COMMAND, runs it first (it must write DIR/result.h5, result.xdmf, summary.json).
+
+Checks: every HDF5 path the XDMF names exists with the stated shape and number type; hyperslabs
+fit their dataset; times agree; every dataset has a units attribute; summary.json equals /summary;
+/metadata carries the normalized scenario as JSON.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+KNOWN_UNITS = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"}
+XDMF_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32,
+              ("UChar", "1"): np.uint8, ("Int", "4"): np.int32, ("Int", "8"): np.int64}
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+    return condition
+
+
+def dimensions(item):
+    return tuple(int(d) for d in item.get("Dimensions").split())
+
+
+def check_hdf_item(item, folder, files):
+    """A Format="HDF" DataItem: 'file.h5:/path', with Dimensions, NumberType and Precision."""
+    name, _, path = item.text.strip().partition(":")
+    if not check(not os.path.isabs(name), f"{name}: the XDMF must reference the HDF5 relatively"):
+        return None
+    h5 = files.setdefault(name, h5py.File(os.path.join(folder, name), "r"))
+    if not check(path in h5, f"XDMF names {name}:{path}, missing from the HDF5 file"):
+        return None
+    dataset = h5[path]
+    check(dataset.shape == dimensions(item),
+          f"{path}: XDMF says {dimensions(item)}, HDF5 has {dataset.shape}")
+    expected = XDMF_TYPES.get((item.get("NumberType", "Float"), item.get("Precision", "4")))
+    check(expected is not None and dataset.dtype == expected,
+          f"{path}: XDMF type {item.get('NumberType')}/{item.get('Precision')}, HDF5 {dataset.dtype}")
+    return dataset
+
+
+def check_hyperslab(item, folder, files):
+    selection, source = list(item)
+    start, stride, count = np.array(selection.text.split(), dtype=int).reshape(3, -1)
+    dataset = check_hdf_item(source, folder, files)
+    check(tuple(count) == dimensions(item), f"hyperslab count {count} != {dimensions(item)}")
+    if dataset is not None:
+        last = start + stride * (count - 1)
+        check(all(last < np.array(dataset.shape)), f"hyperslab {start}/{count} outside {dataset.shape}")
+
+
+def check_data_item(item, folder, files):
+    if item.get("ItemType") == "HyperSlab":
+        check_hyperslab(item, folder, files)
+    else:
+        check(item.get("Format") == "HDF", "heavy data must live in the HDF5 file")
+        check_hdf_item(item, folder, files)
+
+
+def check_xdmf(folder):
+    root = ET.parse(os.path.join(folder, "result.xdmf")).getroot()
+    check(root.tag == "Xdmf" and root.get("Version") == "3.0", "root must be <Xdmf Version='3.0'>")
+    collection = root.find("Domain/Grid")
+    check(collection.get("CollectionType") == "Temporal", "frames must form a Temporal collection")
+    files = {}
+    grids = collection.findall("Grid")
+    for grid in grids:
+        topology = grid.find("Topology")
+        check(topology.get("TopologyType") == "Polyvertex", "particles are a Polyvertex topology")
+        geometry = grid.find("Geometry")
+        check(geometry.get("GeometryType") == "XY", "2D particles: XY geometry")
+        points = dimensions(geometry.find("DataItem"))[0]
+        check(int(topology.get("NumberOfElements")) == points, "one vertex per particle")
+        for item in geometry.findall("DataItem"):
+            check_data_item(item, folder, files)
+        for attribute in grid.findall("Attribute"):
+            item = attribute.find("DataItem")
+            check(dimensions(item)[0] == points, f"{attribute.get('Name')}: one value per particle")
+            if attribute.get("AttributeType") == "Vector":
+                check(dimensions(item)[1:] == (3,), "XDMF vectors have three components")
+            check_data_item(item, folder, files)
+    for h5 in files.values():
+        h5.close()
+    return grids
+
+
+def check_hdf5_as_a_user(folder, grids):
+    with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
+        metadata = f["metadata"].attrs
+        check(metadata["format_version"] == "1.0", "format_version 1.0")
+        check(isinstance(json.loads(metadata["scenario"]), dict), "/metadata scenario is JSON")
+        datasets = []
+        f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
+        for name in datasets:
+            check(f[name].attrs.get("units") in KNOWN_UNITS, f"{name}: units {f[name].attrs.get('units')!r}")
+        n = f["particles/position"].shape[0]
+        frames = sorted(f["frames"])
+        check(len(frames) == len(grids) and len(frames) > 0, f"{len(frames)} frames, {len(grids)} grids")
+        for frame, grid in zip(frames, grids):
+            group = f["frames"][frame]
+            check(math.isclose(group.attrs["time_s"], float(grid.find("Time").get("Value"))),
+                  f"{frame}: time differs between XDMF and HDF5")
+            check(group["stress"].shape == (n, 4), f"{frame}: stress is N x 4")
+            check(np.array_equal(group["velocity_xyz"][:, :2], group["velocity"][:]),
+                  f"{frame}: velocity_xyz is the velocity with z = 0")
+            check(np.all(group["displacement_xyz"][:, 2] == 0.0), f"{frame}: z component is 0")
+        times = [f["frames"][frame].attrs["time_s"] for frame in frames]
+        check(times == sorted(times), "frames in time order")
+        energy = f["energy"]
+        t = energy["time_s"].shape[0]
+        for series in ("kinetic", "strain", "plastic", "damped"):
+            check(energy[series].shape == (t,), f"energy/{series} has one value per sample")
+        for name, monitor in f["monitors"].items():
+            for series in ("displacement", "velocity", "acceleration"):
+                check(monitor[series].shape == (t, 2), f"monitors/{name}/{series} is T x 2")
+        with open(os.path.join(folder, "summary.json")) as handle:
+            summary = json.load(handle)
+        attributes = f["summary"].attrs
+        check(set(summary) == set(attributes), "summary.json and /summary have the same keys")
+        for key, value in summary.items():
+            stored = attributes[key]
+            same = (value is None and np.isnan(stored)) or (value is not None and stored == value)
+            check(bool(same), f"summary {key}: json {value}, hdf5 {stored}")
+
+
+def main():
+    args = sys.argv[1:]
+    folder = args[0]
+    if "--" in args:
+        command = args[args.index("--") + 1:]
+        result = subprocess.run(command)
+        if result.returncode != 0:
+            sys.exit(f"{command[0]} exited with {result.returncode}")
+    for name in ("result.h5", "result.xdmf", "summary.json"):
+        check(os.path.isfile(os.path.join(folder, name)), f"{name} missing")
+        check(not os.path.exists(os.path.join(folder, name + ".tmp")), f"{name}.tmp left behind")
+    if not failures:
+        check_hdf5_as_a_user(folder, check_xdmf(folder))
+    for failure in failures:
+        print("FAIL:", failure)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,224 @@
+// The HDF5 result writer, fed a synthetic run (no solver): layout, shapes, units, values and
+// the rule that result.h5 only appears once complete.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include "server/results/hdf5_writer.h"
+#include "server/results/result_metadata.h"
+#include "server/results/summary_fields.h"
+#include "tests/results/h5_reader.h"
+#include "tests/results/synthetic_run.h"
+
+namespace slopesph::results {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::H5Reader;
+using testing::SyntheticSize;
+
+class ResultWriterTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           (std::string("slopesph-writer-") + info->name() + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write_synthetic(SyntheticSize size) {
+    const Scenario scenario = testing::synthetic_scenario();
+    const fs::path path = dir_ / "result.h5";
+    Hdf5ResultWriter writer(path, scenario, R"({"name": "synthetic"})");
+    testing::feed_synthetic_run(writer, scenario, size);
+    writer.finish(testing::synthetic_summary());
+    return path;
+  }
+
+  fs::path dir_;
+};
+
+using Shape = std::vector<std::size_t>;
+
+TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
+  const SyntheticSize size{7, 3, 11};
+  H5Reader file(write_synthetic(size));
+  const std::size_t n = size.particles, t = size.samples;
+  EXPECT_EQ(file.shape("/particles/position"), (Shape{n, 2}));
+  EXPECT_EQ(file.shape("/particles/kind"), (Shape{n}));
+  EXPECT_EQ(file.shape("/particles/material"), (Shape{n}));
+  for (const char* frame : {"/frames/000000", "/frames/000001", "/frames/000002"}) {
+    const std::string f = frame;
+    EXPECT_EQ(file.shape(f + "/position"), (Shape{n, 2}));
+    EXPECT_EQ(file.shape(f + "/velocity"), (Shape{n, 2}));
+    EXPECT_EQ(file.shape(f + "/displacement"), (Shape{n, 2}));
+    EXPECT_EQ(file.shape(f + "/velocity_xyz"), (Shape{n, 3}));
+    EXPECT_EQ(file.shape(f + "/displacement_xyz"), (Shape{n, 3}));
+    EXPECT_EQ(file.shape(f + "/stress"), (Shape{n, 4}));
+    EXPECT_EQ(file.shape(f + "/plastic_strain"), (Shape{n}));
+    EXPECT_EQ(file.shape(f + "/failed"), (Shape{n}));
+    EXPECT_TRUE(file.has_attribute(f, "time_s"));
+  }
+  EXPECT_FALSE(file.exists("/frames/000003"));
+  for (const char* monitor : {"/monitors/crest", "/monitors/toe"}) {
+    const std::string m = monitor;
+    EXPECT_EQ(file.shape(m + "/time_s"), (Shape{t}));
+    EXPECT_EQ(file.shape(m + "/displacement"), (Shape{t, 2}));
+    EXPECT_EQ(file.shape(m + "/velocity"), (Shape{t, 2}));
+    EXPECT_EQ(file.shape(m + "/acceleration"), (Shape{t, 2}));
+  }
+  EXPECT_EQ(file.shape("/input_motion/time_s"), (Shape{t}));
+  EXPECT_EQ(file.shape("/input_motion/acceleration"), (Shape{t}));
+  for (const char* series : {"time_s", "kinetic", "strain", "plastic", "damped"}) {
+    EXPECT_EQ(file.shape(std::string("/energy/") + series), (Shape{t})) << series;
+  }
+}
+
+TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
+  H5Reader file(write_synthetic({5, 2, 4}));
+  const std::vector<std::string> paths = file.dataset_paths();
+  EXPECT_GE(paths.size(), 30u);  // 3 particle + 2 x 8 frame + 2 x 4 monitor + 2 + 5 datasets
+  const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
+  for (const std::string& path : paths) {
+    ASSERT_TRUE(file.has_attribute(path, "units")) << path;
+    const std::string units = file.string_attribute(path, "units");
+    EXPECT_NE(std::find(known.begin(), known.end(), units), known.end()) << path << ": " << units;
+  }
+  EXPECT_EQ(file.string_attribute("/frames/000001/stress", "units"), "Pa");
+  EXPECT_EQ(file.string_attribute("/monitors/crest/acceleration", "units"), "m/s^2");
+  EXPECT_EQ(file.string_attribute("/energy/damped", "units"), "J/m");
+}
+
+TEST_F(ResultWriterTest, FrameValuesAndTimesRoundTrip) {
+  const SyntheticSize size{6, 3, 5};
+  H5Reader file(write_synthetic(size));
+  const std::vector<double> stress = file.doubles("/frames/000002/stress");
+  ASSERT_EQ(stress.size(), size.particles * 4);
+  for (std::size_t i = 0; i < size.particles; ++i) {
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_EQ(stress[i * 4 + static_cast<std::size_t>(c)], testing::synthetic_value(2, i, 6 + c));
+    }
+  }
+  const std::vector<double> velocity3 = file.doubles("/frames/000001/velocity_xyz");
+  EXPECT_EQ(velocity3[3 * 4 + 1], testing::synthetic_value(1, 4, 3));
+  EXPECT_EQ(velocity3[3 * 4 + 2], 0.0);
+  const std::vector<std::uint8_t> failed = file.bytes("/frames/000001/failed");
+  EXPECT_EQ(failed[2], 1);  // (frame + particle) % 2
+  for (std::size_t f = 0; f < size.frames; ++f) {
+    const std::string group = "/frames/00000" + std::to_string(f);
+    EXPECT_EQ(file.double_attribute(group, "time_s"), testing::synthetic_frame_time(f));
+  }
+  const std::vector<double> kinds = file.doubles("/particles/kind");
+  EXPECT_EQ(kinds[0], 1.0);  // boundary
+  EXPECT_EQ(kinds[1], 0.0);  // soil
+}
+
+TEST_F(ResultWriterTest, SeriesAreBufferedInSampleOrder) {
+  H5Reader file(write_synthetic({4, 1, 9}));
+  const std::vector<double> time = file.doubles("/energy/time_s");
+  ASSERT_EQ(time.size(), 9u);
+  EXPECT_TRUE(std::is_sorted(time.begin(), time.end()));
+  const std::vector<double> toe = file.doubles("/monitors/toe/displacement");
+  EXPECT_DOUBLE_EQ(toe[2 * 8], 2.0 * time[8]);  // monitor 2: u = (2 t, -2 t)
+  EXPECT_DOUBLE_EQ(toe[2 * 8 + 1], -2.0 * time[8]);
+  EXPECT_DOUBLE_EQ(file.doubles("/input_motion/acceleration")[8], 6.0 * time[8]);
+}
+
+TEST_F(ResultWriterTest, MetadataDescribesTheRun) {
+  H5Reader file(write_synthetic({3, 1, 2}));
+  EXPECT_EQ(file.string_attribute("/metadata", "format_version"), kFormatVersion);
+  EXPECT_EQ(file.string_attribute("/metadata", "code_version"), code_version());
+  EXPECT_EQ(file.string_attribute("/metadata", "scenario"), R"({"name": "synthetic"})");
+  EXPECT_EQ(file.string_attribute("/metadata", "units"),
+            "SI; stress tension positive; plane strain");
+  EXPECT_EQ(file.string_attribute("/metadata", "gravity_ramp"), "quarter-sine");
+  for (const char* name :
+       {"kernel", "gradient", "rayleigh_alpha_1_s", "rayleigh_beta_s", "artificial_viscosity_alpha",
+        "artificial_viscosity_beta", "artificial_stress", "base_motion"}) {
+    EXPECT_TRUE(file.has_attribute("/metadata", name)) << name;
+  }
+}
+
+TEST_F(ResultWriterTest, SummaryAttributesMatchTheSummaryTable) {
+  H5Reader file(write_synthetic({3, 1, 2}));
+  const Summary summary = testing::synthetic_summary();
+  const std::vector<SummaryField> fields = summary_fields(summary);
+  EXPECT_EQ(file.attribute_names("/summary").size(), fields.size());
+  EXPECT_EQ(file.double_attribute("/summary", "crest_displacement_x_m"), 1.25);
+  EXPECT_EQ(file.integer_attribute("/summary", "failed_particles"), 17);
+  EXPECT_EQ(file.integer_attribute("/summary", "slip_surface_formed"), 1);
+  EXPECT_EQ(file.integer_attribute("/summary", "gravity_steps"), 1234);
+}
+
+TEST_F(ResultWriterTest, ResultAppearsOnlyWhenFinished) {
+  const Scenario scenario = testing::synthetic_scenario();
+  const fs::path path = dir_ / "result.h5";
+  Hdf5ResultWriter writer(path, scenario, "{}");
+  EXPECT_EQ(writer.temporary_path(), dir_ / "result.h5.tmp");
+  EXPECT_TRUE(fs::exists(writer.temporary_path()));
+  testing::feed_synthetic_run(writer, scenario, {5, 2, 3});
+  EXPECT_FALSE(fs::exists(path));
+  writer.finish(testing::synthetic_summary());
+  EXPECT_TRUE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(writer.temporary_path()));
+}
+
+TEST_F(ResultWriterTest, AbandonedWriterLeavesNoFile) {
+  const Scenario scenario = testing::synthetic_scenario();
+  {
+    Hdf5ResultWriter writer(dir_ / "result.h5", scenario, "{}");
+    testing::feed_synthetic_run(writer, scenario, {5, 2, 3});
+  }  // a cancelled run: no finish()
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(ResultWriterTest, RejectsAFrameOfTheWrongSize) {
+  const Scenario scenario = testing::synthetic_scenario();
+  Hdf5ResultWriter writer(dir_ / "result.h5", scenario, "{}");
+  testing::feed_synthetic_run(writer, scenario, {5, 0, 0});
+  const std::vector<Vec2> three(3, Vec2::Zero());
+  const std::vector<Stress> stress(5);
+  const std::vector<double> strain(5, 0.0);
+  const std::vector<std::uint8_t> failed(5, 0);
+  EXPECT_THROW(writer.on_frame({0.0, &three, &three, &three, &stress, &strain, &failed}),
+               std::logic_error);
+}
+
+TEST_F(ResultWriterTest, UnwritableFolderIsAnErrorBeforeTheRun) {
+  EXPECT_THROW(
+      Hdf5ResultWriter(dir_ / "missing" / "result.h5", testing::synthetic_scenario(), "{}"),
+      std::runtime_error);
+}
+
+// The service writes several results at once; the serial HDF5 library must not see two callers.
+TEST_F(ResultWriterTest, ConcurrentWritersProduceCompleteFiles) {
+  std::vector<std::thread> workers;
+  for (int w = 0; w < 4; ++w) {
+    workers.emplace_back([this, w] {
+      const Scenario scenario = testing::synthetic_scenario();
+      Hdf5ResultWriter writer(dir_ / ("result" + std::to_string(w) + ".h5"), scenario, "{}");
+      testing::feed_synthetic_run(writer, scenario, {200, 6, 50});
+      writer.finish(testing::synthetic_summary());
+    });
+  }
+  for (std::thread& worker : workers) worker.join();
+  for (int w = 0; w < 4; ++w) {
+    H5Reader file(dir_ / ("result" + std::to_string(w) + ".h5"));
+    EXPECT_EQ(file.shape("/frames/000005/stress"), (Shape{200, 4}));
+  }
+}
+
+TEST(MonitorGroupName, FallsBackToTheIndexForUnusableNames) {
+  EXPECT_EQ(monitor_group_name("crest", 0), "crest");
+  EXPECT_EQ(monitor_group_name("a/b", 2), "monitor_2");
+  EXPECT_EQ(monitor_group_name("", 1), "monitor_1");
+  EXPECT_EQ(monitor_group_name(".", 3), "monitor_3");
+}
+
+}  // namespace
+}  // namespace slopesph::results

@@ -1,0 +1,35 @@
+// Test helper: writes a synthetic result.h5 + result.xdmf + summary.json into DIR, the way
+// run_job does, without running the solver. Used by the python reader test.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+#include "server/results/atomic_file.h"
+#include "server/results/hdf5_writer.h"
+#include "server/results/run_job.h"
+#include "server/results/xdmf_writer.h"
+#include "tests/results/synthetic_run.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fputs("usage: write_synthetic_result DIR\n", stderr);
+    return 2;
+  }
+  namespace fs = std::filesystem;
+  using namespace slopesph;
+  try {
+    const fs::path dir = argv[1];
+    fs::create_directories(dir);
+    const Scenario scenario = testing::synthetic_scenario();
+    results::Hdf5ResultWriter writer(dir / "result.h5", scenario, R"({"name": "synthetic"})");
+    testing::feed_synthetic_run(writer, scenario, {40, 4, 25});
+    const Summary summary = testing::synthetic_summary();
+    writer.finish(summary);
+    results::write_xdmf(dir / "result.xdmf", "result.h5", writer.particle_count(), writer.frames());
+    results::write_text_file_atomically(dir / "summary.json", results::summary_to_json(summary));
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "write_synthetic_result: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
