@@ -6,7 +6,8 @@
 
 namespace slopesph {
 
-// Same damping ratio `ratio` at f1 and f2 (Hz): alpha = 2 xi w1 w2 / (w1 + w2), beta = 2 xi / (w1 + w2).
+// Same damping ratio `ratio` at f1 and f2 (Hz): alpha = 2 xi w1 w2 / (w1 + w2), beta = 2 xi / (w1 +
+// w2).
 RayleighDamping rayleigh_from_ratio(double ratio, double f1_hz, double f2_hz);
 
 // xi(w) = alpha / (2 w) + beta w / 2.

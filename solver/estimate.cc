@@ -28,16 +28,16 @@ Estimate estimate(const Scenario& s) {
   Estimate e;
   e.soil_particles = count_soil_particles(polygon, spacing);
   const BoundingBox box = bounding_box(polygon);
-  e.boundary_particles =
-      std::lround(std::floor((box.max.x() - box.min.x()) / spacing)) * s.discretization.boundary_layers;
+  e.boundary_particles = std::lround(std::floor((box.max.x() - box.min.x()) / spacing)) *
+                         s.discretization.boundary_layers;
   const double gravity_dt = stable_time_step(s, 0.0, false);
   e.time_step = stable_time_step(s, 0.0, true);
   e.gravity_steps = std::lround(std::ceil(s.gravity_loading.duration / gravity_dt));
   e.shaking_steps = std::lround(std::ceil(shaking_duration(s.ground_motion) / e.time_step));
   const double particles = static_cast<double>(e.soil_particles + e.boundary_particles);
   e.memory_bytes = particles * kBytesPerParticle;
-  e.wall_time_s = particles * static_cast<double>(e.gravity_steps + e.shaking_steps) /
-                  kParticleStepsPerSecond;
+  e.wall_time_s =
+      particles * static_cast<double>(e.gravity_steps + e.shaking_steps) / kParticleStepsPerSecond;
   return e;
 }
 

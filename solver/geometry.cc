@@ -10,7 +10,7 @@ Polygon slope_polygon(const SlopeGeometry& s) {
   const double width = s.toe_width + face_run + s.crest_width;
   const double toe_y = s.foundation_depth;
   const double crest_y = s.foundation_depth + s.height;
-  return {{0.0, 0.0},        {width, 0.0},   {width, crest_y}, {s.toe_width + face_run, crest_y},
+  return {{0.0, 0.0},           {width, 0.0}, {width, crest_y}, {s.toe_width + face_run, crest_y},
           {s.toe_width, toe_y}, {0.0, toe_y}};
 }
 

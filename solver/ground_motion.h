@@ -6,7 +6,7 @@
 
 namespace slopesph {
 
-double shaking_duration(const GroundMotion& motion);               // s
+double shaking_duration(const GroundMotion& motion);                // s
 double base_acceleration(const GroundMotion& motion, double time);  // m/s^2
 
 }  // namespace slopesph

@@ -24,7 +24,7 @@ struct Progress {
   double stage_time = 0.0;      // s since the start of this stage
   double stage_duration = 0.0;  // s
   long step = 0;
-  double time_step = 0.0;       // s
+  double time_step = 0.0;  // s
   double fraction() const { return total_time > 0.0 ? time / total_time : 0.0; }
 };
 
@@ -32,26 +32,26 @@ struct Progress {
 struct ParticleTable {
   std::vector<Vec2> initial_position;  // m
   std::vector<ParticleKind> kind;
-  std::vector<int> material;           // material index (0: the scenario's soil)
-  double spacing = 0.0;                // m
-  double smoothing_length = 0.0;       // m
+  std::vector<int> material;      // material index (0: the scenario's soil)
+  double spacing = 0.0;           // m
+  double smoothing_length = 0.0;  // m
 };
 
 // A full snapshot. Time is measured from the start of shaking (frame 0 = after gravity loading).
 struct FrameView {
-  double time = 0.0;  // s
-  const std::vector<Vec2>* position = nullptr;       // m
-  const std::vector<Vec2>* velocity = nullptr;       // m/s, relative to the base
-  const std::vector<Vec2>* displacement = nullptr;   // m, relative to the base, since shaking began
-  const std::vector<Stress>* stress = nullptr;       // Pa, tension positive
+  double time = 0.0;                                // s
+  const std::vector<Vec2>* position = nullptr;      // m
+  const std::vector<Vec2>* velocity = nullptr;      // m/s, relative to the base
+  const std::vector<Vec2>* displacement = nullptr;  // m, relative to the base, since shaking began
+  const std::vector<Stress>* stress = nullptr;      // Pa, tension positive
   const std::vector<double>* plastic_strain = nullptr;  // accumulated plastic shear strain, -
   const std::vector<std::uint8_t>* failed = nullptr;    // 1: on residual strength
 };
 
 struct MonitorValue {
-  Vec2 displacement;   // m, relative to the base
-  Vec2 velocity;       // m/s, relative to the base
-  Vec2 acceleration;   // m/s^2, absolute (base acceleration added)
+  Vec2 displacement;  // m, relative to the base
+  Vec2 velocity;      // m/s, relative to the base
+  Vec2 acceleration;  // m/s^2, absolute (base acceleration added)
 };
 
 struct Energies {

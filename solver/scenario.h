@@ -20,11 +20,11 @@ inline double degrees_to_radians(double degrees) { return degrees * kPi / 180.0;
 
 // Parametric slope of seed Figure 2: base at y = 0, toe platform, face, crest platform.
 struct SlopeGeometry {
-  double height = 40.0;            // m, crest above toe
-  double face_angle = 0.785398163; // rad (45 deg)
-  double crest_width = 30.0;       // m
-  double toe_width = 30.0;         // m
-  double foundation_depth = 10.0;  // m, toe platform above the rigid base
+  double height = 40.0;             // m, crest above toe
+  double face_angle = 0.785398163;  // rad (45 deg)
+  double crest_width = 30.0;        // m
+  double toe_width = 30.0;          // m
+  double foundation_depth = 10.0;   // m, toe platform above the rigid base
 };
 
 struct Geometry {
@@ -36,14 +36,14 @@ struct Geometry {
 
 // Elastic + Mohr-Coulomb soil with a peak -> residual strength drop (seed eq. 17, Table 1).
 struct Material {
-  double density = 1610.0;                     // kg/m^3
-  double youngs_modulus = 3.89e8;              // Pa
-  double poisson_ratio = 0.466;                // -
-  double cohesion_peak = 143300.0;             // Pa
-  double friction_angle_peak = 0.102974426;    // rad (5.9 deg)
-  double cohesion_residual = 103100.0;         // Pa
+  double density = 1610.0;                       // kg/m^3
+  double youngs_modulus = 3.89e8;                // Pa
+  double poisson_ratio = 0.466;                  // -
+  double cohesion_peak = 143300.0;               // Pa
+  double friction_angle_peak = 0.102974426;      // rad (5.9 deg)
+  double cohesion_residual = 103100.0;           // Pa
   double friction_angle_residual = 0.102974426;  // rad (5.9 deg)
-  double dilation_angle = 0.0;                 // rad
+  double dilation_angle = 0.0;                   // rad
 };
 
 struct Discretization {
@@ -54,8 +54,8 @@ struct Discretization {
 
 // Seed eqs. 18-19: quarter-sine gravity ramp to g over `duration`, velocity damping (xi/dt) v.
 struct GravityLoading {
-  double duration = 5.0;          // s
-  double damping_ratio = 0.005;   // xi, dimensionless
+  double duration = 5.0;              // s
+  double damping_ratio = 0.005;       // xi, dimensionless
   double gravity = kStandardGravity;  // m/s^2
 };
 
@@ -64,13 +64,13 @@ struct GroundMotion {
   enum class Type { none, sine, record };
   Type type = Type::sine;
   // sine
-  double frequency = 1.2;    // Hz
-  double amplitude = 6.0;    // m/s^2 (600 gal)
-  double duration = 20.0;    // s of shaking
-  double ramp = 2.0;         // s, linear ramp in and out
+  double frequency = 1.2;  // Hz
+  double amplitude = 6.0;  // m/s^2 (600 gal)
+  double duration = 20.0;  // s of shaking
+  double ramp = 2.0;       // s, linear ramp in and out
   // record
-  double time_step = 0.02;               // s
-  std::vector<double> acceleration;      // m/s^2, already scaled
+  double time_step = 0.02;           // s
+  std::vector<double> acceleration;  // m/s^2, already scaled
 };
 
 // Rayleigh damping for SPH (seed eqs. 8-11), active during shaking only.
@@ -103,8 +103,8 @@ struct Monitor {
 };
 
 struct Output {
-  double frame_interval = 0.5;     // s between full particle frames
-  double sample_interval = 0.01;   // s between monitor / energy / input-motion samples
+  double frame_interval = 0.5;    // s between full particle frames
+  double sample_interval = 0.01;  // s between monitor / energy / input-motion samples
   std::vector<Monitor> monitors;
   double displacement_threshold = 0.1;  // m, |u| above it counts as displaced
 };

@@ -20,6 +20,8 @@ struct Stress {
 inline Stress operator+(const Stress& a, const Stress& b) {
   return {a.xx + b.xx, a.yy + b.yy, a.zz + b.zz, a.xy + b.xy};
 }
-inline Stress operator*(double s, const Stress& a) { return {s * a.xx, s * a.yy, s * a.zz, s * a.xy}; }
+inline Stress operator*(double s, const Stress& a) {
+  return {s * a.xx, s * a.yy, s * a.zz, s * a.xy};
+}
 
 }  // namespace slopesph

@@ -1,0 +1,94 @@
+#include "solver/boundaries.h"
+
+#include "solver/csph.h"
+
+namespace slopesph {
+
+namespace {
+
+void resize_to(Particles& p, std::size_t n) {
+  p.position.resize(n);
+  p.velocity.resize(n);
+  p.acceleration.resize(n);
+  p.internal_acceleration.resize(n);
+  p.displacement.resize(n);
+  p.density.resize(n);
+  p.mass.resize(n);
+  p.stress.resize(n);
+  p.artificial_stress.resize(n);
+  p.plastic_strain.resize(n);
+  p.failed.resize(n);
+  p.side_fixed.resize(n);
+}
+
+Stress mirrored(const Stress& s) { return {s.xx, s.yy, s.zz, -s.xy}; }
+
+}  // namespace
+
+void make_ghosts(Particles& p, const SideWalls& walls, double range) {
+  p.ghost_source.clear();
+  p.ghost_wall_x.clear();
+  for (std::size_t i = 0; i < p.real; ++i) {
+    const double x = p.position[i].x();
+    if (x - walls.left < range) {
+      p.ghost_source.push_back(static_cast<std::uint32_t>(i));
+      p.ghost_wall_x.push_back(walls.left);
+    }
+    if (walls.right - x < range) {
+      p.ghost_source.push_back(static_cast<std::uint32_t>(i));
+      p.ghost_wall_x.push_back(walls.right);
+    }
+  }
+  resize_to(p, p.real + p.ghost_source.size());
+  update_ghosts(p);
+}
+
+void update_ghosts(Particles& p) {
+  for (std::size_t g = 0; g < p.ghost_source.size(); ++g) {
+    const std::size_t k = p.real + g, s = p.ghost_source[g];
+    const double wall = p.ghost_wall_x[g];
+    p.position[k] = {2.0 * wall - p.position[s].x(), p.position[s].y()};
+    p.velocity[k] = {-p.velocity[s].x(), p.velocity[s].y()};
+    p.density[k] = p.density[s];
+    p.mass[k] = p.mass[s];
+    p.stress[k] = mirrored(p.stress[s]);
+    p.artificial_stress[k] = mirrored(p.artificial_stress[s]);
+  }
+}
+
+void assign_base_stress(Particles& p, const NeighbourList& list, const PairCache& cache,
+                        const Vec2& body, double lateral_ratio, int threads) {
+  const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = first; q < last; ++q) {
+    const auto b = static_cast<std::size_t>(q);
+    Stress weighted;
+    double weights = 0.0;
+    for (std::uint32_t k = list.offsets[b]; k < list.offsets[b + 1]; ++k) {
+      const std::uint32_t j = list.indices[k];
+      const bool soil_like = j < p.soil || (j >= p.real && p.ghost_source[j - p.real] < p.soil);
+      if (!soil_like) continue;
+      const double w = p.mass[j] / p.density[j] * cache.kernel[k];
+      // Equilibrium d(sigma_yy)/dy = -rho b_y, d(sigma_xy)/dy = -rho b_x over the depth below j.
+      const double dy = p.position[b].y() - p.position[j].y();
+      const double d_yy = -p.density[j] * body.y() * dy;
+      const double d_xy = -p.density[j] * body.x() * dy;
+      const Stress& s = p.stress[j];
+      const Stress extrapolated{s.xx + lateral_ratio * d_yy, s.yy + d_yy,
+                                s.zz + lateral_ratio * d_yy, s.xy + d_xy};
+      weighted = weighted + w * extrapolated;
+      weights += w;
+    }
+    p.stress[b] = shepard_average(weighted, weights, Stress{});
+  }
+}
+
+void enforce_side_walls(Particles& p) {
+  for (std::size_t i = 0; i < p.soil; ++i) {
+    if (!p.side_fixed[i]) continue;
+    p.velocity[i].x() = 0.0;
+    p.acceleration[i].x() = 0.0;
+  }
+}
+
+}  // namespace slopesph

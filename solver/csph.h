@@ -1,0 +1,29 @@
+// Corrective SPH (Chen, Beraun & Carney 1999; seed eqs. 4-5).
+// With the pair gradient g_ij = grad_i W(x_i - x_j) and V_j = m_j / rho_j:
+//   M_i = sum_j V_j (x_j - x_i) (x) g_ij           (~ identity with full support)
+//   grad f_i = M_i^-T sum_j V_j (f_j - f_i) g_ij    (exact for linear f)
+// For a vector field v: L_i = [sum_j V_j (v_j - v_i) (x) g_ij] M_i^-1, L_ab = dv_a / dx_b.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace slopesph {
+
+// Below this |det M| (1 with full support, ~0.5 on a flat free surface, ~0.25 at a corner)
+// the particle's neighbourhood is too one-sided to invert M reliably.
+constexpr double kCsphMinDeterminant = 0.05;
+
+struct CsphCorrection {
+  Eigen::Matrix2d inverse;  // M^-1, or the identity on fallback
+  bool fallback;            // true when M was near-singular and the uncorrected gradient is used
+};
+
+CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
+
+// Shepard-normalised interpolation (seed eq. 4): sum V_j f_j W_ij / sum V_j W_ij.
+template <typename Value>
+Value shepard_average(const Value& weighted_sum, double weight_sum, const Value& fallback) {
+  return weight_sum > 0.0 ? Value((1.0 / weight_sum) * weighted_sum) : fallback;
+}
+
+}  // namespace slopesph

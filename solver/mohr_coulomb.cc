@@ -1,0 +1,134 @@
+#include "solver/mohr_coulomb.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+namespace slopesph {
+
+namespace {
+
+using Principal = Eigen::Vector3d;  // s1 >= s2 >= s3
+
+// In-plane principal decomposition plus sigma_zz, sorted, remembering where each value came from.
+struct Decomposition {
+  Principal values;
+  std::array<int, 3> source;  // 0: in-plane major, 1: in-plane minor, 2: zz
+  double cos2, sin2;          // of twice the angle of the in-plane major direction
+};
+
+Decomposition decompose(const Stress& s) {
+  const double centre = 0.5 * (s.xx + s.yy);
+  const double half_diff = 0.5 * (s.xx - s.yy);
+  const double radius = std::hypot(half_diff, s.xy);
+  Decomposition d;
+  d.cos2 = radius > 0.0 ? half_diff / radius : 1.0;
+  d.sin2 = radius > 0.0 ? s.xy / radius : 0.0;
+  const std::array<double, 3> raw = {centre + radius, centre - radius, s.zz};
+  std::array<int, 3> order = {0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return raw[a] > raw[b]; });
+  for (int k = 0; k < 3; ++k) d.values[k] = raw[order[k]];
+  d.source = order;
+  return d;
+}
+
+Stress recompose(const Decomposition& d, const Principal& values) {
+  std::array<double, 3> raw{};
+  for (int k = 0; k < 3; ++k) raw[d.source[k]] = values[k];
+  const double centre = 0.5 * (raw[0] + raw[1]);
+  const double radius = 0.5 * (raw[0] - raw[1]);
+  return {centre + radius * d.cos2, centre - radius * d.cos2, raw[2], radius * d.sin2};
+}
+
+double yield_principal(const Principal& s, const Strength& m) {
+  return (s[0] - s[2]) + (s[0] + s[2]) * std::sin(m.friction) -
+         2.0 * m.cohesion * std::cos(m.friction);
+}
+
+// Gradient of the plane (a, b) yield function f = s_a - s_b + (s_a + s_b) sin(angle).
+Principal plane_normal(int a, int b, double sin_angle) {
+  Principal n = Principal::Zero();
+  n[a] = 1.0 + sin_angle;
+  n[b] = -(1.0 - sin_angle);
+  return n;
+}
+
+Principal elastic_image(const ElasticConstants& e, const Principal& n) {
+  return Principal::Constant(e.lambda * n.sum()) + 2.0 * e.shear * n;
+}
+
+Principal elastic_compliance(const ElasticConstants& e, const Principal& ds) {
+  return (ds - Principal::Constant(e.lambda / (3.0 * e.lambda + 2.0 * e.shear) * ds.sum())) /
+         (2.0 * e.shear);
+}
+
+bool ordered(const Principal& s, double tolerance) {
+  return s[0] >= s[1] - tolerance && s[1] >= s[2] - tolerance;
+}
+
+}  // namespace
+
+MohrCoulomb::MohrCoulomb(const ElasticConstants& elastic, const Strength& peak,
+                         const Strength& residual, double dilation)
+    : elastic_(elastic), peak_(peak), residual_(residual), sin_psi_(std::sin(dilation)) {}
+
+double MohrCoulomb::yield_function(const Stress& stress, const Strength& strength) {
+  return yield_principal(decompose(stress).values, strength);
+}
+
+PlasticReturn MohrCoulomb::return_map(const Stress& trial, std::uint8_t& failed) const {
+  if (!failed) {
+    if (yield_function(trial, peak_) <= 0.0) return {trial, 0.0, 0.0, false};
+    failed = 1;  // first time on the peak failure line: the strength drops for good
+  }
+  return return_to(trial, residual_);
+}
+
+PlasticReturn MohrCoulomb::return_to(const Stress& trial, const Strength& m) const {
+  const Decomposition d = decompose(trial);
+  const Principal& s = d.values;
+  const double f = yield_principal(s, m);
+  if (f <= 0.0) return {trial, 0.0, 0.0, false};
+
+  const double sin_phi = std::sin(m.friction);
+  const double tolerance = 1e-9 * (std::abs(s[0]) + std::abs(s[2]) + m.cohesion + 1.0);
+  const Principal n13 = plane_normal(0, 2, sin_psi_), m13 = plane_normal(0, 2, sin_phi);
+  Principal result;
+  Principal plastic_strain;
+
+  // Main plane: one multiplier.
+  const double dgamma = f / m13.dot(elastic_image(elastic_, n13));
+  result = s - dgamma * elastic_image(elastic_, n13);
+  plastic_strain = dgamma * n13;
+
+  if (!ordered(result, tolerance)) {
+    // Edge: s1 = s2 (second plane 2-3) or s2 = s3 (second plane 1-2), two multipliers.
+    const bool right_edge = result[1] > result[0];
+    const Principal n2 = right_edge ? plane_normal(1, 2, sin_psi_) : plane_normal(0, 1, sin_psi_);
+    const Principal m2 = right_edge ? plane_normal(1, 2, sin_phi) : plane_normal(0, 1, sin_phi);
+    const double f2 = m2.dot(s) - 2.0 * m.cohesion * std::cos(m.friction);
+    Eigen::Matrix2d a;
+    const Principal dn1 = elastic_image(elastic_, n13), dn2 = elastic_image(elastic_, n2);
+    a << m13.dot(dn1), m13.dot(dn2), m2.dot(dn1), m2.dot(dn2);
+    const Eigen::Vector2d gammas = a.inverse() * Eigen::Vector2d(f, f2);
+    result = s - gammas[0] * dn1 - gammas[1] * dn2;
+    plastic_strain = gammas[0] * n13 + gammas[1] * n2;
+    const bool edge_ok = gammas.minCoeff() >= 0.0 && ordered(result, tolerance);
+    if (!edge_ok && sin_phi > 0.0) {
+      // Apex: the hydrostatic tip of the cone, s = c cot(phi) in all directions.
+      result = Principal::Constant(m.cohesion / std::tan(m.friction));
+      plastic_strain = elastic_compliance(elastic_, s - result);
+    }
+  }
+
+  PlasticReturn out;
+  out.stress = recompose(d, result);
+  out.plastic_shear = plastic_strain.maxCoeff() - plastic_strain.minCoeff();
+  out.plastic_work = result.dot(plastic_strain);
+  out.yielded = true;
+  return out;
+}
+
+}  // namespace slopesph

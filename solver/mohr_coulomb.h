@@ -1,0 +1,51 @@
+// Elastic-perfectly-plastic Mohr-Coulomb (seed eq. 17: tau_f = c + sigma tan phi) with the seed's
+// strength drop: peak (c_p, phi_p) until a particle first reaches the failure line, residual
+// (c_R, phi_R) from then on. Return mapping in principal stresses to the main plane, an edge or the
+// apex (de Souza Neto, Peric & Owen 2008, ch. 8), non-associated flow with dilation angle psi.
+// Principal stresses s1 >= s2 >= s3, tension positive:
+//   f = (s1 - s3) + (s1 + s3) sin(phi) - 2 c cos(phi) <= 0.
+#pragma once
+
+#include <cstdint>
+
+#include "solver/elasticity.h"
+#include "solver/stress.h"
+
+namespace slopesph {
+
+struct Strength {
+  double cohesion;  // Pa
+  double friction;  // rad
+};
+
+struct PlasticReturn {
+  Stress stress;               // Pa, on or inside the active yield surface
+  double plastic_shear = 0.0;  // increment of accumulated plastic shear strain (max - min), -
+  double plastic_work = 0.0;   // sigma : d eps_p, J/m^3
+  bool yielded = false;
+};
+
+class MohrCoulomb {
+ public:
+  MohrCoulomb(const ElasticConstants& elastic, const Strength& peak, const Strength& residual,
+              double dilation);
+
+  // Yield function f of `stress` for `strength` (Pa; > 0 outside the surface).
+  static double yield_function(const Stress& stress, const Strength& strength);
+
+  // Returns the admissible stress for the elastic trial stress. `failed` is the particle's
+  // strength-drop flag: set when the trial first reaches the peak surface.
+  PlasticReturn return_map(const Stress& trial, std::uint8_t& failed) const;
+
+  const Strength& peak() const { return peak_; }
+  const Strength& residual() const { return residual_; }
+
+ private:
+  PlasticReturn return_to(const Stress& trial, const Strength& strength) const;
+
+  ElasticConstants elastic_;
+  Strength peak_, residual_;
+  double sin_psi_;
+};
+
+}  // namespace slopesph

@@ -1,0 +1,108 @@
+#include "solver/neighbour_search.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slopesph {
+
+namespace {
+
+// Points counting-sorted into square cells of side `radius`: the neighbours of a point lie in
+// its own cell and the eight around it.
+class CellGrid {
+ public:
+  CellGrid(const std::vector<Vec2>& points, double radius) : inv_cell_(1.0 / radius) {
+    origin_ = points.front();
+    Vec2 top = points.front();
+    for (const Vec2& p : points) {
+      origin_ = origin_.cwiseMin(p);
+      top = top.cwiseMax(p);
+    }
+    columns_ = cell_coordinate(top.x() - origin_.x()) + 1;
+    rows_ = cell_coordinate(top.y() - origin_.y()) + 1;
+    start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
+    std::vector<long> cell_of(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      cell_of[i] = cell_index(points[i]);
+      ++start_[static_cast<std::size_t>(cell_of[i]) + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    members_.resize(points.size());
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      members_[fill[static_cast<std::size_t>(cell_of[i])]++] = static_cast<std::uint32_t>(i);
+  }
+
+  template <typename Visit>
+  void for_each_candidate(const Vec2& p, Visit&& visit) const {
+    const long cx = cell_coordinate(p.x() - origin_.x());
+    const long cy = cell_coordinate(p.y() - origin_.y());
+    for (long y = std::max(cy - 1, 0L); y <= std::min(cy + 1, rows_ - 1); ++y) {
+      for (long x = std::max(cx - 1, 0L); x <= std::min(cx + 1, columns_ - 1); ++x) {
+        const auto c = static_cast<std::size_t>(y * columns_ + x);
+        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) visit(members_[k]);
+      }
+    }
+  }
+
+ private:
+  long cell_coordinate(double offset) const {
+    return static_cast<long>(std::floor(offset * inv_cell_));
+  }
+  long cell_index(const Vec2& p) const {
+    return cell_coordinate(p.y() - origin_.y()) * columns_ + cell_coordinate(p.x() - origin_.x());
+  }
+
+  double inv_cell_;
+  Vec2 origin_;
+  long columns_ = 0, rows_ = 0;
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> members_;
+};
+
+}  // namespace
+
+NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query_count,
+                              double radius, int threads) {
+  NeighbourList list;
+  list.offsets.assign(query_count + 1, 0);
+  if (points.empty() || query_count == 0) return list;
+  const CellGrid grid(points, radius);
+  const double r2 = radius * radius;
+  const auto queries = static_cast<long>(query_count);
+  std::vector<std::vector<std::uint32_t>> found(query_count);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = 0; q < queries; ++q) {
+    const auto i = static_cast<std::size_t>(q);
+    std::vector<std::uint32_t>& mine = found[i];
+    grid.for_each_candidate(points[i], [&](std::uint32_t j) {
+      if (j != i && (points[j] - points[i]).squaredNorm() < r2) mine.push_back(j);
+    });
+    std::sort(mine.begin(), mine.end());
+  }
+  for (std::size_t i = 0; i < query_count; ++i)
+    list.offsets[i + 1] = list.offsets[i] + static_cast<std::uint32_t>(found[i].size());
+  list.indices.resize(list.offsets.back());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = 0; q < queries; ++q) {
+    const auto i = static_cast<std::size_t>(q);
+    std::copy(found[i].begin(), found[i].end(), list.indices.begin() + list.offsets[i]);
+  }
+  return list;
+}
+
+NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::size_t query_count,
+                                          double radius) {
+  NeighbourList list;
+  list.offsets.assign(query_count + 1, 0);
+  for (std::size_t i = 0; i < query_count; ++i) {
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      if (j != i && (points[j] - points[i]).squaredNorm() < radius * radius)
+        list.indices.push_back(static_cast<std::uint32_t>(j));
+    }
+    list.offsets[i + 1] = static_cast<std::uint32_t>(list.indices.size());
+  }
+  return list;
+}
+
+}  // namespace slopesph

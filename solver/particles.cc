@@ -1,0 +1,61 @@
+#include "solver/particles.h"
+
+#include <cmath>
+
+#include "solver/geometry.h"
+
+namespace slopesph {
+
+namespace {
+
+void resize_state(Particles& p, std::size_t n) {
+  p.velocity.assign(n, Vec2::Zero());
+  p.acceleration.assign(n, Vec2::Zero());
+  p.internal_acceleration.assign(n, Vec2::Zero());
+  p.displacement.assign(n, Vec2::Zero());
+  p.stress.assign(n, Stress{});
+  p.artificial_stress.assign(n, Stress{});
+  p.plastic_strain.assign(n, 0.0);
+  p.failed.assign(n, 0);
+  p.side_fixed.assign(n, 0);
+}
+
+}  // namespace
+
+Particles build_particles(const Scenario& scenario) {
+  const double dp = scenario.discretization.particle_spacing;
+  const Polygon polygon = soil_polygon(scenario.geometry);
+  const std::vector<Vec2> soil = fill_lattice(polygon, dp);
+  const std::vector<Vec2> base = base_lattice(polygon, dp, scenario.discretization.boundary_layers);
+
+  Particles p;
+  p.soil = soil.size();
+  p.real = soil.size() + base.size();
+  p.position = soil;
+  p.position.insert(p.position.end(), base.begin(), base.end());
+  resize_state(p, p.real);
+  p.density.assign(p.real, scenario.material.density);
+  p.mass.assign(p.real, scenario.material.density * dp * dp);
+
+  // The first lattice column next to each side wall keeps its horizontal displacement fixed.
+  const BoundingBox box = bounding_box(polygon);
+  for (std::size_t i = 0; i < p.soil; ++i) {
+    const double x = p.position[i].x();
+    p.side_fixed[i] = (x - box.min.x() < dp || box.max.x() - x < dp) ? 1 : 0;
+  }
+  return p;
+}
+
+ParticleTable particle_table(const Particles& p, const Scenario& scenario) {
+  ParticleTable table;
+  table.initial_position.assign(p.position.begin(), p.position.begin() + static_cast<long>(p.real));
+  table.kind.assign(p.real, ParticleKind::soil);
+  for (std::size_t i = p.soil; i < p.real; ++i) table.kind[i] = ParticleKind::boundary;
+  table.material.assign(p.real, 0);
+  table.spacing = scenario.discretization.particle_spacing;
+  table.smoothing_length =
+      scenario.discretization.particle_spacing * scenario.discretization.smoothing_length_ratio;
+  return table;
+}
+
+}  // namespace slopesph

@@ -1,0 +1,46 @@
+// Particle state, structure of arrays. Layout: soil [0, soil), base [soil, real), side-wall ghosts
+// [real, size). Velocities and displacements are relative to the rigid base (the base frame).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "solver/observer.h"
+#include "solver/scenario.h"
+#include "solver/stress.h"
+
+namespace slopesph {
+
+struct Particles {
+  std::size_t soil = 0;  // soil particles
+  std::size_t real = 0;  // soil + base
+
+  std::vector<Vec2> position;      // m
+  std::vector<Vec2> velocity;      // m/s
+  std::vector<Vec2> acceleration;  // m/s^2, relative, at the last force evaluation
+  std::vector<Vec2>
+      internal_acceleration;              // m/s^2, stress-divergence part (Rayleigh stiffness term)
+  std::vector<Vec2> displacement;         // m
+  std::vector<double> density;            // kg/m^3
+  std::vector<double> mass;               // kg per m of thickness
+  std::vector<Stress> stress;             // Pa
+  std::vector<Stress> artificial_stress;  // R of Gray et al. (2001), Pa m^6/kg^2 (already / rho^2)
+  std::vector<double> plastic_strain;     // accumulated plastic shear strain, -
+  std::vector<std::uint8_t> failed;       // on residual strength
+  std::vector<std::uint8_t> side_fixed;   // horizontal velocity held at zero (side boundaries)
+
+  // Ghost particle k = real + g mirrors ghost_source[g] across the wall at ghost_wall_x[g].
+  std::vector<std::uint32_t> ghost_source;
+  std::vector<double> ghost_wall_x;
+
+  std::size_t size() const { return position.size(); }
+  bool is_soil(std::size_t i) const { return i < soil; }
+};
+
+// Builds the soil lattice inside the scenario's polygon and the base layers under it.
+Particles build_particles(const Scenario& scenario);
+
+// Static table for observers (soil and base; ghosts are internal).
+ParticleTable particle_table(const Particles& particles, const Scenario& scenario);
+
+}  // namespace slopesph

@@ -1,0 +1,85 @@
+// Internal state and stages of a Simulation (see simulation.h). Exposed for tests and the
+// benchmark, which drive single steps.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "solver/boundaries.h"
+#include "solver/elasticity.h"
+#include "solver/forces.h"
+#include "solver/kernel.h"
+#include "solver/mohr_coulomb.h"
+#include "solver/neighbour_search.h"
+#include "solver/particles.h"
+#include "solver/simulation.h"
+
+namespace slopesph {
+
+// What drives one step: the body force and which damping is active.
+struct Forcing {
+  Vec2 body = Vec2::Zero();      // m/s^2 per unit mass in the base frame: (-a_g(t), -g(t))
+  double loading_damping = 0.0;  // xi of seed eq. 19 (gravity stage), 0 when off
+  bool rayleigh = false;         // seed eqs. 8-11 (shaking stage)
+};
+
+class SimulationImpl {
+ public:
+  SimulationImpl(const Scenario& scenario, const RunOptions& options);
+
+  // One leapfrog step (seed eqs. 15-16): kick, drift, neighbours, stress, forces.
+  void step(double dt, const Forcing& forcing);
+  // Forces for the current state (used once before the first kick).
+  void evaluate(double dt, const Forcing& forcing);
+
+  Summary run(Observer& observer, const CancelToken& cancel);
+
+  double stable_step(bool rayleigh_active) const;
+  Energies energies() const;
+  void reset_after_gravity();
+
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  const Scenario& scenario() const { return scenario_; }
+  const NeighbourList& neighbours() const { return list_; }
+  long steps() const { return steps_; }
+  long csph_fallbacks() const { return csph_fallbacks_; }
+  long neighbour_rebuilds() const { return rebuilds_; }
+  double max_speed() const { return max_speed_; }
+
+ private:
+  void kick(double dt);
+  void drift(double dt);
+  void refresh_neighbours();
+  void update_stress(double dt);
+  void compute_forces(double dt, const Forcing& forcing);
+  void check_stability() const;
+
+  Scenario scenario_;
+  int threads_;
+  ElasticConstants elastic_;
+  CubicSplineKernel kernel_;
+  MohrCoulomb material_;
+  MomentumParameters momentum_;
+  SideWalls walls_;
+  double skin_;
+
+  Particles p_;
+  NeighbourList list_;
+  PairCache cache_;
+  std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
+  std::vector<Eigen::Matrix2d> velocity_gradient_;
+  std::vector<Vec2> internal_, viscous_;
+  std::vector<double> plastic_work_;  // J/m per particle, cumulative
+  std::vector<double> damping_work_;  // J/m per particle, cumulative, dissipated
+  std::vector<double> strain_increment_;
+
+  long steps_ = 0;
+  long csph_fallbacks_ = 0;
+  long rebuilds_ = 0;
+  double max_speed_ = 0.0;
+  double time_ = 0.0;  // s since the start of the run
+};
+
+}  // namespace slopesph
