@@ -27,17 +27,17 @@ Stress mirrored(const Stress& s) { return {s.xx, s.yy, s.zz, -s.xy}; }
 
 void make_ghosts(Particles& p, const SideWalls& walls, double range) {
   p.ghost_source.clear();
-  p.ghost_wall_x.clear();
+  p.ghost_offset.clear();
+  const double width = walls.right - walls.left;
+  auto add = [&](std::size_t source, double offset) {
+    p.ghost_source.push_back(static_cast<std::uint32_t>(source));
+    p.ghost_offset.push_back(offset);
+  };
   for (std::size_t i = 0; i < p.real; ++i) {
     const double x = p.position[i].x();
-    if (x - walls.left < range) {
-      p.ghost_source.push_back(static_cast<std::uint32_t>(i));
-      p.ghost_wall_x.push_back(walls.left);
-    }
-    if (walls.right - x < range) {
-      p.ghost_source.push_back(static_cast<std::uint32_t>(i));
-      p.ghost_wall_x.push_back(walls.right);
-    }
+    // A particle near the left wall is imaged beyond it (mirror) or beyond the right wall (shift).
+    if (x - walls.left < range) add(i, p.mirror_ghosts ? walls.left : width);
+    if (walls.right - x < range) add(i, p.mirror_ghosts ? walls.right : -width);
   }
   resize_to(p, p.real + p.ghost_source.size());
   update_ghosts(p);
@@ -46,13 +46,20 @@ void make_ghosts(Particles& p, const SideWalls& walls, double range) {
 void update_ghosts(Particles& p) {
   for (std::size_t g = 0; g < p.ghost_source.size(); ++g) {
     const std::size_t k = p.real + g, s = p.ghost_source[g];
-    const double wall = p.ghost_wall_x[g];
-    p.position[k] = {2.0 * wall - p.position[s].x(), p.position[s].y()};
-    p.velocity[k] = {-p.velocity[s].x(), p.velocity[s].y()};
+    const double offset = p.ghost_offset[g];
     p.density[k] = p.density[s];
     p.mass[k] = p.mass[s];
-    p.stress[k] = mirrored(p.stress[s]);
-    p.artificial_stress[k] = mirrored(p.artificial_stress[s]);
+    if (p.mirror_ghosts) {
+      p.position[k] = {2.0 * offset - p.position[s].x(), p.position[s].y()};
+      p.velocity[k] = {-p.velocity[s].x(), p.velocity[s].y()};
+      p.stress[k] = mirrored(p.stress[s]);
+      p.artificial_stress[k] = mirrored(p.artificial_stress[s]);
+    } else {
+      p.position[k] = {p.position[s].x() + offset, p.position[s].y()};
+      p.velocity[k] = p.velocity[s];
+      p.stress[k] = p.stress[s];
+      p.artificial_stress[k] = p.artificial_stress[s];
+    }
   }
 }
 

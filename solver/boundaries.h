@@ -7,6 +7,8 @@
 //  - Side walls are roller walls: the lattice column next to each wall has v_x = 0, and particles
 //    within the kernel support of a wall are mirrored across it as ghosts (x -> 2 x_w - x,
 //    v_x -> -v_x, sigma_xy -> -sigma_xy), which completes the truncated kernel support.
+//  - Periodic sides (level-ground checks): particles near one wall are imaged, unchanged, beyond
+//    the other; nothing is constrained. Meant for small deformations (particles are not wrapped).
 #pragma once
 
 #include <vector>

@@ -39,6 +39,8 @@ Particles build_particles(const Scenario& scenario) {
 
   // The first lattice column next to each side wall keeps its horizontal displacement fixed.
   const BoundingBox box = bounding_box(polygon);
+  p.mirror_ghosts = scenario.discretization.side_boundary == SideBoundary::roller;
+  if (!p.mirror_ghosts) return p;  // periodic sides constrain nothing
   for (std::size_t i = 0; i < p.soil; ++i) {
     const double x = p.position[i].x();
     p.side_fixed[i] = (x - box.min.x() < dp || box.max.x() - x < dp) ? 1 : 0;

@@ -29,9 +29,11 @@ struct Particles {
   std::vector<std::uint8_t> failed;       // on residual strength
   std::vector<std::uint8_t> side_fixed;   // horizontal velocity held at zero (side boundaries)
 
-  // Ghost particle k = real + g mirrors ghost_source[g] across the wall at ghost_wall_x[g].
+  // Ghost particle k = real + g is an image of ghost_source[g]: mirrored across the wall at
+  // x = ghost_offset[g] (roller sides), or shifted by ghost_offset[g] (periodic sides).
   std::vector<std::uint32_t> ghost_source;
-  std::vector<double> ghost_wall_x;
+  std::vector<double> ghost_offset;
+  bool mirror_ghosts = true;
 
   std::size_t size() const { return position.size(); }
   bool is_soil(std::size_t i) const { return i < soil; }

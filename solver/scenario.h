@@ -46,10 +46,15 @@ struct Material {
   double dilation_angle = 0.0;                   // rad
 };
 
+// Side boundaries. roller (seed Figure 2): horizontal displacement fixed, walls mirror the soil.
+// periodic: the model repeats sideways (a laterally infinite layer, for level-ground checks).
+enum class SideBoundary { roller, periodic };
+
 struct Discretization {
   double particle_spacing = 0.5;        // m
   double smoothing_length_ratio = 1.2;  // h / spacing
   int boundary_layers = 3;              // lines of fixed particles below the soil
+  SideBoundary side_boundary = SideBoundary::roller;
 };
 
 // Seed eqs. 18-19: quarter-sine gravity ramp to g over `duration`, velocity damping (xi/dt) v.
