@@ -63,7 +63,9 @@ void write_typed(hid_t parent, const std::string& name, const void* values, std:
   }
   const int rank = shape.columns > 0 ? 2 : 1;
   const hsize_t dims[2] = {shape.rows, shape.columns};
-  Handle space(check(H5Screate_simple(rank, dims, nullptr), "create a dataspace"), H5Sclose);
+  // A chunk may not exceed a fixed dimension; an empty series (no samples) is made extendible.
+  const hsize_t max_dims[2] = {shape.rows > 0 ? shape.rows : H5S_UNLIMITED, shape.columns};
+  Handle space(check(H5Screate_simple(rank, dims, max_dims), "create a dataspace"), H5Sclose);
   Handle properties = chunked_compressed_properties(dims, rank, element_bytes);
   Handle dataset(check(H5Dcreate2(parent, name.c_str(), file_type, space.id(), H5P_DEFAULT,
                                   properties.id(), H5P_DEFAULT),

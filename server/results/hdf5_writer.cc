@@ -222,6 +222,9 @@ void Hdf5ResultWriter::write_series() {
     h5::set_attribute(g, "name", monitors_[i].name);
     h5::set_attribute(g, "x_m", monitors_[i].position.x());
     h5::set_attribute(g, "y_m", monitors_[i].position.y());
+    h5::set_attribute(
+        g, "reference",
+        "displacement and velocity relative to the rigid base; acceleration absolute");
     h5::write_dataset(g, "time_s", s.time, Shape{t, 0}, "s");
     h5::write_dataset(g, "displacement", s.monitors[i].displacement, Shape{t, 2}, "m");
     h5::write_dataset(g, "velocity", s.monitors[i].velocity, Shape{t, 2}, "m/s");

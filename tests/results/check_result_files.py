@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """Reads a SlopeSPH result folder as a user would (h5py, xml.etree) and checks it.
 
-usage: check_result_files.py DIR [-- COMMAND ...]
+usage: check_result_files.py DIR [--solver-run] [-- COMMAND ...]
 With a COMMAND, runs it first (it must write DIR/result.h5, result.xdmf, summary.json).
 
 Checks: every HDF5 path the XDMF names exists with the stated shape and number type; hyperslabs
-fit their dataset; times agree; every dataset has a units attribute; summary.json equals /summary;
-/metadata carries the normalized scenario as JSON.
+fit their dataset; times agree; every dataset has the units attribute its name calls for and is
+chunked and compressed; summary.json equals /summary; /metadata carries the scenario as JSON.
+With --solver-run (the files came from the solver, not a synthetic writer) also what any real run
+satisfies: displacement is the motion since frame 0, boundary particles stay put, the soil is in
+compression under gravity (tension positive), energies are non-negative.
 """
 import json
 import math
@@ -18,7 +21,11 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
-KNOWN_UNITS = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"}
+# The unit each dataset's name calls for (docs/results-format.md).
+UNITS = {"position": "m", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
+         "velocity_xyz": "m/s", "acceleration": "m/s^2", "stress": "Pa", "plastic_strain": "1",
+         "failed": "1", "kind": "1", "material": "1", "time_s": "s", "kinetic": "J/m",
+         "strain": "J/m", "plastic": "J/m", "damped": "J/m"}
 XDMF_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32,
               ("UChar", "1"): np.uint8, ("Int", "4"): np.int32, ("Int", "8"): np.int64}
 
@@ -105,7 +112,11 @@ def check_hdf5_as_a_user(folder, grids):
         datasets = []
         f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
         for name in datasets:
-            check(f[name].attrs.get("units") in KNOWN_UNITS, f"{name}: units {f[name].attrs.get('units')!r}")
+            expected = UNITS.get(name.rsplit("/", 1)[-1])
+            check(f[name].attrs.get("units") == expected,
+                  f"{name}: units {f[name].attrs.get('units')!r}, expected {expected!r}")
+            check(f[name].chunks is not None and f[name].compression == "gzip",
+                  f"{name}: not chunked and compressed")
         n = f["particles/position"].shape[0]
         frames = sorted(f["frames"])
         check(len(frames) == len(grids) and len(frames) > 0, f"{len(frames)} frames, {len(grids)} grids")
@@ -136,9 +147,41 @@ def check_hdf5_as_a_user(folder, grids):
             check(bool(same), f"summary {key}: json {value}, hdf5 {stored}")
 
 
+def check_solver_physics(folder):
+    with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
+        kind = f["particles/kind"][:]
+        soil, boundary = kind == 0, kind == 1
+        check(soil.any() and boundary.any() and np.all(soil | boundary), "kind is 0 soil or 1 boundary")
+        frames = [f["frames"][name] for name in sorted(f["frames"])]
+        check(frames[0].attrs["time_s"] == 0.0, "frame 0 is the start of shaking")
+        start = frames[0]["position"][:]
+        scale = np.abs(start).max()
+        for frame in frames:
+            name = frame.name
+            moved = frame["position"][:] - start
+            displacement = frame["displacement"][:]
+            check(np.allclose(moved[soil], displacement[soil], rtol=0, atol=1e-12 * scale),
+                  f"{name}: displacement is the motion since frame 0")
+            check(np.all(displacement[boundary] == 0.0) and np.all(moved[boundary] == 0.0),
+                  f"{name}: boundary particles stay put in the frame of the base")
+            stress = frame["stress"][:]
+            check(np.all(np.isfinite(stress)), f"{name}: finite stress")
+            check(stress[soil, 1].mean() < 0.0, f"{name}: soil in vertical compression (tension +)")
+            check(np.all(frame["plastic_strain"][:] >= 0.0), f"{name}: plastic strain >= 0")
+            check(set(np.unique(frame["failed"][:])) <= {0, 1}, f"{name}: failed is 0 or 1")
+        times = f["energy/time_s"][:]
+        check(np.all(np.diff(times) > 0), "samples in time order")
+        check(np.array_equal(times, f["input_motion/time_s"][:]), "one sample clock")
+        for monitor in f["monitors"].values():
+            check(np.array_equal(times, monitor["time_s"][:]), f"{monitor.name}: one sample clock")
+        for series in ("kinetic", "strain"):
+            check(np.all(f["energy"][series][:] >= 0.0), f"energy/{series} >= 0")
+
+
 def main():
     args = sys.argv[1:]
     folder = args[0]
+    solver_run = "--solver-run" in args[:args.index("--") if "--" in args else len(args)]
     if "--" in args:
         command = args[args.index("--") + 1:]
         result = subprocess.run(command)
@@ -149,6 +192,8 @@ def main():
         check(not os.path.exists(os.path.join(folder, name + ".tmp")), f"{name}.tmp left behind")
     if not failures:
         check_hdf5_as_a_user(folder, check_xdmf(folder))
+    if not failures and solver_run:
+        check_solver_physics(folder)
     for failure in failures:
         print("FAIL:", failure)
     sys.exit(1 if failures else 0)

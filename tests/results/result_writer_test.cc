@@ -168,6 +168,13 @@ TEST_F(ResultWriterTest, ResultAppearsOnlyWhenFinished) {
   EXPECT_FALSE(fs::exists(writer.temporary_path()));
 }
 
+TEST_F(ResultWriterTest, EmptySeriesAreStillChunkedDatasets) {
+  H5Reader file(write_synthetic({5, 1, 0}));
+  EXPECT_EQ(file.shape("/energy/time_s"), (Shape{0}));
+  EXPECT_EQ(file.shape("/monitors/crest/displacement"), (Shape{0, 2}));
+  EXPECT_EQ(file.string_attribute("/energy/kinetic", "units"), "J/m");
+}
+
 TEST_F(ResultWriterTest, AbandonedWriterLeavesNoFile) {
   const Scenario scenario = testing::synthetic_scenario();
   {

@@ -1,0 +1,143 @@
+// run_job on a real (tiny) solver run: the three files, progress stages, and the rule that result
+// files appear complete or not at all, whether the run finishes, is cancelled or diverges.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/results/result_metadata.h"
+#include "server/results/run_job.h"
+#include "solver/simulation.h"
+#include "tests/results/h5_reader.h"
+#include "tests/results/tiny_scenario.h"
+
+namespace slopesph::results {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::H5Reader;
+
+constexpr const char* kScenarioJson = R"({"name": "tiny-slope"})";
+
+class RunJobTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           (std::string("slopesph-run-job-") + info->name() + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::vector<std::string> files_in_dir() const {
+    std::vector<std::string> names;
+    if (!fs::exists(dir_)) return names;
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      names.push_back(entry.path().filename().string());
+    }
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
+  const Scenario scenario = testing::tiny_slope_scenario();
+  const JobFiles files = run_job(scenario, kScenarioJson, dir_, {}, CancelToken{});
+  EXPECT_EQ(files.hdf5, dir_ / "result.h5");
+  EXPECT_EQ(files.xdmf, dir_ / "result.xdmf");
+  EXPECT_EQ(files.summary, dir_ / "summary.json");
+  EXPECT_EQ(files_in_dir().size(), 3u);  // and no temporary left behind
+
+  H5Reader file(files.hdf5);
+  // Frames every 0.125 s over 0.5 s of shaking, both ends included.
+  EXPECT_EQ(file.integer_attribute("/frames", "count"), 5);
+  EXPECT_EQ(file.double_attribute("/frames/000000", "time_s"), 0.0);
+  EXPECT_DOUBLE_EQ(file.double_attribute("/frames/000004", "time_s"), 0.5);
+  EXPECT_FALSE(file.exists("/frames/000005"));
+  EXPECT_EQ(file.string_attribute("/metadata", "scenario"), kScenarioJson);
+  EXPECT_EQ(file.string_attribute("/metadata", "code_version"), code_version());
+  EXPECT_EQ(file.string_attribute("/metadata", "scenario_name"), "tiny-slope");
+
+  std::ifstream summary_file(files.summary);
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(summary.at("steps").get<std::int64_t>(), file.integer_attribute("/summary", "steps"));
+  EXPECT_DOUBLE_EQ(summary.at("simulated_time_s").get<double>(), 0.5);
+}
+
+TEST_F(RunJobTest, ReportsEveryStageInOrder) {
+  std::vector<Stage> stages;
+  double last_time = -1.0;
+  bool time_went_back = false;
+  JobOptions options;
+  options.on_progress = [&](const Progress& progress) {
+    if (stages.empty() || stages.back() != progress.stage) stages.push_back(progress.stage);
+    time_went_back = time_went_back || progress.time < last_time;
+    last_time = progress.time;
+  };
+  run_job(testing::tiny_slope_scenario(), kScenarioJson, dir_, options, CancelToken{});
+  EXPECT_EQ(stages,
+            (std::vector<Stage>{Stage::gravity, Stage::shaking, Stage::writing, Stage::done}));
+  EXPECT_FALSE(time_went_back);
+  EXPECT_DOUBLE_EQ(last_time, 1.0);  // 0.5 s gravity + 0.5 s shaking
+}
+
+TEST_F(RunJobTest, NoResultFileExistsBeforeTheRunCompletes) {
+  bool checked_while_solving = false;
+  bool result_visible_early = false;
+  bool temporary_missing = false;
+  JobOptions options;
+  options.progress_interval_s = 0.0;  // every report the solver makes
+  options.on_progress = [&](const Progress& progress) {
+    if (progress.stage == Stage::done) return;
+    checked_while_solving = true;
+    for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
+      result_visible_early = result_visible_early || fs::exists(dir_ / name);
+    }
+    temporary_missing = temporary_missing || !fs::exists(dir_ / "result.h5.tmp");
+  };
+  run_job(testing::tiny_slope_scenario(), kScenarioJson, dir_, options, CancelToken{});
+  EXPECT_TRUE(checked_while_solving);
+  EXPECT_FALSE(result_visible_early);
+  EXPECT_FALSE(temporary_missing);
+}
+
+TEST_F(RunJobTest, CancelledRunLeavesNoResultFiles) {
+  // A previous run's files must not pass for this run's.
+  fs::create_directories(dir_);
+  for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
+    std::ofstream(dir_ / name) << "stale";
+  }
+  CancelToken cancel;
+  JobOptions options;
+  options.progress_interval_s = 0.0;
+  options.on_progress = [&](const Progress& progress) {
+    if (progress.stage == Stage::shaking) cancel.cancel();
+  };
+  EXPECT_THROW(run_job(testing::tiny_slope_scenario(), kScenarioJson, dir_, options, cancel),
+               Cancelled);
+  EXPECT_TRUE(files_in_dir().empty());
+}
+
+TEST_F(RunJobTest, DivergedRunRaisesInstabilityAndLeavesNoResultFiles) {
+  Scenario scenario = testing::tiny_slope_scenario();
+  scenario.time_integration.cfl = 5.0;  // far past the explicit stability limit
+  EXPECT_THROW(run_job(scenario, kScenarioJson, dir_, {}, CancelToken{}), NumericalInstability);
+  EXPECT_TRUE(files_in_dir().empty());
+}
+
+TEST_F(RunJobTest, UnwritableOutputIsAnIoErrorNotACrash) {
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "not-a-folder") << "x";
+  EXPECT_THROW(run_job(testing::tiny_slope_scenario(), kScenarioJson, dir_ / "not-a-folder", {},
+                       CancelToken{}),
+               std::exception);
+}
+
+}  // namespace
+}  // namespace slopesph::results
