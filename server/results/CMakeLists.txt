@@ -4,6 +4,7 @@ add_library(slopesph_results
   h5_file.cc
   hdf5_lock.cc
   hdf5_writer.cc
+  progress_meter.cc
   result_metadata.cc
   run_job.cc
   summary_fields.cc

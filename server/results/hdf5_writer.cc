@@ -44,6 +44,13 @@ std::vector<double> flatten(const std::vector<Vec2>& points, int columns = 2) {
   return values;
 }
 
+struct StressComponent {
+  const char* name;
+  double Stress::*member;
+};
+constexpr StressComponent kStressComponents[] = {
+    {"xx", &Stress::xx}, {"yy", &Stress::yy}, {"zz", &Stress::zz}, {"xy", &Stress::xy}};
+
 std::vector<double> flatten(const std::vector<Stress>& stresses) {
   std::vector<double> values;
   values.reserve(stresses.size() * 4);
@@ -128,6 +135,10 @@ void Hdf5ResultWriter::on_start(const ParticleTable& particles) {
   h5::write_dataset(group.id(), "position", flatten(particles.initial_position), Shape{n, 2}, "m");
   h5::write_dataset(group.id(), "kind", kind, Shape{n, 0}, "1");
   h5::write_dataset(group.id(), "material", material, Shape{n, 0}, "1");
+  // 0..N-1: the Polyvertex connectivity of result.xdmf (Xdmf3 readers make no cells without it).
+  std::vector<std::int32_t> vertex_index(n);
+  for (std::size_t i = 0; i < n; ++i) vertex_index[i] = static_cast<std::int32_t>(i);
+  h5::write_dataset(group.id(), "vertex_index", vertex_index, Shape{n, 0}, "1");
   h5::set_attribute(group.id(), "count", static_cast<std::int64_t>(n));
   h5::set_attribute(group.id(), "kind_values", "0 soil, 1 boundary");
   h5::set_attribute(group.id(), "spacing_m", particles.spacing);
@@ -157,6 +168,14 @@ void Hdf5ResultWriter::on_frame(const FrameView& frame) {
   h5::write_dataset(g, "velocity_xyz", flatten(velocity, 3), Shape{n, 3}, "m/s");
   h5::write_dataset(g, "displacement_xyz", flatten(displacement, 3), Shape{n, 3}, "m");
   h5::write_dataset(g, "stress", flatten(stress), Shape{n, 4}, "Pa");
+  // ParaView's Xdmf3 readers cannot select a column of `stress` (no HyperSlab support), so each
+  // component is also its own dataset for the XDMF to name.
+  for (const auto& [component, member] : kStressComponents) {
+    std::vector<double> values;
+    values.reserve(n);
+    for (const Stress& s : stress) values.push_back(s.*member);
+    h5::write_dataset(g, std::string("stress_") + component, values, Shape{n, 0}, "Pa");
+  }
   h5::write_dataset(g, "plastic_strain", plastic_strain, Shape{n, 0}, "1");
   h5::write_dataset(g, "failed", failed, Shape{n, 0}, "1");
   frames_.push_back({"/frames/" + name, frame.time});

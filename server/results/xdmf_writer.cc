@@ -70,31 +70,23 @@ class GridWriter {
     out_ << "        </Attribute>\n";
   }
 
-  // One column of an N x `columns` dataset, selected with a HyperSlab (start, stride, count).
-  void column_attribute(const std::string& name, const std::string& path, std::size_t column,
-                        std::size_t columns) {
-    out_ << "        <Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-         << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n_ << " 1\">\n"
-         << "            <DataItem Dimensions=\"3 2\" Format=\"XML\">" << 0 << " " << column
-         << " 1 1 " << n_ << " 1</DataItem>\n";
-    data_item(path, columns, kFloat64, "            ");
-    out_ << "          </DataItem>\n        </Attribute>\n";
-  }
-
   void frame(const FrameRecord& frame) {
     const std::string& f = frame.group;
     out_ << "      <Grid Name=\"frame_" << f.substr(f.rfind('/') + 1)
          << "\" GridType=\"Uniform\">\n"
          << "        <Time Value=\"" << exact(frame.time) << "\"/>\n"
          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_
-         << "\" NodesPerElement=\"1\"/>\n"
+         << "\" NodesPerElement=\"1\">\n";
+    data_item("/particles/vertex_index", 0, kInt32, "          ");
+    out_ << "        </Topology>\n"
          << "        <Geometry GeometryType=\"XY\">\n";
     data_item(f + "/position", 2, kFloat64, "          ");
     out_ << "        </Geometry>\n";
     attribute("velocity", "Vector", f + "/velocity_xyz", 3, kFloat64);
     attribute("displacement", "Vector", f + "/displacement_xyz", 3, kFloat64);
-    const char* components[] = {"stress_xx", "stress_yy", "stress_zz", "stress_xy"};
-    for (std::size_t c = 0; c < 4; ++c) column_attribute(components[c], f + "/stress", c, 4);
+    for (const char* component : {"stress_xx", "stress_yy", "stress_zz", "stress_xy"}) {
+      attribute(component, "Scalar", f + "/" + component, 0, kFloat64);
+    }
     attribute("plastic_strain", "Scalar", f + "/plastic_strain", 0, kFloat64);
     attribute("failed", "Scalar", f + "/failed", 0, kUInt8);
     attribute("kind", "Scalar", "/particles/kind", 0, kUInt8);

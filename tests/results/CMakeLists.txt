@@ -6,6 +6,7 @@ target_link_libraries(slopesph_results_testing PUBLIC slopesph_results PRIVATE s
 
 slopesph_add_gtest(results_writer_test unit result_writer_test.cc
                    LIBS slopesph_results_testing)
+slopesph_add_gtest(results_progress_meter_test unit progress_meter_test.cc LIBS slopesph_results)
 slopesph_add_gtest(results_run_job_test regression run_job_test.cc
                    LIBS slopesph_results_testing nlohmann_json::nlohmann_json)
 
@@ -26,3 +27,16 @@ add_test(NAME results_solver_run_read_by_python
                  ${CMAKE_CURRENT_BINARY_DIR}/tiny --solver-run -- $<TARGET_FILE:run_tiny_scenario>
                  ${CMAKE_CURRENT_BINARY_DIR}/tiny)
 set_tests_properties(results_solver_run_read_by_python PROPERTIES LABELS regression)
+
+# ParaView's own XDMF readers (the legacy one and both Xdmf3 ones) on a real run. ParaView is not
+# a build dependency: without pvbatch the test is not registered.
+find_program(SLOPESPH_PVBATCH pvbatch)
+if(SLOPESPH_PVBATCH)
+  add_test(NAME results_paraview_opens_xdmf
+           COMMAND ${SLOPESPH_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_opens.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/tiny-paraview -- $<TARGET_FILE:run_tiny_scenario>
+                   ${CMAKE_CURRENT_BINARY_DIR}/tiny-paraview)
+  set_tests_properties(results_paraview_opens_xdmf PROPERTIES LABELS regression)
+else()
+  message(STATUS "pvbatch not found: results_paraview_opens_xdmf not registered")
+endif()

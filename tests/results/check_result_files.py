@@ -22,7 +22,8 @@ import h5py
 import numpy as np
 
 # The unit each dataset's name calls for (docs/results-format.md).
-UNITS = {"position": "m", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
+UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "Pa",
+         "stress_zz": "Pa", "stress_xy": "Pa", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
          "velocity_xyz": "m/s", "acceleration": "m/s^2", "stress": "Pa", "plastic_strain": "1",
          "failed": "1", "kind": "1", "material": "1", "time_s": "s", "kinetic": "J/m",
          "strain": "J/m", "plastic": "J/m", "damped": "J/m"}
@@ -87,6 +88,9 @@ def check_xdmf(folder):
     for grid in grids:
         topology = grid.find("Topology")
         check(topology.get("TopologyType") == "Polyvertex", "particles are a Polyvertex topology")
+        connectivity = topology.find("DataItem")
+        if check(connectivity is not None, "Polyvertex needs its connectivity (Xdmf3 readers)"):
+            check_data_item(connectivity, folder, files)
         geometry = grid.find("Geometry")
         check(geometry.get("GeometryType") == "XY", "2D particles: XY geometry")
         points = dimensions(geometry.find("DataItem"))[0]
@@ -118,6 +122,7 @@ def check_hdf5_as_a_user(folder, grids):
             check(f[name].chunks is not None and f[name].compression == "gzip",
                   f"{name}: not chunked and compressed")
         n = f["particles/position"].shape[0]
+        check(np.array_equal(f["particles/vertex_index"][:], np.arange(n)), "vertex_index is 0..N-1")
         frames = sorted(f["frames"])
         check(len(frames) == len(grids) and len(frames) > 0, f"{len(frames)} frames, {len(grids)} grids")
         for frame, grid in zip(frames, grids):
@@ -125,6 +130,9 @@ def check_hdf5_as_a_user(folder, grids):
             check(math.isclose(group.attrs["time_s"], float(grid.find("Time").get("Value"))),
                   f"{frame}: time differs between XDMF and HDF5")
             check(group["stress"].shape == (n, 4), f"{frame}: stress is N x 4")
+            for column, component in enumerate(("xx", "yy", "zz", "xy")):
+                check(np.array_equal(group["stress_" + component][:], group["stress"][:, column]),
+                      f"{frame}: stress_{component} is column {column} of stress")
             check(np.array_equal(group["velocity_xyz"][:, :2], group["velocity"][:]),
                   f"{frame}: velocity_xyz is the velocity with z = 0")
             check(np.all(group["displacement_xyz"][:, 2] == 0.0), f"{frame}: z component is 0")

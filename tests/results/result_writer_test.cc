@@ -52,6 +52,7 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
   EXPECT_EQ(file.shape("/particles/position"), (Shape{n, 2}));
   EXPECT_EQ(file.shape("/particles/kind"), (Shape{n}));
   EXPECT_EQ(file.shape("/particles/material"), (Shape{n}));
+  EXPECT_EQ(file.shape("/particles/vertex_index"), (Shape{n}));
   for (const char* frame : {"/frames/000000", "/frames/000001", "/frames/000002"}) {
     const std::string f = frame;
     EXPECT_EQ(file.shape(f + "/position"), (Shape{n, 2}));
@@ -60,6 +61,9 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
     EXPECT_EQ(file.shape(f + "/velocity_xyz"), (Shape{n, 3}));
     EXPECT_EQ(file.shape(f + "/displacement_xyz"), (Shape{n, 3}));
     EXPECT_EQ(file.shape(f + "/stress"), (Shape{n, 4}));
+    for (const char* component : {"/stress_xx", "/stress_yy", "/stress_zz", "/stress_xy"}) {
+      EXPECT_EQ(file.shape(f + component), (Shape{n}));
+    }
     EXPECT_EQ(file.shape(f + "/plastic_strain"), (Shape{n}));
     EXPECT_EQ(file.shape(f + "/failed"), (Shape{n}));
     EXPECT_TRUE(file.has_attribute(f, "time_s"));
@@ -82,7 +86,8 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
 TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   H5Reader file(write_synthetic({5, 2, 4}));
   const std::vector<std::string> paths = file.dataset_paths();
-  EXPECT_GE(paths.size(), 30u);  // 3 particle + 2 x 8 frame + 2 x 4 monitor + 2 + 5 datasets
+  // 4 particle + 2 frames x 12 + 2 monitors x 4 + 2 input motion + 5 energy datasets.
+  EXPECT_EQ(paths.size(), 43u);
   const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
   for (const std::string& path : paths) {
     ASSERT_TRUE(file.has_attribute(path, "units")) << path;
@@ -103,6 +108,13 @@ TEST_F(ResultWriterTest, FrameValuesAndTimesRoundTrip) {
     for (int c = 0; c < 4; ++c) {
       EXPECT_EQ(stress[i * 4 + static_cast<std::size_t>(c)], testing::synthetic_value(2, i, 6 + c));
     }
+  }
+  const std::vector<double> stress_xy = file.doubles("/frames/000002/stress_xy");
+  ASSERT_EQ(stress_xy.size(), size.particles);
+  for (std::size_t i = 0; i < size.particles; ++i) EXPECT_EQ(stress_xy[i], stress[i * 4 + 3]);
+  const std::vector<double> vertex_index = file.doubles("/particles/vertex_index");
+  for (std::size_t i = 0; i < size.particles; ++i) {
+    EXPECT_EQ(vertex_index[i], static_cast<double>(i));
   }
   const std::vector<double> velocity3 = file.doubles("/frames/000001/velocity_xyz");
   EXPECT_EQ(velocity3[3 * 4 + 1], testing::synthetic_value(1, 4, 3));
