@@ -15,7 +15,10 @@ function(slopesph_add_gtest name label)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main slopesph_warnings)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # Passive OpenMP waits: ctest -j runs tests side by side on few cores, where spinning threads
+  # would steal the cores the other test's threads need.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(layer unit verification regression api results service bench)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/verification/column.h"
+#include "tests/verification/report.h"
 
 namespace slopesph::testing {
 namespace {
@@ -40,6 +41,11 @@ GeostaticResult load_column(double poisson_ratio) {
     if (p.position[i].y() < spec.spacing)
       r.bottom_row_error = std::max(r.bottom_row_error, vertical_error);
   }
+  std::printf(
+      "[validation] geostatic nu = %g: worst sigma_yy error %.2f %%, bottom row %.2f %%, "
+      "worst K0 error %.2f %% (sigma_xx), %.2f %% (sigma_zz), KE ratio %.1e\n",
+      poisson_ratio, 100 * r.worst_vertical_error, 100 * r.bottom_row_error, 100 * r.worst_k0_error,
+      100 * r.worst_zz_error, r.kinetic_energy_ratio);
   return r;
 }
 

@@ -6,6 +6,7 @@
 
 #include "solver/elasticity.h"
 #include "tests/verification/column.h"
+#include "tests/verification/report.h"
 
 namespace slopesph::testing {
 namespace {
@@ -75,7 +76,7 @@ TEST(WaveSpeed, ShearWaveArrivesAtVs) {
   // Pulse of 0.04 s: wavelength 11.5 m = 23 spacings, long enough to travel undispersed; stop at
   // 0.22 s, before the reflection from the free top returns to the upper receiver.
   const double speed = measured_speed(0, 0.04, 0.22);
-  EXPECT_NEAR(speed / vs, 1.0, 0.03);  // validation.md section 2: within about 3 %
+  expect_relative("S-wave speed (m/s)", speed, vs, 0.03);  // validation.md section 2: about 3 %
 }
 
 TEST(WaveSpeed, CompressionWaveArrivesAtPlaneStrainVp) {
