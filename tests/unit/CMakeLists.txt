@@ -1,0 +1,14 @@
+# Fast, exact tests of the solver's units. The closed-form property tests that issue 2 lists under
+# Part 2 (kernel, neighbour search, CSPH, Mohr-Coulomb element tests) carry the verification label.
+slopesph_add_gtest(unit_kinematics unit kinematics_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_damping unit damping_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_ground_motion unit ground_motion_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_geometry unit geometry_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_summary unit summary_test.cc LIBS slopesph_solver)
+
+slopesph_add_gtest(verification_kernel verification kernel_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(verification_neighbour_search verification neighbour_search_test.cc
+                   LIBS slopesph_solver)
+slopesph_add_gtest(verification_csph verification csph_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(verification_mohr_coulomb verification mohr_coulomb_test.cc
+                   LIBS slopesph_solver)
