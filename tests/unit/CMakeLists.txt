@@ -5,6 +5,9 @@ slopesph_add_gtest(unit_damping unit damping_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_ground_motion unit ground_motion_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_geometry unit geometry_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_summary unit summary_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_momentum unit forces_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_boundaries unit boundaries_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_stability_guard unit stability_guard_test.cc LIBS slopesph_solver)
 
 slopesph_add_gtest(verification_kernel verification kernel_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_neighbour_search verification neighbour_search_test.cc

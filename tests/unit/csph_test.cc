@@ -4,7 +4,6 @@
 // a disordered cloud — while the plain SPH gradient does not at a free surface; near-isolated
 // particles fall back to the plain gradient and are counted.
 #include <limits>
-#include <random>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,30 +14,14 @@
 #include "solver/kernel.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
+#include "tests/unit/particle_block.h"
 
 namespace slopesph {
 namespace {
 
-constexpr double kSpacing = 0.5;       // m
-constexpr double kH = 1.2 * kSpacing;  // m, the default smoothing length
-constexpr double kDensity = 1610.0;    // kg/m^3
-
-// A block of soil particles (no base, no ghosts) with lattice masses; `jitter` displaces each
-// particle by up to that fraction of a spacing in x and y.
-Particles block(int columns, int rows, double jitter, unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> shift(-jitter * kSpacing, jitter * kSpacing);
-  Particles p;
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < columns; ++i)
-      p.position.emplace_back((i + 0.5) * kSpacing + shift(random),
-                              (j + 0.5) * kSpacing + shift(random));
-  p.soil = p.real = p.position.size();
-  p.velocity.assign(p.real, Vec2::Zero());
-  p.density.assign(p.real, kDensity);
-  p.mass.assign(p.real, kDensity * kSpacing * kSpacing);
-  return p;
-}
+using testing::kBlockH;
+using testing::kBlockSpacing;
+using testing::particle_block;
 
 // An arbitrary linear velocity field v = A x + b.
 Eigen::Matrix2d field_gradient() {
@@ -60,9 +43,9 @@ struct Gradients {
 };
 
 Gradients velocity_gradients(const Particles& p) {
-  const NeighbourList list = find_neighbours(p.position, p.soil, 2.0 * kH, 1);
-  PairCache cache;
-  compute_pair_cache(p, list, CubicSplineKernel(kH), cache, 1);
+  const testing::Pairs pairs = testing::pairs_of(p);
+  const NeighbourList& list = pairs.list;
+  const PairCache& cache = pairs.cache;
   Gradients g;
   g.fallbacks = compute_velocity_gradients(p, list, cache, g.corrected, 1);
   g.plain.assign(p.soil, Eigen::Matrix2d::Zero());
@@ -82,7 +65,7 @@ constexpr double kRoundOff = 1e-12;
 
 TEST(Csph, LinearFieldExactInInteriorSurfaceAndCorner) {
   const int columns = 20, rows = 12;
-  Particles p = block(columns, rows, 0.0, 1);
+  Particles p = particle_block(columns, rows, 0.0, 1);
   impose_linear_field(p);
   const Gradients g = velocity_gradients(p);
   EXPECT_EQ(g.fallbacks, 0);  // the corner keeps det M ~ 0.25, above the fallback threshold
@@ -97,7 +80,7 @@ TEST(Csph, LinearFieldExactInInteriorSurfaceAndCorner) {
 
 TEST(Csph, LinearFieldExactOnADisorderedCloud) {
   // The correction needs no lattice: any neighbourhood with an invertible moment matrix.
-  Particles p = block(16, 16, 0.25, 4);
+  Particles p = particle_block(16, 16, 0.25, 4);
   impose_linear_field(p);
   const Gradients g = velocity_gradients(p);
   for (std::size_t i = 0; i < p.soil; ++i)
@@ -106,7 +89,7 @@ TEST(Csph, LinearFieldExactOnADisorderedCloud) {
 
 TEST(Csph, PlainGradientFailsAtTheFreeSurface) {
   const int columns = 20, rows = 12;
-  Particles p = block(columns, rows, 0.0, 1);
+  Particles p = particle_block(columns, rows, 0.0, 1);
   impose_linear_field(p);
   const Gradients g = velocity_gradients(p);
   const double size = field_gradient().norm();
@@ -126,13 +109,8 @@ TEST(Csph, FallbackNearIsolatedParticles) {
   // A 10 x 10 block plus an isolated pair and a lone particle far away. The pair's moment matrix
   // is rank one (all separations on one line), the lone particle's is zero: three fallbacks, each
   // using the plain (uncorrected) gradient.
-  Particles p = block(10, 10, 0.0, 1);
-  for (const Vec2& x : {Vec2(40.0, 40.0), Vec2(40.0 + kSpacing, 40.0), Vec2(-30.0, 5.0)})
-    p.position.push_back(x);
-  p.soil = p.real = p.position.size();
-  p.density.assign(p.real, kDensity);
-  p.mass.assign(p.real, kDensity * kSpacing * kSpacing);
-  p.velocity.assign(p.real, Vec2::Zero());
+  Particles p = particle_block(10, 10, 0.0, 1);
+  testing::add_particles(p, {{40.0, 40.0}, {40.0 + kBlockSpacing, 40.0}, {-30.0, 5.0}});
   impose_linear_field(p);
   const Gradients g = velocity_gradients(p);
   EXPECT_EQ(g.fallbacks, 3);
@@ -164,12 +142,13 @@ TEST(Csph, CorrectionThresholdAndNonFiniteMoments) {
 TEST(Csph, ShepardAverageReproducesConstantsAndFallsBack) {
   // Seed eq. 4 at a free-surface particle: sum V_j c W_ij / sum V_j W_ij = c for any truncated
   // support; the weights below are W at the top-row neighbours, unequal on purpose.
-  const CubicSplineKernel w(kH);
-  const double volume = kSpacing * kSpacing;
+  const CubicSplineKernel w(kBlockH);
+  const double volume = kBlockSpacing * kBlockSpacing;
   double weights = 0.0;
   Stress weighted;
   const Stress constant{-1.0e5, -2.0e5, -1.5e5, 3.0e4};
-  for (double r : {0.0, kSpacing, kSpacing, 2.0 * kSpacing, std::sqrt(2.0) * kSpacing}) {
+  for (double r :
+       {0.0, kBlockSpacing, kBlockSpacing, 2.0 * kBlockSpacing, std::sqrt(2.0) * kBlockSpacing}) {
     weights += volume * w.value(r);
     weighted = weighted + (volume * w.value(r)) * constant;
   }

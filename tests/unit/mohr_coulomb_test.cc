@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -224,6 +225,19 @@ TEST(MohrCoulomb, DilatantAndAssociatedFlow) {
     EXPECT_NEAR(plastic_volumetric_strain(e, trial, r.stress), std::sin(psi) * r.plastic_shear,
                 1e-9 * r.plastic_shear)
         << "psi = " << psi_deg << " deg";
+  }
+}
+
+// Disabled until the solver is fixed (reported to the lead): a NaN trial stress is returned to the
+// apex, c cot(phi) in all directions (1.39 MPa of tension for the seed soil), because every
+// comparison with NaN fails and the return falls through to the apex branch. The NaN is healed
+// into a finite, wrong stress that the stability guard cannot see.
+TEST(MohrCoulomb, DISABLED_NonFiniteTrialStressStaysNonFinite) {
+  const MohrCoulomb model(seed_soil(), kSand, kSand, 0.0);
+  const Stress trial{std::numeric_limits<double>::quiet_NaN(), -1e5, -1e5, 0.0};
+  for (std::uint8_t failed : {std::uint8_t{0}, std::uint8_t{1}}) {
+    const PlasticReturn r = model.return_map(trial, failed);
+    EXPECT_TRUE(std::isnan(r.stress.xx + r.stress.yy + r.stress.zz + r.stress.xy));
   }
 }
 
