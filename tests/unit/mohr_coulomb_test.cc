@@ -101,6 +101,19 @@ TEST(MohrCoulomb, EdgeReturnWithTwoSmallestEqual) {
   EXPECT_GT(s[0] - s[1], 1e4);
 }
 
+TEST(MohrCoulomb, TrescaLimitWithoutFriction) {
+  // phi = 0: f = s1 - s3 - 2c, no apex; any mean stress is admissible, the return keeps it.
+  const Strength clay{5.0e4, 0.0};
+  const MohrCoulomb model(seed_soil(), clay, clay, 0.0);
+  const Stress tension{3.0e5, 2.0e5, 2.5e5, 0.0};  // s1 - s3 = 1e5 = 2c: on the surface
+  EXPECT_NEAR(MohrCoulomb::yield_function(tension, clay), 0.0, 1e-9);
+  const Stress trial{-1.0e5, -4.0e5, -2.5e5, 1.0e5};
+  const PlasticReturn r = return_once(model, trial);
+  const Eigen::Vector3d s = principal(r.stress);
+  EXPECT_NEAR(s[0] - s[2], 2.0 * clay.cohesion, kOnSurface);
+  EXPECT_NEAR(r.stress.mean(), trial.mean(), kOnSurface);
+}
+
 TEST(MohrCoulomb, ApexReturnUnderHydrostaticTension) {
   const MohrCoulomb model(seed_soil(), kSand, kSand, 0.0);
   const double apex = kSand.cohesion / std::tan(kSand.friction);  // 17.3 kPa

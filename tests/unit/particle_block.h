@@ -1,5 +1,6 @@
-// A block of soil particles (no base, no ghosts) on a square lattice, optionally disordered, with
-// its neighbour list and pair cache: the test bed of the pair-loop tests.
+// Test beds: a block of soil particles (no base, no ghosts) on a square lattice, optionally
+// disordered, with its neighbour list and pair cache, for the pair-loop tests; and a small square
+// elastic model on the rigid base, for the step tests.
 #pragma once
 
 #include <random>
@@ -8,6 +9,7 @@
 #include "solver/kernel.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
+#include "solver/scenario.h"
 
 namespace slopesph::testing {
 
@@ -55,6 +57,17 @@ inline Pairs pairs_of(const Particles& p) {
   pairs.list = find_neighbours(p.position, p.real, 2.0 * kBlockH, 1);
   compute_pair_cache(p, pairs.list, CubicSplineKernel(kBlockH), pairs.cache, 1);
   return pairs;
+}
+
+// A `side` x `side` m elastic square at 1 m spacing on the rigid base, nothing shaking.
+inline Scenario elastic_square(double side) {
+  Scenario s;
+  s.geometry.type = Geometry::Type::polygon;
+  s.geometry.vertices = {{0, 0}, {side, 0}, {side, side}, {0, side}};
+  s.discretization.particle_spacing = 1.0;
+  s.ground_motion.type = GroundMotion::Type::none;
+  s.material.cohesion_peak = s.material.cohesion_residual = 1e12;  // stays elastic
+  return s;
 }
 
 }  // namespace slopesph::testing

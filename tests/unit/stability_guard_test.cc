@@ -1,5 +1,4 @@
-// The leapfrog step (seed eqs. 15-16, kick then drift) and the guard that stops a diverging run
-// with the step, time and particle (issue 2, Part 1 item 8).
+// The guard that stops a diverging run with the step, time and particle (issue 2, Part 1 item 8).
 #include <limits>
 #include <string>
 #include <vector>
@@ -8,60 +7,13 @@
 
 #include "solver/elasticity.h"
 #include "solver/simulation_impl.h"
+#include "tests/unit/particle_block.h"
 
 namespace slopesph {
 namespace {
 
 // A 10 m x 10 m elastic block at 1 m spacing on the rigid base: 100 soil particles.
-Scenario small_block() {
-  Scenario s;
-  s.geometry.type = Geometry::Type::polygon;
-  s.geometry.vertices = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
-  s.discretization.particle_spacing = 1.0;
-  s.ground_motion.type = GroundMotion::Type::none;
-  s.material.cohesion_peak = s.material.cohesion_residual = 1e12;  // stays elastic
-  return s;
-}
-
-TEST(Leapfrog, FirstStepFromRestUnderABodyForce) {
-  // Kick then drift: v1 = a0 dt, x1 = x0 + v1 dt. With zero stress at rest a0 = b exactly for the
-  // soil beyond the base's reach (2h = 2.4 m above it; lower down the base carries the hydrostatic
-  // increment of b and pushes back), so those particles move by b dt^2 (round-off: 1e-15 of it).
-  SimulationImpl sim(small_block(), RunOptions{});
-  const double dt = sim.stable_step(false), g = 9.80665;
-  Forcing gravity;
-  gravity.body = Vec2(0.0, -g);
-  sim.evaluate(dt, gravity);
-  const std::vector<Vec2> start = sim.particles().position;
-  sim.step(dt, gravity);
-  const Particles& p = sim.particles();
-  ASSERT_EQ(p.soil, 100u);
-  int checked = 0;
-  for (std::size_t i = 0; i < p.soil; ++i) {
-    if (start[i].y() < 2.4) continue;
-    EXPECT_NEAR(p.velocity[i].y(), -g * dt, 1e-15 * g * dt);
-    EXPECT_NEAR(p.displacement[i].y(), -g * dt * dt, 1e-15 * g * dt * dt);
-    EXPECT_NEAR(p.displacement[i].x(), 0.0, 1e-15 * g * dt * dt);
-    EXPECT_NEAR((p.position[i] - start[i]).y(), p.displacement[i].y(),
-                1e-15);  // m, round-off of x ~ 10 m
-    ++checked;
-  }
-  EXPECT_EQ(checked, 80);
-  EXPECT_EQ(sim.steps(), 1);
-}
-
-TEST(Leapfrog, ModelAtRestWithoutLoadStaysAtRest) {
-  SimulationImpl sim(small_block(), RunOptions{});
-  const double dt = sim.stable_step(false);
-  const Forcing none;
-  sim.evaluate(dt, none);
-  for (int k = 0; k < 20; ++k) sim.step(dt, none);
-  const Particles& p = sim.particles();
-  for (std::size_t i = 0; i < p.soil; ++i) {
-    EXPECT_EQ(p.velocity[i], Vec2::Zero());
-    EXPECT_EQ(p.stress[i].yy, 0.0);
-  }
-}
+Scenario small_block() { return testing::elastic_square(10.0); }
 
 TEST(StabilityGuard, SpeedAboveThePWaveSpeedStopsTheRun) {
   SimulationImpl sim(small_block(), RunOptions{});
