@@ -42,8 +42,8 @@ double plastic_volumetric_strain(const ElasticConstants& e, const Stress& trial,
 }
 
 // Round-off tolerance for "on the surface": stresses ~1e6 Pa carry ~1e-10 Pa of rounding per
-// operation; the decomposition, one linear solve and the recomposition stay below 1e-6 Pa.
-constexpr double kOnSurface = 1e-6;  // Pa
+// operation; the decomposition, one linear solve and the recomposition stay below 1e-8 Pa.
+constexpr double kOnSurface = 1e-8;  // Pa
 
 PlasticReturn return_once(const MohrCoulomb& model, const Stress& trial) {
   std::uint8_t failed = 1;  // peak = residual in these tests: the flag does not matter
