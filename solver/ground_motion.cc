@@ -27,12 +27,10 @@ double sine_envelope(const GroundMotion& m, double t) {
 }
 
 double interpolate_record(const GroundMotion& m, double t) {
-  if (m.acceleration.empty() || t < 0.0) return 0.0;
+  if (m.acceleration.empty() || t < 0.0 || t > shaking_duration(m)) return 0.0;
   const double position = t / m.time_step;
   const auto index = static_cast<std::size_t>(std::floor(position));
-  if (index + 1 >= m.acceleration.size()) {
-    return index + 1 == m.acceleration.size() ? m.acceleration.back() : 0.0;
-  }
+  if (index + 1 >= m.acceleration.size()) return m.acceleration.back();
   const double w = position - static_cast<double>(index);
   return (1.0 - w) * m.acceleration[index] + w * m.acceleration[index + 1];
 }

@@ -79,6 +79,8 @@ double MohrCoulomb::yield_function(const Stress& stress, const Strength& strengt
 }
 
 PlasticReturn MohrCoulomb::return_map(const Stress& trial, std::uint8_t& failed) const {
+  // A non-finite trial passes through untouched so that the stability guard sees it.
+  if (!std::isfinite(trial.xx + trial.yy + trial.zz + trial.xy)) return {trial, 0.0, 0.0, false};
   if (!failed) {
     if (yield_function(trial, peak_) <= 0.0) return {trial, 0.0, 0.0, false};
     failed = 1;  // first time on the peak failure line: the strength drops for good

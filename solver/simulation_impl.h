@@ -54,7 +54,10 @@ class SimulationImpl {
   void refresh_neighbours();
   void update_stress(double dt);
   void compute_forces(double dt, const Forcing& forcing);
-  void check_stability() const;
+  // Throws NumericalInstability naming `step` (1-based) and `time` when any soil particle is
+  // faster than Vp or not finite.
+  void check_stability(long step, double time) const;
+  double max_soil_speed() const;
 
   Scenario scenario_;
   int threads_;

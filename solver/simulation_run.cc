@@ -74,7 +74,7 @@ void SimulationImpl::reset_after_gravity() {
     p_.displacement[i].setZero();
     p_.velocity[i].setZero();
     p_.plastic_strain[i] = 0.0;
-    p_.failed[i] = 0;
+    // failed stays: a particle that reached its peak strength during loading keeps the residual.
     plastic_work_[i] = 0.0;
     damping_work_[i] = 0.0;
   }

@@ -147,7 +147,7 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   max_speed_ = max_speed;
 }
 
-void SimulationImpl::check_stability() const {
+void SimulationImpl::check_stability(long step, double time) const {
   const double limit = p_wave_speed(scenario_.material);
   bool bad = !(max_speed_ <= limit);  // also catches NaN
   if (!bad) {
@@ -166,11 +166,11 @@ void SimulationImpl::check_stability() const {
     }
   }
   std::ostringstream message;
-  message << "numerical instability at step " << steps_ << ", t = " << time_ << " s, particle "
+  message << "numerical instability at step " << step << ", t = " << time << " s, particle "
           << worst << " at (" << p_.position[static_cast<std::size_t>(worst)].x() << ", "
           << p_.position[static_cast<std::size_t>(worst)].y() << ") m: speed " << worst_speed
           << " m/s exceeds the P-wave speed " << limit << " m/s or is not finite";
-  throw NumericalInstability(message.str(), steps_, time_, worst);
+  throw NumericalInstability(message.str(), step, time, worst);
 }
 
 void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
@@ -178,8 +178,21 @@ void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
   compute_forces(dt, forcing);
 }
 
+double SimulationImpl::max_soil_speed() const {
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < p_.soil; ++i) {
+    const double speed = p_.velocity[i].norm();
+    if (std::isnan(speed)) return speed;
+    fastest = std::max(fastest, speed);
+  }
+  return fastest;
+}
+
 void SimulationImpl::step(double dt, const Forcing& forcing) {
   kick(dt);
+  // A runaway acceleration shows in the kicked speeds: stop before any particle moves far.
+  max_speed_ = max_soil_speed();
+  check_stability(steps_ + 1, time_ + dt);
   drift(dt);
   refresh_neighbours();
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
@@ -187,7 +200,7 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   compute_forces(dt, forcing);
   time_ += dt;
   ++steps_;
-  check_stability();
+  check_stability(steps_, time_);
 }
 
 }  // namespace slopesph

@@ -72,10 +72,9 @@ TEST(GroundMotion, RecordInterpolatesLinearlyBetweenSamples) {
   EXPECT_EQ(base_acceleration(m, -0.001), 0.0);
 }
 
-// Disabled until the solver is fixed (reported to the lead): for t in (t_end, t_end + dt)
-// interpolate_record returns the last sample instead of 0, because floor(t / dt) = n - 1 there
-// too. A record whose last sample is not zero would keep shaking one extra step's worth.
-TEST(GroundMotion, DISABLED_RecordIsStillRightAfterItsEnd) {
+// For t in (t_end, t_end + dt), floor(t / dt) = n - 1 as at the last sample: the record must
+// still read 0 there, or a record whose last sample is not zero keeps shaking one step longer.
+TEST(GroundMotion, RecordIsStillRightAfterItsEnd) {
   GroundMotion m;
   m.type = GroundMotion::Type::record;
   m.time_step = 0.01;

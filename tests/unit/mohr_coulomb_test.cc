@@ -241,11 +241,10 @@ TEST(MohrCoulomb, DilatantAndAssociatedFlow) {
   }
 }
 
-// Disabled until the solver is fixed (reported to the lead): a NaN trial stress is returned to the
-// apex, c cot(phi) in all directions (1.39 MPa of tension for the seed soil), because every
-// comparison with NaN fails and the return falls through to the apex branch. The NaN is healed
-// into a finite, wrong stress that the stability guard cannot see.
-TEST(MohrCoulomb, DISABLED_NonFiniteTrialStressStaysNonFinite) {
+// Every comparison with NaN fails, so without a guard a NaN trial stress falls through to the
+// apex, c cot(phi) in all directions (1.39 MPa of tension for the seed soil): the NaN would be
+// healed into a finite, wrong stress that the stability guard cannot see.
+TEST(MohrCoulomb, NonFiniteTrialStressStaysNonFinite) {
   const MohrCoulomb model(seed_soil(), kSand, kSand, 0.0);
   const Stress trial{std::numeric_limits<double>::quiet_NaN(), -1e5, -1e5, 0.0};
   for (std::uint8_t failed : {std::uint8_t{0}, std::uint8_t{1}}) {

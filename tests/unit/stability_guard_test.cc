@@ -45,12 +45,10 @@ TEST(StabilityGuard, NonFiniteVelocityStopsTheRun) {
   EXPECT_THROW(sim.step(dt, none), NumericalInstability);
 }
 
-// Disabled until the solver is fixed (reported to the lead): a runaway but finite acceleration
-// (here 1e200 m/s^2) passes the end-of-step check, because the speed is checked before the next
-// kick. The next step then kicks and drifts the particle ~1e192 m away and the neighbour search
-// sizes its cell grid from it: std::length_error today, an out-of-memory for smaller runaways,
-// instead of NumericalInstability.
-TEST(StabilityGuard, DISABLED_RunawayFiniteAccelerationStopsTheRun) {
+// A runaway but finite acceleration (here 1e200 m/s^2) must stop the run before the next drift:
+// otherwise the step drifts the particle ~1e192 m away and the neighbour search sizes its cell
+// grid from it (std::length_error, or out of memory for smaller runaways).
+TEST(StabilityGuard, RunawayFiniteAccelerationStopsTheRun) {
   SimulationImpl sim(small_block(), RunOptions{});
   const double dt = sim.stable_step(false);
   const Forcing none;
