@@ -1,4 +1,20 @@
-# The JSON contract: the only place where JSON becomes physics input.
-add_library(slopesph_api INTERFACE)
-target_include_directories(slopesph_api INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(slopesph_api INTERFACE slopesph_solver nlohmann_json::nlohmann_json)
+# The JSON contract: the only place where JSON becomes physics input (style.md point 5).
+add_library(slopesph_api
+  document_file.cc
+  field_spec.cc
+  document_walker.cc
+  schema_writer.cc
+  scenario_binder.cc
+  scenario_fields_model.cc
+  scenario_fields_run.cc
+  scenario_checks.cc
+  scenario_json.cc
+)
+target_include_directories(slopesph_api PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_api PUBLIC slopesph_solver nlohmann_json::nlohmann_json
+                                   PRIVATE slopesph_warnings)
+# Only scenario_schema_path() uses it (tests compare the committed schema with the built one).
+target_compile_definitions(slopesph_api PRIVATE SLOPESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The declaration tables use designated initializers that leave the other members at their
+# defaults on purpose; GCC 12 flags every such omission under -Wextra.
+target_compile_options(slopesph_api PRIVATE -Wno-missing-field-initializers)

@@ -9,15 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/field_error.h"  // FieldError
 #include "solver/scenario.h"
 #include "solver/simulation.h"
 
 namespace slopesph::api {
-
-struct FieldError {
-  std::string pointer;  // e.g. "/material/poisson_ratio"; "" for the whole document
-  std::string message;  // one human sentence, e.g. "must be in (0, 0.5), got 0.6"
-};
 
 // Budgets a scenario must fit (configurable by the CLI and the service).
 struct Limits {
@@ -26,11 +22,11 @@ struct Limits {
 };
 
 struct ParsedScenario {
-  std::optional<Scenario> scenario;            // set when errors is empty
-  std::vector<FieldError> errors;              // every problem found, in document order
-  nlohmann::json normalized;                   // the document with every default filled in
-  std::map<std::string, std::string> tags;     // optional top-level "tags"
-  Estimate estimate;                           // cost estimate (valid when scenario is set)
+  std::optional<Scenario> scenario;         // set when errors is empty
+  std::vector<FieldError> errors;           // every problem found, in document order
+  nlohmann::json normalized;                // the document with every default filled in
+  std::map<std::string, std::string> tags;  // optional top-level "tags"
+  Estimate estimate;                        // cost estimate (valid when scenario is set)
 };
 
 // Parses and validates a scenario document. Never throws for bad input.
@@ -42,7 +38,8 @@ nlohmann::json errors_to_json(const std::vector<FieldError>& errors);
 // Estimate as JSON (particles, time step, steps, memory, rough wall time), unit-suffixed keys.
 nlohmann::json estimate_to_json(const Estimate& estimate);
 
-// Path of the JSON Schema (draft 2020-12) of the scenario document, as installed in the source tree.
+// Path of the JSON Schema (draft 2020-12) of the scenario document, as installed in the source
+// tree.
 std::string scenario_schema_path();
 // The schema itself, as JSON (embedded at build time or read from scenario_schema_path()).
 const nlohmann::json& scenario_schema();

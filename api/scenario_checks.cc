@@ -1,0 +1,212 @@
+#include "api/scenario_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "api/scenario_json.h"
+#include "solver/geometry.h"
+
+namespace slopesph::api {
+
+namespace {
+
+using nlohmann::json;
+
+// An estimate enumerates lattice cells times polygon edges: bound the work of `validate`.
+constexpr double kMaxLatticeWork = 1.0e9;
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+double degrees(double radians) { return radians * 180.0 / kPi; }
+
+bool has_error_under(const std::vector<FieldError>& errors, const std::string& prefix) {
+  const auto within = [](const std::string& pointer, const std::string& ancestor) {
+    return pointer == ancestor || pointer.rfind(ancestor + "/", 0) == 0;
+  };
+  // An error at the field, inside it, or at an object that holds it ("" holds everything).
+  return std::any_of(errors.begin(), errors.end(), [&](const FieldError& e) {
+    return within(e.pointer, prefix) || within(prefix, e.pointer) || e.pointer.empty();
+  });
+}
+
+double distance_to_segment(const Vec2& q, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((q - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (q - (a + t * ab)).norm();
+}
+
+double distance_to_outline(const Vec2& q, const Polygon& polygon) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    nearest =
+        std::min(nearest, distance_to_segment(q, polygon[i], polygon[(i + 1) % polygon.size()]));
+  return nearest;
+}
+
+struct Rule {
+  std::vector<std::string> reads;  // pointers whose errors make the rule moot
+  std::function<void(const Scenario&, const json&, std::vector<FieldError>&)> check;
+};
+
+void check_outline(const Scenario& s, const json&, std::vector<FieldError>& errors) {
+  if (is_simple_polygon(soil_polygon(s.geometry))) return;
+  if (s.geometry.type == Geometry::Type::polygon)
+    errors.push_back({"/geometry/vertices_m",
+                      "is not a simple polygon: two edges cross or touch, or the area is zero"});
+  else
+    errors.push_back({"/geometry", "the slope's outline is not a simple polygon"});
+}
+
+void check_strength_drop(const Scenario& s, const json&, std::vector<FieldError>& errors) {
+  const Material& m = s.material;
+  if (m.cohesion_residual > m.cohesion_peak)
+    errors.push_back({"/material/cohesion_residual_pa",
+                      "must not exceed cohesion_peak_pa (" + format(m.cohesion_peak) +
+                          " Pa): the strength drops from peak to residual"});
+  if (m.friction_angle_residual > m.friction_angle_peak + 1e-12)
+    errors.push_back({"/material/friction_angle_residual_deg",
+                      "must not exceed friction_angle_peak_deg (" +
+                          format(degrees(m.friction_angle_peak)) +
+                          " deg): the strength drops from peak to residual"});
+}
+
+void check_dilation(const Scenario& s, const json&, std::vector<FieldError>& errors) {
+  const Material& m = s.material;
+  const double friction = std::min(m.friction_angle_peak, m.friction_angle_residual);
+  if (m.dilation_angle > friction + 1e-12)
+    errors.push_back({"/material/dilation_angle_deg",
+                      "must not exceed the friction angles (" + format(degrees(friction)) +
+                          " deg here): a dilation above friction creates energy"});
+}
+
+void check_support(const Scenario& s, const json&, std::vector<FieldError>& errors) {
+  const Discretization& d = s.discretization;
+  const double needed = 2.0 * d.smoothing_length_ratio;  // kernel support 2h, in spacings
+  if (static_cast<double>(d.boundary_layers) + 1e-9 < needed)
+    errors.push_back({"/discretization/boundary_layers",
+                      "must be at least " + format(std::ceil(needed - 1e-9)) +
+                          ": the rigid base must be as thick as the kernel support 2h = " +
+                          format(needed) + " particle spacings"});
+}
+
+void check_ground_motion(const Scenario& s, const json& walked, std::vector<FieldError>& errors) {
+  const GroundMotion& g = s.ground_motion;
+  if (g.type == GroundMotion::Type::sine && 2.0 * g.ramp > g.duration)
+    errors.push_back({"/ground_motion/ramp_s", "must be at most half of duration_s (" +
+                                                   format(g.duration) + " s), got " +
+                                                   format(g.ramp)});
+  if (g.type == GroundMotion::Type::record &&
+      walked.at("ground_motion").contains("scale_to_pga_gal") &&
+      std::all_of(g.acceleration.begin(), g.acceleration.end(), [](double a) { return a == 0; }))
+    errors.push_back(
+        {"/ground_motion/scale_to_pga_gal", "cannot scale a record whose values are all zero"});
+}
+
+void check_rayleigh(const Scenario&, const json& walked, std::vector<FieldError>& errors) {
+  const json& rayleigh = walked.at("damping").at("rayleigh");
+  if (!rayleigh.contains("frequencies_hz")) return;
+  const json& f = rayleigh.at("frequencies_hz");
+  if (f.size() == 2 && !(f[0].get<double>() < f[1].get<double>()))
+    errors.push_back({"/damping/rayleigh/frequencies_hz",
+                      "must be two increasing frequencies f1 < f2, got " + f.dump()});
+}
+
+void check_monitors(const Scenario& s, const json&, std::vector<FieldError>& errors) {
+  const Polygon outline = soil_polygon(s.geometry);
+  const double tolerance = s.discretization.particle_spacing;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < s.output.monitors.size(); ++i) {
+    const Monitor& m = s.output.monitors[i];
+    const std::string pointer = "/output/monitors/" + std::to_string(i);
+    if (!names.insert(m.name).second)
+      errors.push_back({pointer + "/name", "repeats the monitor name \"" + m.name + "\""});
+    const bool near = point_in_polygon(m.position, outline) ||
+                      distance_to_outline(m.position, outline) <= tolerance;
+    if (!near)
+      errors.push_back({pointer, "lies outside the soil: (" + format(m.position.x()) + ", " +
+                                     format(m.position.y()) +
+                                     ") m is more than one particle spacing from the outline"});
+  }
+}
+
+const std::vector<Rule>& rules() {
+  static const std::vector<Rule> all = {
+      {{"/geometry"}, check_outline},
+      {{"/material/cohesion_peak_pa", "/material/cohesion_residual_pa",
+        "/material/friction_angle_peak_deg", "/material/friction_angle_residual_deg"},
+       check_strength_drop},
+      {{"/material/friction_angle_peak_deg", "/material/friction_angle_residual_deg",
+        "/material/dilation_angle_deg"},
+       check_dilation},
+      {{"/discretization"}, check_support},
+      {{"/ground_motion"}, check_ground_motion},
+      {{"/damping"}, check_rayleigh},
+      {{"/output/monitors", "/geometry", "/discretization/particle_spacing_m"}, check_monitors},
+  };
+  return all;
+}
+
+}  // namespace
+
+void check_consistency(const Scenario& scenario, const json& walked,
+                       std::vector<FieldError>& errors) {
+  const std::vector<FieldError> field_errors = errors;
+  for (const Rule& rule : rules()) {
+    const bool moot = std::any_of(rule.reads.begin(), rule.reads.end(), [&](const std::string& p) {
+      return has_error_under(field_errors, p);
+    });
+    if (!moot) rule.check(scenario, walked, errors);
+  }
+}
+
+Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<FieldError>& errors) {
+  const Polygon outline = soil_polygon(s.geometry);
+  const double dp = s.discretization.particle_spacing;
+  const BoundingBox box = bounding_box(outline);
+  const double by_area = std::abs(signed_area(outline)) / (dp * dp);
+  const double cells = (box.max.x() - box.min.x()) / dp * ((box.max.y() - box.min.y()) / dp);
+  if (by_area <= 4.0e6 && cells * static_cast<double>(outline.size()) > kMaxLatticeWork) {
+    errors.push_back({"/discretization/particle_spacing_m",
+                      "the model is too large to estimate: its bounding box holds " +
+                          format(cells) + " lattice cells at this spacing"});
+    return {};
+  }
+  const Estimate e = estimate(s);
+  const long particles = e.soil_particles + e.boundary_particles;
+  if (particles > limits.max_particles)
+    errors.push_back({"/discretization/particle_spacing_m",
+                      "the model needs about " + std::to_string(particles) + " particles (" +
+                          std::to_string(e.soil_particles) + " soil + " +
+                          std::to_string(e.boundary_particles) + " boundary), above the limit of " +
+                          std::to_string(limits.max_particles) +
+                          "; use a larger spacing or a smaller model"});
+  const long steps = e.gravity_steps + e.shaking_steps;
+  if (steps > limits.max_steps)
+    errors.push_back({"", "the run needs about " + std::to_string(steps) + " time steps (" +
+                              std::to_string(e.gravity_steps) + " gravity loading + " +
+                              std::to_string(e.shaking_steps) +
+                              " shaking at dt = " + format(e.time_step) +
+                              " s), above the limit of " + std::to_string(limits.max_steps) +
+                              "; shorten the durations or use a larger spacing"});
+  return e;
+}
+
+Monitor default_crest_monitor(const Geometry& geometry) {
+  const Vec2 crest = landmarks(geometry).crest;
+  // Micrometres: keeps 70.00000000000001 (from tan(45 deg)) out of the normalized document.
+  const auto round = [](double v) { return std::round(v * 1.0e6) / 1.0e6; };
+  return {"crest", Vec2(round(crest.x()), round(crest.y()))};
+}
+
+}  // namespace slopesph::api

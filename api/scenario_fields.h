@@ -1,0 +1,23 @@
+// The scenario document, declared once: the tables of scenario_fields*.cc give every field its
+// JSON key, type, unit, default (the seed paper's values, solver/scenario.h), range and doc.
+#pragma once
+
+#include "api/field_spec.h"
+
+namespace slopesph::api {
+
+const spec::ObjectSpec& scenario_spec();  // the whole document
+
+// Its parts, declared in scenario_fields_model.cc and scenario_fields_run.cc.
+const spec::VariantSpec& geometry_spec();
+const spec::ObjectSpec& material_spec();
+const spec::ObjectSpec& discretization_spec();
+const spec::ObjectSpec& gravity_loading_spec();
+const spec::VariantSpec& ground_motion_spec();
+const spec::ObjectSpec& damping_spec();
+const spec::ObjectSpec& artificial_viscosity_spec();
+const spec::ObjectSpec& artificial_stress_spec();
+const spec::ObjectSpec& time_integration_spec();
+const spec::ObjectSpec& output_spec();
+
+}  // namespace slopesph::api

@@ -1,0 +1,240 @@
+// The run half of the scenario document: base shaking, damping, SPH stabilisation, time step,
+// output. Defaults: seed section 3 (1.2 Hz sine, 600 gal) and solver/scenario.h.
+#include <algorithm>
+#include <cmath>
+
+#include "api/scenario_fields.h"
+#include "solver/damping.h"
+
+namespace slopesph::api {
+
+using namespace spec;
+
+namespace {
+
+constexpr double kMaxDuration = 1.0e4;  // s
+
+Field acceleration_list(std::string unit, std::string what) {
+  return Field{.key = "acceleration_" + unit,
+               .kind = Kind::number_list,
+               .unit = unit,
+               .size = {2, 1'000'000},
+               .doc = "Recorded horizontal base acceleration in " + what +
+                      ", one value per time_step_s from t = 0; give exactly one of "
+                      "acceleration_gal, acceleration_g, acceleration_m_s2."};
+}
+
+// Record: the one acceleration list given, in m/s^2, optionally scaled to a target peak.
+void bind_record(Scenario& s, const json& si) {
+  GroundMotion& motion = s.ground_motion;
+  motion.time_step = si.value("time_step_s", motion.time_step);
+  for (const char* key : {"acceleration_gal", "acceleration_g", "acceleration_m_s2"})
+    if (si.contains(key)) motion.acceleration = si.at(key).get<std::vector<double>>();
+  if (!si.contains("scale_to_pga_gal")) return;
+  double peak = 0.0;
+  for (const double a : motion.acceleration) peak = std::max(peak, std::abs(a));
+  if (peak <= 0.0) return;  // reported by scenario_checks.cc
+  const double factor = si.at("scale_to_pga_gal").get<double>() / peak;
+  for (double& a : motion.acceleration) a *= factor;
+}
+
+void bind_rayleigh_ratio(Scenario& s, const json& si) {
+  const std::vector<double> f = si.at("frequencies_hz").get<std::vector<double>>();
+  s.damping = rayleigh_from_ratio(si.at("ratio").get<double>(), f.at(0), f.at(1));
+}
+
+}  // namespace
+
+const VariantSpec& ground_motion_spec() {
+  static const VariantSpec
+      spec{.discriminator = "type",
+           .forms =
+               {
+                   {.name = "sine",
+                    .object = {.doc = "Sine with a linear ramp in and out (seed Figure 5).",
+                               .fields =
+                                   {
+                                       number("frequency_hz", "hz", 1.2, open_closed(0, 100),
+                                              "Frequency.",
+                                              [](Scenario& s, double v) {
+                                                s.ground_motion.frequency = v;
+                                              }),
+                                       number("amplitude_gal", "gal", 600, closed(0, 1.0e4),
+                                              "Peak acceleration A (the seed uses 400, 500 and 600 "
+                                              "gal).",
+                                              [](Scenario& s, double v) {
+                                                s.ground_motion.amplitude = v;
+                                              }),
+                                       number("duration_s", "s", 20, open_closed(0, kMaxDuration),
+                                              "Duration of the shaking.",
+                                              [](Scenario& s, double v) {
+                                                s.ground_motion.duration = v;
+                                              }),
+                                       number(
+                                           "ramp_s", "s", 2, closed(0, kMaxDuration),
+                                           "Length of the linear ramps in and out; at most half "
+                                           "the "
+                                           "duration.",
+                                           [](Scenario& s, double v) { s.ground_motion.ramp = v; }),
+                                   }},
+                    .select = [](Scenario& s) { s.ground_motion.type = GroundMotion::Type::sine; }},
+                   {.name = "record",
+                    .object =
+                        {.doc = "A recorded acceleration series, linearly interpolated in time.",
+                         .fields = {required(number("time_step_s", "s", nullptr, open_closed(0, 1),
+                                                    "Time between two values.")),
+                                    acceleration_list("gal", "gal (cm/s^2)"),
+                                    acceleration_list("g", "units of standard gravity"),
+                                    acceleration_list("m_s2", "m/s^2"),
+                                    number("scale_to_pga_gal", "gal", nullptr,
+                                           open_closed(0, 1.0e4),
+                                           "Scale the record so that its peak |a| is this value; "
+                                           "omitted: used as given.")},
+                         .exactly_one_of = {{"acceleration_gal", "acceleration_g",
+                                             "acceleration_m_s2"}},
+                         .finish = bind_record},
+                    .select =
+                        [](Scenario& s) { s.ground_motion.type = GroundMotion::Type::record; }},
+                   {.name = "none",
+                    .object = {.doc = "No shaking: the base stays at rest after gravity loading.",
+                               .fields = {number("duration_s", "s", 0, closed(0, kMaxDuration),
+                                                 "Simulated time after gravity loading.",
+                                                 [](Scenario& s, double v) {
+                                                   s.ground_motion.duration = v;
+                                                 })}},
+                    .select = [](Scenario& s) { s.ground_motion.type = GroundMotion::Type::none; }},
+               }};
+  return spec;
+}
+
+namespace {
+
+const VariantSpec& rayleigh_spec() {
+  static const VariantSpec spec{
+      .discriminator = "",
+      .forms = {
+          {.name = "ratio",
+           .object = {.doc = "The same damping ratio at two frequencies (validation.md section 4).",
+                      .fields = {number("ratio", "", 0.05, half_open(0, 1),
+                                        "Damping ratio xi at both frequencies."),
+                                 Field{.key = "frequencies_hz",
+                                       .kind = Kind::number_list,
+                                       .unit = "hz",
+                                       .default_value = {1.0, 10.0},
+                                       .range = above(0),
+                                       .size = {2, 2},
+                                       .doc = "The two frequencies [f1, f2], f1 < f2."}},
+                      .finish = bind_rayleigh_ratio}},
+          {.name = "coefficients",
+           .object =
+               {.doc = "The coefficients of C = alpha M + beta K directly.",
+                .fields = {required(number("alpha_per_s", "per_s", nullptr, at_least(0),
+                                           "Mass-proportional coefficient alpha_R.",
+                                           [](Scenario& s, double v) { s.damping.alpha = v; })),
+                           required(number("beta_s", "s", nullptr, at_least(0),
+                                           "Stiffness-proportional coefficient beta_R.",
+                                           [](Scenario& s, double v) { s.damping.beta = v; }))}}},
+      }};
+  return spec;
+}
+
+}  // namespace
+
+const ObjectSpec& damping_spec() {
+  static const ObjectSpec spec{
+      .doc = "Rayleigh damping for SPH (seed eqs. 8-11), active during shaking only.",
+      .fields = {variant("rayleigh", rayleigh_spec(), {{"alpha_per_s", 0.0}, {"beta_s", 0.0}},
+                         "Either {ratio, frequencies_hz} or {alpha_per_s, beta_s}; omitted: no "
+                         "Rayleigh damping.")}};
+  return spec;
+}
+
+const ObjectSpec& artificial_viscosity_spec() {
+  static const ObjectSpec spec{
+      .doc = "Pi_ij of seed eq. 12: alpha multiplies the linear term, beta the quadratic one.",
+      .fields = {
+          number("alpha", "", 0.01, closed(0, 10), "Linear coefficient alpha_Pi.",
+                 [](Scenario& s, double v) { s.artificial_viscosity.alpha = v; }),
+          number("beta", "", 0.001, closed(0, 10), "Quadratic coefficient beta_Pi.",
+                 [](Scenario& s, double v) { s.artificial_viscosity.beta = v; }),
+          number("eta", "", 0.1, open_closed(0, 1),
+                 "phi = eta h in seed eq. 13, keeps the denominator positive.",
+                 [](Scenario& s, double v) { s.artificial_viscosity.eta = v; }),
+      }};
+  return spec;
+}
+
+const ObjectSpec& artificial_stress_spec() {
+  static const ObjectSpec spec{
+      .doc = "Monaghan (2000) repulsive term where the stress is tensile.",
+      .fields = {
+          boolean("enabled", true, "Apply the artificial stress.",
+                  [](Scenario& s, bool v) { s.artificial_stress.enabled = v; }),
+          number("coefficient", "", 0.3, closed(0, 1), "epsilon.",
+                 [](Scenario& s, double v) { s.artificial_stress.coefficient = v; }),
+          number("exponent", "", 4.0, closed(1, 10), "n in f_ij^n.",
+                 [](Scenario& s, double v) { s.artificial_stress.exponent = v; }),
+      }};
+  return spec;
+}
+
+const ObjectSpec& time_integration_spec() {
+  static const ObjectSpec spec{
+      .doc =
+          "Explicit step dt = cfl h / (Vp + |v|max), limited further by stiffness-proportional "
+          "damping.",
+      .fields = {number("cfl", "", 0.2, open_closed(0, 1), "Courant number.",
+                        [](Scenario& s, double v) { s.time_integration.cfl = v; })}};
+  return spec;
+}
+
+namespace {
+
+const ObjectSpec& monitor_spec() {
+  static const ObjectSpec spec{
+      .doc = "A point whose nearest soil particle is sampled every sample_interval_s.",
+      .fields = {
+          required(text("name", nullptr, {1, 64}, "^[A-Za-z0-9_-][A-Za-z0-9_.-]*$",
+                        "Unique name, also the HDF5 group /monitors/<name>.")),
+          required(number("x_m", "m", nullptr, {}, "x of the point.")),
+          required(number("y_m", "m", nullptr, {},
+                          "y of the point; inside the soil or within "
+                          "one particle spacing of its outline.")),
+      }};
+  return spec;
+}
+
+void bind_monitors(Scenario& s, const json& si) {
+  s.output.monitors.clear();
+  for (const json& m : si)
+    s.output.monitors.push_back({m.at("name").get<std::string>(),
+                                 Vec2(m.at("x_m").get<double>(), m.at("y_m").get<double>())});
+}
+
+}  // namespace
+
+const ObjectSpec& output_spec() {
+  static const ObjectSpec spec{
+      .doc = "Frames of every particle, and time series of monitors, energies and input motion.",
+      .fields = {
+          number("frame_interval_s", "s", 0.5, open_closed(0, kMaxDuration),
+                 "Simulated time between two frames of every particle.",
+                 [](Scenario& s, double v) { s.output.frame_interval = v; }),
+          number("sample_interval_s", "s", 0.01, open_closed(0, kMaxDuration),
+                 "Simulated time between two samples of the time series.",
+                 [](Scenario& s, double v) { s.output.sample_interval = v; }),
+          number("displacement_threshold_m", "m", 0.1, open_closed(0, kMaxDuration),
+                 "A particle whose |u| exceeds it counts as displaced in the summary.",
+                 [](Scenario& s, double v) { s.output.displacement_threshold = v; }),
+          Field{.key = "monitors",
+                .kind = Kind::object_list,
+                .size = {0, 64},
+                .doc = "Points to sample; omitted: one named \"crest\" at the crest edge (the "
+                       "highest vertex of a polygon).",
+                .object = &monitor_spec(),
+                .sink = bind_monitors},
+      }};
+  return spec;
+}
+
+}  // namespace slopesph::api

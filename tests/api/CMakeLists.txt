@@ -1,0 +1,14 @@
+# The scenario contract (api/) and `slopesph validate`.
+slopesph_add_gtest(api_scenario_errors unit scenario_errors_test.cc scenario_test_support.cc
+                   LIBS slopesph_api GTest::gmock)
+slopesph_add_gtest(api_scenario_binding unit scenario_binding_test.cc scenario_test_support.cc
+                   LIBS slopesph_api GTest::gmock)
+target_compile_definitions(api_scenario_binding PRIVATE SLOPESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_test(NAME api_examples_schema
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples_schema_test.py
+                 $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
+add_test(NAME api_validate_cli
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli_test.py
+                 $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(api_examples_schema api_validate_cli PROPERTIES LABELS unit TIMEOUT 120)
