@@ -213,9 +213,13 @@ class Walker {
     if (!fits(f.size, v.size())) error(pointer, size_message(f.size, v.size(), "points"));
     for (std::size_t i = 0; i < v.size(); ++i) {
       const json& p = v[i];
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-        error(pointer + "/" + std::to_string(i),
-              "must be a point [x, y] of two numbers, got " + shown(p));
+      const std::string item = pointer + "/" + std::to_string(i);
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+        error(item, "must be a point [x, y] of two numbers, got " + shown(p));
+        continue;
+      }
+      check_range(f.range, p[0], item + "/0");
+      check_range(f.range, p[1], item + "/1");
     }
     return v;
   }

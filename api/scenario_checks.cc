@@ -10,7 +10,9 @@
 #include <string>
 
 #include "api/scenario_json.h"
+#include "solver/damping.h"
 #include "solver/geometry.h"
+#include "solver/ground_motion.h"
 
 namespace slopesph::api {
 
@@ -170,35 +172,96 @@ void check_consistency(const Scenario& scenario, const json& walked,
   }
 }
 
-Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<FieldError>& errors) {
+namespace {
+
+// A count for a message: "about 12640" while the digits mean something, "about 1.2e+20" above.
+std::string about(double count) {
+  if (!std::isfinite(count)) return "more than 1e+308";
+  if (count < 1.0e15) return "about " + std::to_string(std::llround(count));
+  return "about " + format(count);
+}
+
+void particles_over_budget(double particles, const std::string& detail, const Limits& limits,
+                           std::vector<FieldError>& errors) {
+  errors.push_back({"/discretization/particle_spacing_m",
+                    "the model needs " + about(particles) + " particles" + detail +
+                        ", above the limit of " + std::to_string(limits.max_particles) +
+                        "; use a larger spacing or a smaller model"});
+}
+
+void steps_over_budget(double steps, const std::string& detail, const Limits& limits,
+                       std::vector<FieldError>& errors) {
+  errors.push_back({"", "the run needs " + about(steps) + " time steps" + detail +
+                            ", above the limit of " + std::to_string(limits.max_steps) +
+                            "; shorten the durations or use a larger spacing"});
+}
+
+// Counts in floating point, which cannot overflow: a model far over a budget (or too large to
+// count at all) is refused from these before estimate() rounds anything to an integer.
+struct RoughCost {
+  double soil_particles = 0.0;
+  double particles = 0.0;
+  double steps = 0.0;
+  double lattice_work = 0.0;  // cells of the bounding box times edges, the cost of counting
+};
+
+RoughCost rough_cost(const Scenario& s) {
   const Polygon outline = soil_polygon(s.geometry);
   const double dp = s.discretization.particle_spacing;
   const BoundingBox box = bounding_box(outline);
-  const double by_area = std::abs(signed_area(outline)) / (dp * dp);
-  const double cells = (box.max.x() - box.min.x()) / dp * ((box.max.y() - box.min.y()) / dp);
-  if (by_area <= 4.0e6 && cells * static_cast<double>(outline.size()) > kMaxLatticeWork) {
+  const double width = (box.max.x() - box.min.x()) / dp;
+  const double height = (box.max.y() - box.min.y()) / dp;
+  RoughCost cost;
+  cost.soil_particles = std::abs(signed_area(outline)) / (dp * dp);
+  cost.particles =
+      cost.soil_particles + width * static_cast<double>(s.discretization.boundary_layers);
+  cost.lattice_work = width * height * static_cast<double>(outline.size());
+  cost.steps = s.gravity_loading.duration / stable_time_step(s, 0.0, false) +
+               shaking_duration(s.ground_motion) / stable_time_step(s, 0.0, true);
+  return cost;
+}
+
+// Too large to count in integers (estimate() rounds to long) and over the limit beyond doubt:
+// the lattice count is within a few percent of the area's.
+bool uncountable(double rough, long limit) {
+  return !std::isfinite(rough) || rough > std::max(1.0e15, 2.0 * static_cast<double>(limit));
+}
+
+}  // namespace
+
+Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<FieldError>& errors) {
+  const RoughCost rough = rough_cost(s);
+  const bool too_many_particles = uncountable(rough.particles, limits.max_particles);
+  const bool too_many_steps = uncountable(rough.steps, limits.max_steps);
+  if (too_many_particles || too_many_steps) {
+    // No exact estimate: the rough counts stand for it in both messages.
+    if (rough.particles > static_cast<double>(limits.max_particles) || too_many_particles)
+      particles_over_budget(rough.particles, "", limits, errors);
+    if (rough.steps > static_cast<double>(limits.max_steps) || too_many_steps)
+      steps_over_budget(rough.steps, "", limits, errors);
+    return {};
+  }
+  // estimate() counts lattice cells below 4e6 soil particles (solver/estimate.cc), by area above.
+  if (rough.soil_particles <= 4.0e6 && rough.lattice_work > kMaxLatticeWork) {
     errors.push_back({"/discretization/particle_spacing_m",
-                      "the model is too large to estimate: its bounding box holds " +
-                          format(cells) + " lattice cells at this spacing"});
+                      "the model is too large to estimate: counting its particles means " +
+                          format(rough.lattice_work) + " lattice tests at this spacing"});
     return {};
   }
   const Estimate e = estimate(s);
   const long particles = e.soil_particles + e.boundary_particles;
   if (particles > limits.max_particles)
-    errors.push_back({"/discretization/particle_spacing_m",
-                      "the model needs about " + std::to_string(particles) + " particles (" +
-                          std::to_string(e.soil_particles) + " soil + " +
-                          std::to_string(e.boundary_particles) + " boundary), above the limit of " +
-                          std::to_string(limits.max_particles) +
-                          "; use a larger spacing or a smaller model"});
+    particles_over_budget(static_cast<double>(particles),
+                          " (" + std::to_string(e.soil_particles) + " soil + " +
+                              std::to_string(e.boundary_particles) + " boundary)",
+                          limits, errors);
   const long steps = e.gravity_steps + e.shaking_steps;
   if (steps > limits.max_steps)
-    errors.push_back({"", "the run needs about " + std::to_string(steps) + " time steps (" +
-                              std::to_string(e.gravity_steps) + " gravity loading + " +
-                              std::to_string(e.shaking_steps) +
-                              " shaking at dt = " + format(e.time_step) +
-                              " s), above the limit of " + std::to_string(limits.max_steps) +
-                              "; shorten the durations or use a larger spacing"});
+    steps_over_budget(static_cast<double>(steps),
+                      " (" + std::to_string(e.gravity_steps) + " gravity loading + " +
+                          std::to_string(e.shaking_steps) +
+                          " shaking at dt = " + format(e.time_step) + " s)",
+                      limits, errors);
   return e;
 }
 

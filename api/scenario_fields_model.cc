@@ -55,6 +55,7 @@ const VariantSpec& geometry_spec() {
                                .key = "vertices_m",
                                .kind = Kind::point_list,
                                .unit = "m",
+                               .range = closed(-kMaxLength, kMaxLength),
                                .size = {3, 1000},
                                .doc = "Vertices [x, y] of a simple polygon (no crossing edges), in "
                                       "either orientation.",

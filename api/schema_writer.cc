@@ -56,8 +56,11 @@ json list_items(const Field& f) {
       add_range(item, f.range);
       return item;
     }
-    case Kind::point_list:
-      return {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 2}, {"maxItems", 2}};
+    case Kind::point_list: {
+      json coordinate = {{"type", "number"}};
+      add_range(coordinate, f.range);
+      return {{"type", "array"}, {"items", coordinate}, {"minItems", 2}, {"maxItems", 2}};
+    }
     default:
       return object_schema(*f.object);
   }

@@ -158,6 +158,32 @@ TEST(ScenarioErrors, StepBudgetQuotesTheEstimate) {
   EXPECT_THAT(p.errors[0].message, HasSubstr("about " + std::to_string(steps) + " time steps"));
 }
 
+// Far over both budgets: refused from floating-point counts, which cannot overflow.
+TEST(ScenarioErrors, HugeModelsAreRefusedWithoutOverflow) {
+  const ParsedScenario p = parse(R"({"discretization": {"particle_spacing_m": 1e-6}})");
+  EXPECT_FALSE(p.scenario);
+  EXPECT_THAT(message_at(p, "/discretization/particle_spacing_m"), HasSubstr("e+15 particles"));
+  EXPECT_THAT(message_at(p, ""), HasSubstr("time steps, above the limit of 20000000"));
+  const ParsedScenario q = parse(R"({"discretization": {"particle_spacing_m": 1e-200}})");
+  EXPECT_THAT(message_at(q, "/discretization/particle_spacing_m"),
+              HasSubstr("more than 1e+308 particles"));
+}
+
+// A thin sliver across a huge bounding box: cheap by area, too costly to count on the lattice.
+TEST(ScenarioErrors, ModelsTooCostlyToCountAreRefused) {
+  const ParsedScenario p = parse(R"({"geometry": {"type": "polygon",
+      "vertices_m": [[0, 0], [10000, 9999], [10000, 10000]]}, "output": {"monitors": []}})");
+  EXPECT_THAT(message_at(p, "/discretization/particle_spacing_m"), HasSubstr("too large"));
+}
+
+TEST(ScenarioErrors, PolygonCoordinatesAreBounded) {
+  const ParsedScenario p = parse(R"({"geometry": {"type": "polygon",
+                                     "vertices_m": [[0, 0], [1e300, 0], [0, -2e4]]}})");
+  EXPECT_EQ(pointers(p),
+            (std::vector<std::string>{"/geometry/vertices_m/1/0", "/geometry/vertices_m/2/1"}))
+      << describe(p);
+}
+
 TEST(ScenarioErrors, EveryErrorIsReportedAtOnce) {
   const ParsedScenario p = parse(R"({"name": "", "material": {"poisson_ratio": 1},
                                      "discretization": {"particle_spacing_m": "fine"},
