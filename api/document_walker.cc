@@ -21,6 +21,7 @@ constexpr double kLargestExactInteger = 9007199254740992.0;  // 2^53
 std::string shown(const json& value) {
   if (value.is_array()) return "an array";
   if (value.is_object()) return "an object";
+  if (value.is_null()) return "null";
   std::string text = value.dump();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return std::string(value.type_name()) + " " + text;

@@ -36,29 +36,33 @@ TEST(ScenarioBinding, SeedExampleInSiUnits) {
   const Scenario s = parse_valid(doc);
   EXPECT_EQ(s.name, "seed-600gal");
   EXPECT_EQ(s.geometry.type, Geometry::Type::slope);
-  EXPECT_DOUBLE_EQ(s.geometry.slope.height, doc["geometry"]["height_m"].get<double>());
+  EXPECT_DOUBLE_EQ(s.geometry.slope.height, doc.at("geometry").at("height_m").get<double>());
   EXPECT_DOUBLE_EQ(s.geometry.slope.face_angle,
-                   degrees_to_radians(doc["geometry"]["angle_deg"].get<double>()));
-  EXPECT_DOUBLE_EQ(s.material.youngs_modulus, doc["material"]["youngs_modulus_pa"].get<double>());
-  EXPECT_DOUBLE_EQ(s.material.friction_angle_peak,
-                   degrees_to_radians(doc["material"]["friction_angle_peak_deg"].get<double>()));
+                   degrees_to_radians(doc.at("geometry").at("angle_deg").get<double>()));
+  EXPECT_DOUBLE_EQ(s.material.youngs_modulus,
+                   doc.at("material").at("youngs_modulus_pa").get<double>());
+  EXPECT_DOUBLE_EQ(
+      s.material.friction_angle_peak,
+      degrees_to_radians(doc.at("material").at("friction_angle_peak_deg").get<double>()));
   EXPECT_DOUBLE_EQ(
       s.material.friction_angle_residual,
-      degrees_to_radians(doc["material"]["friction_angle_residual_deg"].get<double>()));
+      degrees_to_radians(doc.at("material").at("friction_angle_residual_deg").get<double>()));
   EXPECT_DOUBLE_EQ(s.discretization.particle_spacing,
-                   doc["discretization"]["particle_spacing_m"].get<double>());
+                   doc.at("discretization").at("particle_spacing_m").get<double>());
   EXPECT_EQ(s.discretization.side_boundary, SideBoundary::roller);
   EXPECT_EQ(s.ground_motion.type, GroundMotion::Type::sine);
   EXPECT_DOUBLE_EQ(s.ground_motion.amplitude,
-                   doc["ground_motion"]["amplitude_gal"].get<double>() * kGal);
-  EXPECT_DOUBLE_EQ(s.ground_motion.frequency, doc["ground_motion"]["frequency_hz"].get<double>());
+                   doc.at("ground_motion").at("amplitude_gal").get<double>() * kGal);
+  EXPECT_DOUBLE_EQ(s.ground_motion.frequency,
+                   doc.at("ground_motion").at("frequency_hz").get<double>());
   EXPECT_DOUBLE_EQ(s.artificial_viscosity.alpha,
-                   doc["artificial_viscosity"]["alpha"].get<double>());
-  EXPECT_DOUBLE_EQ(s.artificial_viscosity.beta, doc["artificial_viscosity"]["beta"].get<double>());
-  ASSERT_EQ(s.output.monitors.size(), doc["output"]["monitors"].size());
-  EXPECT_EQ(s.output.monitors[0].name, doc["output"]["monitors"][0]["name"]);
+                   doc.at("artificial_viscosity").at("alpha").get<double>());
+  EXPECT_DOUBLE_EQ(s.artificial_viscosity.beta,
+                   doc.at("artificial_viscosity").at("beta").get<double>());
+  ASSERT_EQ(s.output.monitors.size(), doc.at("output").at("monitors").size());
+  EXPECT_EQ(s.output.monitors[0].name, doc.at("output").at("monitors").at(0).at("name"));
   EXPECT_DOUBLE_EQ(s.output.monitors[0].position.x(),
-                   doc["output"]["monitors"][0]["x_m"].get<double>());
+                   doc.at("output").at("monitors").at(0).at("x_m").get<double>());
 }
 
 // The seed example restates the seed values, which are also the defaults of solver/scenario.h.
@@ -88,12 +92,12 @@ TEST(ScenarioBinding, EmptyDocumentGivesTheSeedDefaults) {
 TEST(ScenarioBinding, NormalizedDocumentHasEveryDefaultAndParsesToItself) {
   const ParsedScenario p = parse_scenario(json::object());
   const json& n = p.normalized;
-  EXPECT_EQ(n["material"]["poisson_ratio"], 0.466);
-  EXPECT_EQ(n["geometry"]["type"], "slope");
-  EXPECT_EQ(n["ground_motion"]["type"], "sine");
-  EXPECT_EQ(n["ground_motion"]["amplitude_gal"], 600);
-  EXPECT_EQ(n["discretization"]["side_boundary"], "roller");
-  EXPECT_EQ(n["output"]["monitors"][0]["name"], "crest");
+  EXPECT_EQ(n.at("material").at("poisson_ratio"), 0.466);
+  EXPECT_EQ(n.at("geometry").at("type"), "slope");
+  EXPECT_EQ(n.at("ground_motion").at("type"), "sine");
+  EXPECT_EQ(n.at("ground_motion").at("amplitude_gal"), 600);
+  EXPECT_EQ(n.at("discretization").at("side_boundary"), "roller");
+  EXPECT_EQ(n.at("output").at("monitors").at(0).at("name"), "crest");
   EXPECT_TRUE(n.contains("artificial_stress"));
   const ParsedScenario again = parse_scenario(n);
   EXPECT_TRUE(again.errors.empty()) << describe(again);
@@ -125,10 +129,10 @@ TEST(ScenarioBinding, RecordInGAndInSiUnscaled) {
 TEST(ScenarioBinding, KobeExampleKeepsTheRecordInGal) {
   const json doc = example("kobe-1995.json");
   const Scenario s = parse_valid(doc);
-  const json& gal = doc["ground_motion"]["acceleration_gal"];
+  const json& gal = doc.at("ground_motion").at("acceleration_gal");
   ASSERT_EQ(s.ground_motion.acceleration.size(), gal.size());
   for (std::size_t i = 0; i < gal.size(); i += 97)
-    EXPECT_DOUBLE_EQ(s.ground_motion.acceleration[i], gal[i].get<double>() * kGal) << i;
+    EXPECT_DOUBLE_EQ(s.ground_motion.acceleration[i], gal.at(i).get<double>() * kGal) << i;
 }
 
 TEST(ScenarioBinding, RayleighFromRatioOrCoefficients) {

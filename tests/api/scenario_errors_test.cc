@@ -39,6 +39,13 @@ TEST(ScenarioErrors, WrongTypesOfObjectsListsAndIntegers) {
   EXPECT_EQ(p.errors.size(), 4u) << describe(p);
 }
 
+TEST(ScenarioErrors, NullIsAWrongTypeNotAnAbsentKey) {
+  const ParsedScenario p = parse(R"({"material": null, "geometry": {"height_m": null}})");
+  EXPECT_EQ(message_at(p, "/material"), "must be an object, got null");
+  EXPECT_EQ(message_at(p, "/geometry/height_m"), "must be a number, got null");
+  EXPECT_EQ(p.errors.size(), 2u) << describe(p);
+}
+
 TEST(ScenarioErrors, MissingRequiredKeys) {
   const ParsedScenario p = parse(R"({"geometry": {"type": "polygon"},
                                      "ground_motion": {"type": "record", "acceleration_gal": [0, 1]},
