@@ -14,3 +14,8 @@ add_test(NAME api_validate_cli
 set_tests_properties(api_examples_schema api_validate_cli PROPERTIES LABELS unit TIMEOUT 120)
 slopesph_add_gtest(api_scenario_robustness unit scenario_robustness_test.cc
                    scenario_test_support.cc LIBS slopesph_api)
+add_test(NAME api_kobe_example
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kobe_example_test.py
+                 ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_SOURCE_DIR}/../shared/data/ground-motions/JMA_Kobe1995_KobeMarineObs_NS_EW_UD_gal_dt0.02.csv)
+set_tests_properties(api_kobe_example PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
