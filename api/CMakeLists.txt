@@ -2,6 +2,7 @@
 add_library(slopesph_api
   document_file.cc
   field_spec.cc
+  key_suggestion.cc
   document_walker.cc
   schema_writer.cc
   scenario_binder.cc

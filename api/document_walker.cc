@@ -6,6 +6,8 @@
 #include <regex>
 #include <string>
 
+#include "api/key_suggestion.h"
+
 namespace slopesph::api {
 
 namespace {
@@ -261,9 +263,11 @@ class Walker {
     for (const Field& f : spec.fields) known.push_back(f.key);
     for (const auto& item : value.items()) {
       if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
-      error(pointer + "/" + spec::pointer_token(item.key()), "unknown key '" + item.key() + "'" +
-                                                                 form_label + "; expected one of " +
-                                                                 quoted_list(known));
+      const std::optional<std::string> meant = suggest_key(item.key(), known);
+      const std::string hint =
+          meant ? "did you mean '" + *meant + "'?" : "expected one of " + quoted_list(known);
+      error(pointer + "/" + spec::pointer_token(item.key()),
+            "unknown key '" + item.key() + "'" + form_label + "; " + hint);
     }
   }
 

@@ -82,6 +82,16 @@ TEST(ScenarioErrors, UnknownKeysAtEveryDepth) {
   EXPECT_THAT(message_at(p, "/colour"), HasSubstr("unknown key 'colour'"));
 }
 
+TEST(ScenarioErrors, UnknownKeysSuggestTheKeyMeant) {
+  const ParsedScenario p = parse(R"({"geometry": {"height": 40}, "material": {"poison_ratio": 0.3},
+                                     "output": {"zzz": 1}})");
+  EXPECT_EQ(message_at(p, "/geometry/height"),
+            "unknown key 'height' for type 'slope'; did you mean 'height_m'?");
+  EXPECT_EQ(message_at(p, "/material/poison_ratio"),
+            "unknown key 'poison_ratio'; did you mean 'poisson_ratio'?");
+  EXPECT_THAT(message_at(p, "/output/zzz"), HasSubstr("expected one of 'frame_interval_s'"));
+}
+
 TEST(ScenarioErrors, UnknownKeyOfAnotherGroundMotionForm) {
   const ParsedScenario p = parse(R"({"ground_motion": {"type": "sine", "time_step_s": 0.01}})");
   EXPECT_THAT(message_at(p, "/ground_motion/time_step_s"), HasSubstr("for type 'sine'"));
