@@ -1,13 +1,303 @@
-// Placeholder until this command is implemented; it says so instead of pretending to work.
-#include <cstdio>
+// slopesph run SCENARIO.json --out DIR [--threads T]: one scenario to DIR/result.h5, result.xdmf
+// and summary.json. Exit codes: 0 done, 1 I/O failure or out of memory, 2 bad arguments or a bad
+// scenario file, 3 numerical instability, 130 interrupted. Every failure is one line on stderr.
+#include <sys/ioctl.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <new>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "api/scenario_json.h"
 #include "server/commands.h"
+#include "server/results/progress_meter.h"
+#include "server/results/run_job.h"
+#include "solver/simulation.h"
 
 namespace slopesph::cli {
+namespace {
 
-int run_command(const Arguments& /*args*/) {
-  std::fputs("slopesph: this command is not implemented yet\n", stderr);
-  return 2;
+namespace fs = std::filesystem;
+
+constexpr int kExitIo = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitUnstable = 3;
+constexpr int kExitInterrupted = 130;  // the shell's code for SIGINT
+
+constexpr const char* kUsage =
+    "usage: slopesph run SCENARIO.json --out DIR [--threads T]\n"
+    "  Runs the scenario and writes DIR/result.h5, DIR/result.xdmf and DIR/summary.json.\n"
+    "  --threads T  solver threads (default: the number of cores)\n";
+
+// A failure the user must fix: its one-line message, and whether the usage text helps.
+struct Failure {
+  std::string message;
+  bool show_usage = false;
+};
+
+Failure usage_error(const std::string& message) { return {message, true}; }
+
+struct RunArguments {
+  fs::path scenario;
+  fs::path out;
+  int threads = 1;
+};
+
+void fail_line(const std::string& message) {
+  std::fprintf(stderr, "slopesph run: %s\n", message.c_str());
+}
+
+int parse_threads(const std::string& text) {
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < 1 || value > 1024) {
+    throw Failure{"--threads must be a whole number from 1 to 1024, got '" + text + "'"};
+  }
+  return value;
+}
+
+// Accepts "--out DIR" and "--out=DIR" (same for --threads); exactly one scenario file.
+RunArguments parse_arguments(const Arguments& args) {
+  RunArguments parsed;
+  parsed.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<fs::path> scenario, out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string arg = args[i], value;
+    const std::size_t equals = arg.find('=');
+    const bool is_option = arg.rfind("--", 0) == 0;
+    if (is_option && equals != std::string::npos) {
+      value = arg.substr(equals + 1);
+      arg = arg.substr(0, equals);
+    } else if (is_option && (arg == "--out" || arg == "--threads")) {
+      if (i + 1 >= args.size()) throw usage_error(arg + " needs a value");
+      value = args[++i];
+    }
+    if (arg == "--out") {
+      out = value;
+    } else if (arg == "--threads") {
+      parsed.threads = parse_threads(value);
+    } else if (is_option || (arg.size() > 1 && arg[0] == '-')) {
+      throw usage_error("unknown option '" + args[i] + "'");
+    } else if (scenario) {
+      throw usage_error("one scenario file at a time, got '" + scenario->string() + "' and '" +
+                        arg + "'");
+    } else {
+      scenario = arg;
+    }
+  }
+  if (!scenario) throw usage_error("missing SCENARIO.json");
+  if (!out || out->empty()) throw usage_error("missing --out DIR");
+  parsed.scenario = *scenario;
+  parsed.out = *out;
+  return parsed;
+}
+
+std::string read_file(const fs::path& path) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw Failure{"cannot read " + path.string() + ": a folder"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Failure{"cannot read " + path.string() + ": " + std::strerror(errno)};
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Failure{"cannot read " + path.string()};
+  return text.str();
+}
+
+// nlohmann's messages start with "[json.exception.parse_error.101] " and quote the bytes last
+// read, which in a binary file are not text: users get the rest, with such bytes as \xNN.
+std::string parse_error_text(const std::string& what) {
+  const std::size_t end = what.find("] ");
+  const bool tagged = what.rfind("[json.exception", 0) == 0 && end != std::string::npos;
+  std::string text;
+  for (const char c : tagged ? what.substr(end + 2) : what) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      text += c;
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+      text += escaped;
+    }
+  }
+  return text;
+}
+
+api::ParsedScenario load_scenario(const fs::path& path) {
+  const std::string text = read_file(path);
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw Failure{path.string() + " is not JSON: " + parse_error_text(error.what())};
+  }
+  api::ParsedScenario parsed = api::parse_scenario(document);
+  if (parsed.errors.empty() && parsed.scenario) return parsed;
+  std::string message = path.string() + " is not a valid scenario (" +
+                        std::to_string(parsed.errors.size()) +
+                        (parsed.errors.size() == 1 ? " error): " : " errors): ");
+  for (std::size_t i = 0; i < parsed.errors.size(); ++i) {
+    const api::FieldError& e = parsed.errors[i];
+    message += (i > 0 ? "; " : "") + (e.pointer.empty() ? "/" : e.pointer) + ": " + e.message;
+  }
+  throw Failure{message};
+}
+
+// Progress on stderr: a bar redrawn in place on a terminal, a line every few seconds otherwise.
+class ProgressDisplay {
+ public:
+  ProgressDisplay() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+  ~ProgressDisplay() { end_bar(); }
+  ProgressDisplay(const ProgressDisplay&) = delete;
+  ProgressDisplay& operator=(const ProgressDisplay&) = delete;
+
+  double interval_s() const { return terminal_ ? 0.2 : 5.0; }
+
+  void show(const Progress& progress) {
+    const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+    const results::ProgressReading reading = meter_.update(progress, now);
+    if (terminal_) {
+      std::fprintf(stderr, "\r%s\x1b[K", results::format_progress_bar(reading, width()).c_str());
+      bar_open_ = true;
+      if (progress.stage == Stage::done) end_bar();
+    } else {
+      std::fprintf(stderr, "%s\n", results::format_progress_line(reading).c_str());
+    }
+    std::fflush(stderr);
+  }
+
+  // Leaves the bar's line so the next message starts on its own.
+  void end_bar() {
+    if (bar_open_) std::fputc('\n', stderr);
+    bar_open_ = false;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static int width() {
+    winsize size{};
+    const bool known = ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0;
+    return known ? size.ws_col - 1 : 79;  // not the last column: some terminals wrap there
+  }
+
+  results::ProgressMeter meter_;
+  bool terminal_;
+  bool bar_open_ = false;
+};
+
+// Ctrl-C and SIGTERM cancel the run cooperatively, so run_job removes its partial files.
+std::atomic<CancelToken*> interrupt_target{nullptr};
+extern "C" void cancel_on_signal(int /*signal*/) {
+  if (CancelToken* token = interrupt_target.load()) token->cancel();
+}
+
+class InterruptGuard {
+ public:
+  explicit InterruptGuard(CancelToken& token) {
+    interrupt_target.store(&token);
+    struct sigaction action {};
+    action.sa_handler = cancel_on_signal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &previous_int_);
+    ::sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~InterruptGuard() {
+    ::sigaction(SIGINT, &previous_int_, nullptr);
+    ::sigaction(SIGTERM, &previous_term_, nullptr);
+    interrupt_target.store(nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
+// The headline numbers, read back from summary.json (the file the user will keep).
+void print_finished(const results::JobFiles& files) {
+  std::ifstream in(files.summary);
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  std::printf("wrote %s, %s, %s\n", files.hdf5.c_str(), files.xdmf.c_str(), files.summary.c_str());
+  if (summary.is_object() && summary.contains("crest_displacement_m")) {
+    std::printf("crest displacement %s m, max displacement %s m, failed particles %s\n",
+                summary.at("crest_displacement_m").dump().c_str(),
+                summary.value("max_displacement_m", nlohmann::json()).dump().c_str(),
+                summary.value("failed_particles", nlohmann::json()).dump().c_str());
+  }
+}
+
+int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
+  ProgressDisplay display;
+  CancelToken cancel;
+  InterruptGuard interrupts(cancel);
+  results::JobOptions options;
+  options.threads = args.threads;
+  options.progress_interval_s = display.interval_s();
+  options.on_progress = [&display](const Progress& progress) { display.show(progress); };
+  try {
+    const results::JobFiles files =
+        results::run_job(*parsed.scenario, parsed.normalized.dump(), args.out, options, cancel);
+    display.end_bar();
+    print_finished(files);
+    return 0;
+  } catch (const NumericalInstability& error) {
+    display.end_bar();
+    fail_line(std::string("the simulation became numerically unstable (") + error.what() +
+              "); no result files were written. A smaller time_integration.cfl or more "
+              "artificial viscosity may help");
+    return kExitUnstable;
+  } catch (const Cancelled&) {
+    display.end_bar();
+    fail_line("interrupted; no result files were written");
+    return kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    display.end_bar();
+    fail_line(
+        "out of memory; no result files were written. A larger particle_spacing_m needs less");
+    return kExitIo;
+  } catch (const std::exception& error) {
+    display.end_bar();
+    fail_line(std::string("cannot write the results in ") + args.out.string() + ": " +
+              error.what());
+    return kExitIo;
+  }
+}
+
+}  // namespace
+
+int run_command(const Arguments& args) {
+  for (const std::string& arg : args) {
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  try {
+    const RunArguments run_args = parse_arguments(args);
+    const api::ParsedScenario parsed = load_scenario(run_args.scenario);
+    return run_scenario(run_args, parsed);
+  } catch (const Failure& failure) {
+    fail_line(failure.message);
+    if (failure.show_usage) std::fputs(kUsage, stderr);
+    return kExitUsage;
+  }
 }
 
 }  // namespace slopesph::cli

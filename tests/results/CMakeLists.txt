@@ -1,5 +1,6 @@
-# Result files (HDF5 + XDMF + summary.json): the writer fed a synthetic run (unit), and run_job
-# driving the solver on a tiny slope (regression).
+# Result files (HDF5 + XDMF + summary.json) and `slopesph run`: the writer fed a synthetic run
+# (unit), run_job driving the solver on a tiny slope, and the command line as a user meets it
+# (regression).
 add_library(slopesph_results_testing STATIC synthetic_run.cc h5_reader.cc)
 target_include_directories(slopesph_results_testing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_results_testing PUBLIC slopesph_results PRIVATE slopesph_warnings)
@@ -12,21 +13,26 @@ slopesph_add_gtest(results_run_job_test regression run_job_test.cc
 
 add_executable(write_synthetic_result write_synthetic_result.cc)
 target_link_libraries(write_synthetic_result PRIVATE slopesph_results_testing slopesph_warnings)
-add_executable(run_tiny_scenario run_tiny_scenario.cc)
-target_include_directories(run_tiny_scenario PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(run_tiny_scenario PRIVATE slopesph_results slopesph_warnings)
+
+set(tiny_scenario ${CMAKE_CURRENT_SOURCE_DIR}/tiny-slope.json)
+set(check_files ${CMAKE_CURRENT_SOURCE_DIR}/check_result_files.py)
 
 # The result files read back with h5py and xml.etree, as a user would.
 add_test(NAME results_synthetic_files_read_by_python
-         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_result_files.py
-                 ${CMAKE_CURRENT_BINARY_DIR}/synthetic -- $<TARGET_FILE:write_synthetic_result>
-                 ${CMAKE_CURRENT_BINARY_DIR}/synthetic)
+         COMMAND ${SLOPESPH_PYTHON} ${check_files} ${CMAKE_CURRENT_BINARY_DIR}/synthetic
+                 -- $<TARGET_FILE:write_synthetic_result> ${CMAKE_CURRENT_BINARY_DIR}/synthetic)
 set_tests_properties(results_synthetic_files_read_by_python PROPERTIES LABELS unit)
-add_test(NAME results_solver_run_read_by_python
-         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_result_files.py
-                 ${CMAKE_CURRENT_BINARY_DIR}/tiny --solver-run -- $<TARGET_FILE:run_tiny_scenario>
-                 ${CMAKE_CURRENT_BINARY_DIR}/tiny)
-set_tests_properties(results_solver_run_read_by_python PROPERTIES LABELS regression)
+add_test(NAME results_slopesph_run_read_by_python
+         COMMAND ${SLOPESPH_PYTHON} ${check_files} ${CMAKE_CURRENT_BINARY_DIR}/tiny --solver-run
+                 -- $<TARGET_FILE:slopesph> run ${tiny_scenario}
+                    --out ${CMAKE_CURRENT_BINARY_DIR}/tiny --threads 1)
+set_tests_properties(results_slopesph_run_read_by_python PROPERTIES LABELS regression)
+
+# Bad files, bad arguments and Ctrl-C: one line, the documented exit code, no result files.
+add_test(NAME results_slopesph_run_failures
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_command.py
+                 $<TARGET_FILE:slopesph> ${tiny_scenario} ${CMAKE_CURRENT_BINARY_DIR}/failures)
+set_tests_properties(results_slopesph_run_failures PROPERTIES LABELS regression)
 
 # ParaView's own XDMF readers (the legacy one and both Xdmf3 ones) on a real run. ParaView is not
 # a build dependency: without pvbatch the test is not registered.
@@ -34,8 +40,8 @@ find_program(SLOPESPH_PVBATCH pvbatch)
 if(SLOPESPH_PVBATCH)
   add_test(NAME results_paraview_opens_xdmf
            COMMAND ${SLOPESPH_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_opens.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/tiny-paraview -- $<TARGET_FILE:run_tiny_scenario>
-                   ${CMAKE_CURRENT_BINARY_DIR}/tiny-paraview)
+                   ${CMAKE_CURRENT_BINARY_DIR}/paraview -- $<TARGET_FILE:slopesph> run
+                   ${tiny_scenario} --out ${CMAKE_CURRENT_BINARY_DIR}/paraview --threads 1)
   set_tests_properties(results_paraview_opens_xdmf PROPERTIES LABELS regression)
 else()
   message(STATUS "pvbatch not found: results_paraview_opens_xdmf not registered")
