@@ -14,6 +14,7 @@ void print_usage() {
       "  serve     run the HTTP job service (OGC API - Processes)\n"
       "  run       run one scenario to result files: slopesph run SCENARIO.json --out DIR\n"
       "  validate  check a scenario and print its cost estimate: slopesph validate SCENARIO.json\n"
+      "            (--normalized: with defaults filled in; --schema: the JSON Schema)\n"
       "  bench     benchmark the solver step, one JSON line per run\n"
       "Run 'slopesph <command> --help' for the options of a command.\n",
       stderr);

@@ -20,11 +20,11 @@ inline double degrees_to_radians(double degrees) { return degrees * kPi / 180.0;
 
 // Parametric slope of seed Figure 2: base at y = 0, toe platform, face, crest platform.
 struct SlopeGeometry {
-  double height = 40.0;             // m, crest above toe
-  double face_angle = 0.785398163;  // rad (45 deg)
-  double crest_width = 30.0;        // m
-  double toe_width = 30.0;          // m
-  double foundation_depth = 10.0;   // m, toe platform above the rigid base
+  double height = 40.0;                    // m, crest above toe
+  double face_angle = 45.0 * kPi / 180.0;  // rad
+  double crest_width = 30.0;               // m
+  double toe_width = 30.0;                 // m
+  double foundation_depth = 10.0;          // m, toe platform above the rigid base
 };
 
 struct Geometry {
@@ -36,14 +36,14 @@ struct Geometry {
 
 // Elastic + Mohr-Coulomb soil with a peak -> residual strength drop (seed eq. 17, Table 1).
 struct Material {
-  double density = 1610.0;                       // kg/m^3
-  double youngs_modulus = 3.89e8;                // Pa
-  double poisson_ratio = 0.466;                  // -
-  double cohesion_peak = 143300.0;               // Pa
-  double friction_angle_peak = 0.102974426;      // rad (5.9 deg)
-  double cohesion_residual = 103100.0;           // Pa
-  double friction_angle_residual = 0.102974426;  // rad (5.9 deg)
-  double dilation_angle = 0.0;                   // rad
+  double density = 1610.0;                             // kg/m^3
+  double youngs_modulus = 3.89e8;                      // Pa
+  double poisson_ratio = 0.466;                        // -
+  double cohesion_peak = 143300.0;                     // Pa
+  double friction_angle_peak = 5.9 * kPi / 180.0;      // rad
+  double cohesion_residual = 103100.0;                 // Pa
+  double friction_angle_residual = 5.9 * kPi / 180.0;  // rad
+  double dilation_angle = 0.0;                         // rad
 };
 
 // Side boundaries. roller (seed Figure 2): horizontal displacement fixed, walls mirror the soil.
