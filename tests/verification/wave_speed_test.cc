@@ -84,7 +84,7 @@ TEST(WaveSpeed, CompressionWaveArrivesAtPlaneStrainVp) {
   const double vp = p_wave_speed(seed);
   ASSERT_NEAR(vp, 1137.7, 0.5);                         // validation.md section 2
   const double speed = measured_speed(1, 0.015, 0.06);  // wavelength 17 m; reflection after 0.066 s
-  EXPECT_NEAR(speed / vp, 1.0, 0.03);                   // validation.md section 2: within about 3 %
+  expect_relative("P-wave speed (m/s)", speed, vp, 0.03);  // validation.md section 2: about 3 %
 }
 
 }  // namespace
