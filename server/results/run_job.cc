@@ -62,11 +62,13 @@ JobFiles files_in(const std::filesystem::path& out_dir) {
   return {out_dir / "result.h5", out_dir / "result.xdmf", out_dir / "summary.json"};
 }
 
-// summary.json first: it is the last file written, its presence marks a complete result.
+// summary.json first: it is the last file written, its presence marks a complete result. The
+// temporaries too: a killed process (no destructor ran) leaves them behind.
 void remove_result_files(const JobFiles& files) noexcept {
-  remove_quietly(files.summary);
-  remove_quietly(files.xdmf);
-  remove_quietly(files.hdf5);
+  for (const std::filesystem::path& path : {files.summary, files.xdmf, files.hdf5}) {
+    remove_quietly(path);
+    remove_quietly(temporary_path(path));
+  }
 }
 
 }  // namespace

@@ -110,8 +110,9 @@ TEST_F(RunJobTest, NoResultFileExistsBeforeTheRunCompletes) {
 TEST_F(RunJobTest, CancelledRunLeavesNoResultFiles) {
   // A previous run's files must not pass for this run's.
   fs::create_directories(dir_);
-  for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
-    std::ofstream(dir_ / name) << "stale";
+  for (const char* name :
+       {"result.h5", "result.xdmf", "summary.json", "result.xdmf.tmp", "summary.json.tmp"}) {
+    std::ofstream(dir_ / name) << "stale";  // a finished run, and one that was killed
   }
   CancelToken cancel;
   JobOptions options;
