@@ -37,6 +37,11 @@ double interpolate_record(const GroundMotion& m, double t) {
 
 }  // namespace
 
+double ramped_gravity(const GravityLoading& loading, double t) {
+  if (loading.duration <= 0.0 || t >= loading.duration) return loading.gravity;
+  return loading.gravity * std::sin(0.5 * kPi * t / loading.duration);
+}
+
 double base_acceleration(const GroundMotion& m, double t) {
   switch (m.type) {
     case GroundMotion::Type::none:

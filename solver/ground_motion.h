@@ -9,4 +9,8 @@ namespace slopesph {
 double shaking_duration(const GroundMotion& motion);                // s
 double base_acceleration(const GroundMotion& motion, double time);  // m/s^2
 
+// Gravity during loading, seed eq. 18 read as a quarter-sine ramp (validation.md section 8):
+// g sin(pi t / 2T) for t < T, g afterwards. t is measured from the start of loading.
+double ramped_gravity(const GravityLoading& loading, double time);  // m/s^2
+
 }  // namespace slopesph

@@ -14,12 +14,6 @@ namespace {
 
 constexpr long kProgressEverySteps = 20;
 
-// Seed eq. 18 read as a quarter-sine ramp: g sin(pi t / 2T) for t < T, g afterwards.
-double ramped_gravity(const GravityLoading& loading, double t) {
-  if (loading.duration <= 0.0 || t >= loading.duration) return loading.gravity;
-  return loading.gravity * std::sin(0.5 * kPi * t / loading.duration);
-}
-
 // Soil particle closest to each monitor point at the start of shaking.
 std::vector<std::size_t> monitor_particles(const Particles& p,
                                            const std::vector<Monitor>& monitors) {

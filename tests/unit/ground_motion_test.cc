@@ -99,5 +99,24 @@ TEST(GroundMotion, EmptyRecordIsStill) {
   EXPECT_EQ(base_acceleration(m, 0.0), 0.0);
 }
 
+// validation.md section 8: the seed's printed a(t) = g sin(2 pi t / T) would turn negative after
+// T / 2; the quarter-sine reading rises monotonically from 0 to g at T and stays there.
+TEST(GravityLoading, QuarterSineRampReachesGAtTheEndOfLoading) {
+  GravityLoading loading;  // T = 5 s
+  const double g = loading.gravity;
+  EXPECT_EQ(ramped_gravity(loading, 0.0), 0.0);
+  EXPECT_NEAR(ramped_gravity(loading, 2.5), g * std::sqrt(0.5), 1e-12);  // sin(pi / 4)
+  EXPECT_NEAR(ramped_gravity(loading, 5.0 - 1e-9), g, 1e-9);             // continuous at T
+  EXPECT_EQ(ramped_gravity(loading, 5.0), g);
+  EXPECT_EQ(ramped_gravity(loading, 30.0), g);
+  double previous = -1.0;
+  for (double t = 0.0; t <= 5.0; t += 0.01) {
+    EXPECT_GT(ramped_gravity(loading, t), previous) << "t = " << t;
+    previous = ramped_gravity(loading, t);
+  }
+  loading.duration = 0.0;  // no ramp: full gravity at once
+  EXPECT_EQ(ramped_gravity(loading, 0.0), g);
+}
+
 }  // namespace
 }  // namespace slopesph
