@@ -33,6 +33,13 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_
 if(NOT SLOPESPH_GIT_COMMIT)
   set(SLOPESPH_GIT_COMMIT "unknown")
 endif()
+# Re-configure after each commit or checkout (git appends to logs/HEAD), so the recorded commit
+# does not go stale in an existing build folder.
+execute_process(COMMAND git rev-parse --absolute-git-dir WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SLOPESPH_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(SLOPESPH_GIT_DIR AND EXISTS ${SLOPESPH_GIT_DIR}/logs/HEAD)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SLOPESPH_GIT_DIR}/logs/HEAD)
+endif()
 
 add_subdirectory(solver)
 add_subdirectory(api)
