@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solver/csph.h"
+#include "solver/elasticity.h"
 
 namespace slopesph {
 
@@ -46,6 +47,15 @@ long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
     gradients[i] = raw * correction.inverse;
   }
   return fallbacks;
+}
+
+MomentumParameters momentum_parameters(const Scenario& s) {
+  const double dp = s.discretization.particle_spacing;
+  const CubicSplineKernel kernel(dp * s.discretization.smoothing_length_ratio);
+  const ArtificialViscosity& av = s.artificial_viscosity;
+  const ArtificialStress& as = s.artificial_stress;
+  return {kernel.h(),  p_wave_speed(s.material), av.alpha, av.beta, av.eta, as.enabled,
+          as.exponent, kernel.value(dp)};
 }
 
 Stress artificial_stress(const Stress& s, double density, double coefficient) {

@@ -40,6 +40,9 @@ struct MomentumParameters {
   double kernel_at_spacing;    // W(dp), 1/m^2
 };
 
+// The momentum parameters of a scenario: h, c = Vp, the viscosity and artificial-stress settings.
+MomentumParameters momentum_parameters(const Scenario& scenario);
+
 // R_i of Gray et al. (2001): -epsilon sigma_a / rho^2 for each tensile principal stress.
 Stress artificial_stress(const Stress& stress, double density, double coefficient);
 

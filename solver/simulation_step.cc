@@ -38,12 +38,7 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       walls_(side_walls(scenario)),
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)) {
-  const ArtificialViscosity& av = scenario.artificial_viscosity;
-  const ArtificialStress& as = scenario.artificial_stress;
-  momentum_ = {kernel_.h(), p_wave_speed(scenario.material),
-               av.alpha,    av.beta,
-               av.eta,      as.enabled,
-               as.exponent, kernel_.value(scenario.discretization.particle_spacing)};
+  momentum_ = momentum_parameters(scenario);
   plastic_work_.assign(p_.soil, 0.0);
   damping_work_.assign(p_.soil, 0.0);
   listed_position_.clear();

@@ -1,0 +1,68 @@
+#include "server/bench/phase_probe.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "solver/forces.h"
+
+namespace slopesph::bench {
+
+namespace {
+
+CubicSplineKernel kernel_of(const Scenario& s) {
+  return CubicSplineKernel(s.discretization.particle_spacing *
+                           s.discretization.smoothing_length_ratio);
+}
+
+template <typename Work>
+double median_ms(int repeat, Work&& work) {
+  std::vector<double> ms;
+  for (int r = 0; r < repeat; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
+PhaseTimes probe_phases(const SimulationImpl& sim, int threads, int repeat) {
+  const Particles& p = sim.particles();
+  const NeighbourList& list = sim.neighbours();
+  const CubicSplineKernel kernel = kernel_of(sim.scenario());
+  const MomentumParameters m = momentum_parameters(sim.scenario());
+  const double radius = kernel.support_radius() + 0.2 * kernel.h();  // support + Verlet skin
+  PairCache cache;
+  std::vector<Eigen::Matrix2d> gradients;
+  std::vector<Vec2> internal, viscous;
+  compute_pair_cache(p, list, kernel, cache, threads);
+  PhaseTimes t;
+  t.neighbour_rebuild = median_ms(repeat, [&] {
+    const NeighbourList rebuilt = find_neighbours(p.position, p.real, radius, threads);
+  });
+  t.pair_kernel = median_ms(repeat, [&] { compute_pair_cache(p, list, kernel, cache, threads); });
+  t.velocity_gradient =
+      median_ms(repeat, [&] { compute_velocity_gradients(p, list, cache, gradients, threads); });
+  t.momentum = median_ms(
+      repeat, [&] { compute_stress_accelerations(p, list, cache, m, internal, viscous, threads); });
+  return t;
+}
+
+FastForces fast_forces(const SimulationImpl& sim, int threads) {
+  const Particles& p = sim.particles();
+  const NeighbourList& list = sim.neighbours();
+  PairCache cache;
+  FastForces f;
+  compute_pair_cache(p, list, kernel_of(sim.scenario()), cache, threads);
+  compute_velocity_gradients(p, list, cache, f.velocity_gradient, threads);
+  compute_stress_accelerations(p, list, cache, momentum_parameters(sim.scenario()), f.internal,
+                               f.viscous, threads);
+  f.total.resize(f.internal.size());
+  for (std::size_t i = 0; i < f.total.size(); ++i) f.total[i] = f.internal[i] + f.viscous[i];
+  return f;
+}
+
+}  // namespace slopesph::bench

@@ -1,0 +1,120 @@
+#include "server/bench/reference_forces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <Eigen/LU>
+
+#include "solver/csph.h"
+
+namespace slopesph::bench {
+
+namespace {
+
+// All particles binned in square cells of the kernel support: a plain hash of cell -> members.
+class Bins {
+ public:
+  Bins(const std::vector<Vec2>& points, double cell) : points_(points), cell_(cell) {
+    for (std::size_t j = 0; j < points.size(); ++j) bins_[key(cell_of(points[j]))].push_back(j);
+  }
+  template <typename Visit>
+  void around(const Vec2& x, Visit&& visit) const {
+    const Eigen::Vector2i c = cell_of(x);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto it = bins_.find(key({c.x() + dx, c.y() + dy}));
+        if (it == bins_.end()) continue;
+        for (std::size_t j : it->second) visit(j);
+      }
+  }
+
+ private:
+  Eigen::Vector2i cell_of(const Vec2& x) const {
+    return {static_cast<int>(std::floor(x.x() / cell_)),
+            static_cast<int>(std::floor(x.y() / cell_))};
+  }
+  static long long key(const Eigen::Vector2i& c) {
+    return (static_cast<long long>(c.y()) << 32) ^ static_cast<unsigned>(c.x());
+  }
+  const std::vector<Vec2>& points_;
+  double cell_;
+  std::unordered_map<long long, std::vector<std::size_t>> bins_;
+};
+
+Eigen::Matrix2d in_plane(const Stress& s) {
+  Eigen::Matrix2d m;
+  m << s.xx, s.xy, s.xy, s.yy;
+  return m;
+}
+
+}  // namespace
+
+ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& kernel,
+                                 const MomentumParameters& m) {
+  const double support = kernel.support_radius();
+  const Bins bins(p.position, support);
+  ReferenceForces out;
+  out.velocity_gradient.resize(p.soil);
+  out.internal.resize(p.soil);
+  out.viscous.resize(p.soil);
+  for (std::size_t i = 0; i < p.soil; ++i) {
+    Eigen::Matrix2d moment = Eigen::Matrix2d::Zero(), raw = Eigen::Matrix2d::Zero();
+    Vec2 internal = Vec2::Zero(), viscous = Vec2::Zero();
+    bins.around(p.position[i], [&](std::size_t j) {
+      const Vec2 xij = p.position[i] - p.position[j];
+      const double r = xij.norm();
+      if (j == i || r >= support) return;
+      const double w = kernel.value(r);
+      const Vec2 g = kernel.derivative(r) / r * xij;
+      const double volume = p.mass[j] / p.density[j];
+      moment += volume * (p.position[j] - p.position[i]) * g.transpose();
+      raw += volume * (p.velocity[j] - p.velocity[i]) * g.transpose();
+
+      Eigen::Matrix2d pair = in_plane(p.stress[i]) / (p.density[i] * p.density[i]) +
+                             in_plane(p.stress[j]) / (p.density[j] * p.density[j]);
+      if (m.artificial_stress)
+        pair += std::pow(w / m.kernel_at_spacing, m.artificial_exponent) *
+                (in_plane(p.artificial_stress[i]) + in_plane(p.artificial_stress[j]));
+      internal += p.mass[j] * pair * g;
+
+      const Vec2 vij = p.velocity[i] - p.velocity[j];
+      if (vij.dot(xij) < 0.0) {
+        const double h = m.smoothing_length;
+        const double phi = m.viscosity_eta * h;
+        const double mu = h * vij.dot(xij) / (xij.squaredNorm() + phi * phi);
+        const double rho = 0.5 * (p.density[i] + p.density[j]);
+        const double pi_ij =
+            (-m.viscosity_alpha * m.sound_speed * mu + m.viscosity_beta * mu * mu) / rho;
+        viscous -= p.mass[j] * pi_ij * g;
+      }
+    });
+    const double det = moment.determinant();
+    const bool fallback = !std::isfinite(det) || std::abs(det) < kCsphMinDeterminant;
+    out.velocity_gradient[i] = fallback ? raw : Eigen::Matrix2d(raw * moment.inverse());
+    out.internal[i] = internal;
+    out.viscous[i] = viscous;
+  }
+  return out;
+}
+
+double max_relative_difference(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double difference = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    difference = std::max(difference, (a[i] - b[i]).norm());
+    scale = std::max(scale, b[i].norm());
+  }
+  return scale > 0.0 ? difference / scale : difference;
+}
+
+double max_relative_difference(const std::vector<Eigen::Matrix2d>& a,
+                               const std::vector<Eigen::Matrix2d>& b) {
+  double difference = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    difference = std::max(difference, (a[i] - b[i]).norm());
+    scale = std::max(scale, b[i].norm());
+  }
+  return scale > 0.0 ? difference / scale : difference;
+}
+
+}  // namespace slopesph::bench
