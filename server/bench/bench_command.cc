@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -27,22 +28,34 @@ constexpr double kSeedCoefficient = 1.525e-5;  // s per step per N log10 N (seed
 constexpr double kValidationTolerance = 1e-9;  // double: only summation order may differ
 
 struct Timing {
-  std::vector<double> ms_per_step;  // one per repetition, sorted
+  std::vector<double> ms_per_step;      // wall clock, one per repetition, sorted
+  std::vector<double> cpu_ms_per_step;  // process CPU time (all threads), sorted
   long rebuilds = 0;
 };
+
+// Process CPU time, ms: on a shared machine it tells the work done from the time spent waiting
+// for a core (a loaded machine stretches wall time, mostly at the threads' barriers).
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 Timing time_repetitions(SimulationImpl& sim, bench::ShakingDriver& driver,
                         const bench::BenchOptions& o) {
   Timing t;
   const long rebuilds_before = sim.neighbour_rebuilds();
   for (int r = 0; r < o.repeat; ++r) {
+    const double cpu_start = cpu_ms();
     const auto start = std::chrono::steady_clock::now();
     driver.steps(o.steps);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     t.ms_per_step.push_back(ms / static_cast<double>(o.steps));
+    t.cpu_ms_per_step.push_back((cpu_ms() - cpu_start) / static_cast<double>(o.steps));
   }
   std::sort(t.ms_per_step.begin(), t.ms_per_step.end());
+  std::sort(t.cpu_ms_per_step.begin(), t.cpu_ms_per_step.end());
   t.rebuilds = sim.neighbour_rebuilds() - rebuilds_before;
   return t;
 }
@@ -150,6 +163,8 @@ int bench_command(const Arguments& args) {
       {"ms_per_step_best", best},
       {"ms_per_step_median", median},
       {"ms_per_step_all", timing.ms_per_step},
+      {"cpu_ms_per_step_best", timing.cpu_ms_per_step.front()},
+      {"cpu_ms_per_step_median", timing.cpu_ms_per_step[timing.cpu_ms_per_step.size() / 2]},
       {"phases", phase_split(phases, median, static_cast<double>(timing.rebuilds) / total_steps)},
       {"particle_steps_per_s", n / median_s},
       {"particle_steps_per_s_per_core", n / median_s / o.threads},
