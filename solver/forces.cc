@@ -7,6 +7,8 @@
 
 namespace slopesph {
 
+// Each pair is evaluated once, from its lower index; its partner entry gets the same kernel value
+// and the opposite gradient (grad_j W(x_j - x_i) = -grad_i W(x_i - x_j)), bitwise.
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
   cache.kernel.resize(list.pair_count());
@@ -15,11 +17,17 @@ void compute_pair_cache(const Particles& p, const NeighbourList& list,
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+    for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
       const Vec2 xij = p.position[i] - p.position[list.indices[k]];
       const double r = xij.norm();
-      cache.kernel[k] = kernel.value(r);
-      cache.gradient[k] = kernel.gradient(xij, r);
+      const double w = kernel.value(r);
+      const Vec2 g = kernel.gradient(xij, r);
+      cache.kernel[k] = w;
+      cache.gradient[k] = g;
+      const std::uint32_t partner = list.mirror[k];
+      if (partner == NeighbourList::kNoMirror) continue;
+      cache.kernel[partner] = w;
+      cache.gradient[partner] = -g;
     }
   }
 }

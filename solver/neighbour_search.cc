@@ -60,6 +60,30 @@ class CellGrid {
   std::vector<std::uint32_t> members_;
 };
 
+// Fills `upper` and `mirror` from the ascending per-query lists.
+void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
+  list.upper.resize(query_count);
+  list.mirror.assign(list.indices.size(), NeighbourList::kNoMirror);
+  const auto queries = static_cast<long>(query_count);
+  const std::uint32_t* indices = list.indices.data();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = 0; q < queries; ++q) {
+    const auto i = static_cast<std::uint32_t>(q);
+    const std::uint32_t* begin = indices + list.offsets[i];
+    const std::uint32_t* end = indices + list.offsets[i + 1];
+    list.upper[i] = static_cast<std::uint32_t>(std::upper_bound(begin, end, i) - indices);
+    for (const std::uint32_t* k = begin; k != end && *k < i; ++k) {
+      // Entry (i, j), j < i: its partner (j, i) is in j's ascending list.
+      const std::uint32_t* partner =
+          std::lower_bound(indices + list.offsets[*k], indices + list.offsets[*k + 1], i);
+      const auto here = static_cast<std::uint32_t>(k - indices);
+      const auto there = static_cast<std::uint32_t>(partner - indices);
+      list.mirror[here] = there;
+      list.mirror[there] = here;  // the only writer of this entry: (j, i) has one partner
+    }
+  }
+}
+
 }  // namespace
 
 NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query_count,
@@ -88,6 +112,7 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
     const auto i = static_cast<std::size_t>(q);
     std::copy(found[i].begin(), found[i].end(), list.indices.begin() + list.offsets[i]);
   }
+  link_pairs(list, query_count, threads);
   return list;
 }
 
@@ -102,6 +127,7 @@ NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::
     }
     list.offsets[i + 1] = static_cast<std::uint32_t>(list.indices.size());
   }
+  link_pairs(list, query_count, 1);
   return list;
 }
 

@@ -10,9 +10,16 @@
 namespace slopesph {
 
 // Neighbours of query particle i are indices[offsets[i] .. offsets[i+1]), ascending, self excluded.
+// Each pair of queries appears twice, (i, j) and (j, i); `upper` and `mirror` let pair loops visit
+// it once: entries [offsets[i], upper[i]) have j < i, entries [upper[i], offsets[i+1]) have j > i,
+// and mirror[k] is the entry (j, i) of entry k = (i, j), or kNoMirror when j is not a query.
 struct NeighbourList {
+  static constexpr std::uint32_t kNoMirror = 0xffffffffu;
+
   std::vector<std::uint32_t> offsets;
   std::vector<std::uint32_t> indices;
+  std::vector<std::uint32_t> upper;
+  std::vector<std::uint32_t> mirror;
 
   std::size_t query_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pair_count() const { return indices.size(); }
