@@ -5,7 +5,11 @@
 // For a vector field v: L_i = [sum_j V_j (v_j - v_i) (x) g_ij] M_i^-1, L_ab = dv_a / dx_b.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
+
+#include "solver/forces.h"
 
 namespace slopesph {
 
@@ -19,6 +23,13 @@ struct CsphCorrection {
 };
 
 CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
+
+// L_i = dv/dx at every soil particle; returns the number of CSPH fallbacks. One loop over pairs
+// accumulates M and the raw gradient of both ends (the pair factor (x_j - x_i) (x) g_ij is the
+// same for i and j, weighted by V_j and V_i), with the blocks of forces.h's HalfPairSums, so the
+// result does not depend on the thread count. Fills cache.volume.
+long compute_velocity_gradients(const Particles& p, const NeighbourList& list, PairCache& cache,
+                                std::vector<Eigen::Matrix2d>& gradients, int threads);
 
 // Shepard-normalised interpolation (seed eq. 4): sum V_j f_j W_ij / sum V_j W_ij.
 template <typename Value>

@@ -2,7 +2,9 @@
 //  1. velocity gradient with the CSPH correction (Chen et al. 1999; seed eq. 5);
 //  2. momentum (seed eq. 7) with Monaghan (1989) artificial viscosity (seed eqs. 12-14) and the
 //     artificial stress of Gray, Monaghan & Swift (2001) against tensile instability.
-// Pair terms know nothing about how the neighbours were found.
+// Pair terms know nothing about how the neighbours were found. Every loop gives each thread a
+// fixed range of particles and sums each particle's terms in list order: results do not depend
+// on the thread count, bitwise.
 #pragma once
 
 #include <vector>
@@ -15,19 +17,38 @@
 
 namespace slopesph {
 
-// Kernel value and gradient grad_i W(x_i - x_j) per listed pair, in list order.
+// A symmetric in-plane tensor, for the per-particle factors of the momentum loop.
+struct Symmetric2 {
+  double xx = 0.0, xy = 0.0, yy = 0.0;
+};
+
+// Accumulators of the half-pair momentum loop. Soil particles are cut into blocks of at least
+// the largest index distance of a soil pair, so that a pair (i, j), i < j, reaches at most the
+// next block. What i adds to j goes to `same_*` when j is in i's block and to `next_*` otherwise;
+// each has one writer (the thread of that block) adding in ascending i, and the total
+// (own + same) + next is formed in that fixed order. Threads take whole blocks, so the result is
+// the same, bitwise, for any thread count, without atomics.
+struct HalfPairSums {
+  std::vector<Vec2> same_internal, same_viscous, next_internal, next_viscous;  // m/s^2
+};
+
+// Kernel value per listed entry (both orders), the gradient grad_i W(x_i - x_j) per pair slot
+// (NeighbourList::slot, each pair once, from its lower index), and the
+// per-particle factors the pair loops read (all particles, ghosts included), so that no loop
+// divides per pair.
 struct PairCache {
-  std::vector<double> kernel;  // 1/m^2
-  std::vector<Vec2> gradient;  // 1/m^3
+  std::vector<double> kernel;                 // 1/m^2
+  std::vector<Vec2> gradient;                 // 1/m^3
+  std::vector<double> volume;                 // m_j / rho_j, m^2 per m
+  std::vector<Symmetric2> scaled_stress;      // sigma_j / rho_j^2, Pa m^6/kg^2
+  std::vector<Symmetric2> scaled_artificial;  // R_j (already / rho_j^2)
+  std::size_t block = 1;  // soil particles per block of the half-pair loops (pair_index_span)
+  HalfPairSums half_pair_sums;
+  std::vector<Eigen::Matrix2d> same_moment, same_raw, next_moment, next_raw;  // csph.h
 };
 
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads);
-
-// L_i = dv/dx at every soil particle; returns the number of CSPH fallbacks.
-long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
-                                const PairCache& cache, std::vector<Eigen::Matrix2d>& gradients,
-                                int threads);
 
 struct MomentumParameters {
   double smoothing_length;     // h, m
@@ -47,9 +68,8 @@ MomentumParameters momentum_parameters(const Scenario& scenario);
 Stress artificial_stress(const Stress& stress, double density, double coefficient);
 
 // Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations.
-void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
-                                  const PairCache& cache, const MomentumParameters& parameters,
-                                  std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
-                                  int threads);
+void compute_stress_accelerations(const Particles& p, const NeighbourList& list, PairCache& cache,
+                                  const MomentumParameters& parameters, std::vector<Vec2>& internal,
+                                  std::vector<Vec2>& viscous, int threads);
 
 }  // namespace slopesph

@@ -82,6 +82,9 @@ void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
       list.mirror[there] = here;  // the only writer of this entry: (j, i) has one partner
     }
   }
+  list.half_begin.assign(query_count + 1, 0);
+  for (std::size_t i = 0; i < query_count; ++i)
+    list.half_begin[i + 1] = list.half_begin[i] + (list.offsets[i + 1] - list.upper[i]);
 }
 
 }  // namespace
@@ -114,6 +117,19 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
   }
   link_pairs(list, query_count, threads);
   return list;
+}
+
+std::size_t pair_index_span(const NeighbourList& list, std::size_t receivers) {
+  std::size_t span = 1;
+  for (std::size_t i = 0; i < std::min(receivers, list.query_count()); ++i) {
+    for (std::uint32_t k = list.offsets[i + 1]; k > list.upper[i]; --k) {
+      const std::uint32_t j = list.indices[k - 1];
+      if (j >= receivers) continue;
+      span = std::max<std::size_t>(span, j - i);
+      break;  // ascending: the first receiver from the end is the farthest
+    }
+  }
+  return span;
 }
 
 NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::size_t query_count,

@@ -2,6 +2,7 @@
 // them) that builds a compressed neighbour list in O(N). Knows nothing about physics.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,14 @@ struct NeighbourList {
   std::vector<std::uint32_t> indices;
   std::vector<std::uint32_t> upper;
   std::vector<std::uint32_t> mirror;
+  // Pair slot of entry k >= upper[i]: half_begin[i] + (k - upper[i]); one slot per pair visited
+  // from its lower index (and per query-ghost pair). half_begin has query_count + 1 elements.
+  std::vector<std::uint32_t> half_begin;
+
+  std::size_t half_pair_count() const { return half_begin.empty() ? 0 : half_begin.back(); }
+  std::uint32_t slot(std::size_t i, std::uint32_t k) const {
+    return half_begin[i] + (k - upper[i]);
+  }
 
   std::size_t query_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pair_count() const { return indices.size(); }
@@ -29,6 +38,22 @@ struct NeighbourList {
 // among all points. `threads` OpenMP threads; the result does not depend on it.
 NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query_count,
                               double radius, int threads);
+
+// Largest j - i over listed pairs i < j with both i and j below `receivers`, at least 1. Pair
+// loops that add to both ends cut [0, receivers) into blocks of at least this size, so that a
+// pair reaches at most the next block (forces.h, csph.h).
+std::size_t pair_index_span(const NeighbourList& list, std::size_t receivers);
+
+// Zeroes what block [first, end) of such a loop accumulates into, just before it runs: its own
+// `same` range, the `next` range of the following block, and `next` of block 0 (no block feeds it).
+template <typename Value, typename Zero>
+void clear_block(std::vector<Value>& same, std::vector<Value>& next, std::size_t first,
+                 std::size_t end, std::size_t block, std::size_t receivers, const Zero& zero) {
+  std::fill(same.begin() + static_cast<long>(first), same.begin() + static_cast<long>(end), zero);
+  const std::size_t next_end = std::min(end + block, receivers);
+  std::fill(next.begin() + static_cast<long>(first == 0 ? 0 : end),
+            next.begin() + static_cast<long>(next_end), zero);
+}
 
 // O(N^2) reference for tests.
 NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::size_t query_count,

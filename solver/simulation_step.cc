@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "solver/csph.h"
 #include "solver/damping.h"
 #include "solver/geometry.h"
 #include "solver/kinematics.h"

@@ -102,11 +102,13 @@ json validate(const SimulationImpl& sim, int threads) {
           {"pass", worst <= kValidationTolerance}};  // NaN fails
 }
 
+// Shares of the CPU time of a step (the probe times CPU, not wall, see phase_probe.h).
 json phase_split(const bench::PhaseTimes& t, double step_ms, double rebuilds_per_step) {
   const double rebuild = t.neighbour_rebuild * rebuilds_per_step;
   const double other = step_ms - rebuild - t.pair_kernel - t.velocity_gradient - t.momentum;
   auto share = [&](double ms) { return std::round(1000.0 * ms / step_ms) / 10.0; };
-  return {{"neighbour_rebuild_ms_per_call", t.neighbour_rebuild},
+  return {{"clock", "process CPU time"},
+          {"neighbour_rebuild_ms_per_call", t.neighbour_rebuild},
           {"pair_kernel_ms", t.pair_kernel},
           {"velocity_gradient_ms", t.velocity_gradient},
           {"momentum_ms", t.momentum},
@@ -165,7 +167,8 @@ int bench_command(const Arguments& args) {
       {"ms_per_step_all", timing.ms_per_step},
       {"cpu_ms_per_step_best", timing.cpu_ms_per_step.front()},
       {"cpu_ms_per_step_median", timing.cpu_ms_per_step[timing.cpu_ms_per_step.size() / 2]},
-      {"phases", phase_split(phases, median, static_cast<double>(timing.rebuilds) / total_steps)},
+      {"phases", phase_split(phases, timing.cpu_ms_per_step[timing.cpu_ms_per_step.size() / 2],
+                             static_cast<double>(timing.rebuilds) / total_steps)},
       {"particle_steps_per_s", n / median_s},
       {"particle_steps_per_s_per_core", n / median_s / o.threads},
       {"us_per_particle_step", 1e3 * median / n},

@@ -1,8 +1,9 @@
 #include "server/bench/phase_probe.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 
+#include "solver/csph.h"
 #include "solver/forces.h"
 
 namespace slopesph::bench {
@@ -14,14 +15,20 @@ CubicSplineKernel kernel_of(const Scenario& s) {
                            s.discretization.smoothing_length_ratio);
 }
 
+// Process CPU time, ms (all threads): the shared machine stretches wall time unpredictably.
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 template <typename Work>
 double median_ms(int repeat, Work&& work) {
   std::vector<double> ms;
   for (int r = 0; r < repeat; ++r) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = cpu_ms();
     work();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
+    ms.push_back(cpu_ms() - start);
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];

@@ -11,7 +11,7 @@
 
 namespace slopesph::bench {
 
-struct PhaseTimes {  // ms per call, median over the repetitions
+struct PhaseTimes {  // CPU ms (all threads) per call, median over the repetitions
   double neighbour_rebuild = 0.0;
   double pair_kernel = 0.0;
   double velocity_gradient = 0.0;
