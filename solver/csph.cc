@@ -18,7 +18,7 @@ namespace {
 
 // Adds pair terms of soil particles in blocks (see HalfPairSums in forces.h); called inside a
 // parallel region.
-void gradient_half_pairs(const Particles& p, const NeighbourList& list, PairCache& c,
+void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c,
                          std::size_t block) {
   const std::size_t soil = p.soil;
   const auto blocks = static_cast<long>((soil + block - 1) / block);
@@ -35,7 +35,7 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, PairCach
       const double vol_i = c.volume[i];
       for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
         const std::uint32_t j = list.indices[k];
-        const Vec2& g = c.gradient[list.slot(i, k)];
+        const Vec2& g = c.gradient[k];
         // (x_j - x_i) (x) g_ij and (v_j - v_i) (x) g_ij; for j: (x_i - x_j) (x) g_ji, the same.
         const Eigen::Matrix2d dx = (p.position[j] - xi) * g.transpose();
         const Eigen::Matrix2d dv = (p.velocity[j] - vi) * g.transpose();
@@ -54,7 +54,7 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, PairCach
 
 }  // namespace
 
-long compute_velocity_gradients(const Particles& p, const NeighbourList& list, PairCache& c,
+long compute_velocity_gradients(const Particles& p, const NeighbourList& list, const PairCache& c,
                                 std::vector<Eigen::Matrix2d>& gradients, int threads) {
   gradients.resize(p.soil);
   c.volume.resize(p.size());

@@ -28,8 +28,9 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 // accumulates M and the raw gradient of both ends (the pair factor (x_j - x_i) (x) g_ij is the
 // same for i and j, weighted by V_j and V_i), with the blocks of forces.h's HalfPairSums, so the
 // result does not depend on the thread count. Fills cache.volume.
-long compute_velocity_gradients(const Particles& p, const NeighbourList& list, PairCache& cache,
-                                std::vector<Eigen::Matrix2d>& gradients, int threads);
+long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
+                                const PairCache& cache, std::vector<Eigen::Matrix2d>& gradients,
+                                int threads);
 
 // Shepard-normalised interpolation (seed eq. 4): sum V_j f_j W_ij / sum V_j W_ij.
 template <typename Value>

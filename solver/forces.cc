@@ -36,12 +36,12 @@ struct SplinePair {
 
 }  // namespace
 
-// Each pair is evaluated once, from its lower index. The gradient goes to the pair's slot (pair
-// loops visit each pair once); the kernel value also to the partner entry, for the base stress.
+// Each pair is evaluated once, from its lower index; its partner entry gets the same kernel value
+// and the opposite gradient (grad_j W(x_j - x_i) = -grad_i W(x_i - x_j)), bitwise.
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
   cache.kernel.resize(list.pair_count());
-  cache.gradient.resize(list.half_pair_count());
+  cache.gradient.resize(list.pair_count());
   cache.block = pair_index_span(list, p.soil);
   const SplinePair spline(kernel);
   const auto queries = static_cast<long>(list.query_count());
@@ -53,10 +53,13 @@ void compute_pair_cache(const Particles& p, const NeighbourList& list,
       const Vec2 xij = xi - p.position[list.indices[k]];
       double w = 0.0, factor = 0.0;
       spline.evaluate(xij.norm(), w, factor);
+      const Vec2 g = factor * xij;
       cache.kernel[k] = w;
-      cache.gradient[list.slot(i, k)] = factor * xij;
+      cache.gradient[k] = g;
       const std::uint32_t partner = list.mirror[k];
-      if (partner != NeighbourList::kNoMirror) cache.kernel[partner] = w;
+      if (partner == NeighbourList::kNoMirror) continue;
+      cache.kernel[partner] = w;
+      cache.gradient[partner] = -g;
     }
   }
 }
@@ -91,7 +94,7 @@ Symmetric2 scaled(const Stress& s, double factor) {
 }
 
 // Called inside a parallel region, after the arrays were sized.
-void scale_stresses(const Particles& p, PairCache& cache) {
+void scale_stresses(const Particles& p, const PairCache& cache) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
@@ -152,7 +155,7 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
           const double f = artificial_stress_factor<kFourth>(cache.kernel[k], m);
           xx += f * (ri.xx + rj.xx), xy += f * (ri.xy + rj.xy), yy += f * (ri.yy + rj.yy);
         }
-        const Vec2& g = cache.gradient[list.slot(i, k)];
+        const Vec2& g = cache.gradient[k];
         const Vec2 t(xx * g.x() + xy * g.y(), xy * g.x() + yy * g.y());  // P_ij grad_i W
         const double pi =
             viscosity_term(xi - p.position[j], vi - p.velocity[j], rho_i + p.density[j], v);
@@ -175,9 +178,10 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 }  // namespace
 
-void compute_stress_accelerations(const Particles& p, const NeighbourList& list, PairCache& cache,
-                                  const MomentumParameters& m, std::vector<Vec2>& internal,
-                                  std::vector<Vec2>& viscous, int threads) {
+void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
+                                  const PairCache& cache, const MomentumParameters& m,
+                                  std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
+                                  int threads) {
   internal.resize(p.soil);
   viscous.resize(p.soil);
   cache.scaled_stress.resize(p.size());

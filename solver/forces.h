@@ -32,19 +32,19 @@ struct HalfPairSums {
   std::vector<Vec2> same_internal, same_viscous, next_internal, next_viscous;  // m/s^2
 };
 
-// Kernel value per listed entry (both orders), the gradient grad_i W(x_i - x_j) per pair slot
-// (NeighbourList::slot, each pair once, from its lower index), and the
-// per-particle factors the pair loops read (all particles, ghosts included), so that no loop
-// divides per pair.
+// Kernel value and gradient grad_i W(x_i - x_j) per listed pair, in list order (both orders of a
+// pair, evaluated once). The mutable members are scratch
+// the pair loops refill on every call and keep only to reuse their memory: per-particle factors
+// (all particles, ghosts included) so that no loop divides per pair, and the block sums.
 struct PairCache {
-  std::vector<double> kernel;                 // 1/m^2
-  std::vector<Vec2> gradient;                 // 1/m^3
-  std::vector<double> volume;                 // m_j / rho_j, m^2 per m
-  std::vector<Symmetric2> scaled_stress;      // sigma_j / rho_j^2, Pa m^6/kg^2
-  std::vector<Symmetric2> scaled_artificial;  // R_j (already / rho_j^2)
+  std::vector<double> kernel;                         // 1/m^2
+  std::vector<Vec2> gradient;                         // 1/m^3
+  mutable std::vector<double> volume;                 // m_j / rho_j, m^2 per m
+  mutable std::vector<Symmetric2> scaled_stress;      // sigma_j / rho_j^2, Pa m^6/kg^2
+  mutable std::vector<Symmetric2> scaled_artificial;  // R_j (already / rho_j^2)
   std::size_t block = 1;  // soil particles per block of the half-pair loops (pair_index_span)
-  HalfPairSums half_pair_sums;
-  std::vector<Eigen::Matrix2d> same_moment, same_raw, next_moment, next_raw;  // csph.h
+  mutable HalfPairSums half_pair_sums;
+  mutable std::vector<Eigen::Matrix2d> same_moment, same_raw, next_moment, next_raw;  // csph.h
 };
 
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
@@ -68,8 +68,9 @@ MomentumParameters momentum_parameters(const Scenario& scenario);
 Stress artificial_stress(const Stress& stress, double density, double coefficient);
 
 // Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations.
-void compute_stress_accelerations(const Particles& p, const NeighbourList& list, PairCache& cache,
-                                  const MomentumParameters& parameters, std::vector<Vec2>& internal,
-                                  std::vector<Vec2>& viscous, int threads);
+void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
+                                  const PairCache& cache, const MomentumParameters& parameters,
+                                  std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
+                                  int threads);
 
 }  // namespace slopesph

@@ -82,9 +82,6 @@ void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
       list.mirror[there] = here;  // the only writer of this entry: (j, i) has one partner
     }
   }
-  list.half_begin.assign(query_count + 1, 0);
-  for (std::size_t i = 0; i < query_count; ++i)
-    list.half_begin[i + 1] = list.half_begin[i] + (list.offsets[i + 1] - list.upper[i]);
 }
 
 }  // namespace

@@ -21,14 +21,6 @@ struct NeighbourList {
   std::vector<std::uint32_t> indices;
   std::vector<std::uint32_t> upper;
   std::vector<std::uint32_t> mirror;
-  // Pair slot of entry k >= upper[i]: half_begin[i] + (k - upper[i]); one slot per pair visited
-  // from its lower index (and per query-ghost pair). half_begin has query_count + 1 elements.
-  std::vector<std::uint32_t> half_begin;
-
-  std::size_t half_pair_count() const { return half_begin.empty() ? 0 : half_begin.back(); }
-  std::uint32_t slot(std::size_t i, std::uint32_t k) const {
-    return half_begin[i] + (k - upper[i]);
-  }
 
   std::size_t query_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pair_count() const { return indices.size(); }
