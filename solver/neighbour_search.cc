@@ -86,6 +86,8 @@ void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
 
 }  // namespace
 
+// Two passes over the cells (count, then fill in place) instead of one growing vector per
+// query: no per-query allocation, and the peak memory is the list itself.
 NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query_count,
                               double radius, int threads) {
   NeighbourList list;
@@ -94,23 +96,27 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
   const CellGrid grid(points, radius);
   const double r2 = radius * radius;
   const auto queries = static_cast<long>(query_count);
-  std::vector<std::vector<std::uint32_t>> found(query_count);
+  auto visit_neighbours = [&](std::size_t i, auto&& take) {
+    grid.for_each_candidate(points[i], [&](std::uint32_t j) {
+      if (j != i && (points[j] - points[i]).squaredNorm() < r2) take(j);
+    });
+  };
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    std::vector<std::uint32_t>& mine = found[i];
-    grid.for_each_candidate(points[i], [&](std::uint32_t j) {
-      if (j != i && (points[j] - points[i]).squaredNorm() < r2) mine.push_back(j);
-    });
-    std::sort(mine.begin(), mine.end());
+    std::uint32_t count = 0;
+    visit_neighbours(i, [&](std::uint32_t) { ++count; });
+    list.offsets[i + 1] = count;
   }
-  for (std::size_t i = 0; i < query_count; ++i)
-    list.offsets[i + 1] = list.offsets[i] + static_cast<std::uint32_t>(found[i].size());
+  for (std::size_t i = 0; i < query_count; ++i) list.offsets[i + 1] += list.offsets[i];
   list.indices.resize(list.offsets.back());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    std::copy(found[i].begin(), found[i].end(), list.indices.begin() + list.offsets[i]);
+    std::uint32_t* out = list.indices.data() + list.offsets[i];
+    std::uint32_t* begin = out;
+    visit_neighbours(i, [&](std::uint32_t j) { *out++ = j; });
+    std::sort(begin, out);
   }
   link_pairs(list, query_count, threads);
   return list;
