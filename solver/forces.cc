@@ -76,7 +76,9 @@ MomentumParameters momentum_parameters(const Scenario& s) {
 Stress artificial_stress(const Stress& s, double density, double coefficient) {
   const double centre = 0.5 * (s.xx + s.yy);
   const double half_diff = 0.5 * (s.xx - s.yy);
-  const double radius = std::hypot(half_diff, s.xy);
+  const double radius =
+      std::sqrt(half_diff * half_diff +
+                s.xy * s.xy);  // stresses never overflow a square; hypot is a libm call
   const double major = centre + radius, minor = centre - radius;
   const double scale = -coefficient / (density * density);
   const double r_major = major > 0.0 ? scale * major : 0.0;

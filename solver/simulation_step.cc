@@ -176,12 +176,18 @@ void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
 
 double SimulationImpl::max_soil_speed() const {
   double fastest = 0.0;
-  for (std::size_t i = 0; i < p_.soil; ++i) {
-    const double speed = p_.velocity[i].norm();
-    if (std::isnan(speed)) return speed;
+  bool nan = false;
+  const auto soil = static_cast<long>(p_.soil);
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max        \
+                                                                          : fastest) \
+    reduction(||                                                                     \
+              : nan)
+  for (long q = 0; q < soil; ++q) {
+    const double speed = p_.velocity[static_cast<std::size_t>(q)].norm();
+    nan = nan || std::isnan(speed);
     fastest = std::max(fastest, speed);
   }
-  return fastest;
+  return nan ? std::numeric_limits<double>::quiet_NaN() : fastest;
 }
 
 void SimulationImpl::step(double dt, const Forcing& forcing) {
