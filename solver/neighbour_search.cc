@@ -60,8 +60,34 @@ class CellGrid {
   std::vector<std::uint32_t> members_;
 };
 
+// Fills `upper` and `mirror` from the ascending per-query lists.
+void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
+  list.upper.resize(query_count);
+  list.mirror.assign(list.indices.size(), NeighbourList::kNoMirror);
+  const auto queries = static_cast<long>(query_count);
+  const std::uint32_t* indices = list.indices.data();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = 0; q < queries; ++q) {
+    const auto i = static_cast<std::uint32_t>(q);
+    const std::uint32_t* begin = indices + list.offsets[i];
+    const std::uint32_t* end = indices + list.offsets[i + 1];
+    list.upper[i] = static_cast<std::uint32_t>(std::upper_bound(begin, end, i) - indices);
+    for (const std::uint32_t* k = begin; k != end && *k < i; ++k) {
+      // Entry (i, j), j < i: its partner (j, i) is in j's ascending list.
+      const std::uint32_t* partner =
+          std::lower_bound(indices + list.offsets[*k], indices + list.offsets[*k + 1], i);
+      const auto here = static_cast<std::uint32_t>(k - indices);
+      const auto there = static_cast<std::uint32_t>(partner - indices);
+      list.mirror[here] = there;
+      list.mirror[there] = here;  // the only writer of this entry: (j, i) has one partner
+    }
+  }
+}
+
 }  // namespace
 
+// Two passes over the cells (count, then fill in place) instead of one growing vector per
+// query: no per-query allocation, and the peak memory is the list itself.
 NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query_count,
                               double radius, int threads) {
   NeighbourList list;
@@ -70,25 +96,43 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
   const CellGrid grid(points, radius);
   const double r2 = radius * radius;
   const auto queries = static_cast<long>(query_count);
-  std::vector<std::vector<std::uint32_t>> found(query_count);
+  auto visit_neighbours = [&](std::size_t i, auto&& take) {
+    grid.for_each_candidate(points[i], [&](std::uint32_t j) {
+      if (j != i && (points[j] - points[i]).squaredNorm() < r2) take(j);
+    });
+  };
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    std::vector<std::uint32_t>& mine = found[i];
-    grid.for_each_candidate(points[i], [&](std::uint32_t j) {
-      if (j != i && (points[j] - points[i]).squaredNorm() < r2) mine.push_back(j);
-    });
-    std::sort(mine.begin(), mine.end());
+    std::uint32_t count = 0;
+    visit_neighbours(i, [&](std::uint32_t) { ++count; });
+    list.offsets[i + 1] = count;
   }
-  for (std::size_t i = 0; i < query_count; ++i)
-    list.offsets[i + 1] = list.offsets[i] + static_cast<std::uint32_t>(found[i].size());
+  for (std::size_t i = 0; i < query_count; ++i) list.offsets[i + 1] += list.offsets[i];
   list.indices.resize(list.offsets.back());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    std::copy(found[i].begin(), found[i].end(), list.indices.begin() + list.offsets[i]);
+    std::uint32_t* out = list.indices.data() + list.offsets[i];
+    std::uint32_t* begin = out;
+    visit_neighbours(i, [&](std::uint32_t j) { *out++ = j; });
+    std::sort(begin, out);
   }
+  link_pairs(list, query_count, threads);
   return list;
+}
+
+std::size_t pair_index_span(const NeighbourList& list, std::size_t receivers) {
+  std::size_t span = 1;
+  for (std::size_t i = 0; i < std::min(receivers, list.query_count()); ++i) {
+    for (std::uint32_t k = list.offsets[i + 1]; k > list.upper[i]; --k) {
+      const std::uint32_t j = list.indices[k - 1];
+      if (j >= receivers) continue;
+      span = std::max<std::size_t>(span, j - i);
+      break;  // ascending: the first receiver from the end is the farthest
+    }
+  }
+  return span;
 }
 
 NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::size_t query_count,
@@ -102,6 +146,7 @@ NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::
     }
     list.offsets[i + 1] = static_cast<std::uint32_t>(list.indices.size());
   }
+  link_pairs(list, query_count, 1);
   return list;
 }
 

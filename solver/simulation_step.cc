@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "solver/csph.h"
 #include "solver/damping.h"
 #include "solver/geometry.h"
 #include "solver/kinematics.h"
@@ -38,12 +39,7 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       walls_(side_walls(scenario)),
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)) {
-  const ArtificialViscosity& av = scenario.artificial_viscosity;
-  const ArtificialStress& as = scenario.artificial_stress;
-  momentum_ = {kernel_.h(), p_wave_speed(scenario.material),
-               av.alpha,    av.beta,
-               av.eta,      as.enabled,
-               as.exponent, kernel_.value(scenario.discretization.particle_spacing)};
+  momentum_ = momentum_parameters(scenario);
   plastic_work_.assign(p_.soil, 0.0);
   damping_work_.assign(p_.soil, 0.0);
   listed_position_.clear();
@@ -180,12 +176,18 @@ void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
 
 double SimulationImpl::max_soil_speed() const {
   double fastest = 0.0;
-  for (std::size_t i = 0; i < p_.soil; ++i) {
-    const double speed = p_.velocity[i].norm();
-    if (std::isnan(speed)) return speed;
+  bool nan = false;
+  const auto soil = static_cast<long>(p_.soil);
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max        \
+                                                                          : fastest) \
+    reduction(||                                                                     \
+              : nan)
+  for (long q = 0; q < soil; ++q) {
+    const double speed = p_.velocity[static_cast<std::size_t>(q)].norm();
+    nan = nan || std::isnan(speed);
     fastest = std::max(fastest, speed);
   }
-  return fastest;
+  return nan ? std::numeric_limits<double>::quiet_NaN() : fastest;
 }
 
 void SimulationImpl::step(double dt, const Forcing& forcing) {
