@@ -1,3 +1,52 @@
-add_library(slopesph_service serve_command.cc)
+# The job service (`slopesph serve`), in three layers so that each can be tested alone:
+find_package(Threads REQUIRED)
+#   slopesph_service_store  SQLite job store, job model, workers, auth, byte ranges (no HTTP routes)
+#   slopesph_service_http   routes, problem documents, the HTTP server (the scenario contract injected)
+#   slopesph_service        the serve command, binding the real contract (api/) and runner (results/)
+add_library(slopesph_service_store
+  auth.cc
+  byte_range.cc
+  job.cc
+  job_store.cc
+  sqlite_db.cc
+  worker_pool.cc
+)
+target_include_directories(slopesph_service_store PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_service_store
+  PUBLIC slopesph_solver nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
+  PRIVATE slopesph_warnings)
+
+# The OpenAPI document is kept as JSON and embedded at build time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json OPENAPI_TEXT)
+configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS openapi.json)
+
+add_library(slopesph_service_http
+  http_routes.cc
+  http_server.cc
+  problem.cc
+  routes_describe.cc
+  routes_health.cc
+  routes_jobs.cc
+  routes_results.cc
+  status_document.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
+)
+target_include_directories(slopesph_service_http PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_service_http
+  PUBLIC slopesph_service_store slopesph_api PkgConfig::HTTPLIB
+  PRIVATE slopesph_warnings)
+target_compile_definitions(slopesph_service_http PRIVATE SLOPESPH_VERSION="${PROJECT_VERSION}")
+
+# The real scenario contract and job runner exist once api/ and results/ are implemented; until
+# then `slopesph serve` says it cannot run jobs yet instead of failing to link.
+if(EXISTS ${PROJECT_SOURCE_DIR}/api/scenario_json.cc AND EXISTS ${PROJECT_SOURCE_DIR}/server/results/run_job.cc)
+  set(SLOPESPH_CONTRACT_SOURCES job_runner.cc solver_contract.cc)
+else()
+  set(SLOPESPH_CONTRACT_SOURCES solver_contract_pending.cc)
+endif()
+add_library(slopesph_service serve_command.cc serve_options.cc ${SLOPESPH_CONTRACT_SOURCES})
 target_include_directories(slopesph_service PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(slopesph_service PUBLIC slopesph_api PRIVATE slopesph_warnings)
+target_link_libraries(slopesph_service
+  PUBLIC slopesph_service_http slopesph_api slopesph_results
+  PRIVATE slopesph_warnings)

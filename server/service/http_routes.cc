@@ -1,0 +1,56 @@
+#include "server/service/http_routes.h"
+
+#include "server/service/service_context.h"
+
+#include <httplib.h>
+
+namespace slopesph::service {
+
+std::string path_regex(const std::string& path_template) {
+  std::string pattern;
+  for (std::size_t i = 0; i < path_template.size(); ++i) {
+    const char c = path_template[i];
+    if (c == '{') {
+      i = path_template.find('}', i);
+      pattern += "([^/]+)";
+    } else if (c == '.') {
+      pattern += "\\.";
+    } else {
+      pattern += c;
+    }
+  }
+  return pattern;
+}
+
+std::vector<Route> all_routes(ServiceContext& context) {
+  std::vector<Route> routes;
+  for (auto part : {description_routes, job_routes, result_routes, health_routes}) {
+    for (Route& route : part(context)) routes.push_back(std::move(route));
+  }
+  return routes;
+}
+
+void send_json(httplib::Response& response, int status, const nlohmann::json& document,
+               const std::string& content_type) {
+  response.status = status;
+  response.set_content(document.dump(2) + "\n", content_type);
+}
+
+std::optional<std::string> request_owner(const ServiceContext& context,
+                                         const httplib::Request& request) {
+  if (!context.tokens.enabled()) return std::nullopt;
+  // The pre-routing handler has already refused requests without a valid token.
+  return context.tokens.owner_of(request.get_header_value("Authorization")).value_or("");
+}
+
+void RequestCounter::count(int status) {
+  std::lock_guard lock(mutex_);
+  ++by_status_[status];
+}
+
+std::map<int, long long> RequestCounter::snapshot() const {
+  std::lock_guard lock(mutex_);
+  return by_status_;
+}
+
+}  // namespace slopesph::service

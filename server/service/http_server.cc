@@ -1,0 +1,207 @@
+#include "server/service/http_server.h"
+
+#include "server/service/problem.h"
+#include "server/service/service_context.h"
+
+#include <httplib.h>
+
+#include <cstdio>
+#include <exception>
+
+namespace slopesph::service {
+namespace {
+
+// The library's thread pool with a count of open connections, so that the pre-routing handler
+// can tell when connections are waiting for a thread (the library's queue is unbounded).
+class CountingThreadPool : public httplib::TaskQueue {
+ public:
+  CountingThreadPool(std::size_t threads, std::shared_ptr<std::atomic<int>> open)
+      : pool_(threads), open_(std::move(open)) {}
+  void enqueue(std::function<void()> task) override {
+    ++*open_;
+    pool_.enqueue([task = std::move(task), open = open_] {
+      task();
+      --*open;
+    });
+  }
+  void shutdown() override { pool_.shutdown(); }
+
+ private:
+  httplib::ThreadPool pool_;
+  std::shared_ptr<std::atomic<int>> open_;
+};
+
+bool is_health_path(const std::string& path) {
+  return path == "/livez" || path == "/readyz" || path == "/metrics";
+}
+
+// The body was not (fully) read: the connection cannot carry another request.
+void close_after(httplib::Response& response) { response.set_header("Connection", "close"); }
+
+}  // namespace
+
+struct HttpServer::Counters {
+  std::shared_ptr<std::atomic<int>> open_connections = std::make_shared<std::atomic<int>>(0);
+};
+
+HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
+    : context_(context),
+      options_(options),
+      counters_(std::make_shared<Counters>()),
+      server_(std::make_unique<httplib::Server>()) {
+  const auto threads = static_cast<std::size_t>(options_.threads);
+  auto open = counters_->open_connections;
+  server_->new_task_queue = [threads, open] { return new CountingThreadPool(threads, open); };
+  server_->set_read_timeout(options_.read_timeout_s, 0);
+  server_->set_write_timeout(options_.read_timeout_s, 0);
+  server_->set_keep_alive_timeout(options_.keep_alive_timeout_s);
+  server_->set_keep_alive_max_count(static_cast<std::size_t>(options_.keep_alive_max_requests));
+  server_->set_payload_max_length(context_.config.max_request_bytes);
+  for (Route& route : all_routes(context_)) {
+    std::regex pattern(path_regex(route.path));
+    routes_.push_back({std::move(route), std::move(pattern)});
+  }
+  install_guards();
+  install_routes();
+}
+
+HttpServer::~HttpServer() = default;
+
+int HttpServer::bind(const std::string& host, int port) {
+  if (port == 0) return server_->bind_to_any_port(host);
+  return server_->bind_to_port(host, port) ? port : -1;
+}
+
+bool HttpServer::serve() { return server_->listen_after_bind(); }
+void HttpServer::stop() { server_->stop(); }
+bool HttpServer::is_running() const { return server_->is_running(); }
+
+const HttpServer::CompiledRoute* HttpServer::match(const std::string& method,
+                                                   const std::string& path,
+                                                   std::string& allowed) const {
+  const std::string wanted = method == "HEAD" ? "GET" : method;
+  const CompiledRoute* found = nullptr;
+  for (const CompiledRoute& compiled : routes_) {
+    if (!std::regex_match(path, compiled.pattern)) continue;
+    allowed += allowed.empty() ? "" : ", ";
+    allowed += compiled.route.method == "GET" ? "GET, HEAD" : compiled.route.method;
+    if (compiled.route.method == wanted) found = &compiled;
+  }
+  return found;
+}
+
+void HttpServer::install_guards() {
+  server_->set_pre_routing_handler(
+      [this](const httplib::Request& request, httplib::Response& response) {
+        using Result = httplib::Server::HandlerResponse;
+        const auto refuse = [&](const Problem& problem) {
+          if (request.method == "POST") close_after(response);
+          send_problem(response, problem, request.path);
+          return Result::Handled;
+        };
+        if (*counters_->open_connections > options_.threads && !is_health_path(request.path)) {
+          response.set_header("Retry-After", "1");
+          close_after(response);
+          return refuse({503, problem_type("busy"), "Server busy",
+                         "every connection thread is taken; retry in a moment"});
+        }
+        std::string allowed;
+        const CompiledRoute* route = match(request.method, request.path, allowed);
+        if (allowed.empty()) return refuse(problem_for_status(404));
+        if (route == nullptr) {
+          response.set_header("Allow", allowed);
+          return refuse({405, problem_type("method-not-allowed"), "Method not allowed",
+                         request.method + " is not allowed here; allowed: " + allowed});
+        }
+        if (route->route.needs_token && context_.tokens.enabled() &&
+            !context_.tokens.owner_of(request.get_header_value("Authorization"))) {
+          response.set_header("WWW-Authenticate", "Bearer realm=\"slopesph\"");
+          return refuse({401, problem_type("unauthorized"), "Unauthorized",
+                         "this resource needs an 'Authorization: Bearer TOKEN' header with a valid "
+                         "token"});
+        }
+        const std::string length = request.get_header_value("Content-Length");
+        if (!length.empty() &&
+            std::strtoull(length.c_str(), nullptr, 10) > context_.config.max_request_bytes) {
+          return refuse(problem_for_status(413));
+        }
+        return Result::Unhandled;
+      });
+
+  // Bodies for statuses the library sets itself (400 on a malformed request, 413, 416, ...).
+  server_->set_error_handler(httplib::Server::HandlerWithResponse(
+      [](const httplib::Request& request, httplib::Response& response) {
+        if (!response.body.empty() || response.content_length_ > 0) {
+          return httplib::Server::HandlerResponse::Unhandled;
+        }
+        send_problem(response, problem_for_status(response.status), request.path);
+        return httplib::Server::HandlerResponse::Handled;
+      }));
+
+  // Never the exception's text to the client (the library would put it in a header).
+  server_->set_exception_handler(
+      [](const httplib::Request& request, httplib::Response& response, std::exception_ptr error) {
+        std::string what = "unknown exception";
+        try {
+          std::rethrow_exception(error);
+        } catch (const std::exception& caught) {
+          what = caught.what();
+        } catch (...) {
+        }
+        std::fprintf(stderr, "slopesph serve: %s %s: internal error: %s\n", request.method.c_str(),
+                     request.path.c_str(), what.c_str());
+        send_problem(response, problem_for_status(500), request.path);
+      });
+
+  server_->set_logger([this](const httplib::Request&, const httplib::Response& response) {
+    context_.requests.count(response.status);
+  });
+}
+
+void HttpServer::install_routes() {
+  const std::size_t limit = context_.config.max_request_bytes;
+  for (const CompiledRoute& compiled : routes_) {
+    const Route& route = compiled.route;
+    const std::string pattern = path_regex(route.path);
+    const RouteHandler handler = route.handler;
+    if (route.method == "GET") {
+      server_->Get(pattern,
+                   [handler](const httplib::Request& request, httplib::Response& response) {
+                     handler(request, response, "");
+                   });
+    } else if (route.method == "DELETE") {
+      server_->Delete(pattern,
+                      [handler](const httplib::Request& request, httplib::Response& response) {
+                        handler(request, response, "");
+                      });
+    } else {
+      // Read through a bounded receiver: the library's payload limit holds for Content-Length
+      // only, not for chunked bodies nor for what a gzip body inflates to.
+      server_->Post(
+          pattern, [handler, limit](const httplib::Request& request, httplib::Response& response,
+                                    const httplib::ContentReader& read) {
+            std::string body;
+            bool too_large = false;
+            const bool complete = read([&](const char* data, std::size_t size) {
+              too_large = body.size() + size > limit;
+              if (!too_large) body.append(data, size);
+              return !too_large;
+            });
+            if (too_large) {
+              close_after(response);
+              return send_problem(response, problem_for_status(413), request.path);
+            }
+            if (!complete) {
+              close_after(response);
+              return send_problem(response,
+                                  {400, problem_type("unreadable-body"), "Unreadable body",
+                                   "the request body could not be read or decoded"},
+                                  request.path);
+            }
+            handler(request, response, body);
+          });
+    }
+  }
+}
+
+}  // namespace slopesph::service

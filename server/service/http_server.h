@@ -1,0 +1,60 @@
+// The HTTP front of the service: cpp-httplib with our own limits in front of the routes. The
+// pre-routing handler decides 404/405/401/413/503 before any body is read; POST bodies are read
+// through a bounded reader (chunked and gzip bodies included, which the library does not bound).
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "server/service/http_routes.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace slopesph::service {
+
+struct HttpOptions {
+  int threads = 16;         // connections served at once; each holds a thread while open
+  int read_timeout_s = 10;  // a client that stops sending mid-request is dropped
+  int keep_alive_timeout_s = 2;
+  int keep_alive_max_requests = 100;
+};
+
+class HttpServer {
+ public:
+  HttpServer(ServiceContext& context, const HttpOptions& options);
+  ~HttpServer();
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  // Returns the port, or -1; port 0 picks a free one.
+  int bind(const std::string& host, int port);
+  // Serves until stop(); false if the socket failed.
+  bool serve();
+  void stop();
+  bool is_running() const;
+
+ private:
+  struct CompiledRoute {
+    Route route;
+    std::regex pattern;
+  };
+  struct Counters;
+
+  void install_routes();
+  void install_guards();
+  const CompiledRoute* match(const std::string& method, const std::string& path,
+                             std::string& allowed) const;
+
+  ServiceContext& context_;
+  HttpOptions options_;
+  std::vector<CompiledRoute> routes_;
+  std::shared_ptr<Counters> counters_;
+  std::unique_ptr<httplib::Server> server_;
+};
+
+}  // namespace slopesph::service

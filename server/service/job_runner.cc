@@ -1,0 +1,33 @@
+#include "server/service/job_runner.h"
+
+#include <nlohmann/json.hpp>
+
+#include "api/scenario_json.h"
+#include "server/results/run_job.h"
+#include "solver/simulation.h"
+
+namespace slopesph::service {
+
+JobRunner make_solver_runner() {
+  return [](const RunRequest& request, const ProgressSink& on_progress, const CancelToken& cancel) {
+    // The scenario was validated at submission; validating again guards against a database
+    // written by an older version whose rules have changed since.
+    const auto parsed = api::parse_scenario(nlohmann::json::parse(request.scenario_json));
+    if (!parsed.scenario) {
+      throw JobFailure(FailureReason::validation, api::errors_to_json(parsed.errors).dump());
+    }
+    results::JobOptions options;
+    options.threads = request.threads;
+    options.on_progress = on_progress;
+    try {
+      results::run_job(*parsed.scenario, request.scenario_json, request.out_dir, options, cancel);
+    } catch (const NumericalInstability& instability) {
+      throw JobFailure(FailureReason::numerical_instability,
+                       std::string(instability.what()) + " (step " +
+                           std::to_string(instability.step) +
+                           ", t = " + std::to_string(instability.time) + " s)");
+    }
+  };
+}
+
+}  // namespace slopesph::service

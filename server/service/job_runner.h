@@ -1,0 +1,40 @@
+// How the workers execute one job: a function object, so that tests can drive the queue with a
+// runner of their own. The real one (make_solver_runner) re-validates the stored scenario and
+// calls results::run_job.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "server/service/job.h"
+#include "solver/observer.h"
+
+namespace slopesph::service {
+
+struct RunRequest {
+  std::string job_id;
+  std::string scenario_json;      // the normalized scenario document
+  std::filesystem::path out_dir;  // empty, created by the worker; result files go here
+  int threads = 1;                // solver threads for this job
+};
+
+// A failure the runner could classify (validation, numerical instability, ...).
+class JobFailure : public std::runtime_error {
+ public:
+  JobFailure(FailureReason failure_reason, const std::string& detail)
+      : std::runtime_error(detail), reason(failure_reason) {}
+  FailureReason reason;
+};
+
+using ProgressSink = std::function<void(const Progress&)>;
+
+// Runs the job to files in request.out_dir. Throws slopesph::Cancelled when `cancel` was set,
+// JobFailure for a classified failure; any other exception counts as an internal failure.
+using JobRunner = std::function<void(const RunRequest& request, const ProgressSink& on_progress,
+                                     const CancelToken& cancel)>;
+
+JobRunner make_solver_runner();
+
+}  // namespace slopesph::service

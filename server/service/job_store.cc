@@ -1,0 +1,327 @@
+#include "server/service/job_store.h"
+
+#include <initializer_list>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace slopesph::service {
+namespace {
+
+// Version 1 of the schema. A later version appends a migration; never edit a released one.
+const char* const kMigrations[] = {
+    R"sql(
+CREATE TABLE jobs (
+  sequence INTEGER PRIMARY KEY,
+  id TEXT NOT NULL UNIQUE,
+  owner TEXT NOT NULL,
+  status TEXT NOT NULL
+    CHECK (status IN ('accepted', 'running', 'successful', 'failed', 'dismissed')),
+  message TEXT NOT NULL,
+  scenario TEXT NOT NULL,
+  tags TEXT NOT NULL,
+  created TEXT NOT NULL,
+  started TEXT,
+  finished TEXT,
+  updated TEXT NOT NULL,
+  stage TEXT,
+  simulated_time_s REAL NOT NULL DEFAULT 0,
+  total_time_s REAL NOT NULL,
+  step INTEGER NOT NULL DEFAULT 0,
+  eta_s REAL,
+  attempt INTEGER NOT NULL DEFAULT 1,
+  failure_reason TEXT,
+  failure_detail TEXT
+) STRICT;
+CREATE INDEX jobs_by_status ON jobs (status, sequence);
+CREATE INDEX jobs_by_owner ON jobs (owner, sequence);
+)sql",
+};
+
+const char* const kColumns =
+    "sequence, id, owner, status, message, scenario, tags, created, started, finished, updated, "
+    "stage, simulated_time_s, total_time_s, step, eta_s, attempt, failure_reason, failure_detail";
+
+// The state machine of a job, in one place: the statuses a job may enter `to` from.
+std::vector<JobStatus> allowed_sources(JobStatus to) {
+  switch (to) {
+    case JobStatus::accepted:
+      return {JobStatus::running};  // re-queued after a shutdown or a crash
+    case JobStatus::running:
+      return {JobStatus::accepted};
+    case JobStatus::successful:
+    case JobStatus::failed:
+      return {JobStatus::running};
+    case JobStatus::dismissed:
+      return {JobStatus::accepted, JobStatus::running, JobStatus::successful, JobStatus::failed};
+  }
+  return {};
+}
+
+std::string sql_status_list(const std::vector<JobStatus>& statuses) {
+  std::string list;
+  for (const JobStatus status : statuses) {
+    list += list.empty() ? "'" : ", '";
+    list += status_name(status);
+    list += "'";
+  }
+  return "(" + list + ")";
+}
+
+JobRecord read_record(const Statement& row) {
+  JobRecord job;
+  job.sequence = row.integer(0);
+  job.id = row.text(1);
+  job.owner = row.text(2);
+  job.status = parse_status(row.text(3)).value_or(JobStatus::failed);
+  job.message = row.text(4);
+  job.scenario_json = row.text(5);
+  job.tags = nlohmann::json::parse(row.text(6)).get<std::map<std::string, std::string>>();
+  job.created = row.text(7);
+  job.started = row.text(8);
+  job.finished = row.text(9);
+  job.updated = row.text(10);
+  job.progress.stage = row.text(11);
+  job.progress.simulated_time_s = row.real(12);
+  job.progress.total_time_s = row.real(13);
+  job.progress.step = row.integer(14);
+  if (!row.is_null(15)) job.progress.eta_s = row.real(15);
+  job.attempt = static_cast<int>(row.integer(16));
+  if (!row.is_null(17)) {
+    job.failure =
+        Failure{parse_reason(row.text(17)).value_or(FailureReason::internal), row.text(18)};
+  }
+  return job;
+}
+
+}  // namespace
+
+// One status change: which fields it stamps. Applied only from allowed_sources(to).
+struct JobStore::Transition {
+  JobStatus to;
+  std::string message;
+  bool stamp_started = false;
+  bool stamp_finished = false;
+  bool reset_run = false;  // back in the queue: clear started, stage, progress
+  int attempt_increment = 0;
+  std::optional<Failure> failure;
+};
+
+JobStore::JobStore(const std::filesystem::path& database_file) : db_(database_file) { migrate(); }
+
+void JobStore::migrate() {
+  std::lock_guard lock(mutex_);
+  WriteTransaction transaction(db_);
+  auto version_query = db_.prepare("PRAGMA user_version");
+  version_query.step();
+  const auto version = static_cast<int>(version_query.integer(0));
+  if (version > kSchemaVersion) {
+    throw std::runtime_error("the job database has schema version " + std::to_string(version) +
+                             ", newer than this slopesph (" + std::to_string(kSchemaVersion) + ")");
+  }
+  for (int next = version; next < kSchemaVersion; ++next) db_.execute(kMigrations[next]);
+  db_.execute("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+  transaction.commit();
+}
+
+std::optional<JobRecord> JobStore::insert_accepted(const NewJob& job, int max_queued) {
+  std::lock_guard lock(mutex_);
+  WriteTransaction transaction(db_);
+  auto queued = db_.prepare("SELECT count(*) FROM jobs WHERE status = 'accepted'");
+  queued.step();
+  if (queued.integer(0) >= max_queued) return std::nullopt;
+  const std::string now = rfc3339_now();
+  auto insert = db_.prepare(std::string("INSERT INTO jobs (id, owner, status, message, scenario, "
+                                        "tags, created, updated, total_time_s) VALUES "
+                                        "(?1, ?2, 'accepted', 'queued', ?3, ?4, ?5, ?5, ?6) "
+                                        "RETURNING ") +
+                            kColumns);
+  insert.bind(1, job.id).bind(2, job.owner).bind(3, job.scenario_json);
+  insert.bind(4, nlohmann::json(job.tags).dump()).bind(5, now).bind(6, job.total_time_s);
+  insert.step();
+  JobRecord record = read_record(insert);
+  insert.run();
+  transaction.commit();
+  return record;
+}
+
+std::optional<JobRecord> JobStore::find(const std::string& id,
+                                        const std::optional<std::string>& owner) const {
+  std::lock_guard lock(mutex_);
+  auto query = db_.prepare(std::string("SELECT ") + kColumns +
+                           " FROM jobs WHERE id = ?1 AND (?2 IS NULL OR owner = ?2)");
+  query.bind(1, id).bind(2, owner);
+  if (!query.step()) return std::nullopt;
+  return read_record(query);
+}
+
+JobPage JobStore::list(const JobQuery& query) const {
+  std::string sql =
+      std::string("SELECT ") + kColumns + " FROM jobs WHERE (?1 IS NULL OR owner = ?1)";
+  if (!query.statuses.empty()) sql += " AND status IN " + sql_status_list(query.statuses);
+  if (query.before_sequence) sql += " AND sequence < ?2";
+  int parameter = 3;
+  for (const auto& tag : query.tags) {
+    sql += " AND EXISTS (SELECT 1 FROM json_each(jobs.tags) WHERE key = ?" +
+           std::to_string(parameter++);
+    if (tag.second) sql += " AND value = ?" + std::to_string(parameter++);
+    sql += ")";
+  }
+  sql += " ORDER BY sequence DESC LIMIT " + std::to_string(query.limit + 1);
+
+  std::lock_guard lock(mutex_);
+  auto statement = db_.prepare(sql);
+  statement.bind(1, query.owner);
+  if (query.before_sequence) statement.bind(2, *query.before_sequence);
+  parameter = 3;
+  for (const auto& tag : query.tags) {
+    statement.bind(parameter++, tag.first);
+    if (tag.second) statement.bind(parameter++, *tag.second);
+  }
+  JobPage page;
+  while (statement.step()) page.jobs.push_back(read_record(statement));
+  if (static_cast<int>(page.jobs.size()) > query.limit) {
+    page.jobs.pop_back();
+    page.next_cursor = page.jobs.back().sequence;
+  }
+  return page;
+}
+
+std::optional<JobRecord> JobStore::claim_next() {
+  std::lock_guard lock(mutex_);
+  auto claim = db_.prepare(
+      std::string("UPDATE jobs SET status = 'running', message = 'starting', started = ?1, "
+                  "updated = ?1 WHERE sequence = (SELECT sequence FROM jobs WHERE status IN ") +
+      sql_status_list(allowed_sources(JobStatus::running)) +
+      " ORDER BY sequence LIMIT 1) RETURNING " + kColumns);
+  claim.bind(1, rfc3339_now());
+  if (!claim.step()) return std::nullopt;
+  JobRecord record = read_record(claim);
+  claim.run();
+  return record;
+}
+
+void JobStore::record_progress(const std::string& id, const JobProgress& progress) {
+  std::lock_guard lock(mutex_);
+  auto update = db_.prepare(
+      "UPDATE jobs SET stage = ?2, simulated_time_s = ?3, total_time_s = ?4, step = ?5, "
+      "eta_s = ?6, message = ?7, updated = ?8 WHERE id = ?1 AND status = 'running'");
+  update.bind(1, id).bind(2, progress.stage).bind(3, progress.simulated_time_s);
+  update.bind(4, progress.total_time_s).bind(5, progress.step);
+  if (progress.eta_s) {
+    update.bind(6, *progress.eta_s);
+  } else {
+    update.bind_null(6);
+  }
+  update.bind(7, progress.stage).bind(8, rfc3339_now());
+  update.run();
+}
+
+bool JobStore::apply(const std::string& id, const Transition& transition) {
+  auto update = db_.prepare(
+      "UPDATE jobs SET status = ?2, message = ?3, updated = ?4, "
+      "started = CASE WHEN ?5 THEN ?4 WHEN ?7 THEN NULL ELSE started END, "
+      "finished = CASE WHEN ?6 THEN ?4 ELSE finished END, "
+      "stage = CASE WHEN ?7 THEN NULL ELSE stage END, "
+      "simulated_time_s = CASE WHEN ?7 THEN 0 ELSE simulated_time_s END, "
+      "step = CASE WHEN ?7 THEN 0 ELSE step END, eta_s = CASE WHEN ?7 THEN NULL ELSE eta_s END, "
+      "attempt = attempt + ?8, failure_reason = coalesce(?9, failure_reason), "
+      "failure_detail = CASE WHEN ?9 IS NULL THEN failure_detail ELSE ?10 END "
+      "WHERE id = ?1 AND status IN " +
+      sql_status_list(allowed_sources(transition.to)));
+  update.bind(1, id).bind(2, std::string(status_name(transition.to))).bind(3, transition.message);
+  update.bind(4, rfc3339_now()).bind(5, std::int64_t{transition.stamp_started});
+  update.bind(6, std::int64_t{transition.stamp_finished})
+      .bind(7, std::int64_t{transition.reset_run});
+  update.bind(8, std::int64_t{transition.attempt_increment});
+  if (transition.failure) {
+    update.bind(9, std::string(reason_name(transition.failure->reason)));
+    update.bind(10, transition.failure->detail);
+  } else {
+    update.bind_null(9).bind_null(10);
+  }
+  update.run();
+  return db_.changes() > 0;
+}
+
+bool JobStore::mark_successful(const std::string& id, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  return apply(
+      id, {.to = JobStatus::successful, .message = message, .stamp_finished = true, .failure = {}});
+}
+
+bool JobStore::mark_failed(const std::string& id, const Failure& failure) {
+  std::lock_guard lock(mutex_);
+  return apply(id, {.to = JobStatus::failed,
+                    .message = std::string("failed: ") + reason_name(failure.reason),
+                    .stamp_finished = true,
+                    .failure = failure});
+}
+
+bool JobStore::requeue_after_shutdown(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  return apply(id, {.to = JobStatus::accepted,
+                    .message = "queued again: the server stopped during the run",
+                    .reset_run = true,
+                    .failure = {}});
+}
+
+std::optional<JobStatus> JobStore::dismiss(const std::string& id, const std::string& detail) {
+  std::lock_guard lock(mutex_);
+  WriteTransaction transaction(db_);
+  auto query = db_.prepare("SELECT status FROM jobs WHERE id = ?1");
+  query.bind(1, id);
+  if (!query.step()) return std::nullopt;
+  const JobStatus before = parse_status(query.text(0)).value_or(JobStatus::failed);
+  const bool was_unfinished = before == JobStatus::accepted || before == JobStatus::running;
+  Transition transition{.to = JobStatus::dismissed,
+                        .message = "dismissed",
+                        .stamp_finished = was_unfinished,
+                        .failure = {}};
+  if (was_unfinished) transition.failure = Failure{FailureReason::cancelled, detail};
+  apply(id, transition);
+  transaction.commit();
+  return before;
+}
+
+RecoveryReport JobStore::recover_interrupted(int max_attempts) {
+  std::lock_guard lock(mutex_);
+  WriteTransaction transaction(db_);
+  std::vector<std::pair<std::string, int>> interrupted;
+  auto query = db_.prepare("SELECT id, attempt FROM jobs WHERE status = 'running'");
+  while (query.step()) interrupted.emplace_back(query.text(0), static_cast<int>(query.integer(1)));
+  RecoveryReport report;
+  for (const auto& [id, attempt] : interrupted) {
+    if (attempt < max_attempts) {
+      apply(id, {.to = JobStatus::accepted,
+                 .message = "queued again after an interrupted run",
+                 .reset_run = true,
+                 .attempt_increment = 1,
+                 .failure = {}});
+      ++report.requeued;
+    } else {
+      const std::string detail =
+          "the server stopped during the run " + std::to_string(attempt) + " times; giving up";
+      apply(id, {.to = JobStatus::failed,
+                 .message = "failed: interrupted",
+                 .stamp_finished = true,
+                 .failure = Failure{FailureReason::interrupted, detail}});
+      ++report.failed;
+    }
+  }
+  transaction.commit();
+  return report;
+}
+
+std::map<JobStatus, std::int64_t> JobStore::count_by_status() const {
+  std::map<JobStatus, std::int64_t> counts;
+  for (const JobStatus status : kAllStatuses) counts[status] = 0;
+  std::lock_guard lock(mutex_);
+  auto query = db_.prepare("SELECT status, count(*) FROM jobs GROUP BY status");
+  while (query.step()) {
+    if (const auto status = parse_status(query.text(0))) counts[*status] = query.integer(1);
+  }
+  return counts;
+}
+
+}  // namespace slopesph::service

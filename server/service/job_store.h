@@ -1,0 +1,86 @@
+// The job store: every SQL statement of the service, the schema and its versions, and the one
+// table of allowed status transitions. Thread-safe (one connection behind a mutex: the service's
+// write rate is a few rows a second, and one connection cannot deadlock against itself).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "server/service/job.h"
+#include "server/service/sqlite_db.h"
+
+namespace slopesph::service {
+
+struct NewJob {
+  std::string id;
+  std::string owner;
+  std::string scenario_json;
+  std::map<std::string, std::string> tags;
+  double total_time_s = 0.0;
+};
+
+struct JobQuery {
+  std::optional<std::string> owner;  // nullopt: every owner
+  std::vector<JobStatus> statuses;   // empty: any
+  std::vector<std::pair<std::string, std::optional<std::string>>>
+      tags;  // key[, value], all must hold
+  int limit = 50;
+  std::optional<std::int64_t> before_sequence;  // the cursor: jobs older than this one
+};
+
+struct JobPage {
+  std::vector<JobRecord> jobs;  // newest first
+  std::optional<std::int64_t> next_cursor;
+};
+
+struct RecoveryReport {
+  int requeued = 0;
+  int failed = 0;
+};
+
+class JobStore {
+ public:
+  static constexpr int kSchemaVersion = 1;
+
+  // Opens DIR/jobs.sqlite3, creating or migrating the schema. Throws if the file was written by a
+  // newer version of the service.
+  explicit JobStore(const std::filesystem::path& database_file);
+
+  // Inserts an accepted job unless `max_queued` jobs already wait; nullopt when the queue is full.
+  std::optional<JobRecord> insert_accepted(const NewJob& job, int max_queued);
+  std::optional<JobRecord> find(const std::string& id,
+                                const std::optional<std::string>& owner) const;
+  JobPage list(const JobQuery& query) const;
+
+  // accepted -> running for the oldest accepted job, atomically; nullopt when none waits.
+  std::optional<JobRecord> claim_next();
+  // Progress of a running job; ignored once the job is no longer running.
+  void record_progress(const std::string& id, const JobProgress& progress);
+  bool mark_successful(const std::string& id, const std::string& message);
+  bool mark_failed(const std::string& id, const Failure& failure);
+  // running -> accepted with the same attempt: the server stopped it on purpose.
+  bool requeue_after_shutdown(const std::string& id);
+  // Returns the status before dismissal, nullopt if there is no such job; idempotent.
+  std::optional<JobStatus> dismiss(const std::string& id, const std::string& detail);
+  // Jobs left `running` by a crash: back to accepted with attempt + 1, or failed/interrupted
+  // once `max_attempts` have been used.
+  RecoveryReport recover_interrupted(int max_attempts);
+
+  std::map<JobStatus, std::int64_t> count_by_status() const;
+
+ private:
+  struct Transition;
+  bool apply(const std::string& id, const Transition& transition);
+  void migrate();
+
+  mutable std::mutex mutex_;
+  mutable Database db_;
+};
+
+}  // namespace slopesph::service

@@ -1,0 +1,55 @@
+#include "server/service/problem.h"
+
+#include <httplib.h>
+
+namespace slopesph::service {
+
+std::string problem_type(const std::string& slug) { return "/problems/" + slug; }
+
+nlohmann::json problem_json(const Problem& problem, const std::string& instance) {
+  nlohmann::json document = problem.extra.is_object() ? problem.extra : nlohmann::json::object();
+  document["type"] = problem.type;
+  document["title"] = problem.title;
+  document["status"] = problem.status;
+  document["detail"] = problem.detail;
+  document["instance"] = instance;
+  return document;
+}
+
+void send_problem(httplib::Response& response, const Problem& problem,
+                  const std::string& instance) {
+  response.status = problem.status;
+  response.set_content(problem_json(problem, instance).dump(2) + "\n", "application/problem+json");
+}
+
+Problem problem_for_status(int status) {
+  switch (status) {
+    case 400:
+      return {400, problem_type("bad-request"), "Bad request", "the request could not be parsed"};
+    case 404:
+      return {404, problem_type("not-found"), "Not found", "no such resource"};
+    case 405:
+      return {405, problem_type("method-not-allowed"), "Method not allowed",
+              "this resource does not support this method"};
+    case 413:
+      return {413, problem_type("payload-too-large"), "Payload too large",
+              "the request body exceeds the server's limit"};
+    case 415:
+      return {415, problem_type("unsupported-media-type"), "Unsupported media type",
+              "the request body's encoding is not supported"};
+    case 416:
+      return {416, problem_type("range-not-satisfiable"), "Range not satisfiable",
+              "the Range header cannot be satisfied"};
+    case 503:
+      return {503, problem_type("unavailable"), "Service unavailable", "try again later"};
+    default:
+      break;
+  }
+  if (status >= 500) {
+    return {status, problem_type("internal"), "Internal error",
+            "the server failed; the details are in its log"};
+  }
+  return {status, problem_type("client-error"), "Client error", "the request was not accepted"};
+}
+
+}  // namespace slopesph::service

@@ -1,0 +1,40 @@
+// RFC 9457 problem details (application/problem+json), the body of every error the service sends.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace httplib {
+struct Response;
+}
+
+namespace slopesph::service {
+
+// OGC API - Processes exception types, and our own for the rest.
+inline constexpr const char* kNoSuchJob =
+    "http://www.opengis.net/def/exceptions/ogcapi-processes-1/1.0/no-such-job";
+inline constexpr const char* kNoSuchProcess =
+    "http://www.opengis.net/def/exceptions/ogcapi-processes-1/1.0/no-such-process";
+inline constexpr const char* kResultNotReady =
+    "http://www.opengis.net/def/exceptions/ogcapi-processes-1/1.0/result-not-ready";
+
+// Our problem types are relative URIs under /problems/, e.g. "/problems/invalid-scenario".
+std::string problem_type(const std::string& slug);
+
+struct Problem {
+  int status = 500;
+  std::string type;    // a URI; see above
+  std::string title;   // short, the same for every problem of this type
+  std::string detail;  // this occurrence, in one sentence
+  nlohmann::json extra = nlohmann::json::object();  // e.g. {"errors": [...]}
+};
+
+nlohmann::json problem_json(const Problem& problem, const std::string& instance);
+// Sets status, Content-Type and body of `response`.
+void send_problem(httplib::Response& response, const Problem& problem, const std::string& instance);
+
+// The default problem for a status code the library set without a body (400, 404, 413, 416...).
+Problem problem_for_status(int status);
+
+}  // namespace slopesph::service

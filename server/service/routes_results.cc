@@ -1,0 +1,162 @@
+// A finished job's files: the OGC results document, and downloads served as plain bytes (never
+// through the HDF5 library, which holds one global lock) with ETag and single-range support.
+#include "server/service/byte_range.h"
+#include "server/service/http_routes.h"
+#include "server/service/problem.h"
+#include "server/service/service_context.h"
+#include "server/service/status_document.h"
+
+#include <httplib.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+namespace slopesph::service {
+namespace {
+
+struct ResultFile {
+  const char* name;
+  const char* media_type;
+  const char* title;
+};
+
+constexpr ResultFile kResultFiles[] = {
+    {"result.h5", "application/x-hdf5", "particle frames, monitors, energies (HDF5)"},
+    {"result.xdmf", "application/xml", "XDMF index of result.h5, opens in ParaView"},
+    {"summary.json", "application/json", "engineering summary"},
+};
+
+const ResultFile* find_result_file(const std::string& name) {
+  for (const ResultFile& file : kResultFiles) {
+    if (name == file.name) return &file;
+  }
+  return nullptr;
+}
+
+// A successful job visible to this request, or a 404 problem.
+std::optional<JobRecord> finished_job(ServiceContext& context, const httplib::Request& request,
+                                      httplib::Response& response) {
+  const std::string id = request.matches[1];
+  const auto job = context.store.find(id, request_owner(context, request));
+  if (!job) {
+    send_problem(response, {404, kNoSuchJob, "No such job", "there is no job " + id}, request.path);
+  } else if (job->status != JobStatus::successful) {
+    send_problem(response,
+                 {404, kResultNotReady, "Result not ready",
+                  "job " + id + " is " + status_name(job->status) +
+                      "; results exist once it is "
+                      "successful"},
+                 request.path);
+    return std::nullopt;
+  }
+  return job;
+}
+
+void send_results_document(ServiceContext& context, const httplib::Request& request,
+                           httplib::Response& response) {
+  const auto job = finished_job(context, request, response);
+  if (!job) return;
+  nlohmann::json document = nlohmann::json::object();
+  for (const ResultFile& file : kResultFiles) {
+    document[file.name] = link("/jobs/" + job->id + "/results/" + file.name, "enclosure",
+                               file.media_type, file.title);
+  }
+  send_json(response, 200, document);
+}
+
+// Strong: a published file never changes (it is renamed into place once, then only deleted).
+std::string entity_tag(const std::string& job_id, const struct stat& info) {
+  char tag[128];
+  std::snprintf(tag, sizeof tag, "\"%s-%llx-%llx\"", job_id.c_str(),
+                static_cast<unsigned long long>(info.st_size),
+                static_cast<unsigned long long>(info.st_mtim.tv_sec) * 1000000000ull +
+                    static_cast<unsigned long long>(info.st_mtim.tv_nsec));
+  return tag;
+}
+
+void send_file_bytes(httplib::Response& response, const std::filesystem::path& path,
+                     std::uint64_t first, std::uint64_t length, const char* media_type) {
+  auto stream = std::make_shared<std::ifstream>(path, std::ios::binary);
+  response.set_content_provider(
+      static_cast<std::size_t>(length), media_type,
+      [stream, first](std::size_t offset, std::size_t count, httplib::DataSink& sink) {
+        char buffer[64 * 1024];
+        stream->seekg(static_cast<std::streamoff>(first + offset));
+        const std::size_t wanted = std::min(count, sizeof buffer);
+        stream->read(buffer, static_cast<std::streamsize>(wanted));
+        const auto got = static_cast<std::size_t>(stream->gcount());
+        return got > 0 && sink.write(buffer, got);
+      });
+}
+
+void download(ServiceContext& context, const httplib::Request& request,
+              httplib::Response& response) {
+  const auto job = finished_job(context, request, response);
+  if (!job) return;
+  const ResultFile* file = find_result_file(request.matches[2]);
+  const std::filesystem::path path = context.pool.job_directory(job->id) / request.matches[2].str();
+  struct stat info {};
+  if (file == nullptr || ::stat(path.c_str(), &info) != 0) {
+    send_problem(response,
+                 {404, problem_type("no-such-file"), "No such result file",
+                  "the results are result.h5, result.xdmf and summary.json"},
+                 request.path);
+    return;
+  }
+  const auto size = static_cast<std::uint64_t>(info.st_size);
+  const std::string tag = entity_tag(job->id, info);
+  response.set_header("ETag", tag);
+  response.set_header("Accept-Ranges", "bytes");
+  if (request.get_header_value("If-None-Match") == tag) {
+    response.status = 304;
+    return;
+  }
+  // A Range with an If-Range that names another version gets the whole, current file.
+  const bool range_applies =
+      !request.has_header("If-Range") || request.get_header_value("If-Range") == tag;
+  const ByteRange range =
+      parse_byte_range(range_applies ? request.get_header_value("Range") : "", size);
+  if (range.kind == ByteRange::Kind::unsatisfiable) {
+    response.set_header("Content-Range", "bytes */" + std::to_string(size));
+    send_problem(response,
+                 {416, problem_type("range-not-satisfiable"), "Range not satisfiable",
+                  "the file has " + std::to_string(size) + " bytes"},
+                 request.path);
+    return;
+  }
+  if (range.kind == ByteRange::Kind::partial) {
+    response.status = 206;
+    response.set_header("Content-Range", "bytes " + std::to_string(range.first) + "-" +
+                                             std::to_string(range.last) + "/" +
+                                             std::to_string(size));
+    send_file_bytes(response, path, range.first, range.length(), file->media_type);
+    return;
+  }
+  response.status = 200;
+  if (size == 0) {
+    response.set_content("", file->media_type);
+    return;
+  }
+  send_file_bytes(response, path, 0, size, file->media_type);
+}
+
+}  // namespace
+
+std::vector<Route> result_routes(ServiceContext& context) {
+  ServiceContext* c = &context;
+  return {
+      {"GET", "/jobs/{jobID}/results", true,
+       [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
+         send_results_document(*c, request, response);
+       }},
+      {"GET", "/jobs/{jobID}/results/{file}", true,
+       [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
+         download(*c, request, response);
+       }},
+  };
+}
+
+}  // namespace slopesph::service

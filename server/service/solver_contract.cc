@@ -1,0 +1,12 @@
+#include "server/service/solver_contract.h"
+
+namespace slopesph::service {
+
+ScenarioContract solver_contract() {
+  return {.parse = [](const nlohmann::json& document,
+                      const api::Limits& limits) { return api::parse_scenario(document, limits); },
+          .estimate_json = [](const Estimate& estimate) { return api::estimate_to_json(estimate); },
+          .schema = []() -> const nlohmann::json& { return api::scenario_schema(); }};
+}
+
+}  // namespace slopesph::service

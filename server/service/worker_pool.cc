@@ -1,0 +1,242 @@
+#include "server/service/worker_pool.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "solver/simulation.h"
+
+namespace slopesph::service {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_between(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+// The rename of a result directory must reach the disk before the job is marked successful.
+void fsync_directory(const std::filesystem::path& directory) {
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+const char* const kPartialSuffix = ".partial";
+
+std::string format_seconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", seconds);
+  return text;
+}
+
+}  // namespace
+
+struct WorkerPool::RunningJob {
+  CancelToken token;
+  std::atomic<StopReason> stop_reason{StopReason::none};
+  Clock::time_point started = Clock::now();
+  std::atomic<double> steps_per_second{0.0};
+};
+
+WorkerPool::WorkerPool(JobStore& store, JobRunner runner, PoolOptions options)
+    : store_(store), runner_(std::move(runner)), options_(std::move(options)) {}
+
+WorkerPool::~WorkerPool() { stop(); }
+
+void WorkerPool::start() {
+  std::filesystem::create_directories(options_.results_root);
+  // Partial results of runs that a crash interrupted: their jobs are queued again.
+  for (const auto& entry : std::filesystem::directory_iterator(options_.results_root)) {
+    if (entry.path().extension() == kPartialSuffix) std::filesystem::remove_all(entry.path());
+  }
+  std::lock_guard lock(mutex_);
+  for (int i = 0; i < options_.workers; ++i) threads_.emplace_back([this] { work(); });
+  if (options_.job_timeout_s > 0.0) threads_.emplace_back([this] { watch_deadlines(); });
+}
+
+void WorkerPool::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ && threads_.empty()) return;
+    stopping_ = true;
+    for (auto& [id, running] : running_) request_stop(*running, StopReason::shutdown);
+  }
+  wake_.notify_all();
+  watchdog_.notify_all();
+  for (auto& thread : threads_) thread.join();
+  threads_.clear();
+}
+
+void WorkerPool::notify_submitted() { wake_.notify_one(); }
+
+void WorkerPool::request_stop(RunningJob& running, StopReason reason) {
+  StopReason expected = StopReason::none;
+  running.stop_reason.compare_exchange_strong(expected, reason);  // the first reason wins
+  running.token.cancel();
+}
+
+std::filesystem::path WorkerPool::job_directory(const std::string& id) const {
+  return options_.results_root / id;
+}
+
+std::optional<JobStatus> WorkerPool::dismiss(const std::string& id, double wait_s) {
+  std::unique_lock lock(mutex_);
+  // Under the pool's lock, so a worker cannot claim the job between the store's update and the
+  // cancellation below.
+  const auto before = store_.dismiss(id, "dismissed by DELETE /jobs/" + id);
+  if (!before) return before;
+  if (const auto found = running_.find(id); found != running_.end()) {
+    request_stop(*found->second, StopReason::dismissed);
+    finished_.wait_for(lock, std::chrono::duration<double>(wait_s),
+                       [&] { return running_.count(id) == 0; });
+  } else if (*before == JobStatus::successful || *before == JobStatus::failed) {
+    std::error_code ignored;
+    std::filesystem::remove_all(job_directory(id), ignored);
+  }
+  return before;
+}
+
+PoolStatistics WorkerPool::statistics() const {
+  PoolStatistics statistics;
+  std::lock_guard lock(mutex_);
+  statistics.running = static_cast<int>(running_.size());
+  for (const auto& [id, running] : running_) {
+    statistics.solver_steps_per_second += running->steps_per_second.load();
+  }
+  statistics.solver_steps_total = steps_total_.load();
+  return statistics;
+}
+
+void WorkerPool::work() {
+  bool idle = false;
+  for (;;) {
+    JobRecord job;
+    std::shared_ptr<RunningJob> running;
+    {
+      std::unique_lock lock(mutex_);
+      // The timed wait is a safety net only; submissions wake a worker at once.
+      if (idle) wake_.wait_for(lock, std::chrono::milliseconds(500), [&] { return stopping_; });
+      if (stopping_) return;
+      auto claimed = store_.claim_next();
+      idle = !claimed;
+      if (idle) continue;
+      job = std::move(*claimed);
+      running = std::make_shared<RunningJob>();
+      running_[job.id] = running;
+    }
+    execute(job, *running);
+    {
+      std::lock_guard lock(mutex_);
+      running_.erase(job.id);
+    }
+    finished_.notify_all();
+  }
+}
+
+void WorkerPool::watch_deadlines() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    const auto now = Clock::now();
+    for (auto& [id, running] : running_) {
+      if (seconds_between(running->started, now) > options_.job_timeout_s) {
+        request_stop(*running, StopReason::timeout);
+      }
+    }
+    watchdog_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+}
+
+void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
+  const std::filesystem::path partial = options_.results_root / (job.id + kPartialSuffix);
+  RunRequest request{job.id, job.scenario_json, partial, options_.threads_per_job};
+
+  auto last_write = Clock::time_point{};
+  auto last_rate_time = Clock::now();
+  long last_step = 0;
+  std::string last_stage;
+  const ProgressSink on_progress = [&](const Progress& progress) {
+    const auto now = Clock::now();
+    if (const double dt = seconds_between(last_rate_time, now); dt > 0.0) {
+      running.steps_per_second = static_cast<double>(progress.step - last_step) / dt;
+    }
+    steps_total_ += progress.step - last_step;
+    last_step = progress.step;
+    last_rate_time = now;
+    const std::string stage = stage_name(progress.stage);
+    if (stage == last_stage &&
+        seconds_between(last_write, now) < options_.progress_write_interval_s) {
+      return;  // throttled: at most one write a second per job, and one per stage change
+    }
+    JobProgress record{stage, progress.time, progress.total_time, progress.step, std::nullopt};
+    const double fraction = progress.fraction();
+    if (fraction > 1e-3) {
+      record.eta_s = seconds_between(running.started, now) * (1.0 - fraction) / fraction;
+    }
+    store_.record_progress(job.id, record);
+    last_write = now;
+    last_stage = stage;
+  };
+
+  std::error_code ignored;
+  std::filesystem::remove_all(partial, ignored);
+  std::filesystem::create_directories(partial);
+  try {
+    runner_(request, on_progress, running.token);
+    publish(partial, job);
+    return;
+  } catch (const Cancelled&) {
+    settle_stopped(job, running.stop_reason.load(), "the solver stopped on a cancellation");
+  } catch (const JobFailure& failure) {
+    if (running.stop_reason.load() != StopReason::none) {
+      settle_stopped(job, running.stop_reason.load(), failure.what());
+    } else {
+      store_.mark_failed(job.id, {failure.reason, failure.what()});
+    }
+  } catch (const std::exception& error) {
+    if (running.stop_reason.load() != StopReason::none) {
+      settle_stopped(job, running.stop_reason.load(), error.what());
+    } else {
+      std::fprintf(stderr, "slopesph serve: job %s: internal error: %s\n", job.id.c_str(),
+                   error.what());
+      store_.mark_failed(job.id, {FailureReason::internal, error.what()});
+    }
+  }
+  std::filesystem::remove_all(partial, ignored);
+}
+
+void WorkerPool::publish(const std::filesystem::path& partial, const JobRecord& job) {
+  const std::filesystem::path final_directory = job_directory(job.id);
+  std::filesystem::remove_all(final_directory);
+  std::filesystem::rename(partial, final_directory);
+  fsync_directory(options_.results_root);
+  if (!store_.mark_successful(job.id, "finished")) {
+    // Dismissed while the last files were written: nobody may download them any more.
+    std::error_code ignored;
+    std::filesystem::remove_all(final_directory, ignored);
+  }
+}
+
+void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
+                                const std::string& detail) {
+  switch (reason) {
+    case StopReason::dismissed:
+      return;  // the store already says dismissed
+    case StopReason::shutdown:
+      store_.requeue_after_shutdown(job.id);
+      return;
+    case StopReason::timeout:
+      store_.mark_failed(job.id,
+                         {FailureReason::timeout, "the run exceeded the wall-time limit of " +
+                                                      format_seconds(options_.job_timeout_s)});
+      return;
+    case StopReason::none:
+      store_.mark_failed(job.id, {FailureReason::cancelled, detail});
+      return;
+  }
+}
+
+}  // namespace slopesph::service
