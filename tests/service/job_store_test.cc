@@ -1,0 +1,220 @@
+// The SQLite job store: transitions, queue bound, pagination and filters, crash recovery, schema.
+#include "server/service/job_store.h"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <filesystem>
+
+namespace slopesph::service {
+namespace {
+
+class JobStoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("slopesph-store-" + std::to_string(::getpid()) + "-" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(directory_);
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+  std::filesystem::path database() const { return directory_ / "jobs.sqlite3"; }
+
+  static NewJob job(const std::string& id, const std::string& owner = "",
+                    std::map<std::string, std::string> tags = {}) {
+    return {id, owner, R"({"steps": 1})", std::move(tags), 25.0};
+  }
+
+  std::filesystem::path directory_;
+};
+
+TEST_F(JobStoreTest, AcceptedJobIsFoundWithItsFields) {
+  JobStore store(database());
+  const auto inserted = store.insert_accepted(job("a", "alice", {{"site", "x"}}), 10);
+  ASSERT_TRUE(inserted);
+  EXPECT_EQ(inserted->status, JobStatus::accepted);
+  const auto found = store.find("a", std::nullopt);
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->owner, "alice");
+  EXPECT_EQ(found->tags.at("site"), "x");
+  EXPECT_EQ(found->attempt, 1);
+  EXPECT_EQ(found->progress.total_time_s, 25.0);
+  EXPECT_FALSE(found->created.empty());
+  EXPECT_TRUE(found->started.empty());
+}
+
+TEST_F(JobStoreTest, OwnerFilterHidesOtherOwnersJobs) {
+  JobStore store(database());
+  store.insert_accepted(job("a", "alice"), 10);
+  EXPECT_TRUE(store.find("a", std::string("alice")));
+  EXPECT_FALSE(store.find("a", std::string("bob")));
+  JobQuery query;
+  query.owner = "bob";
+  EXPECT_TRUE(store.list(query).jobs.empty());
+}
+
+TEST_F(JobStoreTest, QueueBoundCountsOnlyWaitingJobs) {
+  JobStore store(database());
+  EXPECT_TRUE(store.insert_accepted(job("a"), 2));
+  EXPECT_TRUE(store.insert_accepted(job("b"), 2));
+  EXPECT_FALSE(store.insert_accepted(job("c"), 2));
+  ASSERT_TRUE(store.claim_next());  // a runs: one place free again
+  EXPECT_TRUE(store.insert_accepted(job("c"), 2));
+}
+
+TEST_F(JobStoreTest, ClaimTakesTheOldestAcceptedJobOnce) {
+  JobStore store(database());
+  store.insert_accepted(job("first"), 10);
+  store.insert_accepted(job("second"), 10);
+  const auto claimed = store.claim_next();
+  ASSERT_TRUE(claimed);
+  EXPECT_EQ(claimed->id, "first");
+  EXPECT_EQ(claimed->status, JobStatus::running);
+  EXPECT_FALSE(claimed->started.empty());
+  EXPECT_EQ(store.claim_next()->id, "second");
+  EXPECT_FALSE(store.claim_next());
+}
+
+TEST_F(JobStoreTest, TransitionsOnlyFromAllowedStatuses) {
+  JobStore store(database());
+  store.insert_accepted(job("a"), 10);
+  EXPECT_FALSE(store.mark_successful("a", "done"));  // accepted -> successful is not allowed
+  store.claim_next();
+  EXPECT_TRUE(store.mark_successful("a", "done"));
+  EXPECT_FALSE(store.mark_failed("a", {FailureReason::internal, "late"}));
+  const auto found = store.find("a", std::nullopt);
+  EXPECT_EQ(found->status, JobStatus::successful);
+  EXPECT_FALSE(found->finished.empty());
+  EXPECT_FALSE(found->failure);
+}
+
+TEST_F(JobStoreTest, ProgressIsRecordedOnlyWhileRunning) {
+  JobStore store(database());
+  store.insert_accepted(job("a"), 10);
+  store.record_progress("a", {"gravity", 1.0, 25.0, 10, 3.0});
+  EXPECT_EQ(store.find("a", std::nullopt)->progress.step, 0);
+  store.claim_next();
+  store.record_progress("a", {"shaking", 12.5, 25.0, 100, 4.0});
+  const auto found = store.find("a", std::nullopt);
+  EXPECT_EQ(found->progress.stage, "shaking");
+  EXPECT_EQ(found->progress.step, 100);
+  EXPECT_EQ(found->progress.simulated_time_s, 12.5);
+  EXPECT_EQ(found->progress.eta_s, 4.0);
+}
+
+TEST_F(JobStoreTest, DismissIsIdempotentAndRecordsTheCancellation) {
+  JobStore store(database());
+  store.insert_accepted(job("a"), 10);
+  EXPECT_EQ(store.dismiss("a", "by test"), JobStatus::accepted);
+  EXPECT_EQ(store.dismiss("a", "again"), JobStatus::dismissed);
+  EXPECT_FALSE(store.dismiss("nope", ""));
+  const auto found = store.find("a", std::nullopt);
+  EXPECT_EQ(found->status, JobStatus::dismissed);
+  ASSERT_TRUE(found->failure);
+  EXPECT_EQ(found->failure->reason, FailureReason::cancelled);
+  EXPECT_FALSE(store.claim_next());  // a dismissed job never runs
+}
+
+TEST_F(JobStoreTest, RecoveryRequeuesInterruptedJobsUntilTheAttemptLimit) {
+  {
+    JobStore store(database());
+    store.insert_accepted(job("a"), 10);
+    store.claim_next();
+    store.record_progress("a", {"shaking", 12.5, 25.0, 100, 4.0});
+  }  // the "crash": the job is left running
+  for (int attempt = 2; attempt <= 3; ++attempt) {
+    JobStore store(database());
+    const auto report = store.recover_interrupted(3);
+    EXPECT_EQ(report.requeued, 1);
+    const auto found = store.find("a", std::nullopt);
+    EXPECT_EQ(found->status, JobStatus::accepted);
+    EXPECT_EQ(found->attempt, attempt);
+    EXPECT_EQ(found->progress.step, 0);
+    EXPECT_TRUE(found->started.empty());
+    store.claim_next();
+  }
+  JobStore store(database());
+  const auto report = store.recover_interrupted(3);
+  EXPECT_EQ(report.failed, 1);
+  const auto found = store.find("a", std::nullopt);
+  EXPECT_EQ(found->status, JobStatus::failed);
+  ASSERT_TRUE(found->failure);
+  EXPECT_EQ(found->failure->reason, FailureReason::interrupted);
+}
+
+TEST_F(JobStoreTest, ListPagesNewestFirstWithACursor) {
+  JobStore store(database());
+  for (int i = 0; i < 5; ++i) store.insert_accepted(job(std::to_string(i) + "job"), 10);
+  JobQuery query;
+  query.limit = 2;
+  std::vector<std::string> seen;
+  for (;;) {
+    const JobPage page = store.list(query);
+    for (const auto& listed : page.jobs) seen.push_back(listed.id);
+    if (!page.next_cursor) break;
+    query.before_sequence = page.next_cursor;
+  }
+  EXPECT_EQ(seen, (std::vector<std::string>{"4job", "3job", "2job", "1job", "0job"}));
+}
+
+TEST_F(JobStoreTest, ListFiltersByStatusAndTag) {
+  JobStore store(database());
+  store.insert_accepted(job("a", "", {{"site", "north"}}), 10);
+  store.insert_accepted(job("b", "", {{"site", "south"}}), 10);
+  store.insert_accepted(job("c", "", {{"batch", "7"}}), 10);
+  store.claim_next();  // a runs
+  JobQuery by_status;
+  by_status.statuses = {JobStatus::accepted};
+  EXPECT_EQ(store.list(by_status).jobs.size(), 2u);
+  JobQuery by_tag_value;
+  by_tag_value.tags = {{"site", std::string("south")}};
+  ASSERT_EQ(store.list(by_tag_value).jobs.size(), 1u);
+  EXPECT_EQ(store.list(by_tag_value).jobs[0].id, "b");
+  JobQuery by_tag_key;
+  by_tag_key.tags = {{"site", std::nullopt}};
+  EXPECT_EQ(store.list(by_tag_key).jobs.size(), 2u);
+}
+
+TEST_F(JobStoreTest, CountsByStatus) {
+  JobStore store(database());
+  store.insert_accepted(job("a"), 10);
+  store.insert_accepted(job("b"), 10);
+  store.claim_next();
+  const auto counts = store.count_by_status();
+  EXPECT_EQ(counts.at(JobStatus::accepted), 1);
+  EXPECT_EQ(counts.at(JobStatus::running), 1);
+  EXPECT_EQ(counts.at(JobStatus::successful), 0);
+}
+
+TEST_F(JobStoreTest, DatabaseIsWalWithTheSchemaVersion) {
+  { JobStore store(database()); }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(database().c_str(), &db), SQLITE_OK);
+  const auto single_text = [db](const char* sql) {
+    sqlite3_stmt* statement = nullptr;
+    sqlite3_prepare_v2(db, sql, -1, &statement, nullptr);
+    sqlite3_step(statement);
+    std::string text = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
+    sqlite3_finalize(statement);
+    return text;
+  };
+  EXPECT_EQ(single_text("PRAGMA journal_mode"), "wal");
+  EXPECT_EQ(single_text("PRAGMA user_version"), std::to_string(JobStore::kSchemaVersion));
+  sqlite3_exec(db, "PRAGMA user_version = 99", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  EXPECT_THROW(JobStore{database()}, std::runtime_error);  // written by a newer slopesph
+}
+
+TEST_F(JobStoreTest, TwoStoresOnOneFileDoNotReportLocked) {
+  JobStore first(database());
+  JobStore second(database());
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(first.insert_accepted(job(std::to_string(i) + "f"), 100));
+    ASSERT_TRUE(second.insert_accepted(job(std::to_string(i) + "s"), 100));
+  }
+  EXPECT_EQ(first.count_by_status().at(JobStatus::accepted), 40);
+}
+
+}  // namespace
+}  // namespace slopesph::service

@@ -1,0 +1,144 @@
+// The workers: runs to published files, real progress, cancellation, wall-time limit, shutdown.
+#include "server/service/worker_pool.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/service/fake_contract.h"
+#include "tests/service/service_test_support.h"
+
+namespace slopesph::service {
+namespace {
+
+using testing::eventually;
+
+class WorkerPoolTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = testing::scratch_directory("pool");
+    store_ = std::make_unique<JobStore>(directory_ / "jobs.sqlite3");
+  }
+  void TearDown() override {
+    pool_.reset();
+    store_.reset();
+    std::filesystem::remove_all(directory_);
+  }
+  void start_pool(double timeout_s = 0.0, int workers = 1) {
+    pool_ = std::make_unique<WorkerPool>(*store_, testing::fake_runner(log_),
+                                         PoolOptions{.workers = workers,
+                                                     .threads_per_job = 1,
+                                                     .job_timeout_s = timeout_s,
+                                                     .results_root = directory_ / "jobs",
+                                                     .progress_write_interval_s = 0.0});
+    pool_->start();
+  }
+  void submit(const std::string& id, const std::string& scenario) {
+    ASSERT_TRUE(store_->insert_accepted({id, "", scenario, {}, 25.0}, 100));
+    if (pool_) pool_->notify_submitted();
+  }
+  JobStatus status(const std::string& id) const { return store_->find(id, std::nullopt)->status; }
+
+  std::filesystem::path directory_;
+  testing::FakeRunLog log_;
+  std::unique_ptr<JobStore> store_;
+  std::unique_ptr<WorkerPool> pool_;
+};
+
+TEST_F(WorkerPoolTest, RunPublishesFilesThenMarksSuccessful) {
+  start_pool();
+  submit("a", R"({"steps": 5, "step_ms": 1})");
+  ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::successful; }));
+  for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(pool_->job_directory("a") / name)) << name;
+  }
+  EXPECT_FALSE(std::filesystem::exists(directory_ / "jobs" / "a.partial"));
+  const auto job = store_->find("a", std::nullopt);
+  EXPECT_EQ(job->progress.step, 5);
+  EXPECT_EQ(job->progress.simulated_time_s, 25.0);
+}
+
+TEST_F(WorkerPoolTest, ProgressIsWhatTheRunReported) {
+  start_pool();
+  submit("a", R"({"steps": 100000, "step_ms": 1})");
+  ASSERT_TRUE(eventually([&] { return store_->find("a", std::nullopt)->progress.step > 10; }));
+  const auto job = store_->find("a", std::nullopt);
+  EXPECT_EQ(job->status, JobStatus::running);
+  EXPECT_EQ(job->progress.stage, "gravity");
+  EXPECT_DOUBLE_EQ(job->progress.simulated_time_s,
+                   25.0 * static_cast<double>(job->progress.step) / 100000.0);
+  pool_->dismiss("a", 5.0);
+}
+
+TEST_F(WorkerPoolTest, DismissStopsTheRunningSolver) {
+  start_pool();
+  submit("a", R"({"steps": 100000, "step_ms": 5})");
+  ASSERT_TRUE(eventually([&] { return log_.steps > 3; }));
+  EXPECT_EQ(pool_->dismiss("a", 1.0), JobStatus::running);
+  // dismiss() returned: the run has ended (it waits for that, up to 1 s).
+  EXPECT_EQ(pool_->statistics().running, 0);
+  const long steps_after = log_.steps;
+  EXPECT_EQ(status("a"), JobStatus::dismissed);
+  EXPECT_FALSE(std::filesystem::exists(pool_->job_directory("a")));
+  submit("b", R"({"steps": 2, "step_ms": 1})");  // the worker is free again
+  ASSERT_TRUE(eventually([&] { return status("b") == JobStatus::successful; }));
+  EXPECT_EQ(log_.steps, steps_after + 2);
+}
+
+TEST_F(WorkerPoolTest, DismissDequeuesAWaitingJob) {
+  start_pool();
+  submit("long", R"({"steps": 100000, "step_ms": 5})");
+  submit("waiting", R"({"steps": 1, "step_ms": 1})");
+  ASSERT_TRUE(eventually([&] { return status("long") == JobStatus::running; }));
+  EXPECT_EQ(pool_->dismiss("waiting"), JobStatus::accepted);
+  pool_->dismiss("long", 1.0);
+  EXPECT_EQ(status("waiting"), JobStatus::dismissed);
+  EXPECT_EQ(log_.runs_started, 1);
+}
+
+TEST_F(WorkerPoolTest, DismissOfAFinishedJobDeletesItsFiles) {
+  start_pool();
+  submit("a", R"({"steps": 1, "step_ms": 1})");
+  ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::successful; }));
+  EXPECT_EQ(pool_->dismiss("a"), JobStatus::successful);
+  EXPECT_FALSE(std::filesystem::exists(pool_->job_directory("a")));
+  EXPECT_EQ(pool_->dismiss("a"), JobStatus::dismissed);  // idempotent
+}
+
+TEST_F(WorkerPoolTest, WallTimeLimitFailsTheJobWithTimeout) {
+  start_pool(0.2);
+  submit("a", R"({"steps": 100000, "step_ms": 5})");
+  ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::failed; }));
+  const auto job = store_->find("a", std::nullopt);
+  EXPECT_EQ(job->failure->reason, FailureReason::timeout);
+  EXPECT_FALSE(is_retryable(job->failure->reason));
+}
+
+TEST_F(WorkerPoolTest, ClassifiedFailureIsRecordedWithItsReason) {
+  start_pool();
+  submit("a", R"({"steps": 1, "step_ms": 1, "fail": "numerical_instability"})");
+  ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::failed; }));
+  const auto job = store_->find("a", std::nullopt);
+  EXPECT_EQ(job->failure->reason, FailureReason::numerical_instability);
+  EXPECT_FALSE(std::filesystem::exists(pool_->job_directory("a")));
+}
+
+TEST_F(WorkerPoolTest, ShutdownPutsTheRunningJobBackInTheQueue) {
+  start_pool();
+  submit("a", R"({"steps": 100000, "step_ms": 5})");
+  ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::running; }));
+  pool_->stop();
+  const auto job = store_->find("a", std::nullopt);
+  EXPECT_EQ(job->status, JobStatus::accepted);
+  EXPECT_EQ(job->attempt, 1);  // a deliberate stop is not a failed attempt
+}
+
+TEST_F(WorkerPoolTest, SeveralWorkersRunJobsAtOnce) {
+  start_pool(0.0, 2);
+  submit("a", R"({"steps": 100000, "step_ms": 5})");
+  submit("b", R"({"steps": 100000, "step_ms": 5})");
+  ASSERT_TRUE(eventually([&] { return pool_->statistics().running == 2; }));
+  pool_->dismiss("a", 1.0);
+  pool_->dismiss("b", 1.0);
+}
+
+}  // namespace
+}  // namespace slopesph::service
