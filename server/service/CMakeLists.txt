@@ -29,6 +29,8 @@ add_library(slopesph_service_http
   routes_health.cc
   routes_jobs.cc
   routes_results.cc
+  serve_options.cc
+  service_runtime.cc
   status_document.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
 )
@@ -45,7 +47,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/api/scenario_json.cc AND EXISTS ${PROJECT_SOURCE
 else()
   set(SLOPESPH_CONTRACT_SOURCES solver_contract_pending.cc)
 endif()
-add_library(slopesph_service serve_command.cc serve_options.cc ${SLOPESPH_CONTRACT_SOURCES})
+add_library(slopesph_service serve_command.cc ${SLOPESPH_CONTRACT_SOURCES})
 target_include_directories(slopesph_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_service
   PUBLIC slopesph_service_http slopesph_api slopesph_results

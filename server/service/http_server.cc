@@ -94,6 +94,10 @@ void HttpServer::install_guards() {
   server_->set_pre_routing_handler(
       [this](const httplib::Request& request, httplib::Response& response) {
         using Result = httplib::Server::HandlerResponse;
+    // Downloads validate ranges themselves (byte_range.h); left here, the library would apply
+    // them a second time to every response, error bodies included, with a bogus Content-Range.
+    // The Request object is not const inside the library, so this cast is well defined.
+    const_cast<httplib::Request&>(request).ranges.clear();
         const auto refuse = [&](const Problem& problem) {
           if (request.method == "POST") close_after(response);
           send_problem(response, problem, request.path);

@@ -1,0 +1,92 @@
+#include "server/service/service_runtime.h"
+
+#include "server/service/http_server.h"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+
+namespace slopesph::service {
+namespace {
+
+// Signals go to one thread that waits for them, so no handler runs inside a solver or SQLite.
+sigset_t block_stop_signals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+void refuse_open_bind(const ServeOptions& options) {
+  if (is_loopback_host(options.host) || options.token_file || options.insecure) return;
+  throw std::invalid_argument("refusing to listen on " + options.host +
+                              " without --token-file: anyone on the network could submit jobs "
+                              "(add --insecure to do it anyway)");
+}
+
+PoolOptions pool_options(const ServeOptions& options) {
+  return {.workers = options.workers,
+          .threads_per_job = options.threads_per_job,
+          .job_timeout_s = options.job_timeout_s,
+          .results_root = options.data_dir / "jobs",
+          .progress_write_interval_s = 1.0};
+}
+
+ServiceConfig service_config(const ServeOptions& options) {
+  ServiceConfig config;
+  config.data_dir = options.data_dir;
+  config.max_queued = options.max_queued;
+  config.max_request_bytes = options.max_request_bytes;
+  return config;
+}
+
+}  // namespace
+
+int run_service(const ServeOptions& options, ScenarioContract contract, JobRunner runner) {
+  refuse_open_bind(options);
+  const sigset_t stop_signals = block_stop_signals();  // before any thread starts
+  std::filesystem::create_directories(options.data_dir);
+  JobStore store(options.data_dir / "jobs.sqlite3");
+  WorkerPool pool(store, std::move(runner), pool_options(options));
+  ServiceContext context{
+      .config = service_config(options),
+      .contract = std::move(contract),
+      .store = store,
+      .pool = pool,
+      .tokens = options.token_file ? TokenTable::load(*options.token_file) : TokenTable{},
+      .requests = {},
+      .workers = options.workers};
+  HttpServer http(context, {.threads = options.http_threads});
+  const int port = http.bind(options.host, options.port);
+  if (port < 0)
+    throw std::runtime_error("cannot listen on " + options.host + ":" +
+                             std::to_string(options.port));
+  std::thread http_thread([&http] { http.serve(); });
+  std::printf("listening on http://%s:%d\n", options.host.c_str(), port);
+  std::fflush(stdout);
+
+  const auto recovered = store.recover_interrupted(options.max_attempts);
+  if (recovered.requeued + recovered.failed > 0) {
+    std::fprintf(stderr, "slopesph serve: %d interrupted job(s) queued again, %d failed\n",
+                 recovered.requeued, recovered.failed);
+  }
+  pool.start();
+  context.ready = true;
+
+  int received = 0;
+  sigwait(&stop_signals, &received);
+  std::fprintf(stderr, "slopesph serve: %s: stopping\n",
+               received == SIGTERM ? "SIGTERM" : "SIGINT");
+  context.ready = false;
+  http.stop();  // no new requests
+  http_thread.join();
+  pool.stop();  // running solvers stop; their jobs wait in the queue for the next start
+  return 0;
+}
+
+}  // namespace slopesph::service

@@ -1,0 +1,299 @@
+"""The service's HTTP behaviour over loopback, with a fast stand-in solver (fake_serve) or the real
+one: submission, real progress, cancellation, downloads, every error status, auth, restarts."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import service_client
+
+COMMAND = []
+QUICK = {"steps": 20, "step_ms": 5}        # finishes in ~0.1 s
+LONG = {"steps": 100000, "step_ms": 5}     # runs until stopped
+RESTARTABLE = {"steps": 100, "step_ms": 10}  # ~1 s: long enough to interrupt, short to finish
+
+
+class ServerTest(unittest.TestCase):
+    extra = ()
+
+    @classmethod
+    def setUpClass(cls):
+        cls.server = service_client.Server(COMMAND, extra=cls.extra).start()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.close()
+
+    def submit(self, scenario, headers=None, route="/jobs"):
+        body = scenario if route == "/jobs" else {"inputs": scenario}
+        response = self.server.request("POST", route, body, headers)
+        self.assertEqual(response.status, 201, response.body)
+        return response.json()["jobID"]
+
+    def assertProblem(self, response, status):
+        self.assertEqual(response.status, status, response.body)
+        self.assertEqual(response.header("Content-Type"), "application/problem+json")
+        problem = response.json()
+        self.assertEqual(problem["status"], status)
+        for key in ("type", "title", "detail"):
+            self.assertIsInstance(problem[key], str)
+        self.assertNotIn("exception_what", response.headers)
+        return problem
+
+
+class Jobs(ServerTest):
+    def test_both_routes_answer_201_with_location_and_status(self):
+        for route in ("/jobs", "/processes/slope-sph/execution"):
+            body = QUICK if route == "/jobs" else {"inputs": QUICK}
+            response = self.server.request("POST", route, body)
+            self.assertEqual(response.status, 201, response.body)
+            status = response.json()
+            self.assertEqual(response.header("Location"), "/jobs/" + status["jobID"])
+            self.assertIn(status["status"], ("accepted", "running", "successful"))
+            self.assertEqual(status["processID"], "slope-sph")
+            self.server.wait_for_status(status["jobID"], ["successful"])
+
+    def test_progress_comes_from_the_run(self):
+        job_id = self.submit(LONG)
+        self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "a reported step")
+        first = self.server.job(job_id)
+        self.server.wait_until(lambda: self.server.job(job_id)["step"] > first["step"], "more steps")
+        later = self.server.job(job_id)
+        self.assertEqual(later["status"], "running")
+        self.assertIn(later["stage"], ("gravity", "shaking"))
+        self.assertGreater(later["simulated_time_s"], first["simulated_time_s"])
+        self.assertEqual(later["progress"],
+                         int(100 * later["simulated_time_s"] / later["total_time_s"]))
+        self.server.request("DELETE", "/jobs/" + job_id)
+
+    def test_delete_stops_a_running_job(self):
+        job_id = self.submit(LONG)
+        self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "the run to start")
+        response = self.server.request("DELETE", "/jobs/" + job_id)
+        self.assertEqual(response.status, 200)
+        self.assertEqual(response.json()["status"], "dismissed")
+        self.assertEqual(response.json()["failure"]["reason"], "cancelled")
+        # DELETE answers once the solver has stopped: no worker is busy any more.
+        self.assertIn("slopesph_workers_busy 0\n", self.server.request("GET", "/metrics").body.decode())
+        self.assertEqual(self.server.request("DELETE", "/jobs/" + job_id).status, 200)  # idempotent
+
+    def test_download_with_etag_and_ranges(self):
+        job_id = self.submit(QUICK)
+        self.server.wait_for_status(job_id, ["successful"])
+        links = self.server.request("GET", "/jobs/%s/results" % job_id).json()
+        self.assertEqual(set(links), {"result.h5", "result.xdmf", "summary.json"})
+        path = links["result.h5"]["href"]
+        whole = self.server.request("GET", path)
+        self.assertEqual(whole.status, 200)
+        self.assertEqual(whole.header("Content-Type"), "application/x-hdf5")
+        self.assertEqual(int(whole.header("Content-Length")), len(whole.body))
+        tag = whole.header("ETag")
+        self.assertTrue(tag.startswith('"') and tag.endswith('"'))
+        self.assertEqual(self.server.request("GET", path, headers={"If-None-Match": tag}).status, 304)
+        size = len(whole.body)
+        part = self.server.request("GET", path, headers={"Range": "bytes=10-19"})
+        self.assertEqual(part.status, 206)
+        self.assertEqual(part.body, whole.body[10:20])
+        self.assertEqual(part.header("Content-Range"), "bytes 10-19/%d" % size)
+        suffix = self.server.request("GET", path, headers={"Range": "bytes=-5"})
+        self.assertEqual(suffix.body, whole.body[-5:])
+        beyond = self.server.request("GET", path, headers={"Range": "bytes=%d-%d" % (size, size + 100)})
+        self.assertProblem(beyond, 416)
+        self.assertEqual(beyond.header("Content-Range"), "bytes */%d" % size)
+        summary = self.server.request("GET", links["summary.json"]["href"])
+        self.assertEqual(summary.header("Content-Type"), "application/json")
+
+    def test_results_of_an_unfinished_job_are_not_ready(self):
+        job_id = self.submit(LONG)
+        problem = self.assertProblem(self.server.request("GET", "/jobs/%s/results" % job_id), 404)
+        self.assertIn("result-not-ready", problem["type"])
+        self.server.request("DELETE", "/jobs/" + job_id)
+
+    def test_list_pages_and_filters(self):
+        ids = [self.submit(dict(QUICK, tags={"batch": "paging", "n": str(i)})) for i in range(5)]
+        for job_id in ids:
+            self.server.wait_for_status(job_id, ["successful"])
+        seen, path = [], "/jobs?limit=2&tag=batch:paging"
+        while path:
+            page = self.server.request("GET", path).json()
+            seen += [job["jobID"] for job in page["jobs"]]
+            path = next((l["href"] for l in page["links"] if l["rel"] == "next"), None)
+        self.assertEqual(seen, ids[::-1])
+        only = self.server.request("GET", "/jobs?tag=n:3&status=successful").json()["jobs"]
+        self.assertEqual([job["jobID"] for job in only], [ids[3]])
+        self.assertEqual(self.server.request("GET", "/jobs?tag=n:3&status=failed").json()["jobs"], [])
+
+    def test_validate_is_a_dry_run(self):
+        before = self.server.request("GET", "/jobs").json()["jobs"]
+        valid = self.server.request("POST", "/validate", QUICK)
+        self.assertEqual(valid.status, 200)
+        self.assertTrue(valid.json()["valid"])
+        self.assertIn("estimate", valid.json())
+        self.assertProblem(self.server.request("POST", "/validate", {"steps": "many"}), 422)
+        self.assertEqual(self.server.request("GET", "/jobs").json()["jobs"], before)
+
+    def test_health(self):
+        self.assertEqual(self.server.request("GET", "/livez").status, 200)
+        self.assertEqual(self.server.request("GET", "/readyz").status, 200)
+        metrics = self.server.request("GET", "/metrics").body.decode()
+        for name in ("slopesph_jobs{status=\"accepted\"}", "slopesph_queue_depth",
+                     "slopesph_http_requests_total{code=\"200\"}", "slopesph_solver_steps_per_second"):
+            self.assertIn(name, metrics)
+
+
+class Errors(ServerTest):
+    extra = ("--max-request-bytes", "4096")
+
+    def test_malformed_json_is_400(self):
+        self.assertProblem(self.server.request("POST", "/jobs", "{\"steps\": "), 400)
+        self.assertProblem(self.server.request("GET", "/jobs?limit=zero"), 400)
+
+    def test_invalid_scenario_is_422_with_pointers(self):
+        problem = self.assertProblem(self.server.request("POST", "/jobs", {"steps": 1, "invalid": ["/a/b"]}), 422)
+        self.assertEqual([e["pointer"] for e in problem["errors"]], ["/a/b"])
+        problem = self.assertProblem(self.server.request(
+            "POST", "/processes/slope-sph/execution", {"inputs": {"steps": 1, "invalid": ["/a"]}}), 422)
+        self.assertEqual([e["pointer"] for e in problem["errors"]], ["/inputs/a"])
+        self.assertProblem(self.server.request("POST", "/processes/slope-sph/execution", {"x": 1}), 422)
+
+    def test_unknown_things_are_404(self):
+        self.assertProblem(self.server.request("GET", "/jobs/0123456789abcdef"), 404)
+        self.assertProblem(self.server.request("DELETE", "/jobs/0123456789abcdef"), 404)
+        self.assertProblem(self.server.request("GET", "/no/such/path"), 404)
+        self.assertProblem(self.server.request("POST", "/processes/other/execution", {"inputs": QUICK}), 404)
+
+    def test_wrong_method_is_405_with_allow(self):
+        response = self.server.request("PUT", "/jobs", QUICK)
+        self.assertProblem(response, 405)
+        self.assertIn("POST", response.header("Allow"))
+        self.assertProblem(self.server.request("DELETE", "/processes"), 405)
+
+    def test_large_bodies_are_413_however_they_are_sent(self):
+        big = json.dumps(dict(QUICK, pad="x" * 10000))
+        self.assertProblem(self.server.request("POST", "/jobs", big), 413)
+        self.assertProblem(self.server.send_chunked("/jobs", [big[i:i + 1000].encode()
+                                                              for i in range(0, len(big), 1000)]), 413)
+        bomb = service_client.gzipped(big)
+        self.assertLess(len(bomb), 4096)
+        self.assertProblem(self.server.request("POST", "/jobs", bomb, {"Content-Encoding": "gzip"}, raw=True), 413)
+        self.assertProblem(self.server.send_chunked("/jobs", [bomb], {"Content-Encoding": "gzip"}), 413)
+        small = self.server.request("POST", "/jobs", service_client.gzipped(json.dumps(QUICK)),
+                                    {"Content-Encoding": "gzip"}, raw=True)
+        self.assertEqual(small.status, 201, small.body)
+
+
+class FullQueue(ServerTest):
+    extra = ("--max-queued", "1", "--workers", "1")
+
+    def test_full_queue_is_503_with_retry_after(self):
+        running = self.submit(LONG)
+        self.server.wait_for_status(running, ["running"])
+        waiting = self.submit(LONG)
+        problem = self.assertProblem(self.server.request("POST", "/jobs", QUICK), 503)
+        self.assertIn("queue", problem["title"].lower())
+        self.assertGreater(int(self.server.request("POST", "/jobs", QUICK).header("Retry-After")), 0)
+        self.server.request("DELETE", "/jobs/" + waiting)
+        self.server.request("DELETE", "/jobs/" + running)
+        self.submit(QUICK)  # room again
+
+
+class Auth(ServerTest):
+    tokens = {"alice": "alice-token-0123456789", "bob": "bob-token-9876543210"}
+
+    @classmethod
+    def setUpClass(cls):
+        handle, cls.token_file = tempfile.mkstemp()
+        with os.fdopen(handle, "w") as stream:
+            stream.write("".join("%s %s\n" % item for item in cls.tokens.items()))
+        cls.extra = ("--token-file", cls.token_file)
+        super().setUpClass()
+
+    @classmethod
+    def tearDownClass(cls):
+        super().tearDownClass()
+        os.remove(cls.token_file)
+
+    def as_user(self, name):
+        return {"Authorization": "Bearer " + self.tokens[name]}
+
+    def test_jobs_need_a_valid_token(self):
+        response = self.server.request("POST", "/jobs", QUICK)
+        self.assertProblem(response, 401)
+        self.assertTrue(response.header("WWW-Authenticate").startswith("Bearer"))
+        self.assertProblem(self.server.request("GET", "/jobs", headers={"Authorization": "Bearer nope"}), 401)
+        self.assertEqual(self.server.request("GET", "/processes").status, 200)  # descriptions are public
+
+    def test_a_token_sees_only_its_own_jobs(self):
+        job_id = self.submit(QUICK, self.as_user("alice"))
+        self.server.wait_for_status(job_id, ["successful"], self.as_user("alice"))
+        for method, path in [("GET", "/jobs/" + job_id), ("GET", "/jobs/%s/results" % job_id),
+                             ("GET", "/jobs/%s/results/summary.json" % job_id),
+                             ("DELETE", "/jobs/" + job_id)]:
+            self.assertProblem(self.server.request(method, path, headers=self.as_user("bob")), 404)
+        bobs = self.server.request("GET", "/jobs", headers=self.as_user("bob")).json()["jobs"]
+        self.assertNotIn(job_id, [job["jobID"] for job in bobs])
+        alices = self.server.request("GET", "/jobs", headers=self.as_user("alice")).json()["jobs"]
+        self.assertIn(job_id, [job["jobID"] for job in alices])
+        self.assertEqual(self.server.job(job_id, self.as_user("alice"))["status"], "successful")
+
+
+class Lifecycle(unittest.TestCase):
+    def test_open_address_without_tokens_is_refused(self):
+        result = subprocess.run(COMMAND + ["--listen", "0.0.0.0:0", "--data", tempfile.gettempdir()],
+                                capture_output=True, text=True, timeout=30)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--token-file", result.stderr)
+
+    def restart_after(self, sig, extra=()):
+        server = service_client.Server(COMMAND, extra=extra).start()
+        try:
+            job_id = server.request("POST", "/jobs", RESTARTABLE).json()["jobID"]
+            server.wait_until(lambda: server.job(job_id)["step"] > 0, "the run to start")
+            code = server.stop(sig)
+            server.start()
+            return server, job_id, code
+        except BaseException:
+            server.close()
+            raise
+
+    def test_sigterm_exits_0_and_the_job_runs_again(self):
+        server, job_id, code = self.restart_after(signal.SIGTERM)
+        with server_closing(server):
+            self.assertEqual(code, 0)
+            done = server.wait_for_status(job_id, ["successful"])
+            self.assertEqual(done["attempt"], 1)  # a deliberate stop uses no attempt
+
+    def test_kill_9_mid_run_requeues_and_finishes(self):
+        server, job_id, code = self.restart_after(signal.SIGKILL)
+        with server_closing(server):
+            self.assertEqual(code, -signal.SIGKILL)
+            done = server.wait_for_status(job_id, ["successful", "failed"])
+            self.assertEqual(done["status"], "successful")
+            self.assertEqual(done["attempt"], 2)
+
+    def test_attempt_limit_fails_an_interrupted_job(self):
+        server, job_id, _ = self.restart_after(signal.SIGKILL, ("--max-attempts", "1"))
+        with server_closing(server):
+            failed = server.job(job_id)
+            self.assertEqual(failed["status"], "failed")
+            self.assertEqual(failed["failure"]["reason"], "interrupted")
+            self.assertTrue(failed["failure"]["retryable"])
+
+
+class server_closing:
+    def __init__(self, server):
+        self.server = server
+
+    def __enter__(self):
+        return self.server
+
+    def __exit__(self, *exc):
+        self.server.close()
+
+
+if __name__ == "__main__":
+    COMMAND = service_client.command_from_argv(sys.argv)
+    unittest.main(argv=sys.argv[:1], verbosity=2)

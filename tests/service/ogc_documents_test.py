@@ -1,0 +1,95 @@
+"""Every OGC document the service returns validates against the published OGC schemas."""
+import sys
+import unittest
+
+import ogc_schemas
+import service_client
+
+COMMAND = []
+SCENARIO = {}  # a scenario the server under test accepts and finishes quickly
+
+
+class OgcDocuments(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.server = service_client.Server(COMMAND).start()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.close()
+
+    def get(self, path, status=200):
+        response = self.server.request("GET", path)
+        self.assertEqual(response.status, status, response.body)
+        return response.json()
+
+    def test_landing_page(self):
+        page = self.get("/")
+        ogc_schemas.validate(page, "landingPage.yaml")
+        rels = {link["rel"] for link in page["links"]}
+        self.assertIn("service-desc", rels)
+        self.assertIn("http://www.opengis.net/def/rel/ogc/1.0/conformance", rels)
+
+    def test_conformance(self):
+        document = self.get("/conformance")
+        ogc_schemas.validate(document, "confClasses.yaml")
+        self.assertIn("http://www.opengis.net/spec/ogcapi-processes-1/1.0/conf/core",
+                      document["conformsTo"])
+
+    def test_process_list_and_description(self):
+        processes = self.get("/processes")
+        ogc_schemas.validate(processes, "processList.yaml")
+        self.assertEqual([p["id"] for p in processes["processes"]], ["slope-sph"])
+        description = self.get("/processes/slope-sph")
+        ogc_schemas.validate(description, "process.yaml")
+        self.assertTrue(description["inputs"])
+        self.assertEqual(set(description["outputs"]), {"result.h5", "result.xdmf", "summary.json"})
+
+    def test_status_documents_through_a_whole_run(self):
+        created = self.server.request("POST", "/processes/slope-sph/execution",
+                                      {"inputs": SCENARIO}, {"Prefer": "respond-async"})
+        self.assertEqual(created.status, 201, created.body)
+        ogc_schemas.validate(created.json(), "statusInfo.yaml")
+        job_id = created.json()["jobID"]
+        self.assertEqual(created.json()["id"], job_id)
+        seen = set()
+
+        def finished():
+            document = self.server.job(job_id)
+            ogc_schemas.validate(document, "statusInfo.yaml")
+            seen.add(document["status"])
+            return document["status"] == "successful"
+
+        self.server.wait_until(finished, "the job to finish")
+        self.assertIn("successful", seen)
+        results = self.get("/jobs/%s/results" % job_id)
+        ogc_schemas.validate(results, "results.yaml")
+        job_list = self.get("/jobs?limit=5")
+        ogc_schemas.validate(job_list, "jobList.yaml")
+
+    def test_exceptions(self):
+        for method, path, body in [("GET", "/jobs/no-such-job", None),
+                                   ("GET", "/processes/other", None),
+                                   ("POST", "/jobs", "{not json"),
+                                   ("DELETE", "/processes", None)]:
+            response = self.server.request(method, path, body)
+            self.assertGreaterEqual(response.status, 400)
+            self.assertEqual(response.header("Content-Type"), "application/problem+json")
+            ogc_schemas.validate(response.json(), "exception.yaml")
+
+    def test_dismissed_job_status(self):
+        created = self.server.request("POST", "/jobs", SCENARIO).json()
+        dismissed = self.server.request("DELETE", "/jobs/" + created["jobID"])
+        self.assertEqual(dismissed.status, 200)
+        ogc_schemas.validate(dismissed.json(), "statusInfo.yaml")
+        self.assertIn(dismissed.json()["status"], ("dismissed", "successful"))
+
+
+def main(argv, scenario):
+    global COMMAND, SCENARIO
+    COMMAND, SCENARIO = service_client.command_from_argv(argv), scenario
+    unittest.main(argv=argv[:1], verbosity=2)
+
+
+if __name__ == "__main__":
+    main(sys.argv, {"steps": 20, "step_ms": 5})

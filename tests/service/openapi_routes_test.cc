@@ -1,0 +1,71 @@
+// The OpenAPI document served at /api describes exactly the routes the server answers.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
+
+#include "server/service/http_routes.h"
+#include "server/service/service_context.h"
+#include "tests/service/fake_contract.h"
+#include "tests/service/service_test_support.h"
+
+namespace slopesph::service {
+namespace {
+
+using Operation = std::pair<std::string, std::string>;  // path template, lower-case method
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+TEST(OpenApi, DocumentsEveryRouteAndNothingElse) {
+  const auto directory = testing::scratch_directory("openapi");
+  JobStore store(directory / "jobs.sqlite3");
+  testing::FakeRunLog log;
+  WorkerPool pool(store, testing::fake_runner(log), {.results_root = directory / "jobs"});
+  ServiceContext context{.config = {},
+                         .contract = testing::fake_contract(),
+                         .store = store,
+                         .pool = pool,
+                         .tokens = {},
+                         .requests = {}};
+  std::set<Operation> served;
+  for (const Route& route : all_routes(context)) served.emplace(route.path, lower(route.method));
+
+  std::set<Operation> documented;
+  const nlohmann::json& document = openapi_document();
+  EXPECT_EQ(document.at("openapi").get<std::string>().substr(0, 2), "3.");
+  for (const auto& [path, operations] : document.at("paths").items()) {
+    for (const auto& [method, operation] : operations.items()) {
+      if (method == "parameters") continue;
+      documented.emplace(path, method);
+      EXPECT_TRUE(operation.contains("responses")) << method << " " << path;
+    }
+  }
+  EXPECT_EQ(served, documented);
+  std::filesystem::remove_all(directory);
+}
+
+TEST(OpenApi, RoutesThatNeedATokenDeclareBearerSecurity) {
+  const auto directory = testing::scratch_directory("openapi");
+  JobStore store(directory / "jobs.sqlite3");
+  testing::FakeRunLog log;
+  WorkerPool pool(store, testing::fake_runner(log), {.results_root = directory / "jobs"});
+  ServiceContext context{.config = {},
+                         .contract = testing::fake_contract(),
+                         .store = store,
+                         .pool = pool,
+                         .tokens = {},
+                         .requests = {}};
+  const nlohmann::json& paths = openapi_document().at("paths");
+  for (const Route& route : all_routes(context)) {
+    const auto& operation = paths.at(route.path).at(lower(route.method));
+    EXPECT_EQ(operation.contains("security"), route.needs_token)
+        << route.method << " " << route.path;
+  }
+  std::filesystem::remove_all(directory);
+}
+
+}  // namespace
+}  // namespace slopesph::service

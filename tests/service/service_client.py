@@ -1,0 +1,126 @@
+"""Starts a `serve` process on a free loopback port and talks HTTP to it (stdlib only)."""
+import gzip
+import http.client
+import json
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+import urllib.parse
+
+
+class Response:
+    def __init__(self, status, headers, body):
+        self.status = status
+        self.headers = headers  # lower-case names
+        self.body = body
+
+    def json(self):
+        return json.loads(self.body)
+
+    def header(self, name):
+        return self.headers.get(name.lower())
+
+
+class Server:
+    """One server process. `command` is the executable and its fixed arguments (e.g. [slopesph, serve])."""
+
+    def __init__(self, command, data_dir=None, extra=()):
+        self.command = list(command)
+        self.owns_data = data_dir is None
+        self.data_dir = data_dir or tempfile.mkdtemp(prefix="slopesph-service-test-")
+        self.extra = list(extra)
+        self.process = None
+        self.port = None
+
+    def start(self):
+        args = self.command + ["--listen", "127.0.0.1:0", "--data", self.data_dir] + self.extra
+        self.process = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = self.process.stdout.readline()
+        if not line.startswith("listening on http://"):
+            self.process.wait(timeout=10)
+            raise RuntimeError("server did not start: %r %s" % (line, self.process.stderr.read()))
+        self.port = int(line.strip().rsplit(":", 1)[1])
+        self.wait_until(lambda: self.request("GET", "/readyz").status == 200, "ready")
+        return self
+
+    def stop(self, sig=signal.SIGTERM):
+        """Sends `sig` and returns the exit code."""
+        if self.process is None:
+            return None
+        self.process.send_signal(sig)
+        code = self.process.wait(timeout=30)
+        self.process.stdout.close()
+        self.process.stderr.close()
+        self.process = None
+        return code
+
+    def close(self):
+        if self.process is not None:
+            self.stop(signal.SIGKILL)
+        if self.owns_data:
+            shutil.rmtree(self.data_dir, ignore_errors=True)
+
+    def request(self, method, path, body=None, headers=None, raw=False):
+        connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        headers = dict(headers or {})
+        if body is not None and not raw and not isinstance(body, (bytes, str)):
+            body = json.dumps(body)
+            headers.setdefault("Content-Type", "application/json")
+        connection.request(method, path, body=body, headers=headers)
+        reply = connection.getresponse()
+        result = Response(reply.status, {k.lower(): v for k, v in reply.getheaders()}, reply.read())
+        connection.close()
+        return result
+
+    def send_chunked(self, path, chunks, headers=None):
+        """POST with Transfer-Encoding: chunked, written by hand."""
+        connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        connection.putrequest("POST", path)
+        for name, value in dict(headers or {}, **{"Transfer-Encoding": "chunked"}).items():
+            connection.putheader(name, value)
+        connection.endheaders()
+        try:
+            for chunk in chunks:
+                connection.send(b"%x\r\n%s\r\n" % (len(chunk), chunk))
+            connection.send(b"0\r\n\r\n")
+        except (BrokenPipeError, ConnectionResetError):
+            pass  # the server may answer 413 and close before the body ends
+        reply = connection.getresponse()
+        result = Response(reply.status, {k.lower(): v for k, v in reply.getheaders()}, reply.read())
+        connection.close()
+        return result
+
+    def wait_until(self, condition, what, limit_s=60.0):
+        """Polls `condition` (a hang guard, not a timing assertion)."""
+        deadline = time.monotonic() + limit_s
+        while True:
+            try:
+                if condition():
+                    return
+            except (ConnectionError, OSError):
+                pass
+            if time.monotonic() > deadline:
+                raise AssertionError("gave up waiting for: " + what)
+            time.sleep(0.02)
+
+    def job(self, job_id, headers=None):
+        return self.request("GET", "/jobs/" + urllib.parse.quote(job_id), headers=headers).json()
+
+    def wait_for_status(self, job_id, statuses, headers=None):
+        self.wait_until(lambda: self.job(job_id, headers)["status"] in statuses,
+                        "job %s to be %s" % (job_id, statuses))
+        return self.job(job_id, headers)
+
+
+def gzipped(data):
+    return gzip.compress(data.encode() if isinstance(data, str) else data)
+
+
+def command_from_argv(argv):
+    """Test scripts take the server command as their arguments: SERVER [ARGS...]."""
+    if len(argv) < 2:
+        raise SystemExit("usage: %s SERVER_COMMAND..." % argv[0])
+    return argv[1:]
