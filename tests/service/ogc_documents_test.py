@@ -88,8 +88,9 @@ class OgcDocuments(unittest.TestCase):
 def main(argv, scenario):
     global COMMAND, SCENARIO
     COMMAND, SCENARIO = service_client.command_from_argv(argv), scenario
-    unittest.main(argv=argv[:1], verbosity=2)
+    unittest.main(module="ogc_documents_test", argv=argv[:1], verbosity=2)
 
 
 if __name__ == "__main__":
-    main(sys.argv, {"steps": 20, "step_ms": 5})
+    import ogc_documents_test  # the tests live in the module, not in __main__
+    ogc_documents_test.main(sys.argv, {"steps": 20, "step_ms": 5})
