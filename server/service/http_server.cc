@@ -31,6 +31,10 @@ class CountingThreadPool : public httplib::TaskQueue {
   std::shared_ptr<std::atomic<int>> open_;
 };
 
+// Threads beyond --http-threads that only answer 503: without them, a connection waiting for a
+// thread would wait silently in the library's unbounded queue.
+constexpr int kSheddingThreads = 4;
+
 bool is_health_path(const std::string& path) {
   return path == "/livez" || path == "/readyz" || path == "/metrics";
 }
@@ -49,7 +53,7 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
       options_(options),
       counters_(std::make_shared<Counters>()),
       server_(std::make_unique<httplib::Server>()) {
-  const auto threads = static_cast<std::size_t>(options_.threads);
+  const auto threads = static_cast<std::size_t>(options_.threads + kSheddingThreads);
   auto open = counters_->open_connections;
   server_->new_task_queue = [threads, open] { return new CountingThreadPool(threads, open); };
   server_->set_read_timeout(options_.read_timeout_s, 0);
@@ -94,10 +98,10 @@ void HttpServer::install_guards() {
   server_->set_pre_routing_handler(
       [this](const httplib::Request& request, httplib::Response& response) {
         using Result = httplib::Server::HandlerResponse;
-    // Downloads validate ranges themselves (byte_range.h); left here, the library would apply
-    // them a second time to every response, error bodies included, with a bogus Content-Range.
-    // The Request object is not const inside the library, so this cast is well defined.
-    const_cast<httplib::Request&>(request).ranges.clear();
+        // Downloads validate ranges themselves (byte_range.h); left here, the library would apply
+        // them a second time to every response, error bodies included, with a bogus Content-Range.
+        // The Request object is not const inside the library, so this cast is well defined.
+        const_cast<httplib::Request&>(request).ranges.clear();
         const auto refuse = [&](const Problem& problem) {
           if (request.method == "POST") close_after(response);
           send_problem(response, problem, request.path);

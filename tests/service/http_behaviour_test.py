@@ -3,6 +3,7 @@ one: submission, real progress, cancellation, downloads, every error status, aut
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -198,6 +199,29 @@ class FullQueue(ServerTest):
         self.server.request("DELETE", "/jobs/" + waiting)
         self.server.request("DELETE", "/jobs/" + running)
         self.submit(QUICK)  # room again
+
+
+class Busy(ServerTest):
+    extra = ("--http-threads", "2")
+
+    def test_saturated_connection_threads_answer_503_with_retry_after(self):
+        holders = []
+        for _ in range(2):  # each half-sent request holds one of the two threads
+            holder = socket.create_connection(("127.0.0.1", self.server.port))
+            holder.sendall(b"GET /jobs HTTP/1.1\r\nHost: x\r\n")
+            holders.append(holder)
+        try:
+            self.server.wait_until(lambda: self.server.request("GET", "/jobs").status == 503,
+                                   "the server to report itself busy")
+            response = self.server.request("GET", "/jobs")
+            self.assertProblem(response, 503)
+            self.assertGreater(int(response.header("Retry-After")), 0)
+            self.assertEqual(self.server.request("GET", "/livez").status, 200)
+        finally:
+            for holder in holders:
+                holder.close()
+        self.server.wait_until(lambda: self.server.request("GET", "/jobs").status == 200,
+                               "the threads to be free again")
 
 
 class Auth(ServerTest):
