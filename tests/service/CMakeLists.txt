@@ -1,0 +1,32 @@
+# The job service: store, workers and HTTP layer with a fake solver (fast), then the real
+# `slopesph serve` over HTTP on loopback (see service_e2e_test.py).
+add_library(slopesph_service_fakes STATIC fake_contract.cc)
+target_include_directories(slopesph_service_fakes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_service_fakes PUBLIC slopesph_service_store slopesph_api
+                      PRIVATE slopesph_warnings)
+
+slopesph_add_gtest(service_store service job_store_test.cc byte_range_auth_test.cc
+                   LIBS slopesph_service_store SQLite::SQLite3)
+slopesph_add_gtest(service_workers service worker_pool_test.cc LIBS slopesph_service_fakes)
+
+add_executable(fake_serve fake_serve_main.cc)
+target_link_libraries(fake_serve PRIVATE slopesph_service_fakes slopesph_service_http slopesph_warnings)
+slopesph_add_gtest(service_openapi service openapi_routes_test.cc
+                   LIBS slopesph_service_fakes slopesph_service_http)
+
+# HTTP on loopback against fake_serve: the serving code of `slopesph serve` with a stand-in solver.
+foreach(script ogc_documents_test http_behaviour_test)
+  add_test(NAME service_fake_${script}
+           COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py $<TARGET_FILE:fake_serve>)
+  set_tests_properties(service_fake_${script} PROPERTIES LABELS service TIMEOUT 180)
+endforeach()
+
+# The same over `slopesph serve` with the real solver, once api/ and results/ are built (see
+# server/service/CMakeLists.txt). Tiny 2 m scenarios in scenarios/ keep these to seconds each.
+if(EXISTS ${PROJECT_SOURCE_DIR}/api/scenario_json.cc AND EXISTS ${PROJECT_SOURCE_DIR}/server/results/run_job.cc)
+  foreach(script solver_service_test ogc_documents_solver_test curl_walkthrough_test)
+    add_test(NAME service_${script}
+             COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py $<TARGET_FILE:slopesph> serve)
+    set_tests_properties(service_${script} PROPERTIES LABELS service TIMEOUT 300)
+  endforeach()
+endif()
