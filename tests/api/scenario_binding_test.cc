@@ -69,7 +69,7 @@ TEST(ScenarioBinding, SeedExampleInSiUnits) {
 TEST(ScenarioBinding, EmptyDocumentGivesTheSeedDefaults) {
   const Scenario s = parse_valid(json::object());
   const Scenario seed;
-  // scenario.h writes the seed's angles in radians to 9 decimals.
+  // Both sides compute the angles as degrees * pi / 180.
   EXPECT_NEAR(s.geometry.slope.face_angle, seed.geometry.slope.face_angle, 1e-9);
   EXPECT_NEAR(s.material.friction_angle_peak, seed.material.friction_angle_peak, 1e-9);
   EXPECT_DOUBLE_EQ(s.material.cohesion_peak, seed.material.cohesion_peak);
