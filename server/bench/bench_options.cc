@@ -1,4 +1,5 @@
 #include "server/bench/bench_options.h"
+#include "server/option_values.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -13,20 +14,6 @@ constexpr const char* kUsage =
     "  Runs the shaking-stage step of the default slope at the spacing giving about N particles\n"
     "  (default 30000), S steps (20) per repetition, R >= 5 timed repetitions (5) after one\n"
     "  warm-up, on T threads (2), and prints one JSON line. Exit 0 when validation passes.\n";
-
-long parse_long(const std::string& name, const std::string& text, long low, long high) {
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < low || value > high)
-    throw std::invalid_argument(name + " must be an integer in [" + std::to_string(low) + ", " +
-                                std::to_string(high) + "], got '" + text + "'");
-  return value;
-}
 
 }  // namespace
 
@@ -44,13 +31,13 @@ std::optional<BenchOptions> parse_bench_options(const cli::Arguments& args, bool
       if (k + 1 >= args.size()) throw std::invalid_argument(name + " needs a value");
       const std::string& value = args[++k];
       if (name == "--particles") {
-        o.particles = parse_long(name, value, 100, 20'000'000);
+        o.particles = cli::integer_option(name, value, 100, 20'000'000);
       } else if (name == "--steps") {
-        o.steps = parse_long(name, value, 1, 1'000'000);
+        o.steps = cli::integer_option(name, value, 1, 1'000'000);
       } else if (name == "--repeat") {
-        o.repeat = static_cast<int>(parse_long(name, value, 5, 1000));
+        o.repeat = static_cast<int>(cli::integer_option(name, value, 5, 1000));
       } else if (name == "--threads") {
-        o.threads = static_cast<int>(parse_long(name, value, 1, 256));
+        o.threads = static_cast<int>(cli::integer_option(name, value, 1, 256));
       } else if (name == "--precision") {
         if (value != "double")
           throw std::invalid_argument("--precision: only 'double' is implemented, got '" + value +

@@ -22,6 +22,7 @@
 
 #include "api/scenario_json.h"
 #include "server/commands.h"
+#include "server/option_values.h"
 #include "server/results/progress_meter.h"
 #include "server/results/run_job.h"
 #include "solver/simulation.h"
@@ -60,17 +61,11 @@ void fail_line(const std::string& message) {
 }
 
 int parse_threads(const std::string& text) {
-  std::size_t used = 0;
-  int value = 0;
   try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    return static_cast<int>(integer_option("--threads", text, 1, 1024));
+  } catch (const std::invalid_argument& e) {
+    throw Failure{e.what()};
   }
-  if (used != text.size() || value < 1 || value > 1024) {
-    throw Failure{"--threads must be a whole number from 1 to 1024, got '" + text + "'"};
-  }
-  return value;
 }
 
 // Accepts "--out DIR" and "--out=DIR" (same for --threads); exactly one scenario file.

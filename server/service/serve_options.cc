@@ -1,4 +1,5 @@
 #include "server/service/serve_options.h"
+#include "server/option_values.h"
 
 #include <stdexcept>
 
@@ -14,21 +15,6 @@ const char* const kServeUsage =
     "  A non-loopback HOST needs --token-file (or --insecure).\n";
 
 namespace {
-
-long parse_integer(const std::string& option, const std::string& text, long low, long high) {
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || value < low || value > high) {
-    throw std::invalid_argument(option + " needs an integer in [" + std::to_string(low) + ", " +
-                                std::to_string(high) + "], got '" + text + "'");
-  }
-  return value;
-}
 
 double parse_seconds(const std::string& option, const std::string& text) {
   std::size_t used = 0;
@@ -55,7 +41,8 @@ void parse_listen(const std::string& text, ServeOptions& options) {
     host = host.substr(1, host.size() - 2);
   }
   options.host = host;
-  options.port = static_cast<int>(parse_integer("--listen", text.substr(colon + 1), 0, 65535));
+  options.port =
+      static_cast<int>(cli::integer_option("--listen", text.substr(colon + 1), 0, 65535));
 }
 
 }  // namespace
@@ -79,22 +66,22 @@ ServeOptions parse_serve_options(const cli::Arguments& args) {
     } else if (option == "--data") {
       options.data_dir = value;
     } else if (option == "--workers") {
-      options.workers = static_cast<int>(parse_integer(option, value, 1, 256));
+      options.workers = static_cast<int>(cli::integer_option(option, value, 1, 256));
     } else if (option == "--threads-per-job") {
-      options.threads_per_job = static_cast<int>(parse_integer(option, value, 1, 1024));
+      options.threads_per_job = static_cast<int>(cli::integer_option(option, value, 1, 1024));
     } else if (option == "--max-queued") {
-      options.max_queued = static_cast<int>(parse_integer(option, value, 0, 1'000'000));
+      options.max_queued = static_cast<int>(cli::integer_option(option, value, 0, 1'000'000));
     } else if (option == "--token-file") {
       options.token_file = value;
     } else if (option == "--job-timeout-s") {
       options.job_timeout_s = parse_seconds(option, value);
     } else if (option == "--max-attempts") {
-      options.max_attempts = static_cast<int>(parse_integer(option, value, 1, 100));
+      options.max_attempts = static_cast<int>(cli::integer_option(option, value, 1, 100));
     } else if (option == "--http-threads") {
-      options.http_threads = static_cast<int>(parse_integer(option, value, 2, 1024));
+      options.http_threads = static_cast<int>(cli::integer_option(option, value, 2, 1024));
     } else if (option == "--max-request-bytes") {
       options.max_request_bytes =
-          static_cast<std::size_t>(parse_integer(option, value, 1024, 1L << 30));
+          static_cast<std::size_t>(cli::integer_option(option, value, 1024, 1L << 30));
     } else {
       throw std::invalid_argument("unknown option " + option);
     }
