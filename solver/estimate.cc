@@ -11,8 +11,11 @@ namespace slopesph {
 
 namespace {
 
-constexpr double kBytesPerParticle = 1024.0;       // state, neighbour lists and pair caches
-constexpr double kParticleStepsPerSecond = 1.0e7;  // 2 cores, see docs/performance.md
+// Measured (docs/performance.md): peak 1,250-1,520 bytes per particle (state, neighbour list,
+// pair caches); `slopesph run examples/seed-600gal-1m.json` on 2 threads did 3,320 particles x
+// 125,296 steps in 96.8 s, 4.3e6 particle-steps per second.
+constexpr double kBytesPerParticle = 1536.0;
+constexpr double kParticleStepsPerSecond = 4.0e6;
 
 long count_soil_particles(const Polygon& polygon, double spacing) {
   const double by_area = std::abs(signed_area(polygon)) / (spacing * spacing);
