@@ -17,7 +17,7 @@ using spec::Field;
 using spec::Kind;
 using spec::ObjectSpec;
 
-constexpr std::size_t kMaxTagValueLength = 256;              // characters
+using spec::kMaxTagValueLength;
 constexpr double kLargestExactInteger = 9007199254740992.0;  // 2^53
 
 std::string shown(const json& value) {

@@ -20,6 +20,9 @@ namespace slopesph::api::spec {
 
 using nlohmann::json;
 
+// Longest value of a top-level tag, in characters: checked by the walker, stated in the schema.
+constexpr std::size_t kMaxTagValueLength = 256;
+
 enum class Kind {
   number,   // JSON number, scaled to SI by the unit
   integer,  // JSON integer (or a number with no fractional part)

@@ -9,7 +9,7 @@ using spec::Field;
 using spec::Kind;
 using spec::ObjectSpec;
 
-constexpr std::size_t kMaxTagValueLength = 256;  // characters, as document_walker.cc
+using spec::kMaxTagValueLength;
 
 json object_schema(const ObjectSpec& spec);
 

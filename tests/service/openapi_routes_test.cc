@@ -6,8 +6,7 @@
 
 #include "server/service/http_routes.h"
 #include "server/service/service_context.h"
-#include "tests/service/fake_contract.h"
-#include "tests/service/service_test_support.h"
+#include "tests/service/fake_service.h"
 
 namespace slopesph::service {
 namespace {
@@ -20,16 +19,8 @@ std::string lower(std::string text) {
 }
 
 TEST(OpenApi, DocumentsEveryRouteAndNothingElse) {
-  const auto directory = testing::scratch_directory("openapi");
-  JobStore store(directory / "jobs.sqlite3");
-  testing::FakeRunLog log;
-  WorkerPool pool(store, testing::fake_runner(log), {.results_root = directory / "jobs"});
-  ServiceContext context{.config = {},
-                         .contract = testing::fake_contract(),
-                         .store = store,
-                         .pool = pool,
-                         .tokens = {},
-                         .requests = {}};
+  testing::FakeService service("openapi");
+  ServiceContext& context = service.context;
   std::set<Operation> served;
   for (const Route& route : all_routes(context)) served.emplace(route.path, lower(route.method));
 
@@ -44,27 +35,17 @@ TEST(OpenApi, DocumentsEveryRouteAndNothingElse) {
     }
   }
   EXPECT_EQ(served, documented);
-  std::filesystem::remove_all(directory);
 }
 
 TEST(OpenApi, RoutesThatNeedATokenDeclareBearerSecurity) {
-  const auto directory = testing::scratch_directory("openapi");
-  JobStore store(directory / "jobs.sqlite3");
-  testing::FakeRunLog log;
-  WorkerPool pool(store, testing::fake_runner(log), {.results_root = directory / "jobs"});
-  ServiceContext context{.config = {},
-                         .contract = testing::fake_contract(),
-                         .store = store,
-                         .pool = pool,
-                         .tokens = {},
-                         .requests = {}};
+  testing::FakeService service("openapi");
+  ServiceContext& context = service.context;
   const nlohmann::json& paths = openapi_document().at("paths");
   for (const Route& route : all_routes(context)) {
     const auto& operation = paths.at(route.path).at(lower(route.method));
     EXPECT_EQ(operation.contains("security"), route.needs_token)
         << route.method << " " << route.path;
   }
-  std::filesystem::remove_all(directory);
 }
 
 }  // namespace

@@ -6,8 +6,7 @@
 
 #include "server/service/http_routes.h"
 #include "server/service/service_context.h"
-#include "tests/service/fake_contract.h"
-#include "tests/service/service_test_support.h"
+#include "tests/service/fake_service.h"
 
 // After every project header: they may include Eigen, which httplib.h breaks (glibc _res).
 #include <httplib.h>
@@ -30,16 +29,8 @@ httplib::Response answer(ServiceContext& context, const std::string& path) {
 }
 
 TEST(Readiness, NotReadyUntilRecoveryIsDone) {
-  const auto directory = testing::scratch_directory("readiness");
-  JobStore store(directory / "jobs.sqlite3");
-  testing::FakeRunLog log;
-  WorkerPool pool(store, testing::fake_runner(log), {.results_root = directory / "jobs"});
-  ServiceContext context{.config = {},
-                         .contract = testing::fake_contract(),
-                         .store = store,
-                         .pool = pool,
-                         .tokens = {},
-                         .requests = {}};
+  testing::FakeService service("readiness");
+  ServiceContext& context = service.context;
   const httplib::Response before = answer(context, "/readyz");
   EXPECT_EQ(before.status, 503);
   EXPECT_EQ(before.get_header_value("Content-Type"), "application/problem+json");
@@ -49,7 +40,6 @@ TEST(Readiness, NotReadyUntilRecoveryIsDone) {
 
   context.ready = true;  // what service_runtime does after recover_interrupted() and pool.start()
   EXPECT_EQ(answer(context, "/readyz").status, 200);
-  std::filesystem::remove_all(directory);
 }
 
 }  // namespace
