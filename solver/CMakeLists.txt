@@ -18,5 +18,21 @@ add_library(slopesph_solver
 )
 target_include_directories(slopesph_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE slopesph_warnings)
-# errno-free maths makes sqrt/atan2 inline in the per-particle stress update.
-target_compile_options(slopesph_solver PRIVATE -fno-math-errno)
+# errno-free maths makes sqrt/atan2 inline in the per-particle stress update; without trapping
+# maths the compiler may evaluate both sides of a select, which lets the kernel loop vectorise.
+# Neither changes a result.
+target_compile_options(slopesph_solver PRIVATE -fno-math-errno -fno-trapping-math)
+
+# The solver's instruction set. "native" (the default) tunes it to the machine that builds it, as
+# HPC codes are: fused multiply-add and wider vectors make the pair loops about 1.5x faster
+# (docs/performance.md). A binary for other machines: -DSLOPESPH_ARCH=x86-64 (or x86-64-v3, ...);
+# empty leaves the compiler's default.
+set(SLOPESPH_ARCH "native" CACHE STRING "-march for the solver library")
+if(SLOPESPH_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=${SLOPESPH_ARCH}" SLOPESPH_ARCH_SUPPORTED)
+  if(NOT SLOPESPH_ARCH_SUPPORTED)
+    message(FATAL_ERROR "the compiler refuses -march=${SLOPESPH_ARCH}; set SLOPESPH_ARCH")
+  endif()
+  target_compile_options(slopesph_solver PRIVATE "-march=${SLOPESPH_ARCH}")
+endif()

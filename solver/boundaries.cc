@@ -63,7 +63,7 @@ void update_ghosts(Particles& p) {
   }
 }
 
-void assign_base_stress(Particles& p, const NeighbourList& list, const PairCache& cache,
+void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
                         const Vec2& body, double lateral_ratio, int threads) {
   const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -75,7 +75,8 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const PairCache
       const std::uint32_t j = list.indices[k];
       const bool soil_like = j < p.soil || (j >= p.real && p.ghost_source[j - p.real] < p.soil);
       if (!soil_like) continue;
-      const double w = p.mass[j] / p.density[j] * cache.kernel[k];
+      const double w =
+          p.mass[j] / p.density[j] * kernel.value((p.position[b] - p.position[j]).norm());
       // Equilibrium d(sigma_yy)/dy = -rho b_y, d(sigma_xy)/dy = -rho b_x over the depth below j.
       const double dy = p.position[b].y() - p.position[j].y();
       const double d_yy = -p.density[j] * body.y() * dy;

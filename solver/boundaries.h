@@ -13,7 +13,7 @@
 
 #include <vector>
 
-#include "solver/forces.h"
+#include "solver/kernel.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
 
@@ -29,10 +29,11 @@ void make_ghosts(Particles& p, const SideWalls& walls, double range);
 // Copies the mirrored state of each ghost's source (call after any change of the sources).
 void update_ghosts(Particles& p);
 
-// Stress of each base particle from its soil neighbours. `body` is the body force per unit mass
+// Stress of each base particle from its soil neighbours (Shepard weights V_j W_bj; base queries
+// must have full lists). `body` is the body force per unit mass
 // (m/s^2) in the base frame; `lateral_ratio` = nu / (1 - nu) spreads the vertical increment to
 // sigma_xx and sigma_zz as in a laterally confined column.
-void assign_base_stress(Particles& p, const NeighbourList& list, const PairCache& cache,
+void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
                         const Vec2& body, double lateral_ratio, int threads);
 
 // Holds v_x = 0 (and a_x = 0) on the side columns.

@@ -16,40 +16,38 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment) {
 
 namespace {
 
-// Adds pair terms of soil particles in blocks (see HalfPairSums in forces.h); called inside a
-// parallel region.
-void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c,
-                         std::size_t block) {
-  const std::size_t soil = p.soil;
-  const auto blocks = static_cast<long>((soil + block - 1) / block);
+// Called inside a parallel region, after the array was sized.
+void pack_kinematics(const Particles& p, std::vector<PartnerState>& partner) {
+  const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
-  for (long b = 0; b < blocks; ++b) {
-    const std::size_t first = static_cast<std::size_t>(b) * block;
-    const std::size_t end = std::min(first + block, soil);
-    const Eigen::Matrix2d zero = Eigen::Matrix2d::Zero();
-    clear_block(c.same_moment, c.next_moment, first, end, block, soil, zero);
-    clear_block(c.same_raw, c.next_raw, first, end, block, soil, zero);
-    for (std::size_t i = first; i < end; ++i) {
-      Eigen::Matrix2d moment = Eigen::Matrix2d::Zero(), raw = Eigen::Matrix2d::Zero();
-      const Vec2 xi = p.position[i], vi = p.velocity[i];
-      const double vol_i = c.volume[i];
-      for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
-        const std::uint32_t j = list.indices[k];
-        const Vec2& g = c.gradient[k];
-        // (x_j - x_i) (x) g_ij and (v_j - v_i) (x) g_ij; for j: (x_i - x_j) (x) g_ji, the same.
-        const Eigen::Matrix2d dx = (p.position[j] - xi) * g.transpose();
-        const Eigen::Matrix2d dv = (p.velocity[j] - vi) * g.transpose();
-        moment.noalias() += c.volume[j] * dx;
-        raw.noalias() += c.volume[j] * dv;
-        if (j >= soil) continue;
-        const bool same = j < end;
-        (same ? c.same_moment : c.next_moment)[j].noalias() += vol_i * dx;
-        (same ? c.same_raw : c.next_raw)[j].noalias() += vol_i * dv;
-      }
-      c.same_moment[i] = moment + c.same_moment[i];
-      c.same_raw[i] = raw + c.same_raw[i];
-    }
+  for (long q = 0; q < all; ++q) {
+    const auto j = static_cast<std::size_t>(q);
+    PartnerState& s = partner[j];
+    s.x = p.position[j].x(), s.y = p.position[j].y();
+    s.vx = p.velocity[j].x(), s.vy = p.velocity[j].y();
+    s.volume = p.mass[j] / p.density[j];
   }
+}
+
+// Sums of M (xx, xy, yy: symmetric, since g_ij is parallel to x_i - x_j) and of the raw
+// gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6. For j the pair factor is the same:
+// (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by V_i instead of V_j.
+void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c) {
+  const PartnerState* partners = c.partner.data();
+  const double* factor = c.gradient_factor.data();
+  for_each_half_pair(
+      list, p.soil, c.block, c.sums,
+      [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
+        const PartnerState& a = partners[i];
+        const PartnerState& b = partners[j];
+        const double dx = b.x - a.x, dy = b.y - a.y;              // x_j - x_i
+        const double gx = -factor[k] * dx, gy = -factor[k] * dy;  // g_ij
+        const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
+        const double terms[7] = {dx * gx, dx * gy, dy * gy, dvx * gx, dvx * gy, dvy * gx, dvy * gy};
+        for (int t = 0; t < 7; ++t) own.v[t] += b.volume * terms[t];
+        if (!partner) return;
+        for (int t = 0; t < 7; ++t) partner->v[t] += a.volume * terms[t];
+      });
 }
 
 }  // namespace
@@ -57,26 +55,24 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 long compute_velocity_gradients(const Particles& p, const NeighbourList& list, const PairCache& c,
                                 std::vector<Eigen::Matrix2d>& gradients, int threads) {
   gradients.resize(p.soil);
-  c.volume.resize(p.size());
-  for (auto* sum : {&c.same_moment, &c.same_raw, &c.next_moment, &c.next_raw}) sum->resize(p.soil);
-  const std::size_t block = c.block;
-  const auto all = static_cast<long>(p.size());
+  c.partner.resize(p.size());
+  c.sums.resize(p.soil);
   const auto soil = static_cast<long>(p.soil);
   long fallbacks = 0;
 #pragma omp parallel num_threads(threads)
   {
-#pragma omp for schedule(static)
-    for (long q = 0; q < all; ++q) {
-      const auto j = static_cast<std::size_t>(q);
-      c.volume[j] = p.mass[j] / p.density[j];
-    }
-    gradient_half_pairs(p, list, c, block);
+    pack_kinematics(p, c.partner);
+    gradient_half_pairs(p, list, c);
 #pragma omp for schedule(static) reduction(+ : fallbacks)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const CsphCorrection correction = csph_correction(c.same_moment[i] + c.next_moment[i]);
+      const PairSum t = c.sums.total(i);
+      Eigen::Matrix2d moment, raw;
+      moment << t.v[0], t.v[1], t.v[1], t.v[2];
+      raw << t.v[3], t.v[4], t.v[5], t.v[6];
+      const CsphCorrection correction = csph_correction(moment);
       fallbacks += correction.fallback ? 1 : 0;
-      gradients[i].noalias() = (c.same_raw[i] + c.next_raw[i]) * correction.inverse;
+      gradients[i].noalias() = raw * correction.inverse;
     }
   }
   return fallbacks;

@@ -26,8 +26,8 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 
 // L_i = dv/dx at every soil particle; returns the number of CSPH fallbacks. One loop over pairs
 // accumulates M and the raw gradient of both ends (the pair factor (x_j - x_i) (x) g_ij is the
-// same for i and j, weighted by V_j and V_i), with the blocks of forces.h's HalfPairSums, so the
-// result does not depend on the thread count. Fills cache.volume.
+// same for i and j, weighted by V_j and V_i), with the blocks of half_pairs.h, so the
+// result does not depend on the thread count. Fills the kinematic part of cache.partner.
 long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
                                 const PairCache& cache, std::vector<Eigen::Matrix2d>& gradients,
                                 int threads);

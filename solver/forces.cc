@@ -36,31 +36,37 @@ struct SplinePair {
 
 }  // namespace
 
-// Each pair is evaluated once, from its lower index; its partner entry gets the same kernel value
-// and the opposite gradient (grad_j W(x_j - x_i) = -grad_i W(x_i - x_j)), bitwise.
+namespace {
+
+// Kernel terms of entries [begin, end) of a query at (xi, yi): a loop without branches or
+// dependences between iterations, which the compiler vectorises (sqrt and the division included).
+void evaluate_entries(const SplinePair& spline, const double* positions,
+                      const std::uint32_t* indices, double xi, double yi, std::uint32_t begin,
+                      std::uint32_t end, double* kernel, double* factor) {
+#pragma omp simd
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const std::size_t j = indices[k];
+    const double dx = xi - positions[2 * j], dy = yi - positions[2 * j + 1];
+    spline.evaluate(std::sqrt(dx * dx + dy * dy), kernel[k], factor[k]);
+  }
+}
+
+}  // namespace
+
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
   cache.kernel.resize(list.pair_count());
-  cache.gradient.resize(list.pair_count());
+  cache.gradient_factor.resize(list.pair_count());
   cache.block = pair_index_span(list, p.soil);
   const SplinePair spline(kernel);
+  const double* positions = p.position.data()->data();
   const auto queries = static_cast<long>(list.query_count());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    const Vec2 xi = p.position[i];
-    for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
-      const Vec2 xij = xi - p.position[list.indices[k]];
-      double w = 0.0, factor = 0.0;
-      spline.evaluate(xij.norm(), w, factor);
-      const Vec2 g = factor * xij;
-      cache.kernel[k] = w;
-      cache.gradient[k] = g;
-      const std::uint32_t partner = list.mirror[k];
-      if (partner == NeighbourList::kNoMirror) continue;
-      cache.kernel[partner] = w;
-      cache.gradient[partner] = -g;
-    }
+    evaluate_entries(spline, positions, list.indices.data(), p.position[i].x(), p.position[i].y(),
+                     list.upper[i], list.offsets[i + 1], cache.kernel.data(),
+                     cache.gradient_factor.data());
   }
 }
 
@@ -95,21 +101,28 @@ Symmetric2 scaled(const Stress& s, double factor) {
   return {s.xx * factor, s.xy * factor, s.yy * factor};
 }
 
-// Called inside a parallel region, after the arrays were sized.
-void scale_stresses(const Particles& p, const PairCache& cache) {
+// Called inside a parallel region, after the array was sized.
+void pack_partners(const Particles& p, std::vector<PartnerState>& partner) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
-    cache.scaled_stress[j] = scaled(p.stress[j], 1.0 / (p.density[j] * p.density[j]));
-    cache.scaled_artificial[j] = scaled(p.artificial_stress[j], 1.0);
+    const double rho = p.density[j];
+    partner[j] = {p.position[j].x(),
+                  p.position[j].y(),
+                  p.velocity[j].x(),
+                  p.velocity[j].y(),
+                  p.mass[j],
+                  rho,
+                  p.mass[j] / rho,
+                  scaled(p.stress[j], 1.0 / (rho * rho)),
+                  scaled(p.artificial_stress[j], 1.0)};
   }
 }
 
-// f_ij^n of Gray et al. (2001), f = W_ij / W(dp); n = 4 (the default) without pow.
+// f^n of Gray et al. (2001), f = W_ij / W(dp); n = 4 (the default) without pow.
 template <bool kFourth>
-double artificial_stress_factor(double kernel, const MomentumParameters& m) {
-  const double f = kernel / m.kernel_at_spacing;
+double artificial_stress_factor(double f, const MomentumParameters& m) {
   if constexpr (kFourth) {
     const double f2 = f * f;
     return f2 * f2;
@@ -122,60 +135,54 @@ struct Viscosity {
   double h, alpha_c, beta, phi2;  // m, m/s, -, m^2
 };
 
-// Pi_ij without a branch: mu = h min(v_ij . x_ij, 0) / (r^2 + phi^2) is zero for separating
-// pairs; Pi = (-alpha c mu + beta mu^2) / rho_mean with rho_mean = (rho_i + rho_j) / 2.
-double viscosity_term(const Vec2& xij, const Vec2& vij, double density_sum, const Viscosity& v) {
-  const double approach = std::min(vij.dot(xij), 0.0);
-  const double mu = v.h * approach / (xij.squaredNorm() + v.phi2);
-  return 2.0 * mu * (v.beta * mu - v.alpha_c) / density_sum;
+// Pi_ij without a branch and with one division: mu = h min(v_ij . x_ij, 0) / (r^2 + phi^2) is zero
+// for separating pairs; Pi = (-alpha c mu + beta mu^2) / rho_mean, rho_mean = (rho_i + rho_j) / 2,
+// written over the common denominator (r^2 + phi^2)^2 (rho_i + rho_j).
+double viscosity_term(double approach, double r2, double density_sum, const Viscosity& v) {
+  const double h_approach = v.h * std::min(approach, 0.0);
+  const double d = r2 + v.phi2;
+  return 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) / (d * d * density_sum);
 }
 
 template <bool kArtificial, bool kFourth>
 void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                         const MomentumParameters& m, HalfPairSums& sums, std::size_t block) {
+                         const MomentumParameters& m) {
   const Viscosity v{m.smoothing_length, m.viscosity_alpha * m.sound_speed, m.viscosity_beta,
                     m.viscosity_eta * m.viscosity_eta * m.smoothing_length * m.smoothing_length};
-  const std::size_t soil = p.soil;
-  const auto blocks = static_cast<long>((soil + block - 1) / block);
-#pragma omp for schedule(static)
-  for (long b = 0; b < blocks; ++b) {
-    const std::size_t first = static_cast<std::size_t>(b) * block;
-    const std::size_t end = std::min(first + block, soil);
-    clear_block(sums.same_internal, sums.next_internal, first, end, block, soil, Vec2::Zero());
-    clear_block(sums.same_viscous, sums.next_viscous, first, end, block, soil, Vec2::Zero());
-    for (std::size_t i = first; i < end; ++i) {
-      const Symmetric2 si = cache.scaled_stress[i], ri = cache.scaled_artificial[i];
-      const Vec2 xi = p.position[i], vi = p.velocity[i];
-      const double rho_i = p.density[i], mi = p.mass[i];
-      Vec2 a_internal = Vec2::Zero(), a_viscous = Vec2::Zero();
-      for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
-        const std::uint32_t j = list.indices[k];
-        const Symmetric2& sj = cache.scaled_stress[j];
-        double xx = si.xx + sj.xx, xy = si.xy + sj.xy, yy = si.yy + sj.yy;
+  const PartnerState* partners = cache.partner.data();
+  const double* kernel = cache.kernel.data();
+  const double* factor = cache.gradient_factor.data();
+  const double per_kernel_at_spacing = 1.0 / m.kernel_at_spacing;
+  for_each_half_pair(
+      list, p.soil, cache.block, cache.sums,
+      [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
+        const PartnerState& a = partners[i];
+        const PartnerState& b = partners[j];
+        double xx = a.scaled_stress.xx + b.scaled_stress.xx;
+        double xy = a.scaled_stress.xy + b.scaled_stress.xy;
+        double yy = a.scaled_stress.yy + b.scaled_stress.yy;
         if constexpr (kArtificial) {
-          const Symmetric2& rj = cache.scaled_artificial[j];
-          const double f = artificial_stress_factor<kFourth>(cache.kernel[k], m);
-          xx += f * (ri.xx + rj.xx), xy += f * (ri.xy + rj.xy), yy += f * (ri.yy + rj.yy);
+          const double f = artificial_stress_factor<kFourth>(kernel[k] * per_kernel_at_spacing, m);
+          xx += f * (a.scaled_artificial.xx + b.scaled_artificial.xx);
+          xy += f * (a.scaled_artificial.xy + b.scaled_artificial.xy);
+          yy += f * (a.scaled_artificial.yy + b.scaled_artificial.yy);
         }
-        const Vec2& g = cache.gradient[k];
-        const Vec2 t(xx * g.x() + xy * g.y(), xy * g.x() + yy * g.y());  // P_ij grad_i W
-        const double pi =
-            viscosity_term(xi - p.position[j], vi - p.velocity[j], rho_i + p.density[j], v);
-        const Vec2 pig = pi * g;
-        const double mj = p.mass[j];
-        a_internal += mj * t;
-        a_viscous -= mj * pig;
-        if (j >= soil) continue;  // base and ghosts carry no momentum equation
+        const double dx = a.x - b.x, dy = a.y - b.y;  // x_ij
+        const double gx = factor[k] * dx, gy = factor[k] * dy;
+        const double tx = xx * gx + xy * gy, ty = xy * gx + yy * gy;  // P grad W
+        const double approach = (a.vx - b.vx) * dx + (a.vy - b.vy) * dy;
+        const double pi = viscosity_term(approach, dx * dx + dy * dy, a.density + b.density, v);
+        own.v[0] += b.mass * tx;
+        own.v[1] += b.mass * ty;
+        own.v[2] -= b.mass * pi * gx;
+        own.v[3] -= b.mass * pi * gy;
+        if (!partner) return;  // base and ghosts carry no momentum equation
         // Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij.
-        const bool same = j < end;
-        (same ? sums.same_internal : sums.next_internal)[j] -= mi * t;
-        (same ? sums.same_viscous : sums.next_viscous)[j] += mi * pig;
-      }
-      // Every i' < i of this block has added to same[i] by now.
-      sums.same_internal[i] = a_internal + sums.same_internal[i];
-      sums.same_viscous[i] = a_viscous + sums.same_viscous[i];
-    }
-  }
+        partner->v[0] -= a.mass * tx;
+        partner->v[1] -= a.mass * ty;
+        partner->v[2] += a.mass * pi * gx;
+        partner->v[3] += a.mass * pi * gy;
+      });
 }
 
 }  // namespace
@@ -186,29 +193,25 @@ void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
                                   int threads) {
   internal.resize(p.soil);
   viscous.resize(p.soil);
-  cache.scaled_stress.resize(p.size());
-  cache.scaled_artificial.resize(p.size());
-  HalfPairSums& sums = cache.half_pair_sums;
-  for (auto* sum :
-       {&sums.same_internal, &sums.same_viscous, &sums.next_internal, &sums.next_viscous})
-    sum->resize(p.soil);
-  const std::size_t block = cache.block;
+  cache.partner.resize(p.size());
+  cache.sums.resize(p.soil);
   const bool fourth = m.artificial_exponent == 4.0;
   const auto soil = static_cast<long>(p.soil);
 #pragma omp parallel num_threads(threads)
   {
-    scale_stresses(p, cache);
+    pack_partners(p, cache.partner);
     if (!m.artificial_stress)
-      momentum_half_pairs<false, false>(p, list, cache, m, sums, block);
+      momentum_half_pairs<false, false>(p, list, cache, m);
     else if (fourth)
-      momentum_half_pairs<true, true>(p, list, cache, m, sums, block);
+      momentum_half_pairs<true, true>(p, list, cache, m);
     else
-      momentum_half_pairs<true, false>(p, list, cache, m, sums, block);
+      momentum_half_pairs<true, false>(p, list, cache, m);
 #pragma omp for schedule(static)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      internal[i] = sums.same_internal[i] + sums.next_internal[i];
-      viscous[i] = sums.same_viscous[i] + sums.next_viscous[i];
+      const PairSum total = cache.sums.total(i);
+      internal[i] = Vec2(total.v[0], total.v[1]);
+      viscous[i] = Vec2(total.v[2], total.v[3]);
     }
   }
 }

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "solver/half_pairs.h"
 #include "solver/kernel.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
@@ -22,31 +23,28 @@ struct Symmetric2 {
   double xx = 0.0, xy = 0.0, yy = 0.0;
 };
 
-// Accumulators of the half-pair momentum loop. Soil particles are cut into blocks of at least
-// the largest index distance of a soil pair, so that a pair (i, j), i < j, reaches at most the
-// next block. What i adds to j goes to `same_*` when j is in i's block and to `next_*` otherwise;
-// each has one writer (the thread of that block) adding in ascending i, and the total
-// (own + same) + next is formed in that fixed order. Threads take whole blocks, so the result is
-// the same, bitwise, for any thread count, without atomics.
-struct HalfPairSums {
-  std::vector<Vec2> same_internal, same_viscous, next_internal, next_viscous;  // m/s^2
+// What the pair loops read of a partner particle j, packed into one record per particle
+// (ghosts included) so that a pair touches two cache lines instead of one per array.
+struct PartnerState {
+  double x, y, vx, vy;           // m, m/s
+  double mass, density, volume;  // kg/m, kg/m^3, m_j / rho_j (m^2)
+  Symmetric2 scaled_stress;      // sigma_j / rho_j^2, Pa m^6/kg^2
+  Symmetric2 scaled_artificial;  // R_j (already / rho_j^2)
 };
 
-// Kernel value and gradient grad_i W(x_i - x_j) per listed pair, in list order (both orders of a
-// pair, evaluated once). The mutable members are scratch
-// the pair loops refill on every call and keep only to reuse their memory: per-particle factors
-// (all particles, ghosts included) so that no loop divides per pair, and the block sums.
+// Per listed entry k = (i, j) with k >= upper[i] (each pair once, from its lower index): the
+// kernel value W_ij and the gradient factor F_ij, grad_i W(x_i - x_j) = F_ij (x_i - x_j). Entries
+// below upper[i] are not filled. The mutable members are scratch the pair loops refill on every
+// call and keep only to reuse their memory.
 struct PairCache {
-  std::vector<double> kernel;                         // 1/m^2
-  std::vector<Vec2> gradient;                         // 1/m^3
-  mutable std::vector<double> volume;                 // m_j / rho_j, m^2 per m
-  mutable std::vector<Symmetric2> scaled_stress;      // sigma_j / rho_j^2, Pa m^6/kg^2
-  mutable std::vector<Symmetric2> scaled_artificial;  // R_j (already / rho_j^2)
-  std::size_t block = 1;  // soil particles per block of the half-pair loops (pair_index_span)
-  mutable HalfPairSums half_pair_sums;
-  mutable std::vector<Eigen::Matrix2d> same_moment, same_raw, next_moment, next_raw;  // csph.h
+  std::vector<double> kernel;           // 1/m^2
+  std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
+  std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
+  mutable std::vector<PartnerState> partner;
+  mutable HalfPairSums sums;
 };
 
+// Fills the cache for the current positions (and `block` for the list).
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads);
 

@@ -22,7 +22,7 @@ struct Decomposition {
 Decomposition decompose(const Stress& s) {
   const double centre = 0.5 * (s.xx + s.yy);
   const double half_diff = 0.5 * (s.xx - s.yy);
-  const double radius = std::hypot(half_diff, s.xy);
+  const double radius = std::sqrt(half_diff * half_diff + s.xy * s.xy);  // no overflow in Pa
   Decomposition d;
   d.cos2 = radius > 0.0 ? half_diff / radius : 1.0;
   d.sin2 = radius > 0.0 ? s.xy / radius : 0.0;
@@ -42,9 +42,18 @@ Stress recompose(const Decomposition& d, const Principal& values) {
   return {centre + radius * d.cos2, centre - radius * d.cos2, raw[2], radius * d.sin2};
 }
 
-double yield_principal(const Principal& s, const Strength& m) {
-  return (s[0] - s[2]) + (s[0] + s[2]) * std::sin(m.friction) -
-         2.0 * m.cohesion * std::cos(m.friction);
+double yield_principal(const Principal& s, const YieldSurface& f) {
+  return (s[0] - s[2]) + (s[0] + s[2]) * f.sin_phi - f.two_c_cos_phi;
+}
+
+// f from the largest and smallest principal stress without sorting all three: the elastic check
+// every particle makes every step.
+double yield_value(const Stress& s, const YieldSurface& f) {
+  const double centre = 0.5 * (s.xx + s.yy);
+  const double half_diff = 0.5 * (s.xx - s.yy);
+  const double radius = std::sqrt(half_diff * half_diff + s.xy * s.xy);
+  const double s1 = std::max(centre + radius, s.zz), s3 = std::min(centre - radius, s.zz);
+  return (s1 - s3) + (s1 + s3) * f.sin_phi - f.two_c_cos_phi;
 }
 
 // Gradient of the plane (a, b) yield function f = s_a - s_b + (s_a + s_b) sin(angle).
@@ -70,31 +79,43 @@ bool ordered(const Principal& s, double tolerance) {
 
 }  // namespace
 
+YieldSurface::YieldSurface(const Strength& s)
+    : cohesion(s.cohesion),
+      sin_phi(std::sin(s.friction)),
+      two_c_cos_phi(2.0 * s.cohesion * std::cos(s.friction)),
+      apex(s.cohesion / std::tan(s.friction)) {}
+
 MohrCoulomb::MohrCoulomb(const ElasticConstants& elastic, const Strength& peak,
                          const Strength& residual, double dilation)
-    : elastic_(elastic), peak_(peak), residual_(residual), sin_psi_(std::sin(dilation)) {}
+    : elastic_(elastic),
+      peak_(peak),
+      residual_(residual),
+      peak_surface_(peak),
+      residual_surface_(residual),
+      sin_psi_(std::sin(dilation)) {}
 
 double MohrCoulomb::yield_function(const Stress& stress, const Strength& strength) {
-  return yield_principal(decompose(stress).values, strength);
+  return yield_value(stress, YieldSurface(strength));
 }
 
 PlasticReturn MohrCoulomb::return_map(const Stress& trial, std::uint8_t& failed) const {
   // A non-finite trial passes through untouched so that the stability guard sees it.
   if (!std::isfinite(trial.xx + trial.yy + trial.zz + trial.xy)) return {trial, 0.0, 0.0, false};
   if (!failed) {
-    if (yield_function(trial, peak_) <= 0.0) return {trial, 0.0, 0.0, false};
+    if (yield_value(trial, peak_surface_) <= 0.0) return {trial, 0.0, 0.0, false};
     failed = 1;  // first time on the peak failure line: the strength drops for good
   }
-  return return_to(trial, residual_);
+  if (yield_value(trial, residual_surface_) <= 0.0) return {trial, 0.0, 0.0, false};
+  return return_to(trial, residual_surface_);
 }
 
-PlasticReturn MohrCoulomb::return_to(const Stress& trial, const Strength& m) const {
+PlasticReturn MohrCoulomb::return_to(const Stress& trial, const YieldSurface& m) const {
   const Decomposition d = decompose(trial);
   const Principal& s = d.values;
   const double f = yield_principal(s, m);
   if (f <= 0.0) return {trial, 0.0, 0.0, false};
 
-  const double sin_phi = std::sin(m.friction);
+  const double sin_phi = m.sin_phi;
   const double tolerance = 1e-9 * (std::abs(s[0]) + std::abs(s[2]) + m.cohesion + 1.0);
   const Principal n13 = plane_normal(0, 2, sin_psi_), m13 = plane_normal(0, 2, sin_phi);
   Principal result;
@@ -110,7 +131,7 @@ PlasticReturn MohrCoulomb::return_to(const Stress& trial, const Strength& m) con
     const bool right_edge = result[1] > result[0];
     const Principal n2 = right_edge ? plane_normal(1, 2, sin_psi_) : plane_normal(0, 1, sin_psi_);
     const Principal m2 = right_edge ? plane_normal(1, 2, sin_phi) : plane_normal(0, 1, sin_phi);
-    const double f2 = m2.dot(s) - 2.0 * m.cohesion * std::cos(m.friction);
+    const double f2 = m2.dot(s) - m.two_c_cos_phi;
     Eigen::Matrix2d a;
     const Principal dn1 = elastic_image(elastic_, n13), dn2 = elastic_image(elastic_, n2);
     a << m13.dot(dn1), m13.dot(dn2), m2.dot(dn1), m2.dot(dn2);
@@ -120,7 +141,7 @@ PlasticReturn MohrCoulomb::return_to(const Stress& trial, const Strength& m) con
     const bool edge_ok = gammas.minCoeff() >= 0.0 && ordered(result, tolerance);
     if (!edge_ok && sin_phi > 0.0) {
       // Apex: the hydrostatic tip of the cone, s = c cot(phi) in all directions.
-      result = Principal::Constant(m.cohesion / std::tan(m.friction));
+      result = Principal::Constant(m.apex);
       plastic_strain = elastic_compliance(elastic_, s - result);
     }
   }

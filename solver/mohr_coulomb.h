@@ -18,6 +18,15 @@ struct Strength {
   double friction;  // rad
 };
 
+// The constants of a Strength's yield surface, computed once instead of per particle and step.
+struct YieldSurface {
+  explicit YieldSurface(const Strength& strength);
+  double cohesion;       // c, Pa
+  double sin_phi;        // -
+  double two_c_cos_phi;  // 2 c cos(phi), Pa
+  double apex;           // c cot(phi), Pa (the hydrostatic tip; unused when phi = 0)
+};
+
 struct PlasticReturn {
   Stress stress;               // Pa, on or inside the active yield surface
   double plastic_shear = 0.0;  // increment of accumulated plastic shear strain (max - min), -
@@ -41,10 +50,11 @@ class MohrCoulomb {
   const Strength& residual() const { return residual_; }
 
  private:
-  PlasticReturn return_to(const Stress& trial, const Strength& strength) const;
+  PlasticReturn return_to(const Stress& trial, const YieldSurface& surface) const;
 
   ElasticConstants elastic_;
   Strength peak_, residual_;
+  YieldSurface peak_surface_, residual_surface_;
   double sin_psi_;
 };
 

@@ -60,10 +60,9 @@ class CellGrid {
   std::vector<std::uint32_t> members_;
 };
 
-// Fills `upper` and `mirror` from the ascending per-query lists.
-void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
+// Fills `upper` from the ascending per-query lists.
+void find_upper(NeighbourList& list, std::size_t query_count, int threads) {
   list.upper.resize(query_count);
-  list.mirror.assign(list.indices.size(), NeighbourList::kNoMirror);
   const auto queries = static_cast<long>(query_count);
   const std::uint32_t* indices = list.indices.data();
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -72,15 +71,6 @@ void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
     const std::uint32_t* begin = indices + list.offsets[i];
     const std::uint32_t* end = indices + list.offsets[i + 1];
     list.upper[i] = static_cast<std::uint32_t>(std::upper_bound(begin, end, i) - indices);
-    for (const std::uint32_t* k = begin; k != end && *k < i; ++k) {
-      // Entry (i, j), j < i: its partner (j, i) is in j's ascending list.
-      const std::uint32_t* partner =
-          std::lower_bound(indices + list.offsets[*k], indices + list.offsets[*k + 1], i);
-      const auto here = static_cast<std::uint32_t>(k - indices);
-      const auto there = static_cast<std::uint32_t>(partner - indices);
-      list.mirror[here] = there;
-      list.mirror[there] = here;  // the only writer of this entry: (j, i) has one partner
-    }
   }
 }
 
@@ -89,8 +79,9 @@ void link_pairs(NeighbourList& list, std::size_t query_count, int threads) {
 // Two passes over the cells (count, then fill in place) instead of one growing vector per
 // query: no per-query allocation, and the peak memory is the list itself.
 NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query_count,
-                              double radius, int threads) {
+                              double radius, int threads, std::size_t lower_from) {
   NeighbourList list;
+  list.lower_from = std::min(lower_from, query_count);
   list.offsets.assign(query_count + 1, 0);
   if (points.empty() || query_count == 0) return list;
   const CellGrid grid(points, radius);
@@ -98,7 +89,8 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
   const auto queries = static_cast<long>(query_count);
   auto visit_neighbours = [&](std::size_t i, auto&& take) {
     grid.for_each_candidate(points[i], [&](std::uint32_t j) {
-      if (j != i && (points[j] - points[i]).squaredNorm() < r2) take(j);
+      const bool listed = j > i || (j < i && i >= list.lower_from);
+      if (listed && (points[j] - points[i]).squaredNorm() < r2) take(j);
     });
   };
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -118,7 +110,7 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
     visit_neighbours(i, [&](std::uint32_t j) { *out++ = j; });
     std::sort(begin, out);
   }
-  link_pairs(list, query_count, threads);
+  find_upper(list, query_count, threads);
   return list;
 }
 
@@ -146,7 +138,7 @@ NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::
     }
     list.offsets[i + 1] = static_cast<std::uint32_t>(list.indices.size());
   }
-  link_pairs(list, query_count, 1);
+  find_upper(list, query_count, 1);
   return list;
 }
 

@@ -87,7 +87,8 @@ void SimulationImpl::refresh_neighbours() {
   }
   const double radius = kernel_.support_radius() + skin_;
   make_ghosts(p_, walls_, radius);
-  list_ = find_neighbours(p_.position, p_.real, radius, threads_);
+  // Half lists for soil (pair loops visit each pair once), full for the base (its stress).
+  list_ = find_neighbours(p_.position, p_.real, radius, threads_, p_.soil);
   listed_position_.assign(p_.position.begin(), p_.position.begin() + static_cast<long>(p_.real));
   ++rebuilds_;
 }
@@ -114,7 +115,7 @@ void SimulationImpl::update_stress(double dt) {
 void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   const double lateral =
       scenario_.material.poisson_ratio / (1.0 - scenario_.material.poisson_ratio);
-  assign_base_stress(p_, list_, cache_, f.body, lateral, threads_);
+  assign_base_stress(p_, list_, kernel_, f.body, lateral, threads_);
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);

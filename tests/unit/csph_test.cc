@@ -45,15 +45,16 @@ struct Gradients {
 Gradients velocity_gradients(const Particles& p) {
   const testing::Pairs pairs = testing::pairs_of(p);
   const NeighbourList& list = pairs.list;
-  const PairCache& cache = pairs.cache;
+  const CubicSplineKernel kernel(testing::kBlockH);
   Gradients g;
-  g.fallbacks = compute_velocity_gradients(p, list, cache, g.corrected, 1);
+  g.fallbacks = compute_velocity_gradients(p, list, pairs.cache, g.corrected, 1);
   g.plain.assign(p.soil, Eigen::Matrix2d::Zero());
   for (std::size_t i = 0; i < p.soil; ++i) {
     for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
       const std::uint32_t j = list.indices[k];
+      const Vec2 xij = p.position[i] - p.position[j];
       g.plain[i] += (p.mass[j] / p.density[j]) * (p.velocity[j] - p.velocity[i]) *
-                    cache.gradient[k].transpose();
+                    kernel.gradient(xij, xij.norm()).transpose();
     }
   }
   return g;
@@ -116,7 +117,9 @@ TEST(Csph, FallbackNearIsolatedParticles) {
   EXPECT_EQ(g.fallbacks, 3);
   for (std::size_t i = 100; i < 103; ++i) {
     EXPECT_TRUE(g.corrected[i].allFinite());
-    EXPECT_EQ(g.corrected[i], g.plain[i]) << "particle " << i;  // identity correction: same sums
+    // Identity correction: the plain sum. The test's sum uses CubicSplineKernel::gradient, the
+    // solver its branch-free spline (with fused multiply-adds), so they agree to round-off.
+    EXPECT_LT((g.corrected[i] - g.plain[i]).norm(), kRoundOff) << "particle " << i;
   }
   EXPECT_EQ(g.corrected[102], Eigen::Matrix2d::Zero());  // no neighbours, no gradient
 }

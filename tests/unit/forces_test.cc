@@ -103,8 +103,9 @@ TEST(Momentum, LinearStressFieldGivesItsDivergenceThroughTheMomentMatrix) {
   Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();
   for (std::uint32_t k = pairs.list.offsets[i]; k < pairs.list.offsets[i + 1]; ++k) {
     const std::uint32_t j = pairs.list.indices[k];
+    const Vec2 xij = p.position[i] - p.position[j];
     moment += (p.mass[j] / p.density[j]) * (p.position[j] - p.position[i]) *
-              pairs.cache.gradient[k].transpose();
+              CubicSplineKernel(kBlockH).gradient(xij, xij.norm()).transpose();
   }
   EXPECT_NEAR(a.internal[i].x(), 0.0, 1e-12 * g);
   // Tolerance: round-off of ~40 pair terms of ~40 m/s^2 each (~1e-13 m/s^2), with margin.

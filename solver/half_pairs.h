@@ -1,0 +1,71 @@
+// The deterministic half-pair loop shared by the CSPH and momentum sums: each listed pair (i, j),
+// i < j, is visited once, from i, and adds to both ends without atomics.
+//
+// Receivers (soil particles, [0, receivers)) are cut into blocks of at least the largest index
+// distance of a receiver pair (pair_index_span), so a pair reaches at most the next block. What i
+// adds to j goes to `same[j]` when j is in i's block and to `next[j]` otherwise; each has one
+// writer (the thread of that block) adding in ascending i, and particle i's own sum is added to
+// same[i] when the loop reaches it (every i' < i of the block is done by then). After the loop
+// (one barrier) the total is same[i] + next[i]. Threads take whole blocks, so the order of every
+// sum is fixed by the particle order alone: the result is the same, bitwise, for any thread count.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "solver/neighbour_search.h"
+
+namespace slopesph {
+
+// One receiver's running sums: up to eight numbers, one cache line.
+struct alignas(64) PairSum {
+  std::array<double, 8> v{};
+};
+
+struct HalfPairSums {
+  std::vector<PairSum> same, next;
+
+  void resize(std::size_t receivers) {
+    same.resize(receivers);
+    next.resize(receivers);
+  }
+  PairSum total(std::size_t i) const {
+    PairSum t;
+    for (std::size_t c = 0; c < t.v.size(); ++c) t.v[c] = same[i].v[c] + next[i].v[c];
+    return t;
+  }
+};
+
+// Runs `pair(i, k, j, own, partner)` for every entry k = (i, j), j > i, of every receiver i, where
+// `own` is i's running sum and `partner` j's (nullptr when j is not a receiver). Call inside a
+// parallel region; `sums` must be sized to `receivers`.
+template <typename Pair>
+void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::size_t block,
+                        HalfPairSums& sums, Pair&& pair) {
+  const auto blocks = static_cast<long>((receivers + block - 1) / block);
+#pragma omp for schedule(static)
+  for (long b = 0; b < blocks; ++b) {
+    const std::size_t first = static_cast<std::size_t>(b) * block;
+    const std::size_t end = std::min(first + block, receivers);
+    // Zero what this block accumulates into: its own `same`, the `next` of the following block,
+    // and `next` of block 0 (no block feeds it).
+    std::fill(sums.same.begin() + static_cast<long>(first),
+              sums.same.begin() + static_cast<long>(end), PairSum{});
+    std::fill(sums.next.begin() + static_cast<long>(first == 0 ? 0 : end),
+              sums.next.begin() + static_cast<long>(std::min(end + block, receivers)), PairSum{});
+    for (std::size_t i = first; i < end; ++i) {
+      PairSum own;
+      for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
+        const std::uint32_t j = list.indices[k];
+        PairSum* partner = j >= receivers ? nullptr : j < end ? &sums.same[j] : &sums.next[j];
+        pair(i, k, j, own, partner);
+      }
+      PairSum& mine = sums.same[i];
+      for (std::size_t c = 0; c < own.v.size(); ++c) mine.v[c] = own.v[c] + mine.v[c];
+    }
+  }
+}
+
+}  // namespace slopesph
