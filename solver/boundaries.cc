@@ -92,11 +92,7 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
 }
 
 void enforce_side_walls(Particles& p) {
-  for (std::size_t i = 0; i < p.soil; ++i) {
-    if (!p.side_fixed[i]) continue;
-    p.velocity[i].x() = 0.0;
-    p.acceleration[i].x() = 0.0;
-  }
+  for (std::size_t i = 0; i < p.soil; ++i) hold_on_side_wall(p, i);
 }
 
 }  // namespace slopesph

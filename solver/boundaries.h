@@ -36,6 +36,13 @@ void update_ghosts(Particles& p);
 void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
                         const Vec2& body, double lateral_ratio, int threads);
 
+// Holds v_x = 0 (and a_x = 0) on soil particle i when it is on a side column.
+inline void hold_on_side_wall(Particles& p, std::size_t i) {
+  if (!p.side_fixed[i]) return;
+  p.velocity[i].x() = 0.0;
+  p.acceleration[i].x() = 0.0;
+}
+
 // Holds v_x = 0 (and a_x = 0) on the side columns.
 void enforce_side_walls(Particles& p);
 

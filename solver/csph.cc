@@ -17,15 +17,12 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment) {
 namespace {
 
 // Called inside a parallel region, after the array was sized.
-void pack_kinematics(const Particles& p, std::vector<PartnerState>& partner) {
+void compute_volumes(const Particles& p, std::vector<double>& volume) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
-    PartnerState& s = partner[j];
-    s.x = p.position[j].x(), s.y = p.position[j].y();
-    s.vx = p.velocity[j].x(), s.vy = p.velocity[j].y();
-    s.volume = p.mass[j] / p.density[j];
+    volume[j] = p.mass[j] / p.density[j];
   }
 }
 
@@ -33,46 +30,58 @@ void pack_kinematics(const Particles& p, std::vector<PartnerState>& partner) {
 // gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6. For j the pair factor is the same:
 // (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by V_i instead of V_j.
 void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  const PartnerState* partners = c.partner.data();
+  const Vec2* x = p.position.data();
+  const Vec2* u = p.velocity.data();
+  const double* volume = c.volume.data();
   const double* factor = c.gradient_factor.data();
   for_each_half_pair(
       list, p.soil, c.block, c.sums,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
-        const PartnerState& a = partners[i];
-        const PartnerState& b = partners[j];
-        const double dx = b.x - a.x, dy = b.y - a.y;              // x_j - x_i
-        const double gx = -factor[k] * dx, gy = -factor[k] * dy;  // g_ij
-        const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
+        const double dx = x[j].x() - x[i].x(), dy = x[j].y() - x[i].y();  // x_j - x_i
+        const double gx = -factor[k] * dx, gy = -factor[k] * dy;          // g_ij
+        const double dvx = u[j].x() - u[i].x(), dvy = u[j].y() - u[i].y();
         const double terms[7] = {dx * gx, dx * gy, dy * gy, dvx * gx, dvx * gy, dvy * gx, dvy * gy};
-        for (int t = 0; t < 7; ++t) own.v[t] += b.volume * terms[t];
+        for (int t = 0; t < 7; ++t) own.v[t] += volume[j] * terms[t];
         if (!partner) return;
-        for (int t = 0; t < 7; ++t) partner->v[t] += a.volume * terms[t];
+        for (int t = 0; t < 7; ++t) partner->v[t] += volume[i] * terms[t];
       });
 }
 
 }  // namespace
 
+void prepare_gradient_sums(const Particles& p, const PairCache& c) {
+  c.volume.resize(p.size());
+  c.sums.resize(p.soil);
+}
+
+void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, const PairCache& c) {
+  compute_volumes(p, c.volume);
+  gradient_half_pairs(p, list, c);
+}
+
+CsphCorrection corrected_gradient(const PairCache& c, std::size_t i, Eigen::Matrix2d& gradient) {
+  const PairSum t = c.sums.total(i);
+  Eigen::Matrix2d moment, raw;
+  moment << t.v[0], t.v[1], t.v[1], t.v[2];
+  raw << t.v[3], t.v[4], t.v[5], t.v[6];
+  const CsphCorrection correction = csph_correction(moment);
+  gradient.noalias() = raw * correction.inverse;
+  return correction;
+}
+
 long compute_velocity_gradients(const Particles& p, const NeighbourList& list, const PairCache& c,
                                 std::vector<Eigen::Matrix2d>& gradients, int threads) {
   gradients.resize(p.soil);
-  c.partner.resize(p.size());
-  c.sums.resize(p.soil);
+  prepare_gradient_sums(p, c);
   const auto soil = static_cast<long>(p.soil);
   long fallbacks = 0;
 #pragma omp parallel num_threads(threads)
   {
-    pack_kinematics(p, c.partner);
-    gradient_half_pairs(p, list, c);
+    accumulate_gradient_sums(p, list, c);
 #pragma omp for schedule(static) reduction(+ : fallbacks)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const PairSum t = c.sums.total(i);
-      Eigen::Matrix2d moment, raw;
-      moment << t.v[0], t.v[1], t.v[1], t.v[2];
-      raw << t.v[3], t.v[4], t.v[5], t.v[6];
-      const CsphCorrection correction = csph_correction(moment);
-      fallbacks += correction.fallback ? 1 : 0;
-      gradients[i].noalias() = raw * correction.inverse;
+      fallbacks += corrected_gradient(c, i, gradients[i]).fallback ? 1 : 0;
     }
   }
   return fallbacks;

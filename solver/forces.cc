@@ -57,7 +57,7 @@ void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
   cache.kernel.resize(list.pair_count());
   cache.gradient_factor.resize(list.pair_count());
-  cache.block = pair_index_span(list, p.soil);
+  cache.block = list.span_receivers == p.soil ? list.span : pair_index_span(list, p.soil);
   const SplinePair spline(kernel);
   const double* positions = p.position.data()->data();
   const auto queries = static_cast<long>(list.query_count());
@@ -102,21 +102,14 @@ Symmetric2 scaled(const Stress& s, double factor) {
 }
 
 // Called inside a parallel region, after the array was sized.
-void pack_partners(const Particles& p, std::vector<PartnerState>& partner) {
+void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
     const double rho = p.density[j];
-    partner[j] = {p.position[j].x(),
-                  p.position[j].y(),
-                  p.velocity[j].x(),
-                  p.velocity[j].y(),
-                  p.mass[j],
-                  rho,
-                  p.mass[j] / rho,
-                  scaled(p.stress[j], 1.0 / (rho * rho)),
-                  scaled(p.artificial_stress[j], 1.0)};
+    states[j] = {p.mass[j], rho, scaled(p.stress[j], 1.0 / (rho * rho)),
+                 scaled(p.artificial_stress[j], 1.0)};
   }
 }
 
@@ -149,15 +142,17 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
                          const MomentumParameters& m) {
   const Viscosity v{m.smoothing_length, m.viscosity_alpha * m.sound_speed, m.viscosity_beta,
                     m.viscosity_eta * m.viscosity_eta * m.smoothing_length * m.smoothing_length};
-  const PartnerState* partners = cache.partner.data();
+  const MomentumState* states = cache.momentum.data();
+  const Vec2* x = p.position.data();
+  const Vec2* u = p.velocity.data();
   const double* kernel = cache.kernel.data();
   const double* factor = cache.gradient_factor.data();
   const double per_kernel_at_spacing = 1.0 / m.kernel_at_spacing;
   for_each_half_pair(
       list, p.soil, cache.block, cache.sums,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
-        const PartnerState& a = partners[i];
-        const PartnerState& b = partners[j];
+        const MomentumState& a = states[i];
+        const MomentumState& b = states[j];
         double xx = a.scaled_stress.xx + b.scaled_stress.xx;
         double xy = a.scaled_stress.xy + b.scaled_stress.xy;
         double yy = a.scaled_stress.yy + b.scaled_stress.yy;
@@ -167,10 +162,10 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
           xy += f * (a.scaled_artificial.xy + b.scaled_artificial.xy);
           yy += f * (a.scaled_artificial.yy + b.scaled_artificial.yy);
         }
-        const double dx = a.x - b.x, dy = a.y - b.y;  // x_ij
+        const double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y();  // x_ij
         const double gx = factor[k] * dx, gy = factor[k] * dy;
         const double tx = xx * gx + xy * gy, ty = xy * gx + yy * gy;  // P grad W
-        const double approach = (a.vx - b.vx) * dx + (a.vy - b.vy) * dy;
+        const double approach = (u[i].x() - u[j].x()) * dx + (u[i].y() - u[j].y()) * dy;
         const double pi = viscosity_term(approach, dx * dx + dy * dy, a.density + b.density, v);
         own.v[0] += b.mass * tx;
         own.v[1] += b.mass * ty;
@@ -187,25 +182,33 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 }  // namespace
 
+void prepare_momentum_sums(const Particles& p, const PairCache& cache) {
+  cache.momentum.resize(p.size());
+  cache.sums.resize(p.soil);
+}
+
+void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
+                              const MomentumParameters& m) {
+  pack_momentum_states(p, cache.momentum);
+  if (!m.artificial_stress)
+    momentum_half_pairs<false, false>(p, list, cache, m);
+  else if (m.artificial_exponent == 4.0)
+    momentum_half_pairs<true, true>(p, list, cache, m);
+  else
+    momentum_half_pairs<true, false>(p, list, cache, m);
+}
+
 void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
                                   const PairCache& cache, const MomentumParameters& m,
                                   std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
                                   int threads) {
   internal.resize(p.soil);
   viscous.resize(p.soil);
-  cache.partner.resize(p.size());
-  cache.sums.resize(p.soil);
-  const bool fourth = m.artificial_exponent == 4.0;
+  prepare_momentum_sums(p, cache);
   const auto soil = static_cast<long>(p.soil);
 #pragma omp parallel num_threads(threads)
   {
-    pack_partners(p, cache.partner);
-    if (!m.artificial_stress)
-      momentum_half_pairs<false, false>(p, list, cache, m);
-    else if (fourth)
-      momentum_half_pairs<true, true>(p, list, cache, m);
-    else
-      momentum_half_pairs<true, false>(p, list, cache, m);
+    accumulate_momentum_sums(p, list, cache, m);
 #pragma omp for schedule(static)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);

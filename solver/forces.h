@@ -23,13 +23,11 @@ struct Symmetric2 {
   double xx = 0.0, xy = 0.0, yy = 0.0;
 };
 
-// What the pair loops read of a partner particle j, packed into one record per particle
-// (ghosts included) so that a pair touches two cache lines instead of one per array.
-struct PartnerState {
-  double x, y, vx, vy;           // m, m/s
-  double mass, density, volume;  // kg/m, kg/m^3, m_j / rho_j (m^2)
-  Symmetric2 scaled_stress;      // sigma_j / rho_j^2, Pa m^6/kg^2
-  Symmetric2 scaled_artificial;  // R_j (already / rho_j^2)
+// What the momentum loop reads of a particle besides its position and velocity: one cache line.
+struct alignas(64) MomentumState {
+  double mass, density;          // kg/m, kg/m^3
+  Symmetric2 scaled_stress;      // sigma / rho^2, Pa m^6/kg^2
+  Symmetric2 scaled_artificial;  // R (already / rho^2)
 };
 
 // Per listed entry k = (i, j) with k >= upper[i] (each pair once, from its lower index): the
@@ -40,7 +38,8 @@ struct PairCache {
   std::vector<double> kernel;           // 1/m^2
   std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
-  mutable std::vector<PartnerState> partner;
+  mutable std::vector<double> volume;  // m_j / rho_j, m^2 (CSPH loop)
+  mutable std::vector<MomentumState> momentum;
   mutable HalfPairSums sums;
 };
 
@@ -64,6 +63,13 @@ MomentumParameters momentum_parameters(const Scenario& scenario);
 
 // R_i of Gray et al. (2001): -epsilon sigma_a / rho^2 for each tensile principal stress.
 Stress artificial_stress(const Stress& stress, double density, double coefficient);
+
+// The halves of compute_stress_accelerations, for a caller that fuses the per-particle work after
+// it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
+// then cache.sums.total(i) holds internal (v[0], v[1]) and viscous (v[2], v[3]) accelerations.
+void prepare_momentum_sums(const Particles& p, const PairCache& cache);
+void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
+                              const MomentumParameters& parameters);
 
 // Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations.
 void compute_stress_accelerations(const Particles& p, const NeighbourList& list,

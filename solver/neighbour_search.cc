@@ -111,6 +111,8 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
     std::sort(begin, out);
   }
   find_upper(list, query_count, threads);
+  list.span_receivers = list.lower_from > 0 ? list.lower_from : query_count;
+  list.span = pair_index_span(list, list.span_receivers);
   return list;
 }
 

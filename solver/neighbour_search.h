@@ -19,6 +19,9 @@ struct NeighbourList {
   std::vector<std::uint32_t> indices;
   std::vector<std::uint32_t> upper;
   std::size_t lower_from = 0;  // queries i >= lower_from also list their neighbours j < i
+  // pair_index_span(*this, span_receivers), computed once when the list is built, with
+  // span_receivers = lower_from for a half list and query_count for a full one.
+  std::size_t span_receivers = 0, span = 1;
 
   std::size_t query_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pair_count() const { return indices.size(); }

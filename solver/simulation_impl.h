@@ -49,15 +49,14 @@ class SimulationImpl {
   double max_speed() const { return max_speed_; }
 
  private:
-  void kick(double dt);
-  void drift(double dt);
-  void refresh_neighbours();
+  double kick(double dt);
+  double drift(double dt);
+  void refresh_neighbours(double moved2);
   void update_stress(double dt);
   void compute_forces(double dt, const Forcing& forcing);
   // Throws NumericalInstability naming `step` (1-based) and `time` when any soil particle is
   // faster than Vp or not finite.
   void check_stability(long step, double time) const;
-  double max_soil_speed() const;
 
   Scenario scenario_;
   int threads_;
@@ -72,17 +71,15 @@ class SimulationImpl {
   NeighbourList list_;
   PairCache cache_;
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
-  std::vector<Eigen::Matrix2d> velocity_gradient_;
-  std::vector<Vec2> internal_, viscous_;
-  std::vector<double> plastic_work_;  // J/m per particle, cumulative
-  std::vector<double> damping_work_;  // J/m per particle, cumulative, dissipated
-  std::vector<double> strain_increment_;
+  std::vector<double> plastic_work_;   // J/m per particle, cumulative
+  std::vector<double> damping_work_;   // J/m per particle, cumulative, dissipated
 
   long steps_ = 0;
   long csph_fallbacks_ = 0;
   long rebuilds_ = 0;
   double max_speed_ = 0.0;
-  double time_ = 0.0;  // s since the start of the run
+  bool accelerations_finite_ = true;  // at the last force evaluation
+  double time_ = 0.0;                 // s since the start of the run
 };
 
 }  // namespace slopesph

@@ -43,47 +43,55 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
   plastic_work_.assign(p_.soil, 0.0);
   damping_work_.assign(p_.soil, 0.0);
   listed_position_.clear();
-  refresh_neighbours();
+  refresh_neighbours(std::numeric_limits<double>::infinity());
 }
 
 double SimulationImpl::stable_step(bool rayleigh_active) const {
   return stable_time_step(scenario_, max_speed_, rayleigh_active);
 }
 
-void SimulationImpl::kick(double dt) {
+// v += a dt, with the side columns held; returns the largest soil speed (NaN when any is NaN).
+double SimulationImpl::kick(double dt) {
+  double fastest = 0.0;
+  bool nan = false;
   const auto soil = static_cast<long>(p_.soil);
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max        \
+                                                                          : fastest) \
+    reduction(||                                                                     \
+              : nan)
   for (long q = 0; q < soil; ++q) {
     const auto i = static_cast<std::size_t>(q);
     p_.velocity[i] += p_.acceleration[i] * dt;
+    hold_on_side_wall(p_, i);
+    const double speed = p_.velocity[i].norm();
+    nan = nan || std::isnan(speed);
+    fastest = std::max(fastest, speed);
   }
-  enforce_side_walls(p_);
+  return nan ? std::numeric_limits<double>::quiet_NaN() : fastest;
 }
 
-void SimulationImpl::drift(double dt) {
+// x += v dt; returns the largest squared distance of a real particle from where it was at the
+// last neighbour rebuild (infinite when there was none).
+double SimulationImpl::drift(double dt) {
+  const bool listed = listed_position_.size() == p_.real;
+  double moved2 = 0.0;
   const auto soil = static_cast<long>(p_.soil);
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : moved2)
   for (long q = 0; q < soil; ++q) {
     const auto i = static_cast<std::size_t>(q);
     p_.position[i] += p_.velocity[i] * dt;
     p_.displacement[i] += p_.velocity[i] * dt;
+    if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
   }
+  // The base does not move relative to its own frame.
+  return listed ? moved2 : std::numeric_limits<double>::infinity();
 }
 
 // Verlet list: rebuilt only when some particle moved more than half the skin since the last build.
-void SimulationImpl::refresh_neighbours() {
-  double moved2 = 0.0;
-  if (listed_position_.size() == p_.real) {
-    const auto real = static_cast<long>(p_.real);
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : moved2)
-    for (long q = 0; q < real; ++q) {
-      const auto i = static_cast<std::size_t>(q);
-      moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
-    }
-    if (moved2 < 0.25 * skin_ * skin_) {
-      update_ghosts(p_);
-      return;
-    }
+void SimulationImpl::refresh_neighbours(double moved2) {
+  if (moved2 < 0.25 * skin_ * skin_) {
+    update_ghosts(p_);
+    return;
   }
   const double radius = kernel_.support_radius() + skin_;
   make_ghosts(p_, walls_, radius);
@@ -93,25 +101,36 @@ void SimulationImpl::refresh_neighbours() {
   ++rebuilds_;
 }
 
+// Velocity gradient (CSPH) and, in the same parallel region, each particle's stress update:
+// continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
 void SimulationImpl::update_stress(double dt) {
-  csph_fallbacks_ += compute_velocity_gradients(p_, list_, cache_, velocity_gradient_, threads_);
+  prepare_gradient_sums(p_, cache_);
   const auto soil = static_cast<long>(p_.soil);
   const double epsilon = scenario_.artificial_stress.coefficient;
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (long q = 0; q < soil; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    const Eigen::Matrix2d& L = velocity_gradient_[i];
-    p_.density[i] *= std::max(0.5, 1.0 - L.trace() * dt);  // continuity, d rho/dt = -rho div v
-    const Stress rotated = p_.stress[i] + jaumann_rotation(p_.stress[i], spin(L), dt);
-    const Stress trial = rotated + hooke_increment(elastic_, strain_increment(L, dt));
-    const PlasticReturn r = material_.return_map(trial, p_.failed[i]);
-    p_.stress[i] = r.stress;
-    p_.plastic_strain[i] += r.plastic_shear;
-    plastic_work_[i] += r.plastic_work * p_.mass[i] / p_.density[i];
-    p_.artificial_stress[i] = artificial_stress(r.stress, p_.density[i], epsilon);
+  long fallbacks = 0;
+#pragma omp parallel num_threads(threads_)
+  {
+    accumulate_gradient_sums(p_, list_, cache_);
+#pragma omp for schedule(static) reduction(+ : fallbacks)
+    for (long q = 0; q < soil; ++q) {
+      const auto i = static_cast<std::size_t>(q);
+      Eigen::Matrix2d L;
+      fallbacks += corrected_gradient(cache_, i, L).fallback ? 1 : 0;
+      p_.density[i] *= std::max(0.5, 1.0 - L.trace() * dt);  // continuity, d rho/dt = -rho div v
+      const Stress rotated = p_.stress[i] + jaumann_rotation(p_.stress[i], spin(L), dt);
+      const Stress trial = rotated + hooke_increment(elastic_, strain_increment(L, dt));
+      const PlasticReturn r = material_.return_map(trial, p_.failed[i]);
+      p_.stress[i] = r.stress;
+      p_.plastic_strain[i] += r.plastic_shear;
+      plastic_work_[i] += r.plastic_work * p_.mass[i] / p_.density[i];
+      p_.artificial_stress[i] = artificial_stress(r.stress, p_.density[i], epsilon);
+    }
   }
+  csph_fallbacks_ += fallbacks;
 }
 
+// Base stress and ghosts, then the momentum sums and, in the same parallel region, each
+// particle's acceleration with damping (seed eqs. 8-11 or 19) and the side walls held.
 void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   const double lateral =
       scenario_.material.poisson_ratio / (1.0 - scenario_.material.poisson_ratio);
@@ -120,36 +139,42 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);
   update_ghosts(p_);
-  compute_stress_accelerations(p_, list_, cache_, momentum_, internal_, viscous_, threads_);
 
   const RayleighDamping& rd = scenario_.damping;
   const double loading = f.loading_damping / dt;  // seed eq. 19, 1/s
   double max_speed = 0.0;
+  bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_speed)
-  for (long q = 0; q < soil; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    const Vec2& v = p_.velocity[i];
-    Vec2 damping = -loading * v;
-    if (f.rayleigh) {
-      // alpha_R v_rel + beta_R d(f_int)/dt, the internal-force rate over the last step.
-      damping += -rd.alpha * v + (rd.beta / dt) * (internal_[i] - p_.internal_acceleration[i]);
+  prepare_momentum_sums(p_, cache_);
+#pragma omp parallel num_threads(threads_)
+  {
+    accumulate_momentum_sums(p_, list_, cache_, momentum_);
+#pragma omp for schedule(static) reduction(max : max_speed) reduction(&& : finite)
+    for (long q = 0; q < soil; ++q) {
+      const auto i = static_cast<std::size_t>(q);
+      const PairSum sums = cache_.sums.total(i);
+      const Vec2 internal(sums.v[0], sums.v[1]), viscous(sums.v[2], sums.v[3]);
+      const Vec2& v = p_.velocity[i];
+      Vec2 damping = -loading * v;
+      if (f.rayleigh) {
+        // alpha_R v_rel + beta_R d(f_int)/dt, the internal-force rate over the last step.
+        damping += -rd.alpha * v + (rd.beta / dt) * (internal - p_.internal_acceleration[i]);
+      }
+      p_.internal_acceleration[i] = internal;
+      p_.acceleration[i] = internal + viscous + damping + f.body;
+      damping_work_[i] -= p_.mass[i] * (damping + viscous).dot(v) * dt;
+      hold_on_side_wall(p_, i);
+      max_speed = std::max(max_speed, v.norm());
+      finite = finite && p_.acceleration[i].allFinite();
     }
-    p_.internal_acceleration[i] = internal_[i];
-    p_.acceleration[i] = internal_[i] + viscous_[i] + damping + f.body;
-    damping_work_[i] -= p_.mass[i] * (damping + viscous_[i]).dot(v) * dt;
-    max_speed = std::max(max_speed, v.norm());
   }
-  enforce_side_walls(p_);
   max_speed_ = max_speed;
+  accelerations_finite_ = finite;
 }
 
 void SimulationImpl::check_stability(long step, double time) const {
   const double limit = p_wave_speed(scenario_.material);
-  bool bad = !(max_speed_ <= limit);  // also catches NaN
-  if (!bad) {
-    for (std::size_t i = 0; i < p_.soil && !bad; ++i) bad = !p_.acceleration[i].allFinite();
-  }
+  const bool bad = !(max_speed_ <= limit) || !accelerations_finite_;  // also catches NaN
   if (!bad) return;
   long worst = -1;
   double worst_speed = -1.0;
@@ -175,29 +200,11 @@ void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
   compute_forces(dt, forcing);
 }
 
-double SimulationImpl::max_soil_speed() const {
-  double fastest = 0.0;
-  bool nan = false;
-  const auto soil = static_cast<long>(p_.soil);
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max        \
-                                                                          : fastest) \
-    reduction(||                                                                     \
-              : nan)
-  for (long q = 0; q < soil; ++q) {
-    const double speed = p_.velocity[static_cast<std::size_t>(q)].norm();
-    nan = nan || std::isnan(speed);
-    fastest = std::max(fastest, speed);
-  }
-  return nan ? std::numeric_limits<double>::quiet_NaN() : fastest;
-}
-
 void SimulationImpl::step(double dt, const Forcing& forcing) {
-  kick(dt);
   // A runaway acceleration shows in the kicked speeds: stop before any particle moves far.
-  max_speed_ = max_soil_speed();
+  max_speed_ = kick(dt);
   check_stability(steps_ + 1, time_ + dt);
-  drift(dt);
-  refresh_neighbours();
+  refresh_neighbours(drift(dt));
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
   update_stress(dt);
   compute_forces(dt, forcing);

@@ -60,21 +60,24 @@ Timing time_repetitions(SimulationImpl& sim, bench::ShakingDriver& driver,
   return t;
 }
 
-// Listed neighbours per soil particle, and those inside the kernel support 2h.
+// Listed neighbours per soil particle, and those inside the kernel support 2h. The step's list is
+// a half list for soil (each soil pair once, from its lower index): a pair counts for both ends.
 std::pair<double, double> mean_neighbours(const SimulationImpl& sim) {
   const Particles& p = sim.particles();
   const NeighbourList& list = sim.neighbours();
   const double h = sim.scenario().discretization.particle_spacing *
                    sim.scenario().discretization.smoothing_length_ratio;
-  long listed = 0, inside = 0;
+  double listed = 0.0, inside = 0.0;
   for (std::size_t i = 0; i < p.soil; ++i) {
     for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-      ++listed;
-      if ((p.position[i] - p.position[list.indices[k]]).norm() < 2.0 * h) ++inside;
+      const std::uint32_t j = list.indices[k];
+      const double ends = j > i && j < p.soil && i < list.lower_from ? 2.0 : 1.0;
+      listed += ends;
+      if ((p.position[i] - p.position[j]).norm() < 2.0 * h) inside += ends;
     }
   }
   const double soil = static_cast<double>(p.soil);
-  return {static_cast<double>(listed) / soil, static_cast<double>(inside) / soil};
+  return {listed / soil, inside / soil};
 }
 
 json validate(const SimulationImpl& sim, int threads) {
