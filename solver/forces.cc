@@ -36,37 +36,27 @@ struct SplinePair {
 
 }  // namespace
 
-namespace {
-
-// Kernel terms of entries [begin, end) of a query at (xi, yi): a loop without branches or
-// dependences between iterations, which the compiler vectorises (sqrt and the division included).
-void evaluate_entries(const SplinePair& spline, const double* positions,
-                      const std::uint32_t* indices, double xi, double yi, std::uint32_t begin,
-                      std::uint32_t end, double* kernel, double* factor) {
-#pragma omp simd
-  for (std::uint32_t k = begin; k < end; ++k) {
-    const std::size_t j = indices[k];
-    const double dx = xi - positions[2 * j], dy = yi - positions[2 * j + 1];
-    spline.evaluate(std::sqrt(dx * dx + dy * dy), kernel[k], factor[k]);
-  }
-}
-
-}  // namespace
-
+// One flat loop over the entries of the receivers (soil queries), which are contiguous in the list:
+// no branches and no dependences between iterations, so the compiler vectorises it, sqrt and
+// division included. Entries of the base queries are not needed (the base stress evaluates its
+// own weights). In a full list the receivers' entries j < i are filled too, harmlessly.
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
   cache.kernel.resize(list.pair_count());
   cache.gradient_factor.resize(list.pair_count());
   cache.block = list.span_receivers == p.soil ? list.span : pair_index_span(list, p.soil);
   const SplinePair spline(kernel);
-  const double* positions = p.position.data()->data();
-  const auto queries = static_cast<long>(list.query_count());
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (long q = 0; q < queries; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    evaluate_entries(spline, positions, list.indices.data(), p.position[i].x(), p.position[i].y(),
-                     list.upper[i], list.offsets[i + 1], cache.kernel.data(),
-                     cache.gradient_factor.data());
+  const double* x = p.position.data()->data();
+  const std::uint32_t* owner = list.owner.data();
+  const std::uint32_t* indices = list.indices.data();
+  double* w = cache.kernel.data();
+  double* factor = cache.gradient_factor.data();
+  const auto entries = static_cast<long>(list.offsets[std::min(p.soil, list.query_count())]);
+#pragma omp parallel for simd num_threads(threads) schedule(static)
+  for (long k = 0; k < entries; ++k) {
+    const std::size_t i = owner[k], j = indices[k];
+    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+    spline.evaluate(std::sqrt(dx * dx + dy * dy), w[k], factor[k]);
   }
 }
 

@@ -30,10 +30,11 @@ struct alignas(64) MomentumState {
   Symmetric2 scaled_artificial;  // R (already / rho^2)
 };
 
-// Per listed entry k = (i, j) with k >= upper[i] (each pair once, from its lower index): the
-// kernel value W_ij and the gradient factor F_ij, grad_i W(x_i - x_j) = F_ij (x_i - x_j). Entries
-// below upper[i] are not filled. The mutable members are scratch the pair loops refill on every
-// call and keep only to reuse their memory.
+// Per listed entry k = (i, j) of a receiver i (soil particle; the pair loops read the entries
+// k >= upper[i], each pair once from its lower index): the kernel value W_ij and the gradient
+// factor F_ij, grad_i W(x_i - x_j) = F_ij (x_i - x_j). Entries of other queries are not filled. The
+// mutable members are scratch the pair loops refill on every call and keep only to reuse their
+// memory.
 struct PairCache {
   std::vector<double> kernel;           // 1/m^2
   std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
