@@ -8,15 +8,18 @@
 // when the loop reaches it (every i' < i of the block is done by then). After the loop (one
 // barrier) the total is same[i] + next[i]. What a block writes (and zeroes) is disjoint from what
 // any other block writes, so the order of every sum is fixed by the particle order alone, whichever
-// thread runs a block and when: the result is the same, bitwise, for any thread count. Threads
-// take contiguous runs of blocks (static schedule): a dynamic one measured ~15 % slower on the
-// seed case, as neighbouring blocks then sit in the other core's cache.
+// thread runs a block and when: the result is the same, bitwise, for any thread count. Each thread
+// takes one contiguous run of blocks holding about its share of the pair entries (a slope's lower
+// rows have more pairs per particle than its free surface); a dynamic schedule measured ~15 %
+// slower on the seed case, as neighbouring blocks then sit in the other core's cache.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include <omp.h>
 
 #include "solver/neighbour_search.h"
 
@@ -41,15 +44,37 @@ struct HalfPairSums {
   }
 };
 
+// The blocks [first, end) of the calling thread: contiguous, with about 1/threads of the entries
+// of the receivers (which are contiguous and ordered by query in the list).
+inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t receivers,
+                                       std::size_t block) {
+  const long blocks = static_cast<long>((receivers + block - 1) / block);
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  const auto me = static_cast<std::size_t>(omp_get_thread_num());
+  const std::uint64_t total = list.offsets[receivers] - list.offsets[0];
+  auto first_block_at = [&](std::size_t share) {  // first block whose start reaches the share
+    const std::uint64_t target = list.offsets[0] + total * share / threads;
+    long lo = 0, hi = blocks;
+    while (lo < hi) {
+      const long mid = (lo + hi) / 2;
+      if (list.offsets[static_cast<std::size_t>(mid) * block] < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo;
+  };
+  return {me == 0 ? 0 : first_block_at(me), me + 1 == threads ? blocks : first_block_at(me + 1)};
+}
+
 // Runs `pair(i, k, j, own, partner)` for every entry k = (i, j), j > i, of every receiver i, where
 // `own` is i's running sum and `partner` j's (nullptr when j is not a receiver). Call inside a
-// parallel region; `sums` must be sized to `receivers`.
+// parallel region (every thread); `sums` must be sized to `receivers`. Ends with a barrier.
 template <typename Pair>
 void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::size_t block,
                         HalfPairSums& sums, Pair&& pair) {
-  const auto blocks = static_cast<long>((receivers + block - 1) / block);
-#pragma omp for schedule(static)
-  for (long b = 0; b < blocks; ++b) {
+  const auto [first_block, end_block] = my_blocks(list, receivers, block);
+  for (long b = first_block; b < end_block; ++b) {
     const std::size_t first = static_cast<std::size_t>(b) * block;
     const std::size_t end = std::min(first + block, receivers);
     // Zero what this block accumulates into: its own `same`, the `next` of the following block,
@@ -69,6 +94,7 @@ void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::s
       for (std::size_t c = 0; c < own.v.size(); ++c) mine.v[c] = own.v[c] + mine.v[c];
     }
   }
+#pragma omp barrier
 }
 
 }  // namespace slopesph
