@@ -35,7 +35,7 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
   const double* volume = c.volume.data();
   const double* factor = c.gradient_factor.data();
   for_each_half_pair(
-      list, p.soil, c.block, c.sums,
+      list, p.soil, c.block, c.sums, c.gradient_balance,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
         const double dx = x[j].x() - x[i].x(), dy = x[j].y() - x[i].y();  // x_j - x_i
         const double gx = -factor[k] * dx, gy = -factor[k] * dy;          // g_ij
@@ -49,7 +49,8 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 }  // namespace
 
-void prepare_gradient_sums(const Particles& p, const PairCache& c) {
+void prepare_gradient_sums(const Particles& p, const PairCache& c, int threads) {
+  c.gradient_balance.adapt(threads);
   c.volume.resize(p.size());
   c.sums.resize(p.soil);
 }
@@ -72,7 +73,7 @@ CsphCorrection corrected_gradient(const PairCache& c, std::size_t i, Eigen::Matr
 long compute_velocity_gradients(const Particles& p, const NeighbourList& list, const PairCache& c,
                                 std::vector<Eigen::Matrix2d>& gradients, int threads) {
   gradients.resize(p.soil);
-  prepare_gradient_sums(p, c);
+  prepare_gradient_sums(p, c, threads);
   const auto soil = static_cast<long>(p.soil);
   long fallbacks = 0;
 #pragma omp parallel num_threads(threads)

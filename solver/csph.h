@@ -36,7 +36,7 @@ long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
 // after it into the same parallel region. Call inside the region, with cache.volume and
 // cache.sums sized (prepare_gradient_sums); corrected_gradient(i) is valid after
 // accumulate_gradient_sums returned on every thread (its orphaned loop ends with a barrier).
-void prepare_gradient_sums(const Particles& p, const PairCache& cache);
+void prepare_gradient_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list,
                               const PairCache& cache);
 CsphCorrection corrected_gradient(const PairCache& cache, std::size_t i, Eigen::Matrix2d& gradient);

@@ -139,7 +139,7 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
   const double* factor = cache.gradient_factor.data();
   const double per_kernel_at_spacing = 1.0 / m.kernel_at_spacing;
   for_each_half_pair(
-      list, p.soil, cache.block, cache.sums,
+      list, p.soil, cache.block, cache.sums, cache.momentum_balance,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
         const MomentumState& a = states[i];
         const MomentumState& b = states[j];
@@ -172,7 +172,8 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 }  // namespace
 
-void prepare_momentum_sums(const Particles& p, const PairCache& cache) {
+void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {
+  cache.momentum_balance.adapt(threads);
   cache.momentum.resize(p.size());
   cache.sums.resize(p.soil);
 }
@@ -194,7 +195,7 @@ void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
                                   int threads) {
   internal.resize(p.soil);
   viscous.resize(p.soil);
-  prepare_momentum_sums(p, cache);
+  prepare_momentum_sums(p, cache, threads);
   const auto soil = static_cast<long>(p.soil);
 #pragma omp parallel num_threads(threads)
   {

@@ -42,6 +42,7 @@ struct PairCache {
   mutable std::vector<double> volume;  // m_j / rho_j, m^2 (CSPH loop)
   mutable std::vector<MomentumState> momentum;
   mutable HalfPairSums sums;
+  mutable LoadBalance gradient_balance, momentum_balance;
 };
 
 // Fills the cache for the current positions (and `block` for the list).
@@ -68,7 +69,7 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 // The halves of compute_stress_accelerations, for a caller that fuses the per-particle work after
 // it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
 // then cache.sums.total(i) holds internal (v[0], v[1]) and viscous (v[2], v[3]) accelerations.
-void prepare_momentum_sums(const Particles& p, const PairCache& cache);
+void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumParameters& parameters);
 

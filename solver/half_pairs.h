@@ -44,36 +44,72 @@ struct HalfPairSums {
   }
 };
 
-// The blocks [first, end) of the calling thread: contiguous, with about 1/threads of the entries
+// How the receivers' pair entries are split between threads: each thread's share, adapted before
+// every call from the threads' measured times in the previous one (the cores of a shared machine
+// do not run equally fast, and pair costs differ across the slope). Only the split depends on the
+// timing, never a sum: see the top of this file.
+struct LoadBalance {
+  std::vector<double> share;    // per thread, sums to 1
+  std::vector<double> seconds;  // per thread, of the last call
+
+  // Call outside the parallel region, before the loop.
+  void adapt(int threads) {
+    const auto n = static_cast<std::size_t>(threads);
+    if (share.size() != n) {
+      share.assign(n, 1.0 / static_cast<double>(n));
+      seconds.assign(n, 0.0);
+      return;
+    }
+    double sum = 0.0;
+    std::vector<double> rate(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      if (!(seconds[t] > 0.0)) return;  // not measured yet
+      rate[t] = share[t] / seconds[t];
+      sum += rate[t];
+    }
+    // Half-way to the split that would have balanced the last call: robust to one noisy call.
+    for (std::size_t t = 0; t < n; ++t) share[t] = 0.5 * share[t] + 0.5 * rate[t] / sum;
+  }
+};
+
+// The blocks [first, end) of the calling thread: contiguous, with about its share of the entries
 // of the receivers (which are contiguous and ordered by query in the list).
 inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t receivers,
-                                       std::size_t block) {
+                                       std::size_t block, const LoadBalance& balance) {
   const long blocks = static_cast<long>((receivers + block - 1) / block);
   const auto threads = static_cast<std::size_t>(omp_get_num_threads());
   const auto me = static_cast<std::size_t>(omp_get_thread_num());
-  const std::uint64_t total = list.offsets[receivers] - list.offsets[0];
-  auto first_block_at = [&](std::size_t share) {  // first block whose start reaches the share
-    const std::uint64_t target = list.offsets[0] + total * share / threads;
+  const double total = static_cast<double>(list.offsets[receivers] - list.offsets[0]);
+  auto first_block_at = [&](std::size_t thread) {  // first block whose start reaches the share
+    double before = 0.0;
+    for (std::size_t t = 0; t < thread; ++t) before += balance.share[t];
+    const double target = static_cast<double>(list.offsets[0]) + total * before;
     long lo = 0, hi = blocks;
     while (lo < hi) {
       const long mid = (lo + hi) / 2;
-      if (list.offsets[static_cast<std::size_t>(mid) * block] < target)
+      if (static_cast<double>(list.offsets[static_cast<std::size_t>(mid) * block]) < target)
         lo = mid + 1;
       else
         hi = mid;
     }
     return lo;
   };
+  if (balance.share.size() != threads) {  // not adapted for this team: equal shares of blocks
+    return {blocks * static_cast<long>(me) / static_cast<long>(threads),
+            blocks * static_cast<long>(me + 1) / static_cast<long>(threads)};
+  }
   return {me == 0 ? 0 : first_block_at(me), me + 1 == threads ? blocks : first_block_at(me + 1)};
 }
 
 // Runs `pair(i, k, j, own, partner)` for every entry k = (i, j), j > i, of every receiver i, where
 // `own` is i's running sum and `partner` j's (nullptr when j is not a receiver). Call inside a
-// parallel region (every thread); `sums` must be sized to `receivers`. Ends with a barrier.
+// parallel region (every thread); `sums` must be sized to `receivers` and `balance` adapted to
+// the team outside the region. Ends with a barrier.
 template <typename Pair>
 void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::size_t block,
-                        HalfPairSums& sums, Pair&& pair) {
-  const auto [first_block, end_block] = my_blocks(list, receivers, block);
+                        HalfPairSums& sums, LoadBalance& balance, Pair&& pair) {
+  const double start = omp_get_wtime();
+  const auto [first_block, end_block] = my_blocks(list, receivers, block, balance);
   for (long b = first_block; b < end_block; ++b) {
     const std::size_t first = static_cast<std::size_t>(b) * block;
     const std::size_t end = std::min(first + block, receivers);
@@ -94,6 +130,8 @@ void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::s
       for (std::size_t c = 0; c < own.v.size(); ++c) mine.v[c] = own.v[c] + mine.v[c];
     }
   }
+  const auto me = static_cast<std::size_t>(omp_get_thread_num());
+  if (me < balance.seconds.size()) balance.seconds[me] = omp_get_wtime() - start;
 #pragma omp barrier
 }
 

@@ -104,7 +104,7 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 // Velocity gradient (CSPH) and, in the same parallel region, each particle's stress update:
 // continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
 void SimulationImpl::update_stress(double dt) {
-  prepare_gradient_sums(p_, cache_);
+  prepare_gradient_sums(p_, cache_, threads_);
   const auto soil = static_cast<long>(p_.soil);
   const double epsilon = scenario_.artificial_stress.coefficient;
   long fallbacks = 0;
@@ -145,7 +145,7 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   double max_speed = 0.0;
   bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
-  prepare_momentum_sums(p_, cache_);
+  prepare_momentum_sums(p_, cache_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
     accumulate_momentum_sums(p_, list_, cache_, momentum_);
