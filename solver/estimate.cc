@@ -11,11 +11,12 @@ namespace slopesph {
 
 namespace {
 
-// Measured (docs/performance.md): peak 1,250-1,520 bytes per particle (state, neighbour list,
-// pair caches); `slopesph run examples/seed-600gal-1m.json` on 2 threads did 3,320 particles x
-// 125,296 steps in 96.8 s, 4.3e6 particle-steps per second.
-constexpr double kBytesPerParticle = 1536.0;
-constexpr double kParticleStepsPerSecond = 4.0e6;
+// Measured (docs/performance.md): 660-690 bytes per particle at 120k-1M particles (state, half
+// neighbour list, pair cache; the process adds a fixed ~8 MB); `slopesph run
+// examples/seed-600gal.json` on 2 threads did 12,640 particles x 430,376 steps in 767 s,
+// 7.1e6 particle-steps per second.
+constexpr double kBytesPerParticle = 700.0;
+constexpr double kParticleStepsPerSecond = 7.0e6;
 
 long count_soil_particles(const Polygon& polygon, double spacing) {
   const double by_area = std::abs(signed_area(polygon)) / (spacing * spacing);
