@@ -51,12 +51,19 @@ void compute_pair_cache(const Particles& p, const NeighbourList& list,
   const std::uint32_t* indices = list.indices.data();
   double* w = cache.kernel.data();
   double* factor = cache.gradient_factor.data();
-  const auto entries = static_cast<long>(list.offsets[std::min(p.soil, list.query_count())]);
-#pragma omp parallel for simd num_threads(threads) schedule(static)
-  for (long k = 0; k < entries; ++k) {
-    const std::size_t i = owner[k], j = indices[k];
-    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-    spline.evaluate(std::sqrt(dx * dx + dy * dy), w[k], factor[k]);
+  const std::size_t entries = list.offsets[std::min(p.soil, list.query_count())];
+  cache.kernel_balance.adapt(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const double start = omp_get_wtime();
+    const auto [begin, end] = cache.kernel_balance.my_range(entries);
+#pragma omp simd
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = owner[k], j = indices[k];
+      const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+      spline.evaluate(std::sqrt(dx * dx + dy * dy), w[k], factor[k]);
+    }
+    cache.kernel_balance.record(omp_get_wtime() - start);
   }
 }
 

@@ -42,6 +42,7 @@ struct PairCache {
   mutable std::vector<double> volume;  // m_j / rho_j, m^2 (CSPH loop)
   mutable std::vector<MomentumState> momentum;
   mutable HalfPairSums sums;
+  LoadBalance kernel_balance;  // the split of compute_pair_cache's flat loop
   mutable LoadBalance gradient_balance, momentum_balance;
 };
 

@@ -21,6 +21,7 @@
 
 #include <omp.h>
 
+#include "solver/load_balance.h"
 #include "solver/neighbour_search.h"
 
 namespace slopesph {
@@ -44,36 +45,9 @@ struct HalfPairSums {
   }
 };
 
-// How the receivers' pair entries are split between threads: each thread's share, adapted before
-// every call from the threads' measured times in the previous one (the cores of a shared machine
-// do not run equally fast, and pair costs differ across the slope). Only the split depends on the
-// timing, never a sum: see the top of this file.
-struct LoadBalance {
-  std::vector<double> share;    // per thread, sums to 1
-  std::vector<double> seconds;  // per thread, of the last call
-
-  // Call outside the parallel region, before the loop.
-  void adapt(int threads) {
-    const auto n = static_cast<std::size_t>(threads);
-    if (share.size() != n) {
-      share.assign(n, 1.0 / static_cast<double>(n));
-      seconds.assign(n, 0.0);
-      return;
-    }
-    double sum = 0.0;
-    std::vector<double> rate(n);
-    for (std::size_t t = 0; t < n; ++t) {
-      if (!(seconds[t] > 0.0)) return;  // not measured yet
-      rate[t] = share[t] / seconds[t];
-      sum += rate[t];
-    }
-    // Half-way to the split that would have balanced the last call: robust to one noisy call.
-    for (std::size_t t = 0; t < n; ++t) share[t] = 0.5 * share[t] + 0.5 * rate[t] / sum;
-  }
-};
-
-// The blocks [first, end) of the calling thread: contiguous, with about its share of the entries
-// of the receivers (which are contiguous and ordered by query in the list).
+// The blocks [first, end) of the calling thread (balance: load_balance.h): contiguous, with about
+// its share of the entries of the receivers (which are contiguous and ordered by query in the
+// list).
 inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t receivers,
                                        std::size_t block, const LoadBalance& balance) {
   const long blocks = static_cast<long>((receivers + block - 1) / block);
@@ -81,9 +55,8 @@ inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t re
   const auto me = static_cast<std::size_t>(omp_get_thread_num());
   const double total = static_cast<double>(list.offsets[receivers] - list.offsets[0]);
   auto first_block_at = [&](std::size_t thread) {  // first block whose start reaches the share
-    double before = 0.0;
-    for (std::size_t t = 0; t < thread; ++t) before += balance.share[t];
-    const double target = static_cast<double>(list.offsets[0]) + total * before;
+    const double target =
+        static_cast<double>(list.offsets[0]) + total * balance.share_before(thread);
     long lo = 0, hi = blocks;
     while (lo < hi) {
       const long mid = (lo + hi) / 2;
@@ -94,7 +67,7 @@ inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t re
     }
     return lo;
   };
-  if (balance.share.size() != threads) {  // not adapted for this team: equal shares of blocks
+  if (!balance.adapted_to_team()) {  // equal shares of blocks
     return {blocks * static_cast<long>(me) / static_cast<long>(threads),
             blocks * static_cast<long>(me + 1) / static_cast<long>(threads)};
   }
@@ -130,8 +103,7 @@ void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::s
       for (std::size_t c = 0; c < own.v.size(); ++c) mine.v[c] = own.v[c] + mine.v[c];
     }
   }
-  const auto me = static_cast<std::size_t>(omp_get_thread_num());
-  if (me < balance.seconds.size()) balance.seconds[me] = omp_get_wtime() - start;
+  balance.record(omp_get_wtime() - start);
 #pragma omp barrier
 }
 

@@ -10,6 +10,7 @@
 #include "solver/elasticity.h"
 #include "solver/forces.h"
 #include "solver/kernel.h"
+#include "solver/load_balance.h"
 #include "solver/mohr_coulomb.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
@@ -70,6 +71,7 @@ class SimulationImpl {
   Particles p_;
   NeighbourList list_;
   PairCache cache_;
+  LoadBalance stress_balance_;         // the split of the per-particle stress update
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
   std::vector<double> plastic_work_;   // J/m per particle, cumulative
   std::vector<double> damping_work_;   // J/m per particle, cumulative, dissipated

@@ -105,17 +105,20 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 // continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
 void SimulationImpl::update_stress(double dt) {
   prepare_gradient_sums(p_, cache_, threads_);
-  const auto soil = static_cast<long>(p_.soil);
   const double epsilon = scenario_.artificial_stress.coefficient;
   long fallbacks = 0;
+  stress_balance_.adapt(threads_);
 #pragma omp parallel num_threads(threads_)
   {
     accumulate_gradient_sums(p_, list_, cache_);
-#pragma omp for schedule(static) reduction(+ : fallbacks)
-    for (long q = 0; q < soil; ++q) {
-      const auto i = static_cast<std::size_t>(q);
+    // Plastic returns cost several times an elastic update and cluster in the slope: the split
+    // follows the measured times (each particle's update is independent of the split).
+    const double start = omp_get_wtime();
+    const auto [begin, end] = stress_balance_.my_range(p_.soil);
+    long mine = 0;
+    for (std::size_t i = begin; i < end; ++i) {
       Eigen::Matrix2d L;
-      fallbacks += corrected_gradient(cache_, i, L).fallback ? 1 : 0;
+      mine += corrected_gradient(cache_, i, L).fallback ? 1 : 0;
       p_.density[i] *= std::max(0.5, 1.0 - L.trace() * dt);  // continuity, d rho/dt = -rho div v
       const Stress rotated = p_.stress[i] + jaumann_rotation(p_.stress[i], spin(L), dt);
       const Stress trial = rotated + hooke_increment(elastic_, strain_increment(L, dt));
@@ -125,6 +128,9 @@ void SimulationImpl::update_stress(double dt) {
       plastic_work_[i] += r.plastic_work * p_.mass[i] / p_.density[i];
       p_.artificial_stress[i] = artificial_stress(r.stress, p_.density[i], epsilon);
     }
+    stress_balance_.record(omp_get_wtime() - start);
+#pragma omp atomic
+    fallbacks += mine;
   }
   csph_fallbacks_ += fallbacks;
 }
