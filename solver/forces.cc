@@ -99,14 +99,17 @@ Symmetric2 scaled(const Stress& s, double factor) {
 }
 
 // Called inside a parallel region, after the array was sized.
-void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states) {
+// `tensile[j]`: whether R_j is not zero (R is zero unless a principal stress is tensile).
+void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states,
+                          std::vector<std::uint8_t>& tensile) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
     const double rho = p.density[j];
-    states[j] = {p.mass[j], rho, scaled(p.stress[j], 1.0 / (rho * rho)),
-                 scaled(p.artificial_stress[j], 1.0)};
+    const Stress& r = p.artificial_stress[j];
+    states[j] = {p.mass[j], rho, scaled(p.stress[j], 1.0 / (rho * rho)), scaled(r, 1.0)};
+    tensile[j] = r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0;
   }
 }
 
@@ -140,6 +143,7 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
   const Viscosity v{m.smoothing_length, m.viscosity_alpha * m.sound_speed, m.viscosity_beta,
                     m.viscosity_eta * m.viscosity_eta * m.smoothing_length * m.smoothing_length};
   const MomentumState* states = cache.momentum.data();
+  const std::uint8_t* tensile = cache.tensile.data();
   const Vec2* x = p.position.data();
   const Vec2* u = p.velocity.data();
   const double* kernel = cache.kernel.data();
@@ -153,7 +157,8 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
         double xx = a.scaled_stress.xx + b.scaled_stress.xx;
         double xy = a.scaled_stress.xy + b.scaled_stress.xy;
         double yy = a.scaled_stress.yy + b.scaled_stress.yy;
-        if constexpr (kArtificial) {
+        // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
+        if (kArtificial && (tensile[i] | tensile[j])) {
           const double f = artificial_stress_factor<kFourth>(kernel[k] * per_kernel_at_spacing, m);
           xx += f * (a.scaled_artificial.xx + b.scaled_artificial.xx);
           xy += f * (a.scaled_artificial.xy + b.scaled_artificial.xy);
@@ -182,12 +187,13 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {
   cache.momentum_balance.adapt(threads);
   cache.momentum.resize(p.size());
+  cache.tensile.resize(p.size());
   cache.sums.resize(p.soil);
 }
 
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumParameters& m) {
-  pack_momentum_states(p, cache.momentum);
+  pack_momentum_states(p, cache.momentum, cache.tensile);
   if (!m.artificial_stress)
     momentum_half_pairs<false, false>(p, list, cache, m);
   else if (m.artificial_exponent == 4.0)

@@ -41,6 +41,7 @@ struct PairCache {
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
   mutable std::vector<double> volume;  // m_j / rho_j, m^2 (CSPH loop)
   mutable std::vector<MomentumState> momentum;
+  mutable std::vector<std::uint8_t> tensile;  // R_j != 0
   mutable HalfPairSums sums;
   LoadBalance kernel_balance;  // the split of compute_pair_cache's flat loop
   mutable LoadBalance gradient_balance, momentum_balance;
