@@ -5,6 +5,7 @@
 // does which part: the split, never a result, depends on the timing.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -33,7 +34,14 @@ struct LoadBalance {
       sum += rate[t];
     }
     // Half-way to the split that would have balanced the last call: robust to one noisy call.
-    for (std::size_t t = 0; t < n; ++t) share[t] = 0.5 * share[t] + 0.5 * rate[t] / sum;
+    // A floor keeps every thread measurable, so that one descheduled call cannot starve it.
+    const double floor = 0.1 / static_cast<double>(n);
+    double total = 0.0;
+    for (std::size_t t = 0; t < n; ++t) {
+      share[t] = std::max(floor, 0.5 * share[t] + 0.5 * rate[t] / sum);
+      total += share[t];
+    }
+    for (double& s : share) s /= total;
   }
 
   // Whether the shares are those of the calling team (inside the region).

@@ -98,6 +98,12 @@ TEST(HalfPairs, LoadBalanceMovesWorkTowardsTheFasterThread) {
   // Balanced split: shares 1/3, 2/3; half-way from 1/2: 5/12 and 7/12.
   EXPECT_NEAR(balance.share[0], 5.0 / 12.0, 1e-15);
   EXPECT_NEAR(balance.share[1], 7.0 / 12.0, 1e-15);
+  for (int call = 0; call < 50; ++call) {  // a thread that seems 1e6 times slower keeps a floor
+    balance.seconds = {1.0, 1e-6};
+    balance.adapt(2);
+  }
+  EXPECT_GT(balance.share[0], 0.04);  // 0.1 / threads, renormalised
+  EXPECT_NEAR(balance.share[0] + balance.share[1], 1.0, 1e-15);
   balance.adapt(3);  // another team size starts over
   EXPECT_EQ(balance.share.size(), 3u);
   EXPECT_NEAR(balance.share[0], 1.0 / 3.0, 1e-15);
