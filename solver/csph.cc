@@ -17,12 +17,13 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment) {
 namespace {
 
 // Called inside a parallel region, after the array was sized.
-void compute_volumes(const Particles& p, std::vector<double>& volume) {
+void pack_gradient_states(const Particles& p, std::vector<GradientState>& state) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
-    volume[j] = p.mass[j] / p.density[j];
+    state[j] = {p.position[j].x(), p.position[j].y(), p.velocity[j].x(), p.velocity[j].y(),
+                p.mass[j] / p.density[j]};
   }
 }
 
@@ -30,20 +31,20 @@ void compute_volumes(const Particles& p, std::vector<double>& volume) {
 // gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6. For j the pair factor is the same:
 // (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by V_i instead of V_j.
 void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  const Vec2* x = p.position.data();
-  const Vec2* u = p.velocity.data();
-  const double* volume = c.volume.data();
+  const GradientState* st = c.gradient_state.data();
   const double* factor = c.gradient_factor.data();
   for_each_half_pair(
       list, p.soil, c.block, c.sums, c.gradient_balance,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
-        const double dx = x[j].x() - x[i].x(), dy = x[j].y() - x[i].y();  // x_j - x_i
-        const double gx = -factor[k] * dx, gy = -factor[k] * dy;          // g_ij
-        const double dvx = u[j].x() - u[i].x(), dvy = u[j].y() - u[i].y();
+        const GradientState& a = st[i];
+        const GradientState& b = st[j];
+        const double dx = b.x - a.x, dy = b.y - a.y;              // x_j - x_i
+        const double gx = -factor[k] * dx, gy = -factor[k] * dy;  // g_ij
+        const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
         const double terms[7] = {dx * gx, dx * gy, dy * gy, dvx * gx, dvx * gy, dvy * gx, dvy * gy};
-        for (int t = 0; t < 7; ++t) own.v[t] += volume[j] * terms[t];
+        for (int t = 0; t < 7; ++t) own.v[t] += b.volume * terms[t];
         if (!partner) return;
-        for (int t = 0; t < 7; ++t) partner->v[t] += volume[i] * terms[t];
+        for (int t = 0; t < 7; ++t) partner->v[t] += a.volume * terms[t];
       });
 }
 
@@ -51,12 +52,12 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 void prepare_gradient_sums(const Particles& p, const PairCache& c, int threads) {
   c.gradient_balance.adapt(threads);
-  c.volume.resize(p.size());
+  c.gradient_state.resize(p.size());
   c.sums.resize(p.soil);
 }
 
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  compute_volumes(p, c.volume);
+  pack_gradient_states(p, c.gradient_state);
   gradient_half_pairs(p, list, c);
 }
 

@@ -23,6 +23,14 @@ struct Symmetric2 {
   double xx = 0.0, xy = 0.0, yy = 0.0;
 };
 
+// What the CSPH loop reads of a particle, packed into one cache line: a pair then loads one line
+// of its partner instead of one from each of three arrays (~10 % of that loop,
+// docs/performance.md).
+struct alignas(64) GradientState {
+  double x, y, vx, vy;  // m, m/s
+  double volume;        // m / rho, m^2
+};
+
 // What the momentum loop reads of a particle besides its position and velocity: one cache line.
 struct alignas(64) MomentumState {
   double mass, density;          // kg/m, kg/m^3
@@ -39,7 +47,7 @@ struct PairCache {
   std::vector<double> kernel;           // 1/m^2
   std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
-  mutable std::vector<double> volume;  // m_j / rho_j, m^2 (CSPH loop)
+  mutable std::vector<GradientState> gradient_state;  // CSPH loop, all particles
   mutable std::vector<MomentumState> momentum;
   mutable std::vector<std::uint8_t> tensile;  // R_j != 0
   mutable HalfPairSums sums;
