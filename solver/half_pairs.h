@@ -45,33 +45,28 @@ struct HalfPairSums {
   }
 };
 
-// The blocks [first, end) of the calling thread (balance: load_balance.h): contiguous, with about
-// its share of the entries of the receivers (which are contiguous and ordered by query in the
-// list).
+// The blocks [first, end) of the calling thread: contiguous, holding about its part of the
+// receivers' entries (which are contiguous and ordered by query in the list) as LoadBalance
+// splits them. The last thread also takes any trailing blocks without entries.
 inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t receivers,
                                        std::size_t block, const LoadBalance& balance) {
   const long blocks = static_cast<long>((receivers + block - 1) / block);
-  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-  const auto me = static_cast<std::size_t>(omp_get_thread_num());
-  const double total = static_cast<double>(list.offsets[receivers] - list.offsets[0]);
-  auto first_block_at = [&](std::size_t thread) {  // first block whose start reaches the share
-    const double target =
-        static_cast<double>(list.offsets[0]) + total * balance.share_before(thread);
+  const std::size_t entries = list.offsets[receivers] - list.offsets[0];
+  const auto [first_entry, end_entry] = balance.my_range(entries);
+  auto block_at = [&](std::size_t entry) {  // the first block starting at or after `entry`
     long lo = 0, hi = blocks;
     while (lo < hi) {
       const long mid = (lo + hi) / 2;
-      if (static_cast<double>(list.offsets[static_cast<std::size_t>(mid) * block]) < target)
+      if (list.offsets[static_cast<std::size_t>(mid) * block] - list.offsets[0] < entry)
         lo = mid + 1;
       else
         hi = mid;
     }
     return lo;
   };
-  if (!balance.adapted_to_team()) {  // equal shares of blocks
-    return {blocks * static_cast<long>(me) / static_cast<long>(threads),
-            blocks * static_cast<long>(me + 1) / static_cast<long>(threads)};
-  }
-  return {me == 0 ? 0 : first_block_at(me), me + 1 == threads ? blocks : first_block_at(me + 1)};
+  const bool first = omp_get_thread_num() == 0;
+  const bool last = omp_get_thread_num() + 1 == omp_get_num_threads();
+  return {first ? 0 : block_at(first_entry), last ? blocks : block_at(end_entry)};
 }
 
 // Runs `pair(i, k, j, own, partner)` for every entry k = (i, j), j > i, of every receiver i, where
