@@ -22,29 +22,28 @@ void pack_gradient_states(const Particles& p, std::vector<GradientState>& state)
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
-    state[j] = {p.position[j].x(), p.position[j].y(), p.velocity[j].x(), p.velocity[j].y(),
-                p.mass[j] / p.density[j]};
+    state[j].lanes = Lanes{p.position[j].x(), p.position[j].y(), p.velocity[j].x(),
+                           p.velocity[j].y(), p.mass[j] / p.density[j]};
   }
 }
 
 // Sums of M (xx, xy, yy: symmetric, since g_ij is parallel to x_i - x_j) and of the raw
 // gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6. For j the pair factor is the same:
 // (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by V_i instead of V_j.
+// With d = state_j - state_i = (dx, dy, dvx, dvy, ...) and g_ij = -F (dx, dy), the seven terms
+// are -F (dx dx, dx dy, dy dy, dvx dx, dvx dy, dvy dx, dvy dy): two lane shuffles of d and two
+// vector products, then one vector add per end (lane 7 pairs the zero padding with itself).
 void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c) {
   const GradientState* st = c.gradient_state.data();
   const double* factor = c.gradient_factor.data();
+  const LaneIndex rows = {0, 0, 1, 2, 2, 3, 3, 7}, columns = {0, 1, 1, 0, 1, 0, 1, 7};
   for_each_half_pair(
       list, p.soil, c.block, c.sums, c.gradient_balance,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
-        const GradientState& a = st[i];
-        const GradientState& b = st[j];
-        const double dx = b.x - a.x, dy = b.y - a.y;              // x_j - x_i
-        const double gx = -factor[k] * dx, gy = -factor[k] * dy;  // g_ij
-        const double dvx = b.vx - a.vx, dvy = b.vy - a.vy;
-        const double terms[7] = {dx * gx, dx * gy, dy * gy, dvx * gx, dvx * gy, dvy * gx, dvy * gy};
-        for (int t = 0; t < 7; ++t) own.v[t] += b.volume * terms[t];
-        if (!partner) return;
-        for (int t = 0; t < 7; ++t) partner->v[t] += a.volume * terms[t];
+        const Lanes d = st[j].lanes - st[i].lanes;
+        const Lanes terms = __builtin_shuffle(d, rows) * __builtin_shuffle(d, columns) * -factor[k];
+        own.v += st[j].lanes[kVolumeLane] * terms;
+        if (partner) partner->v += st[i].lanes[kVolumeLane] * terms;
       });
 }
 

@@ -94,10 +94,6 @@ Stress artificial_stress(const Stress& s, double density, double coefficient) {
 
 namespace {
 
-Symmetric2 scaled(const Stress& s, double factor) {
-  return {s.xx * factor, s.xy * factor, s.yy * factor};
-}
-
 // Called inside a parallel region, after the array was sized.
 // `tensile[j]`: whether R_j is not zero (R is zero unless a principal stress is tensile).
 void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states,
@@ -108,7 +104,11 @@ void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states
     const auto j = static_cast<std::size_t>(q);
     const double rho = p.density[j];
     const Stress& r = p.artificial_stress[j];
-    states[j] = {p.mass[j], rho, scaled(p.stress[j], 1.0 / (rho * rho)), scaled(r, 1.0)};
+    const Stress& sigma = p.stress[j];
+    const double per_rho2 = 1.0 / (rho * rho);
+    states[j].lanes =
+        Lanes{p.mass[j], rho, sigma.xx * per_rho2, sigma.xy * per_rho2, sigma.yy * per_rho2, r.xx,
+              r.xy,      r.yy};
     tensile[j] = r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0;
   }
 }
@@ -137,6 +137,15 @@ double viscosity_term(double approach, double r2, double density_sum, const Visc
   return 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) / (d * d * density_sum);
 }
 
+// Lane shuffles of the momentum loop. The second source of a two-source shuffle holds -Pi_ij in
+// lane 0 (index 8) and zeros (index 9 on).
+constexpr LaneIndex kArtificialToStress = {9, 9, 5, 6, 7, 9, 9, 9};  // R sums onto the P lanes
+constexpr LaneIndex kFirstColumn = {2, 3, 8, 9, 9, 9, 9, 9};         // (Pxx, Pxy, -Pi, 0)
+constexpr LaneIndex kSecondColumn = {3, 4, 9, 8, 9, 9, 9, 9};        // (Pxy, Pyy, 0, -Pi)
+
+// With s = state_i + state_j, P = s's stress lanes (+ f^n times its R lanes) and g = F x_ij,
+// the pair's terms (P g, -Pi g) are g_x (Pxx, Pxy, -Pi, 0) + g_y (Pxy, Pyy, 0, -Pi): two shuffles
+// and two vector products, then one vector product-add per end.
 template <bool kArtificial, bool kFourth>
 void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
                          const MomentumParameters& m) {
@@ -149,36 +158,28 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
   const double* kernel = cache.kernel.data();
   const double* factor = cache.gradient_factor.data();
   const double per_kernel_at_spacing = 1.0 / m.kernel_at_spacing;
+  const Lanes zeros{};
   for_each_half_pair(
       list, p.soil, cache.block, cache.sums, cache.momentum_balance,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
-        const MomentumState& a = states[i];
-        const MomentumState& b = states[j];
-        double xx = a.scaled_stress.xx + b.scaled_stress.xx;
-        double xy = a.scaled_stress.xy + b.scaled_stress.xy;
-        double yy = a.scaled_stress.yy + b.scaled_stress.yy;
+        const Lanes& a = states[i].lanes;
+        const Lanes& b = states[j].lanes;
+        Lanes s = a + b;
         // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
         if (kArtificial && (tensile[i] | tensile[j])) {
           const double f = artificial_stress_factor<kFourth>(kernel[k] * per_kernel_at_spacing, m);
-          xx += f * (a.scaled_artificial.xx + b.scaled_artificial.xx);
-          xy += f * (a.scaled_artificial.xy + b.scaled_artificial.xy);
-          yy += f * (a.scaled_artificial.yy + b.scaled_artificial.yy);
+          s += f * __builtin_shuffle(s, zeros, kArtificialToStress);
         }
         const double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y();  // x_ij
-        const double gx = factor[k] * dx, gy = factor[k] * dy;
-        const double tx = xx * gx + xy * gy, ty = xy * gx + yy * gy;  // P grad W
         const double approach = (u[i].x() - u[j].x()) * dx + (u[i].y() - u[j].y()) * dy;
-        const double pi = viscosity_term(approach, dx * dx + dy * dy, a.density + b.density, v);
-        own.v[0] += b.mass * tx;
-        own.v[1] += b.mass * ty;
-        own.v[2] -= b.mass * pi * gx;
-        own.v[3] -= b.mass * pi * gy;
-        if (!partner) return;  // base and ghosts carry no momentum equation
-        // Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij.
-        partner->v[0] -= a.mass * tx;
-        partner->v[1] -= a.mass * ty;
-        partner->v[2] += a.mass * pi * gx;
-        partner->v[3] += a.mass * pi * gy;
+        const double pi = viscosity_term(approach, dx * dx + dy * dy, s[kDensityLane], v);
+        const Lanes minus_pi = {-pi};
+        const Lanes terms = (factor[k] * dx) * __builtin_shuffle(s, minus_pi, kFirstColumn) +
+                            (factor[k] * dy) * __builtin_shuffle(s, minus_pi, kSecondColumn);
+        own.v += b[kMassLane] * terms;
+        // Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij. The base and ghosts
+        // carry no momentum equation.
+        if (partner) partner->v -= a[kMassLane] * terms;
       });
 }
 

@@ -18,25 +18,21 @@
 
 namespace slopesph {
 
-// A symmetric in-plane tensor, for the per-particle factors of the momentum loop.
-struct Symmetric2 {
-  double xx = 0.0, xy = 0.0, yy = 0.0;
-};
-
 // What the CSPH loop reads of a particle, packed into one cache line: a pair then loads one line
 // of its partner instead of one from each of three arrays (~10 % of that loop,
-// docs/performance.md).
-struct alignas(64) GradientState {
-  double x, y, vx, vy;  // m, m/s
-  double volume;        // m / rho, m^2
+// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), volume m / rho (m^2), then three zeros.
+struct GradientState {
+  Lanes lanes;
 };
+constexpr int kVolumeLane = 4;
 
-// What the momentum loop reads of a particle besides its position and velocity: one cache line.
-struct alignas(64) MomentumState {
-  double mass, density;          // kg/m, kg/m^3
-  Symmetric2 scaled_stress;      // sigma / rho^2, Pa m^6/kg^2
-  Symmetric2 scaled_artificial;  // R (already / rho^2)
+// What the momentum loop reads of a particle besides its position and velocity, in one cache line.
+// Lanes: mass (kg/m), density (kg/m^3), sigma / rho^2 (xx, xy, yy; Pa m^6/kg^2), then the
+// artificial stress R, already / rho^2 (xx, xy, yy).
+struct MomentumState {
+  Lanes lanes;
 };
+constexpr int kMassLane = 0, kDensityLane = 1;
 
 // Per listed entry k = (i, j) of a receiver i (soil particle; the pair loops read the entries
 // k >= upper[i], each pair once from its lower index): the kernel value W_ij and the gradient

@@ -15,7 +15,6 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,9 +25,15 @@
 
 namespace slopesph {
 
+// Eight doubles as one value of GCC's vector extension: the pair loops add a pair's eight terms to
+// a sum with one vector operation (one AVX-512 register with -march=native, four SSE2 registers in
+// a portable build). Each lane is rounded as its scalar would be.
+using Lanes = double __attribute__((vector_size(64)));
+using LaneIndex = long __attribute__((vector_size(64)));
+
 // One receiver's running sums: up to eight numbers, one cache line.
 struct alignas(64) PairSum {
-  std::array<double, 8> v{};
+  Lanes v{};
 };
 
 struct HalfPairSums {
@@ -38,11 +43,7 @@ struct HalfPairSums {
     same.resize(receivers);
     next.resize(receivers);
   }
-  PairSum total(std::size_t i) const {
-    PairSum t;
-    for (std::size_t c = 0; c < t.v.size(); ++c) t.v[c] = same[i].v[c] + next[i].v[c];
-    return t;
-  }
+  PairSum total(std::size_t i) const { return {same[i].v + next[i].v}; }
 };
 
 // The blocks [first, end) of the calling thread: contiguous, holding about its part of the
@@ -94,8 +95,7 @@ void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::s
         PairSum* partner = j >= receivers ? nullptr : j < end ? &sums.same[j] : &sums.next[j];
         pair(i, k, j, own, partner);
       }
-      PairSum& mine = sums.same[i];
-      for (std::size_t c = 0; c < own.v.size(); ++c) mine.v[c] = own.v[c] + mine.v[c];
+      sums.same[i].v = own.v + sums.same[i].v;
     }
   }
   balance.record(omp_get_wtime() - start);
