@@ -7,6 +7,7 @@ add_library(slopesph_solver
   forces.cc
   geometry.cc
   ground_motion.cc
+  highest_frequency.cc
   kernel.cc
   mohr_coulomb.cc
   neighbour_search.cc

@@ -21,12 +21,16 @@ double max_lattice_frequency(const Scenario& s) {
 }
 
 double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_active) {
+  return stable_time_step(s, max_speed, rayleigh_active, max_lattice_frequency(s));
+}
+
+double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_active, double w_max) {
   const double h = s.discretization.particle_spacing * s.discretization.smoothing_length_ratio;
   double dt = s.time_integration.cfl * h / (p_wave_speed(s.material) + max_speed);
   if (rayleigh_active && s.damping.beta > 0.0) {
-    const double w_max = max_lattice_frequency(s);
     const double xi = s.damping.beta * w_max / 2.0;
-    // 0.8: margin for the estimate of w_max, which is not an exact eigenvalue of the SPH operator.
+    // 0.8: margin for w_max, an estimate (the lattice bound, or a power iteration that converges
+    // from below and is repeated only every few thousand steps while the particles move).
     const double damped_limit = 0.8 * (2.0 / w_max) * (std::sqrt(1.0 + xi * xi) - xi);
     dt = std::min(dt, damped_limit);
   }

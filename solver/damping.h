@@ -13,11 +13,17 @@ RayleighDamping rayleigh_from_ratio(double ratio, double f1_hz, double f2_hz);
 // xi(w) = alpha / (2 w) + beta w / 2.
 double rayleigh_ratio(const RayleighDamping& damping, double omega);
 
-// Highest circular frequency the lattice carries, w_max ~ 2 Vp / dp (sph-solids.md).
+// Highest circular frequency a lattice of spacing dp carries, w_max ~ 2 Vp / dp (sph-solids.md):
+// an upper estimate without particles (the cost estimate). A run measures its own operator's
+// (highest_frequency.h), ~0.56 of this on the seed slope.
 double max_lattice_frequency(const Scenario& scenario);
 
 // Stable explicit step: the CFL limit cfl h / (Vp + |v|max) and, when stiffness-proportional
-// damping is active, the damped central-difference limit (2 / w_max)(sqrt(1 + xi^2) - xi).
+// damping is active, the damped central-difference limit 0.8 (2 / w_max)(sqrt(1 + xi^2) - xi),
+// xi = beta w_max / 2, with w_max = `highest_frequency` (rad/s).
+double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active,
+                        double highest_frequency);
+// The same with w_max = max_lattice_frequency(scenario).
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active);
 
 }  // namespace slopesph

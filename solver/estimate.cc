@@ -1,5 +1,9 @@
 // Cost estimate of a scenario without building its state: particle counts from the lattice
-// (or from the area when the lattice would be huge), steps from the stable time step.
+// (or from the area when the lattice would be huge), steps from the stable time step. Without
+// particles the damped step limit takes the lattice bound 2 Vp / dp (damping.h), so with
+// stiffness-proportional damping the steps (and the wall time) are an upper bound: a run
+// measures its own operator's highest frequency and may take longer steps (the seed case:
+// 247,780 steps against the estimate's 430,376).
 #include <cmath>
 
 #include "solver/damping.h"

@@ -37,6 +37,11 @@ class SimulationImpl {
   Summary run(Observer& observer, const CancelToken& cancel);
 
   double stable_step(bool rayleigh_active) const;
+  // Measures the highest frequency of the elastic operator on the current particles (warm
+  // started from the last measurement) for stable_step(true); until the first call that uses
+  // max_lattice_frequency.
+  void measure_highest_frequency(int iterations);
+  double highest_frequency() const { return highest_frequency_; }
   Energies energies() const;
   void reset_after_gravity();
 
@@ -82,6 +87,8 @@ class SimulationImpl {
   double max_speed_ = 0.0;
   bool accelerations_finite_ = true;  // at the last force evaluation
   double time_ = 0.0;                 // s since the start of the run
+  double highest_frequency_ = 0.0;    // rad/s, 0 until measured
+  std::vector<Vec2> frequency_mode_;  // the mode of the last measurement (warm start)
 };
 
 }  // namespace slopesph

@@ -13,6 +13,12 @@ namespace slopesph {
 namespace {
 
 constexpr long kProgressEverySteps = 20;
+// The damped step limit follows the highest frequency of the elastic operator on the particles
+// (highest_frequency.h): measured from a random start when the shaking starts, then re-measured
+// from the last mode as the slope deforms (about 1 % of the steps' cost).
+constexpr int kFirstFrequencyIterations = 300;
+constexpr int kFrequencyIterations = 40;
+constexpr long kFrequencyEverySteps = 2000;
 
 // Soil particle closest to each monitor point at the start of shaking.
 std::vector<std::size_t> monitor_particles(const Particles& p,
@@ -110,6 +116,7 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   equilibrium.max_velocity = max_speed_;
   equilibrium.steps = steps_;
   reset_after_gravity();
+  measure_highest_frequency(kFirstFrequencyIterations);
 
   // Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on.
   progress.stage = Stage::shaking;
@@ -143,6 +150,8 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   observe(0.0);
   while (ts < shaking) {
     if (cancel.cancelled()) throw Cancelled();
+    if ((steps_ - equilibrium.steps) % kFrequencyEverySteps == kFrequencyEverySteps - 1)
+      measure_highest_frequency(kFrequencyIterations);
     const double dt = std::min(stable_step(true), shaking - ts);
     const double a_g = base_acceleration(scenario_.ground_motion, ts + dt);
     step(dt, {Vec2(-a_g, -g), 0.0, true});

@@ -10,6 +10,7 @@
 #include "solver/csph.h"
 #include "solver/damping.h"
 #include "solver/geometry.h"
+#include "solver/highest_frequency.h"
 #include "solver/kinematics.h"
 #include "solver/simulation_impl.h"
 
@@ -47,7 +48,17 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
 }
 
 double SimulationImpl::stable_step(bool rayleigh_active) const {
-  return stable_time_step(scenario_, max_speed_, rayleigh_active);
+  const double w_max =
+      highest_frequency_ > 0.0 ? highest_frequency_ : max_lattice_frequency(scenario_);
+  return stable_time_step(scenario_, max_speed_, rayleigh_active, w_max);
+}
+
+void SimulationImpl::measure_highest_frequency(int iterations) {
+  FrequencyEstimate e = highest_elastic_frequency(scenario_, p_, list_, cache_, frequency_mode_,
+                                                  iterations, threads_);
+  if (!(e.omega > 0.0)) return;  // no stiffness (no soil): keep what there was
+  highest_frequency_ = e.omega;
+  frequency_mode_ = std::move(e.mode);
 }
 
 // v += a dt, with the side columns held; returns the largest soil speed (NaN when any is NaN).

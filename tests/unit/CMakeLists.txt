@@ -8,6 +8,7 @@ slopesph_add_gtest(unit_summary unit summary_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_momentum unit forces_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_boundaries unit boundaries_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_step unit step_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_highest_frequency unit highest_frequency_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_stability_guard unit stability_guard_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_half_pairs unit half_pairs_test.cc LIBS slopesph_solver)
 

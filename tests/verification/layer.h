@@ -48,6 +48,7 @@ inline Trace run_layer(const Scenario& s, double duration,
   auto forcing_at = [&](double t) {
     return Forcing{Vec2(-base_acceleration(t), 0.0), 0.0, true};  // base frame
   };
+  sim.measure_highest_frequency(300);  // the step a run takes (simulation_run.cc)
   const double dt = sim.stable_step(true);
   sim.evaluate(dt, forcing_at(0.0));
   Trace trace;

@@ -1,0 +1,135 @@
+#include "solver/highest_frequency.h"
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "solver/boundaries.h"
+#include "solver/csph.h"
+#include "solver/elasticity.h"
+#include "solver/forces.h"
+#include "solver/kinematics.h"
+
+namespace slopesph {
+
+namespace {
+
+// Uniform in [-1, 1) from the standard's fully specified 64-bit Mersenne twister, so that the
+// start does not depend on the library's distributions.
+double noise(std::mt19937_64& random) {
+  return static_cast<double>(random() >> 11) * 0x1.0p-52 - 1.0;
+}
+
+// The start vector: the previous mode plus noise of 10 % of its typical entry (all noise when
+// there is no previous mode).
+std::vector<Vec2> start_vector(const std::vector<Vec2>& previous, std::size_t soil) {
+  std::mt19937_64 random(20261214);
+  const bool warm = previous.size() == soil;
+  const double amplitude = warm ? 0.1 / std::sqrt(static_cast<double>(soil)) : 1.0;
+  std::vector<Vec2> u(soil);
+  for (std::size_t i = 0; i < soil; ++i) {
+    const Vec2 shake(noise(random), noise(random));
+    u[i] = (warm ? previous[i] : Vec2::Zero()) + amplitude * shake;
+  }
+  return u;
+}
+
+// The linear elastic operator of the step: acceleration = K u (see the header). It works on the
+// caller's particles and pair cache, in place, to need no copy of them (a copy would be more than
+// the solver's whole per-particle budget): it keeps their velocities and stresses and puts them
+// back, bitwise, when it goes.
+class ElasticOperator {
+ public:
+  ElasticOperator(const Scenario& s, Particles& particles, const NeighbourList& list,
+                  PairCache& cache, int threads)
+      : p_(particles),
+        list_(list),
+        cache_(cache),
+        kernel_(s.discretization.particle_spacing * s.discretization.smoothing_length_ratio),
+        elastic_(elastic_constants(s.material)),
+        lateral_(s.material.poisson_ratio / (1.0 - s.material.poisson_ratio)),
+        threads_(threads),
+        velocity_(p_.velocity),
+        stress_(p_.stress),
+        artificial_(p_.artificial_stress) {
+    momentum_ = momentum_parameters(s);
+    momentum_.viscosity_alpha = momentum_.viscosity_beta = 0.0;  // elastic forces only
+    momentum_.artificial_stress = false;
+    compute_pair_cache(p_, list_, kernel_, cache_, threads_);
+    for (Stress& r : p_.artificial_stress) r = Stress{};
+  }
+  ~ElasticOperator() {
+    p_.velocity.swap(velocity_);
+    p_.stress.swap(stress_);
+    p_.artificial_stress.swap(artificial_);
+  }
+  ElasticOperator(const ElasticOperator&) = delete;
+  ElasticOperator& operator=(const ElasticOperator&) = delete;
+
+  void apply(const std::vector<Vec2>& u, std::vector<Vec2>& ku) {
+    for (std::size_t i = 0; i < p_.soil; ++i) p_.velocity[i] = u[i];  // u in the velocity slot
+    for (std::size_t b = p_.soil; b < p_.real; ++b) p_.velocity[b].setZero();
+    update_ghosts(p_);
+    compute_velocity_gradients(p_, list_, cache_, gradient_, threads_);
+    for (std::size_t i = 0; i < p_.soil; ++i)
+      p_.stress[i] = hooke_increment(elastic_, strain_increment(gradient_[i], 1.0));
+    assign_base_stress(p_, list_, kernel_, Vec2::Zero(), lateral_, threads_);
+    update_ghosts(p_);
+    compute_stress_accelerations(p_, list_, cache_, momentum_, ku, viscous_, threads_);
+    for (std::size_t i = 0; i < p_.soil; ++i)
+      if (p_.side_fixed[i]) ku[i].x() = 0.0;  // rollers
+  }
+
+ private:
+  Particles& p_;
+  const NeighbourList& list_;
+  PairCache& cache_;
+  CubicSplineKernel kernel_;
+  ElasticConstants elastic_;
+  double lateral_;
+  int threads_;
+  std::vector<Vec2> velocity_;  // the caller's, put back on destruction
+  std::vector<Stress> stress_, artificial_;
+  MomentumParameters momentum_;
+  std::vector<Eigen::Matrix2d> gradient_;
+  std::vector<Vec2> viscous_;
+};
+
+double squared_norm(const std::vector<Vec2>& v) {
+  double sum = 0.0;
+  for (const Vec2& x : v) sum += x.squaredNorm();
+  return sum;
+}
+
+}  // namespace
+
+FrequencyEstimate highest_elastic_frequency(const Scenario& scenario, Particles& particles,
+                                            const NeighbourList& list, PairCache& cache,
+                                            const std::vector<Vec2>& start, int iterations,
+                                            int threads) {
+  FrequencyEstimate e;
+  if (particles.soil == 0) return e;
+  ElasticOperator k(scenario, particles, list, cache, threads);
+  std::vector<Vec2> u = start_vector(start, particles.soil), ku(particles.soil);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (particles.side_fixed[i]) u[i].x() = 0.0;
+  double lambda = 0.0;  // |K u| / |u|, the estimate of w^2
+  for (int it = 0; it < iterations; ++it) {
+    k.apply(u, ku);
+    const double nu = squared_norm(u), nku = squared_norm(ku);
+    lambda = std::sqrt(nku / nu);
+    if (!(nku > 0.0) || !std::isfinite(nku)) return e;  // no stiffness: no estimate
+    double residual2 = 0.0;
+    const double scale = 1.0 / std::sqrt(nku), to_unit = 1.0 / std::sqrt(nu);
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      residual2 += (ku[i] * scale + u[i] * to_unit).squaredNorm();  // K u = -w^2 u
+      u[i] = ku[i] * scale;
+    }
+    e.residual = std::sqrt(residual2);
+  }
+  e.omega = std::sqrt(lambda);
+  e.mode = std::move(u);
+  return e;
+}
+
+}  // namespace slopesph

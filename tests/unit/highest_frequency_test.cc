@@ -1,0 +1,118 @@
+// The highest frequency of the elastic operator (solver/highest_frequency.h) and the damped step
+// limit built on it (solver/damping.h; sph-solids.md: dt <= (2 / w)(sqrt(1 + xi^2) - xi)).
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "solver/damping.h"
+#include "solver/highest_frequency.h"
+#include "solver/simulation_impl.h"
+#include "tests/unit/particle_block.h"
+
+namespace slopesph {
+namespace {
+
+constexpr double kBeta = 0.01;  // s: strong stiffness damping, so that the damped limit binds
+
+// The 10 m elastic square at 1 m spacing on the base, with stiffness-proportional damping.
+Scenario damped_square() {
+  Scenario s = testing::elastic_square(10.0);
+  s.damping = {0.0, kBeta};
+  return s;
+}
+
+FrequencyEstimate estimate(const Scenario& s, int iterations, int threads,
+                           const std::vector<Vec2>& start = {}) {
+  SimulationImpl sim(s, RunOptions{threads});
+  PairCache cache;
+  return highest_elastic_frequency(s, sim.particles(), sim.neighbours(), cache, start, iterations,
+                                   threads);
+}
+
+double damped_limit(double omega) {
+  const double xi = kBeta * omega / 2.0;
+  return (2.0 / omega) * (std::sqrt(1.0 + xi * xi) - xi);
+}
+
+TEST(HighestFrequency, ConvergesToAModeBelowTheLatticeBound) {
+  const Scenario s = damped_square();
+  const FrequencyEstimate e = estimate(s, 300, 1);
+  // An eigenvector: K u = -w^2 u to 1e-3 (measured 1e-4 after 300 iterations; 150 give 1e-3).
+  EXPECT_LT(e.residual, 1e-3);
+  // 2 Vp / dp bounds the 3-point lattice; the SPH operator, two kernel-wide first derivatives,
+  // carries less: 0.54 of it here (0.446 for the bulk P-wave of an infinite lattice at
+  // h = 1.2 dp, the rest from the free surface's corners). Bracket, not a fit.
+  const double bound = max_lattice_frequency(s);
+  EXPECT_GT(e.omega, 0.4 * bound);
+  EXPECT_LT(e.omega, bound);
+}
+
+TEST(HighestFrequency, LeavesTheParticlesAsItFoundThem) {
+  // It borrows the velocities and stresses as scratch: a run must go on bitwise as without it.
+  const Scenario s = damped_square();
+  SimulationImpl sim(s, RunOptions{});
+  Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] = Vec2(1e-3 * static_cast<double>(i % 7), -2e-3);
+    p.stress[i] = {-1e5, -2e5, -1.5e5, 1e4 * static_cast<double>(i % 3)};
+    p.artificial_stress[i] = {1e-3, 0.0, 0.0, 0.0};
+  }
+  const Particles before = p;
+  PairCache cache;
+  highest_elastic_frequency(s, p, sim.neighbours(), cache, {}, 20, 1);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.velocity[i], before.velocity[i]) << i;
+    EXPECT_EQ(p.stress[i].xy, before.stress[i].xy) << i;
+    EXPECT_EQ(p.stress[i].zz, before.stress[i].zz) << i;
+    EXPECT_EQ(p.artificial_stress[i].xx, before.artificial_stress[i].xx) << i;
+  }
+}
+
+TEST(HighestFrequency, DoesNotDependOnTheThreadCount) {
+  const Scenario s = damped_square();
+  EXPECT_EQ(estimate(s, 60, 1).omega, estimate(s, 60, 2).omega);  // bitwise
+}
+
+TEST(HighestFrequency, AWarmStartFindsTheSameModeInFewIterations) {
+  const Scenario s = damped_square();
+  const FrequencyEstimate cold = estimate(s, 300, 1);
+  const FrequencyEstimate warm = estimate(s, 40, 1, cold.mode);
+  // The start has 10 % noise on top of the mode; 40 iterations damp it back below 1e-4.
+  EXPECT_NEAR(warm.omega, cold.omega, 1e-4 * cold.omega);
+}
+
+// Runs 3000 damped steps of the square from its highest mode (1 mm/s) at `factor` times the damped
+// limit of the measured frequency; true when the stability guard stopped it.
+bool blows_up_at(double factor) {
+  const Scenario s = damped_square();
+  const FrequencyEstimate e = estimate(s, 300, 1);
+  SimulationImpl sim(s, RunOptions{});
+  Particles& p = sim.particles();
+  const double amplitude = 1e-3 * std::sqrt(static_cast<double>(p.soil));  // m/s per particle
+  for (std::size_t i = 0; i < p.soil; ++i) p.velocity[i] = amplitude * e.mode[i];
+  Forcing shaking;
+  shaking.rayleigh = true;
+  const double dt = factor * damped_limit(e.omega);
+  EXPECT_LT(dt, stable_time_step(s, 0.0, false));  // the damped limit binds, not the CFL one
+  sim.evaluate(dt, shaking);
+  try {
+    for (int n = 0; n < 3000; ++n) sim.step(dt, shaking);
+  } catch (const NumericalInstability&) {
+    return true;
+  }
+  return false;
+}
+
+TEST(HighestFrequency, GivesTheDampedStabilityLimitOfTheStep) {
+  // The central-difference limit of a damped oscillator, with the measured w, separates stable
+  // from unstable steps of the whole solver. Bracket 0.95-1.2: the solver's stiffness damping is
+  // the backward difference of the internal force (seed eq. 11), not the oscillator's exact
+  // velocity term, so its limit differs from the formula by some per cent (measured: stable at
+  // 1.05, unstable at 1.2). The solver runs at 0.8 of the formula.
+  EXPECT_FALSE(blows_up_at(0.95));
+  EXPECT_TRUE(blows_up_at(1.2));
+}
+
+}  // namespace
+}  // namespace slopesph
