@@ -14,6 +14,10 @@ namespace slopesph {
 
 namespace {
 
+// The iteration stops early once u is an eigenvector to this (then w is exact to round-off): on
+// the seed slope after ~250 iterations from a random start, at 0.5 and at 0.25 m spacing.
+constexpr double kConverged = 1e-6;
+
 // Uniform in [-1, 1) from the standard's fully specified 64-bit Mersenne twister, so that the
 // start does not depend on the library's distributions.
 double noise(std::mt19937_64& random) {
@@ -126,6 +130,7 @@ FrequencyEstimate highest_elastic_frequency(const Scenario& scenario, Particles&
       u[i] = ku[i] * scale;
     }
     e.residual = std::sqrt(residual2);
+    if (e.residual < kConverged) break;
   }
   e.omega = std::sqrt(lambda);
   e.mode = std::move(u);

@@ -25,7 +25,8 @@ struct FrequencyEstimate {
   std::vector<Vec2> mode;  // the soil displacement field of the last iteration (unit norm)
 };
 
-// `start`: the previous estimate's mode (warm start) or empty. Deterministic pseudo-random noise
+// At most `iterations`, fewer once the mode has converged. `start`: the previous estimate's
+// mode (warm start) or empty. Deterministic pseudo-random noise
 // is added to it, so that a mode that has grown elsewhere since is found too. The result does
 // not depend on the thread count. Works in place: the particles' velocities and stresses are
 // used as scratch and put back bitwise before it returns; `cache` is refilled for the current

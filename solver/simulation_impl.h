@@ -39,7 +39,8 @@ class SimulationImpl {
   double stable_step(bool rayleigh_active) const;
   // Measures the highest frequency of the elastic operator on the current particles (warm
   // started from the last measurement) for stable_step(true); until the first call that uses
-  // max_lattice_frequency.
+  // max_lattice_frequency. Does nothing without stiffness-proportional damping (beta = 0),
+  // whose step limit is the only one that needs it.
   void measure_highest_frequency(int iterations);
   double highest_frequency() const { return highest_frequency_; }
   Energies energies() const;

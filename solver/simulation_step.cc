@@ -54,6 +54,7 @@ double SimulationImpl::stable_step(bool rayleigh_active) const {
 }
 
 void SimulationImpl::measure_highest_frequency(int iterations) {
+  if (!(scenario_.damping.beta > 0.0)) return;  // only the stiffness damping's limit needs it
   FrequencyEstimate e = highest_elastic_frequency(scenario_, p_, list_, cache_, frequency_mode_,
                                                   iterations, threads_);
   if (!(e.omega > 0.0)) return;  // no stiffness (no soil): keep what there was

@@ -65,7 +65,13 @@ Forcing ShakingDriver::forcing_at(double t) const {
   return {Vec2(-base_acceleration(s.ground_motion, t), -s.gravity_loading.gravity), 0.0, true};
 }
 
-void ShakingDriver::first_evaluation() { sim_.evaluate(sim_.stable_step(true), forcing_at(time_)); }
+// The step of a real run's shaking: the damped limit of the measured highest frequency, measured
+// when the shaking starts (simulation_run.cc; its re-measurement every 2,000 steps, ~1 % of a
+// run, is not in the timed steps).
+void ShakingDriver::first_evaluation() {
+  sim_.measure_highest_frequency(300);
+  sim_.evaluate(sim_.stable_step(true), forcing_at(time_));
+}
 
 void ShakingDriver::steps(long count) {
   for (long k = 0; k < count; ++k) {

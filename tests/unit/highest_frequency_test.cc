@@ -69,6 +69,22 @@ TEST(HighestFrequency, LeavesTheParticlesAsItFoundThem) {
   }
 }
 
+TEST(HighestFrequency, SetsTheDampedStepOfTheSimulationOnlyWithStiffnessDamping) {
+  const Scenario s = damped_square();
+  SimulationImpl sim(s, RunOptions{});
+  const double lattice_step = stable_time_step(s, 0.0, true);
+  EXPECT_EQ(sim.stable_step(true), lattice_step);  // before any measurement: the lattice bound
+  sim.measure_highest_frequency(300);
+  EXPECT_GT(sim.highest_frequency(), 0.0);
+  EXPECT_EQ(sim.stable_step(true), stable_time_step(s, 0.0, true, sim.highest_frequency()));
+  EXPECT_GT(sim.stable_step(true), 2.0 * lattice_step);  // w ~ 0.54 of the bound, dt ~ 1/w^2
+  Scenario undamped = s;
+  undamped.damping = {0.5, 0.0};  // mass-proportional only: no damped limit, nothing to measure
+  SimulationImpl plain(undamped, RunOptions{});
+  plain.measure_highest_frequency(300);
+  EXPECT_EQ(plain.highest_frequency(), 0.0);
+}
+
 TEST(HighestFrequency, DoesNotDependOnTheThreadCount) {
   const Scenario s = damped_square();
   EXPECT_EQ(estimate(s, 60, 1).omega, estimate(s, 60, 2).omega);  // bitwise
