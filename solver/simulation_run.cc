@@ -173,6 +173,7 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   summary.steps = steps_;
   summary.simulated_time = ts;
   summary.csph_fallbacks = csph_fallbacks_;
+  summary.highest_frequency = highest_frequency_;
   return summary;
 }
 

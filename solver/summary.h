@@ -29,6 +29,9 @@ struct Summary {
   long steps = 0;               // total time steps, gravity + shaking
   double simulated_time = 0.0;  // s of shaking simulated
   long csph_fallbacks = 0;      // particle-steps whose CSPH matrix was near-singular
+  // rad/s, the last measured highest frequency of the elastic operator (highest_frequency.h),
+  // which set the damped step limit; 0 when nothing was measured (no stiffness damping)
+  double highest_frequency = 0.0;
 };
 
 }  // namespace slopesph

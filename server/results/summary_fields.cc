@@ -33,6 +33,9 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
       {"simulated_time_s", s.simulated_time, "shaking time simulated"},
       {"csph_fallbacks", I{s.csph_fallbacks},
        "particle-steps whose CSPH matrix was near-singular (plain SPH gradient used)"},
+      {"highest_frequency_rad_s", s.highest_frequency,
+       "highest frequency of the elastic operator, last measured; sets the damped step limit "
+       "(0: not measured, without stiffness damping)"},
   };
 }
 

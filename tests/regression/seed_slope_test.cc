@@ -59,6 +59,10 @@ SlopeRun shake_seed_slope(double amplitude_gal, double shaking_s) {
   SlopeRun run;
   run.summary = sim.run(run.first_failure, CancelToken{});
   const Summary& r = run.summary;
+  // The shaking stepped at the damped limit of the operator's measured highest frequency
+  // (0.56 of the lattice bound on this slope, docs/performance.md), not of the bound itself.
+  EXPECT_GT(r.highest_frequency, 0.4 * max_lattice_frequency(s));
+  EXPECT_LT(r.highest_frequency, max_lattice_frequency(s));
   std::printf(
       "[regression] %g gal, %g s: crest u = (%.3f, %.3f) m, max |u| %.3f m, displaced "
       "area %.0f m2, run-out %.2f m, slip surface %d, failed %ld\n",

@@ -165,6 +165,7 @@ TEST_F(ResultWriterTest, SummaryAttributesMatchTheSummaryTable) {
   EXPECT_EQ(file.integer_attribute("/summary", "failed_particles"), 17);
   EXPECT_EQ(file.integer_attribute("/summary", "slip_surface_formed"), 1);
   EXPECT_EQ(file.integer_attribute("/summary", "gravity_steps"), 1234);
+  EXPECT_EQ(file.double_attribute("/summary", "highest_frequency_rad_s"), 2538.5);
 }
 
 TEST_F(ResultWriterTest, ResultAppearsOnlyWhenFinished) {

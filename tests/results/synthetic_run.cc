@@ -28,6 +28,7 @@ Summary synthetic_summary() {
   summary.steps = 98765;
   summary.simulated_time = 0.2;
   summary.csph_fallbacks = 3;
+  summary.highest_frequency = 2538.5;
   return summary;
 }
 
