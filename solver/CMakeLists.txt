@@ -1,4 +1,8 @@
 # The SPH library: Eigen and OpenMP only (no JSON, HTTP, SQLite or HDF5 here).
+# The pair loops use GCC's vector extension (__builtin_shuffle, solver/half_pairs.h).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  message(FATAL_ERROR "the solver needs g++ (GCC vector extensions); found ${CMAKE_CXX_COMPILER_ID}")
+endif()
 add_library(slopesph_solver
   boundaries.cc
   csph.cc

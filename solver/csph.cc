@@ -61,7 +61,8 @@ void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, con
 }
 
 CsphCorrection corrected_gradient(const PairCache& c, std::size_t i, Eigen::Matrix2d& gradient) {
-  const PairSum t = c.sums.total(i);
+  PairSum t;
+  c.sums.total(i, t);
   Eigen::Matrix2d moment, raw;
   moment << t.v[0], t.v[1], t.v[1], t.v[2];
   raw << t.v[3], t.v[4], t.v[5], t.v[6];

@@ -25,6 +25,7 @@ double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_activ
 }
 
 double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_active, double w_max) {
+  if (!(w_max > 0.0) || !std::isfinite(w_max)) w_max = max_lattice_frequency(s);  // no estimate
   const double h = s.discretization.particle_spacing * s.discretization.smoothing_length_ratio;
   double dt = s.time_integration.cfl * h / (p_wave_speed(s.material) + max_speed);
   if (rayleigh_active && s.damping.beta > 0.0) {

@@ -20,9 +20,9 @@ double max_lattice_frequency(const Scenario& scenario);
 
 // Stable explicit step: the CFL limit cfl h / (Vp + |v|max) and, when stiffness-proportional
 // damping is active, the damped central-difference limit 0.8 (2 / w_max)(sqrt(1 + xi^2) - xi),
-// xi = beta w_max / 2, with w_max = `highest_frequency` (rad/s).
+// xi = beta w_max / 2, w_max in rad/s (max_lattice_frequency when it is not positive and finite).
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active,
-                        double highest_frequency);
+                        double w_max);
 // The same with w_max = max_lattice_frequency(scenario).
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active);
 

@@ -217,7 +217,8 @@ void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
 #pragma omp for schedule(static)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const PairSum total = cache.sums.total(i);
+      PairSum total;
+      cache.sums.total(i, total);
       internal[i] = Vec2(total.v[0], total.v[1]);
       viscous[i] = Vec2(total.v[2], total.v[3]);
     }

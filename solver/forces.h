@@ -74,7 +74,7 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 
 // The halves of compute_stress_accelerations, for a caller that fuses the per-particle work after
 // it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
-// then cache.sums.total(i) holds internal (v[0], v[1]) and viscous (v[2], v[3]) accelerations.
+// then cache.sums.total(i, sum) gives internal (v[0], v[1]) and viscous (v[2], v[3]) accelerations.
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumParameters& parameters);

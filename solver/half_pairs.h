@@ -27,9 +27,11 @@ namespace slopesph {
 
 // Eight doubles as one value of GCC's vector extension: the pair loops add a pair's eight terms to
 // a sum with one vector operation (one AVX-512 register with -march=native, four SSE2 registers in
-// a portable build). Each lane is rounded as its scalar would be.
+// a portable build). Lane operations are IEEE operations per lane; the order of a term's products
+// is the code's, so it can differ in the last bit from a scalar loop that multiplies in another
+// order.
 using Lanes = double __attribute__((vector_size(64)));
-using LaneIndex = long __attribute__((vector_size(64)));
+using LaneIndex = std::int64_t __attribute__((vector_size(64)));
 
 // One receiver's running sums: up to eight numbers, one cache line.
 struct alignas(64) PairSum {
@@ -43,7 +45,9 @@ struct HalfPairSums {
     same.resize(receivers);
     next.resize(receivers);
   }
-  PairSum total(std::size_t i) const { return {same[i].v + next[i].v}; }
+  // By reference, not by value: the solver is built with -march=native and its tests are not,
+  // and an inline function that returned a vector by value would have two ABIs for one symbol.
+  void total(std::size_t i, PairSum& sum) const { sum.v = same[i].v + next[i].v; }
 };
 
 // The blocks [first, end) of the calling thread: contiguous, holding about its part of the

@@ -14,10 +14,6 @@ namespace slopesph {
 
 namespace {
 
-// The iteration stops early once u is an eigenvector to this (then w is exact to round-off): on
-// the seed slope after ~250 iterations from a random start, at 0.5 and at 0.25 m spacing.
-constexpr double kConverged = 1e-6;
-
 // Uniform in [-1, 1) from the standard's fully specified 64-bit Mersenne twister, so that the
 // start does not depend on the library's distributions.
 double noise(std::mt19937_64& random) {
@@ -41,7 +37,8 @@ std::vector<Vec2> start_vector(const std::vector<Vec2>& previous, std::size_t so
 // The linear elastic operator of the step: acceleration = K u (see the header). It works on the
 // caller's particles and pair cache, in place, to need no copy of them (a copy would be more than
 // the solver's whole per-particle budget): it keeps their velocities and stresses and puts them
-// back, bitwise, when it goes.
+// back, bitwise, when it goes (48 B per particle kept aside; the artificial stress is switched off
+// rather than saved).
 class ElasticOperator {
  public:
   ElasticOperator(const Scenario& s, Particles& particles, const NeighbourList& list,
@@ -54,18 +51,15 @@ class ElasticOperator {
         lateral_(s.material.poisson_ratio / (1.0 - s.material.poisson_ratio)),
         threads_(threads),
         velocity_(p_.velocity),
-        stress_(p_.stress),
-        artificial_(p_.artificial_stress) {
+        stress_(p_.stress) {
     momentum_ = momentum_parameters(s);
     momentum_.viscosity_alpha = momentum_.viscosity_beta = 0.0;  // elastic forces only
-    momentum_.artificial_stress = false;
+    momentum_.artificial_stress = false;  // so the particles' R are not used (nor changed)
     compute_pair_cache(p_, list_, kernel_, cache_, threads_);
-    for (Stress& r : p_.artificial_stress) r = Stress{};
   }
   ~ElasticOperator() {
     p_.velocity.swap(velocity_);
     p_.stress.swap(stress_);
-    p_.artificial_stress.swap(artificial_);
   }
   ElasticOperator(const ElasticOperator&) = delete;
   ElasticOperator& operator=(const ElasticOperator&) = delete;
@@ -93,7 +87,7 @@ class ElasticOperator {
   double lateral_;
   int threads_;
   std::vector<Vec2> velocity_;  // the caller's, put back on destruction
-  std::vector<Stress> stress_, artificial_;
+  std::vector<Stress> stress_;
   MomentumParameters momentum_;
   std::vector<Eigen::Matrix2d> gradient_;
   std::vector<Vec2> viscous_;
@@ -103,6 +97,23 @@ double squared_norm(const std::vector<Vec2>& v) {
   double sum = 0.0;
   for (const Vec2& x : v) sum += x.squaredNorm();
   return sum;
+}
+
+// One power step u <- K u / |K u|. Returns |K u| / |u| (the estimate of w^2, NaN or 0 when K u
+// is) and sets `residual` = |K u / |K u| + u / |u||, zero for an eigenvector (K u = -w^2 u).
+double power_step(ElasticOperator& k, std::vector<Vec2>& u, std::vector<Vec2>& ku,
+                  double& residual) {
+  k.apply(u, ku);
+  const double u_norm2 = squared_norm(u), ku_norm2 = squared_norm(ku);
+  if (!(ku_norm2 > 0.0) || !std::isfinite(ku_norm2)) return 0.0;
+  const double to_unit_ku = 1.0 / std::sqrt(ku_norm2), to_unit_u = 1.0 / std::sqrt(u_norm2);
+  double residual2 = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    residual2 += (ku[i] * to_unit_ku + u[i] * to_unit_u).squaredNorm();
+    u[i] = ku[i] * to_unit_ku;
+  }
+  residual = std::sqrt(residual2);
+  return std::sqrt(ku_norm2 / u_norm2);
 }
 
 }  // namespace
@@ -117,22 +128,15 @@ FrequencyEstimate highest_elastic_frequency(const Scenario& scenario, Particles&
   std::vector<Vec2> u = start_vector(start, particles.soil), ku(particles.soil);
   for (std::size_t i = 0; i < u.size(); ++i)
     if (particles.side_fixed[i]) u[i].x() = 0.0;
-  double lambda = 0.0;  // |K u| / |u|, the estimate of w^2
-  for (int it = 0; it < iterations; ++it) {
-    k.apply(u, ku);
-    const double nu = squared_norm(u), nku = squared_norm(ku);
-    lambda = std::sqrt(nku / nu);
-    if (!(nku > 0.0) || !std::isfinite(nku)) return e;  // no stiffness: no estimate
-    double residual2 = 0.0;
-    const double scale = 1.0 / std::sqrt(nku), to_unit = 1.0 / std::sqrt(nu);
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      residual2 += (ku[i] * scale + u[i] * to_unit).squaredNorm();  // K u = -w^2 u
-      u[i] = ku[i] * scale;
-    }
-    e.residual = std::sqrt(residual2);
-    if (e.residual < kConverged) break;
+  double w2 = 0.0;  // 1/s^2
+  while (e.iterations < iterations) {
+    ++e.iterations;
+    w2 = power_step(k, u, ku, e.residual);
+    if (!(w2 > 0.0)) return FrequencyEstimate{};  // no stiffness: no estimate
+    // Converged: on the seed slope after ~250 iterations from a random start (0.5 and 0.25 m).
+    if (e.residual < kFrequencyConverged) break;
   }
-  e.omega = std::sqrt(lambda);
+  e.omega = std::sqrt(w2);
   e.mode = std::move(u);
   return e;
 }

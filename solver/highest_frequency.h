@@ -19,18 +19,25 @@
 
 namespace slopesph {
 
+// |K u / |K u| + u / |u|| below which u is an eigenvector and w exact to round-off.
+constexpr double kFrequencyConverged = 1e-6;
+
 struct FrequencyEstimate {
   double omega = 0.0;      // rad/s, sqrt(|K u| / |u|) at the last iteration
-  double residual = 0.0;   // |K u + w^2 u| / |K u|: how far u is from an eigenvector
+  double residual = 0.0;   // |K u / |K u| + u / |u||: how far u is from an eigenvector
+  int iterations = 0;      // done (fewer than asked once converged)
   std::vector<Vec2> mode;  // the soil displacement field of the last iteration (unit norm)
 };
 
-// At most `iterations`, fewer once the mode has converged. `start`: the previous estimate's
-// mode (warm start) or empty. Deterministic pseudo-random noise
-// is added to it, so that a mode that has grown elsewhere since is found too. The result does
-// not depend on the thread count. Works in place: the particles' velocities and stresses are
-// used as scratch and put back bitwise before it returns; `cache` is refilled for the current
-// positions and its scratch overwritten (as every step does).
+// At most `iterations`, fewer once the mode has converged (kFrequencyConverged). `start`: the
+// previous estimate's mode (warm start) or empty. Deterministic pseudo-random noise (10 % of an
+// entry) is added to it, so that a mode that has grown elsewhere since is found too when it is
+// clearly higher: its share grows by (w_new / w_old)^2 per iteration, x2000 in 40 iterations
+// for 10 % higher. Power iteration approaches w from below. The result does not depend on the
+// thread count. Works in place: the particles' velocities and stresses are used as scratch and
+// put back bitwise (whole arrays, ghosts included, so the ghosts need no update) before it
+// returns; `cache` is refilled for the current positions and its scratch overwritten, as every
+// step does before it reads the cache.
 FrequencyEstimate highest_elastic_frequency(const Scenario& scenario, Particles& particles,
                                             const NeighbourList& list, PairCache& cache,
                                             const std::vector<Vec2>& start, int iterations,

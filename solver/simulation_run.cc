@@ -150,7 +150,8 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   observe(0.0);
   while (ts < shaking) {
     if (cancel.cancelled()) throw Cancelled();
-    if ((steps_ - equilibrium.steps) % kFrequencyEverySteps == kFrequencyEverySteps - 1)
+    const long shaking_steps = steps_ - equilibrium.steps;  // done so far
+    if (shaking_steps > 0 && shaking_steps % kFrequencyEverySteps == 0)
       measure_highest_frequency(kFrequencyIterations);
     const double dt = std::min(stable_step(true), shaking - ts);
     const double a_g = base_acceleration(scenario_.ground_motion, ts + dt);

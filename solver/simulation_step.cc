@@ -58,7 +58,9 @@ void SimulationImpl::measure_highest_frequency(int iterations) {
   FrequencyEstimate e = highest_elastic_frequency(scenario_, p_, list_, cache_, frequency_mode_,
                                                   iterations, threads_);
   if (!(e.omega > 0.0)) return;  // no stiffness (no soil): keep what there was
-  highest_frequency_ = e.omega;
+  // The iteration approaches w from below: a lower value counts only once converged.
+  const bool converged = e.residual < kFrequencyConverged;
+  if (converged || e.omega > highest_frequency_) highest_frequency_ = e.omega;
   frequency_mode_ = std::move(e.mode);
 }
 
@@ -170,7 +172,8 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
 #pragma omp for schedule(static) reduction(max : max_speed) reduction(&& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const PairSum sums = cache_.sums.total(i);
+      PairSum sums;
+      cache_.sums.total(i, sums);
       const Vec2 internal(sums.v[0], sums.v[1]), viscous(sums.v[2], sums.v[3]);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = -loading * v;

@@ -30,7 +30,7 @@ struct Summary {
   double simulated_time = 0.0;  // s of shaking simulated
   long csph_fallbacks = 0;      // particle-steps whose CSPH matrix was near-singular
   // rad/s, the last measured highest frequency of the elastic operator (highest_frequency.h),
-  // which set the damped step limit; 0 when nothing was measured (no stiffness damping)
+  // which set the damped step limit; 0 when nothing was measured (no stiffness damping, no soil)
   double highest_frequency = 0.0;
 };
 

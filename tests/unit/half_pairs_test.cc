@@ -52,7 +52,7 @@ std::vector<PairSum> half_pair_sums(const std::vector<Vec2>& x, const NeighbourL
         partner->v[1] += even;
       });
   std::vector<PairSum> totals(receivers);
-  for (std::size_t i = 0; i < receivers; ++i) totals[i] = sums.total(i);
+  for (std::size_t i = 0; i < receivers; ++i) sums.total(i, totals[i]);
   return totals;
 }
 

@@ -85,9 +85,43 @@ TEST(HighestFrequency, SetsTheDampedStepOfTheSimulationOnlyWithStiffnessDamping)
   EXPECT_EQ(plain.highest_frequency(), 0.0);
 }
 
+TEST(HighestFrequency, ARunGoesOnBitwiseAsWithoutTheMeasurement) {
+  // Two twins step at one fixed dt; one measures in between with its own particles and cache.
+  const Scenario s = damped_square();
+  SimulationImpl measured(s, RunOptions{}), plain(s, RunOptions{});
+  Forcing shaking;
+  shaking.rayleigh = true;
+  shaking.body = Vec2(-2.0, -9.80665);
+  const double dt = plain.stable_step(true);
+  for (SimulationImpl* sim : {&measured, &plain}) {
+    sim->evaluate(dt, shaking);
+    for (int n = 0; n < 20; ++n) sim->step(dt, shaking);
+  }
+  measured.measure_highest_frequency(50);
+  for (SimulationImpl* sim : {&measured, &plain})
+    for (int n = 0; n < 30; ++n) sim->step(dt, shaking);
+  const Particles &a = measured.particles(), &b = plain.particles();
+  ASSERT_EQ(a.real, b.real);
+  for (std::size_t i = 0; i < a.real; ++i) {       // ghosts are images of these
+    EXPECT_EQ(a.position[i], b.position[i]) << i;  // bitwise
+    EXPECT_EQ(a.velocity[i], b.velocity[i]) << i;
+    EXPECT_EQ(a.acceleration[i], b.acceleration[i]) << i;
+    EXPECT_EQ(a.stress[i].xx, b.stress[i].xx) << i;
+    EXPECT_EQ(a.stress[i].xy, b.stress[i].xy) << i;
+    EXPECT_EQ(a.density[i], b.density[i]) << i;
+  }
+}
+
+TEST(HighestFrequency, StopsOnceConverged) {
+  const FrequencyEstimate e = estimate(damped_square(), 5000, 1);
+  EXPECT_LT(e.iterations, 5000);  // measured ~1000 on this square
+  EXPECT_LT(e.residual, kFrequencyConverged);
+}
+
 TEST(HighestFrequency, DoesNotDependOnTheThreadCount) {
   const Scenario s = damped_square();
-  EXPECT_EQ(estimate(s, 60, 1).omega, estimate(s, 60, 2).omega);  // bitwise
+  const double one = estimate(s, 60, 1).omega;
+  for (int threads : {2, 3}) EXPECT_EQ(estimate(s, 60, threads).omega, one) << threads;  // bitwise
 }
 
 TEST(HighestFrequency, AWarmStartFindsTheSameModeInFewIterations) {
