@@ -6,12 +6,14 @@ namespace slopesph {
 
 namespace {
 
+// New entries of the vector fields start at zero: Eigen's default constructor leaves them
+// uninitialised, and a ghost's acceleration is never written.
 void resize_to(Particles& p, std::size_t n) {
-  p.position.resize(n);
-  p.velocity.resize(n);
-  p.acceleration.resize(n);
-  p.internal_acceleration.resize(n);
-  p.displacement.resize(n);
+  p.position.resize(n, Vec2::Zero());
+  p.velocity.resize(n, Vec2::Zero());
+  p.acceleration.resize(n, Vec2::Zero());
+  p.internal_acceleration.resize(n, Vec2::Zero());
+  p.displacement.resize(n, Vec2::Zero());
   p.density.resize(n);
   p.mass.resize(n);
   p.stress.resize(n);

@@ -101,8 +101,8 @@ TEST(HighestFrequency, ARunGoesOnBitwiseAsWithoutTheMeasurement) {
   for (SimulationImpl* sim : {&measured, &plain})
     for (int n = 0; n < 30; ++n) sim->step(dt, shaking);
   const Particles &a = measured.particles(), &b = plain.particles();
-  ASSERT_EQ(a.real, b.real);
-  for (std::size_t i = 0; i < a.real; ++i) {       // ghosts are images of these
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {     // real particles and ghosts
     EXPECT_EQ(a.position[i], b.position[i]) << i;  // bitwise
     EXPECT_EQ(a.velocity[i], b.velocity[i]) << i;
     EXPECT_EQ(a.acceleration[i], b.acceleration[i]) << i;
