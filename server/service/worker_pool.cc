@@ -93,7 +93,11 @@ std::optional<JobStatus> WorkerPool::dismiss(const std::string& id, double wait_
     request_stop(*found->second, StopReason::dismissed);
     finished_.wait_for(lock, std::chrono::duration<double>(wait_s),
                        [&] { return running_.count(id) == 0; });
-  } else if (*before == JobStatus::successful || *before == JobStatus::failed) {
+  }
+  // A job that had finished: its files go now. Its worker may still have been on its way out
+  // (the store says successful as soon as the files are published), hence not `else`. A job
+  // that was still running removes its own files when it sees the dismissal (publish).
+  if (*before == JobStatus::successful || *before == JobStatus::failed) {
     std::error_code ignored;
     std::filesystem::remove_all(job_directory(id), ignored);
   }
