@@ -21,6 +21,12 @@ inline ElasticConstants elastic_constants(const Material& m) {
   return {shear, lambda, lambda + 2.0 * shear / 3.0, lambda + 2.0 * shear};
 }
 
+// K0 = nu / (1 - nu): sigma_xx / sigma_yy of a laterally confined elastic column
+// (validation.md section 1).
+inline double lateral_stress_ratio(const Material& m) {
+  return m.poisson_ratio / (1.0 - m.poisson_ratio);
+}
+
 inline double p_wave_speed(const Material& m) {
   return std::sqrt(elastic_constants(m).p_wave / m.density);  // m/s
 }

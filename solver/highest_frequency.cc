@@ -48,7 +48,7 @@ class ElasticOperator {
         cache_(cache),
         kernel_(s.discretization.particle_spacing * s.discretization.smoothing_length_ratio),
         elastic_(elastic_constants(s.material)),
-        lateral_(s.material.poisson_ratio / (1.0 - s.material.poisson_ratio)),
+        lateral_(lateral_stress_ratio(s.material)),
         threads_(threads),
         velocity_(p_.velocity),
         stress_(p_.stress) {

@@ -48,9 +48,8 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
 }
 
 double SimulationImpl::stable_step(bool rayleigh_active) const {
-  const double w_max =
-      highest_frequency_ > 0.0 ? highest_frequency_ : max_lattice_frequency(scenario_);
-  return stable_time_step(scenario_, max_speed_, rayleigh_active, w_max);
+  // 0 until measured: stable_time_step then takes the lattice bound.
+  return stable_time_step(scenario_, max_speed_, rayleigh_active, highest_frequency_);
 }
 
 void SimulationImpl::measure_highest_frequency(int iterations) {
@@ -152,8 +151,7 @@ void SimulationImpl::update_stress(double dt) {
 // Base stress and ghosts, then the momentum sums and, in the same parallel region, each
 // particle's acceleration with damping (seed eqs. 8-11 or 19) and the side walls held.
 void SimulationImpl::compute_forces(double dt, const Forcing& f) {
-  const double lateral =
-      scenario_.material.poisson_ratio / (1.0 - scenario_.material.poisson_ratio);
+  const double lateral = lateral_stress_ratio(scenario_.material);
   assign_base_stress(p_, list_, kernel_, f.body, lateral, threads_);
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "solver/damping.h"
+#include "solver/elasticity.h"
 #include "solver/geometry.h"
 #include "solver/ground_motion.h"
 
@@ -39,8 +40,7 @@ void prepare_shaking_state(SimulationImpl& sim) {
   Particles& p = sim.particles();
   const Scenario& s = sim.scenario();
   const double dp = s.discretization.particle_spacing;
-  const double nu = s.material.poisson_ratio;
-  const double k0 = nu / (1.0 - nu);
+  const double k0 = lateral_stress_ratio(s.material);
   std::map<long, double> top;  // lattice column -> highest soil particle, m
   auto column = [&](std::size_t i) { return std::lround(std::floor(p.position[i].x() / dp)); };
   for (std::size_t i = 0; i < p.soil; ++i) {
