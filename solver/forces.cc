@@ -94,9 +94,9 @@ Stress artificial_stress(const Stress& s, double density, double coefficient) {
 
 namespace {
 
-// Called inside a parallel region, after the array was sized.
+// Called inside a parallel region, after the arrays were sized.
 // `tensile[j]`: whether R_j is not zero (R is zero unless a principal stress is tensile).
-void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states,
+void pack_momentum_states(const Particles& p, std::vector<ParticleLanes>& lanes,
                           std::vector<std::uint8_t>& tensile) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
@@ -106,9 +106,8 @@ void pack_momentum_states(const Particles& p, std::vector<MomentumState>& states
     const Stress& r = p.artificial_stress[j];
     const Stress& sigma = p.stress[j];
     const double per_rho2 = 1.0 / (rho * rho);
-    states[j].lanes =
-        Lanes{p.mass[j], rho, sigma.xx * per_rho2, sigma.xy * per_rho2, sigma.yy * per_rho2, r.xx,
-              r.xy,      r.yy};
+    lanes[j].lanes = Lanes{
+        0.0, 0.0, 0.0, 0.0, rho, sigma.xx * per_rho2, sigma.xy * per_rho2, sigma.yy * per_rho2};
     tensile[j] = r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0;
   }
 }
@@ -137,49 +136,61 @@ double viscosity_term(double approach, double r2, double density_sum, const Visc
   return 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) / (d * d * density_sum);
 }
 
-// Lane shuffles of the momentum loop. The second source of a two-source shuffle holds -Pi_ij in
-// lane 0 (index 8) and zeros (index 9 on).
-constexpr LaneIndex kArtificialToStress = {9, 9, 5, 6, 7, 9, 9, 9};  // R sums onto the P lanes
-constexpr LaneIndex kFirstColumn = {2, 3, 8, 9, 9, 9, 9, 9};         // (Pxx, Pxy, -Pi, 0)
-constexpr LaneIndex kSecondColumn = {3, 4, 9, 8, 9, 9, 9, 9};        // (Pxy, Pyy, 0, -Pi)
+// R_i + R_j (already / rho^2) onto the stress lanes of the momentum packing.
+Lanes artificial_stress_sum(const Stress& ri, const Stress& rj) {
+  return Lanes{0.0, 0.0, 0.0, 0.0, 0.0, ri.xx + rj.xx, ri.xy + rj.xy, ri.yy + rj.yy};
+}
 
-// With s = state_i + state_j, P = s's stress lanes (+ f^n times its R lanes) and g = F x_ij,
-// the pair's terms (P g, -Pi g) are g_x (Pxx, Pxy, -Pi, 0) + g_y (Pxy, Pyy, 0, -Pi): two shuffles
-// and two vector products, then one vector product-add per end.
+// With s = lanes_i + lanes_j, P = s's stress lanes (+ f^n (R_i + R_j)) and g = F x_ij, the pair's
+// terms (P g, -Pi g) are g_x (Pxx, Pxy, -Pi, 0) + g_y (Pxy, Pyy, 0, -Pi): two shuffles and two
+// vector products, then one vector product-add per end into four-lane sums. The index 8 of a
+// shuffle is -Pi_ij, 9 a zero.
 template <bool kArtificial, bool kFourth>
 void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
                          const MomentumParameters& m) {
   const Viscosity v{m.smoothing_length, m.viscosity_alpha * m.sound_speed, m.viscosity_beta,
                     m.viscosity_eta * m.viscosity_eta * m.smoothing_length * m.smoothing_length};
-  const MomentumState* states = cache.momentum.data();
+  const ParticleLanes* lanes = cache.lanes.data();
   const std::uint8_t* tensile = cache.tensile.data();
+  const double* mass = p.mass.data();
   const Vec2* x = p.position.data();
   const Vec2* u = p.velocity.data();
+  const Stress* r = p.artificial_stress.data();
   const double* kernel = cache.kernel.data();
   const double* factor = cache.gradient_factor.data();
+  const std::uint32_t* indices = list.indices.data();
   const double per_kernel_at_spacing = 1.0 / m.kernel_at_spacing;
-  const Lanes zeros{};
-  for_each_half_pair(
-      list, p.soil, cache.block, cache.sums, cache.momentum_balance,
-      [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
-        const Lanes& a = states[i].lanes;
-        const Lanes& b = states[j].lanes;
-        Lanes s = a + b;
-        // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
-        if (kArtificial && (tensile[i] | tensile[j])) {
-          const double f = artificial_stress_factor<kFourth>(kernel[k] * per_kernel_at_spacing, m);
-          s += f * __builtin_shuffle(s, zeros, kArtificialToStress);
+  for_each_receiver_half_pairs(
+      list, p.soil, cache.block, cache.momentum_sums, cache.momentum_balance,
+      [=](std::size_t i, std::uint32_t begin, std::uint32_t end,
+          const PartnerSums<MomentumSum>& partners, MomentumSum& own) {
+        const Lanes a = lanes[i].lanes;
+        const double mass_i = mass[i];
+        const bool tensile_i = tensile[i] != 0;
+        const double xi = x[i].x(), yi = x[i].y(), ui = u[i].x(), vi = u[i].y();
+        Lanes4 sum = own.v;
+        for (std::uint32_t k = begin; k < end; ++k) {
+          const std::uint32_t j = indices[k];
+          const Lanes b = lanes[j].lanes;
+          Lanes s = a + b;
+          // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
+          if (kArtificial && (tensile_i || tensile[j] != 0)) {
+            const double f =
+                artificial_stress_factor<kFourth>(kernel[k] * per_kernel_at_spacing, m);
+            s += f * artificial_stress_sum(r[i], r[j]);
+          }
+          const double dx = xi - x[j].x(), dy = yi - x[j].y();  // x_ij
+          const double approach = (ui - u[j].x()) * dx + (vi - u[j].y()) * dy;
+          const double pi = viscosity_term(approach, dx * dx + dy * dy, s[kDensityLane], v);
+          const Lanes minus_pi = {-pi};
+          const Lanes4 terms = (factor[k] * dx) * __builtin_shufflevector(s, minus_pi, 5, 6, 8, 9) +
+                               (factor[k] * dy) * __builtin_shufflevector(s, minus_pi, 6, 7, 9, 8);
+          sum += mass[j] * terms;
+          // Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij. The base and ghosts
+          // carry no momentum equation.
+          if (MomentumSum* partner = partners.of(j)) partner->v -= mass_i * terms;
         }
-        const double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y();  // x_ij
-        const double approach = (u[i].x() - u[j].x()) * dx + (u[i].y() - u[j].y()) * dy;
-        const double pi = viscosity_term(approach, dx * dx + dy * dy, s[kDensityLane], v);
-        const Lanes minus_pi = {-pi};
-        const Lanes terms = (factor[k] * dx) * __builtin_shuffle(s, minus_pi, kFirstColumn) +
-                            (factor[k] * dy) * __builtin_shuffle(s, minus_pi, kSecondColumn);
-        own.v += b[kMassLane] * terms;
-        // Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij. The base and ghosts
-        // carry no momentum equation.
-        if (partner) partner->v -= a[kMassLane] * terms;
+        own.v = sum;
       });
 }
 
@@ -187,14 +198,14 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {
   cache.momentum_balance.adapt(threads);
-  cache.momentum.resize(p.size());
+  cache.lanes.resize(p.size());
   cache.tensile.resize(p.size());
-  cache.sums.resize(p.soil);
+  cache.momentum_sums.resize(p.soil);
 }
 
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumParameters& m) {
-  pack_momentum_states(p, cache.momentum, cache.tensile);
+  pack_momentum_states(p, cache.lanes, cache.tensile);
   if (!m.artificial_stress)
     momentum_half_pairs<false, false>(p, list, cache, m);
   else if (m.artificial_exponent == 4.0)
@@ -217,8 +228,8 @@ void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
 #pragma omp for schedule(static)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      PairSum total;
-      cache.sums.total(i, total);
+      MomentumSum total;
+      cache.momentum_sums.total(i, total);
       internal[i] = Vec2(total.v[0], total.v[1]);
       viscous[i] = Vec2(total.v[2], total.v[3]);
     }

@@ -33,21 +33,35 @@ namespace slopesph {
 using Lanes = double __attribute__((vector_size(64)));
 using LaneIndex = std::int64_t __attribute__((vector_size(64)));
 
-// One receiver's running sums: up to eight numbers, one cache line.
-struct alignas(64) PairSum {
-  Lanes v{};
+// Four doubles (one AVX2 register): the momentum loop's four sums.
+using Lanes4 = double __attribute__((vector_size(32)));
+
+// One receiver's running sums: up to eight numbers, one cache line (PairSum), or four
+// (MomentumSum, half a line: the momentum loop has four sums, and a smaller sum halves what its
+// partner updates and its zeroing move).
+template <typename Vector>
+struct alignas(sizeof(Vector)) LaneSum {
+  Vector v{};
 };
+using PairSum = LaneSum<Lanes>;
+using MomentumSum = LaneSum<Lanes4>;
 
+// `same` sums at [0, receivers) and `next` sums at [receivers, 2 receivers) of one array, so that
+// a pair finds its partner's sum by one offset instead of choosing between two arrays.
+template <typename Sum>
 struct HalfPairSums {
-  std::vector<PairSum> same, next;
+  std::vector<Sum> line;
+  std::size_t receivers = 0;
 
-  void resize(std::size_t receivers) {
-    same.resize(receivers);
-    next.resize(receivers);
+  void resize(std::size_t count) {
+    receivers = count;
+    line.resize(2 * count);
   }
+  Sum* same() { return line.data(); }
+  Sum* next() { return line.data() + receivers; }
   // By reference, not by value: the solver is built with -march=native and its tests are not,
   // and an inline function that returned a vector by value would have two ABIs for one symbol.
-  void total(std::size_t i, PairSum& sum) const { sum.v = same[i].v + next[i].v; }
+  void total(std::size_t i, Sum& sum) const { sum.v = line[i].v + line[receivers + i].v; }
 };
 
 // The blocks [first, end) of the calling thread: contiguous, holding about its part of the
@@ -74,13 +88,29 @@ inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t re
   return {first ? 0 : block_at(first_entry), last ? blocks : block_at(end_entry)};
 }
 
-// Runs `pair(i, k, j, own, partner)` for every entry k = (i, j), j > i, of every receiver i, where
-// `own` is i's running sum and `partner` j's (nullptr when j is not a receiver). Call inside a
-// parallel region (every thread); `sums` must be sized to `receivers` and `balance` adapted to
-// the team outside the region. Ends with a barrier.
-template <typename Pair>
-void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::size_t block,
-                        HalfPairSums& sums, LoadBalance& balance, Pair&& pair) {
+// Where the half-pair loop adds a pair's terms for its partner j: same[j] inside the receiver's
+// block, next[j] = same[j + receivers] beyond it, nowhere for j that is not a receiver.
+template <typename Sum>
+struct PartnerSums {
+  Sum* same;
+  std::size_t receivers, block_end;
+
+  Sum* of(std::uint32_t j) const {
+    return j < receivers ? same + j + (j < block_end ? 0 : receivers) : nullptr;
+  }
+};
+
+// Runs, for every receiver i, `receiver(i, begin, end, partners, own)`, which adds the terms of
+// i's entries k in [begin, end) (the pairs (i, j = indices[k]), j > i) to `own`, i's running sum,
+// and to partners.of(j). Each receiver writes its own loop over its entries, so the compiler
+// keeps what it needs of i in registers (it could not across a callable per entry that reads i's
+// data through pointers a partner write might alias). Call inside a parallel region (every
+// thread); `sums` must be sized to `receivers` and `balance` adapted to the team outside the
+// region. Ends with a barrier.
+template <typename Sum, typename Receiver>
+void for_each_receiver_half_pairs(const NeighbourList& list, std::size_t receivers,
+                                  std::size_t block, HalfPairSums<Sum>& sums, LoadBalance& balance,
+                                  Receiver&& receiver) {
   const double start = omp_get_wtime();
   const auto [first_block, end_block] = my_blocks(list, receivers, block, balance);
   for (long b = first_block; b < end_block; ++b) {
@@ -88,22 +118,33 @@ void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::s
     const std::size_t end = std::min(first + block, receivers);
     // Zero what this block accumulates into: its own `same`, the `next` of the following block,
     // and `next` of block 0 (no block feeds it).
-    std::fill(sums.same.begin() + static_cast<long>(first),
-              sums.same.begin() + static_cast<long>(end), PairSum{});
-    std::fill(sums.next.begin() + static_cast<long>(first == 0 ? 0 : end),
-              sums.next.begin() + static_cast<long>(std::min(end + block, receivers)), PairSum{});
+    Sum* same = sums.same();
+    std::fill(same + first, same + end, Sum{});
+    std::fill(sums.next() + (first == 0 ? 0 : end), sums.next() + std::min(end + block, receivers),
+              Sum{});
+    const PartnerSums<Sum> partners{same, receivers, end};
     for (std::size_t i = first; i < end; ++i) {
-      PairSum own;
-      for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
-        const std::uint32_t j = list.indices[k];
-        PairSum* partner = j >= receivers ? nullptr : j < end ? &sums.same[j] : &sums.next[j];
-        pair(i, k, j, own, partner);
-      }
-      sums.same[i].v = own.v + sums.same[i].v;
+      Sum own;
+      receiver(i, list.upper[i], list.offsets[i + 1], partners, own);
+      same[i].v = own.v + same[i].v;
     }
   }
   balance.record(omp_get_wtime() - start);
 #pragma omp barrier
+}
+
+// for_each_receiver_half_pairs with `pair(i, k, j, own, partner)` for every entry.
+template <typename Sum, typename Pair>
+void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::size_t block,
+                        HalfPairSums<Sum>& sums, LoadBalance& balance, Pair&& pair) {
+  for_each_receiver_half_pairs(list, receivers, block, sums, balance,
+                               [&](std::size_t i, std::uint32_t begin, std::uint32_t end,
+                                   const PartnerSums<Sum>& partners, Sum& own) {
+                                 for (std::uint32_t k = begin; k < end; ++k) {
+                                   const std::uint32_t j = list.indices[k];
+                                   pair(i, k, j, own, partners.of(j));
+                                 }
+                               });
 }
 
 }  // namespace slopesph

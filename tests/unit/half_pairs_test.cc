@@ -33,7 +33,7 @@ double even_term(const Vec2& xi, const Vec2& xj) { return 1.0 / (1.0 + (xi - xj)
 std::vector<PairSum> half_pair_sums(const std::vector<Vec2>& x, const NeighbourList& list,
                                     std::size_t receivers, int threads,
                                     const std::vector<double>& forced_share = {}) {
-  HalfPairSums sums;
+  HalfPairSums<PairSum> sums;
   sums.resize(receivers);
   LoadBalance balance;
   balance.adapt(threads);
