@@ -14,6 +14,7 @@ add_library(slopesph_solver
   highest_frequency.cc
   kernel.cc
   mohr_coulomb.cc
+  momentum_pairs.cc
   neighbour_search.cc
   observer.cc
   particles.cc

@@ -17,7 +17,7 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment) {
 namespace {
 
 // Called inside a parallel region, after the array was sized.
-void pack_gradient_states(const Particles& p, std::vector<ParticleLanes>& state) {
+void pack_gradient_states(const Particles& p, std::vector<GradientState>& state) {
   const auto all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
   for (long q = 0; q < all; ++q) {
@@ -34,7 +34,7 @@ void pack_gradient_states(const Particles& p, std::vector<ParticleLanes>& state)
 // are -F (dx dx, dx dy, dy dy, dvx dx, dvx dy, dvy dx, dvy dy): two lane shuffles of d and two
 // vector products, then one vector add per end (lane 7 pairs the zero padding with itself).
 void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  const ParticleLanes* st = c.lanes.data();
+  const GradientState* st = c.gradient_state.data();
   const double* factor = c.gradient_factor.data();
   const LaneIndex rows = {0, 0, 1, 2, 2, 3, 3, 7}, columns = {0, 1, 1, 0, 1, 0, 1, 7};
   for_each_half_pair(
@@ -51,12 +51,12 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 void prepare_gradient_sums(const Particles& p, const PairCache& c, int threads) {
   c.gradient_balance.adapt(threads);
-  c.lanes.resize(p.size());
+  c.gradient_state.resize(p.size());
   c.sums.resize(p.soil);
 }
 
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  pack_gradient_states(p, c.lanes);
+  pack_gradient_states(p, c.gradient_state);
   gradient_half_pairs(p, list, c);
 }
 

@@ -27,13 +27,13 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 // L_i = dv/dx at every soil particle; returns the number of CSPH fallbacks. One loop over pairs
 // accumulates M and the raw gradient of both ends (the pair factor (x_j - x_i) (x) g_ij is the
 // same for i and j, weighted by V_j and V_i), with the blocks of half_pairs.h, so the
-// result does not depend on the thread count. Fills cache.lanes.
+// result does not depend on the thread count. Fills cache.gradient_state.
 long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
                                 const PairCache& cache, std::vector<Eigen::Matrix2d>& gradients,
                                 int threads);
 
 // The two halves of compute_velocity_gradients, for a caller that fuses the per-particle work
-// after it into the same parallel region. Call inside the region, with cache.lanes and
+// after it into the same parallel region. Call inside the region, with cache.gradient_state and
 // cache.sums sized (prepare_gradient_sums); corrected_gradient(i) is valid after
 // accumulate_gradient_sums returned on every thread (its orphaned loop ends with a barrier).
 void prepare_gradient_sums(const Particles& p, const PairCache& cache, int threads);

@@ -18,17 +18,21 @@
 
 namespace slopesph {
 
-// What a pair loop reads of a particle, packed into one cache line, so that a pair loads one
-// line of its partner instead of one from each of several arrays. Each loop packs its own lanes
-// into the same array before it runs (their lifetimes do not overlap within a step):
-//  - CSPH: x, y (m), vx, vy (m/s), volume m / rho (m^2), then three zeros;
-//  - momentum: four zeros, density (kg/m^3), then sigma / rho^2 (xx, xy, yy; Pa m^6/kg^2); the
-//    momentum loop reads x and v from the particle arrays (scalar loads measured faster than
-//    taking them out of a lane record), and a half-line record of its own measured no faster.
-struct ParticleLanes {
+// What the CSPH loop reads of a particle, packed into one cache line: a pair then loads one line
+// of its partner instead of one from each of three arrays (~10 % of that loop,
+// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), volume m / rho (m^2), then three zeros.
+struct GradientState {
   Lanes lanes;
 };
-constexpr int kVolumeLane = 4, kDensityLane = 4;
+constexpr int kVolumeLane = 4;
+
+// What the momentum loop reads of a particle besides its mass, position and velocity, one array
+// per quantity: a run of consecutive particles is then one vector load (momentum_pairs.cc).
+struct MomentumColumns {
+  std::vector<double> density;        // kg/m^3
+  std::vector<double> sxx, sxy, syy;  // sigma / rho^2, Pa m^6/kg^2
+  std::vector<std::uint8_t> tensile;  // R_j != 0
+};
 
 // Per listed entry k = (i, j) of a receiver i (soil particle; the pair loops read the entries
 // k >= upper[i], each pair once from its lower index): the kernel value W_ij and the gradient
@@ -39,11 +43,10 @@ struct PairCache {
   std::vector<double> kernel;           // 1/m^2
   std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
-  mutable std::vector<ParticleLanes> lanes;   // all particles, packed by each pair loop
-  mutable std::vector<std::uint8_t> tensile;  // R_j != 0
-  mutable HalfPairSums<PairSum> sums;         // CSPH
-  mutable HalfPairSums<MomentumSum> momentum_sums;
-  LoadBalance kernel_balance;  // the split of compute_pair_cache's flat loop
+  mutable std::vector<GradientState> gradient_state;  // CSPH loop, all particles
+  mutable MomentumColumns momentum;                   // momentum loop, all particles
+  mutable HalfPairSums<PairSum> sums;                 // both loops, one after the other
+  LoadBalance kernel_balance;                         // the split of compute_pair_cache's flat loop
   mutable LoadBalance gradient_balance, momentum_balance;
 };
 
@@ -70,7 +73,7 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 
 // The halves of compute_stress_accelerations, for a caller that fuses the per-particle work after
 // it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
-// then cache.momentum_sums.total(i, sum) gives internal (v[0], v[1]) and viscous (v[2], v[3])
+// then cache.sums.total(i, sum) gives internal (v[0], v[1]) and viscous (v[2], v[3])
 // accelerations.
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,

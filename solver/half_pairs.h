@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include <omp.h>
@@ -33,18 +34,10 @@ namespace slopesph {
 using Lanes = double __attribute__((vector_size(64)));
 using LaneIndex = std::int64_t __attribute__((vector_size(64)));
 
-// Four doubles (one AVX2 register): the momentum loop's four sums.
-using Lanes4 = double __attribute__((vector_size(32)));
-
-// One receiver's running sums: up to eight numbers, one cache line (PairSum), or four
-// (MomentumSum, half a line: the momentum loop has four sums, and a smaller sum halves what its
-// partner updates and its zeroing move).
-template <typename Vector>
-struct alignas(sizeof(Vector)) LaneSum {
-  Vector v{};
+// One receiver's running sums: up to eight numbers, one cache line.
+struct alignas(64) PairSum {
+  Lanes v{};
 };
-using PairSum = LaneSum<Lanes>;
-using MomentumSum = LaneSum<Lanes4>;
 
 // `same` sums at [0, receivers) and `next` sums at [receivers, 2 receivers) of one array, so that
 // a pair finds its partner's sum by one offset instead of choosing between two arrays.
@@ -100,17 +93,74 @@ struct PartnerSums {
   }
 };
 
+// Receivers run in groups of kGroup where a group is regular: receivers i .. i + 7 each have
+// `count` entries, and entry q of receiver i + l is the pair (i + l, j_q + l), the neighbourhood
+// of i shifted by l particles, as along a lattice row; and each j_q .. j_q + 7 lies on one side of
+// the block end and of the receivers' end. A group's pairs are then one vector per entry q, with
+// every partner quantity one contiguous load (momentum_pairs.cc). Which receivers form a group
+// depends on the list and the block only, never on the threads.
+constexpr std::size_t kGroup = 8;
+
+// The entries per receiver of the regular group starting at i, or 0 when it is not regular.
+inline std::uint32_t regular_group_count(const NeighbourList& list, std::size_t i,
+                                         std::size_t block_end, std::size_t receivers) {
+  if (i + kGroup > block_end) return 0;
+  const std::uint32_t first = list.upper[i];
+  const std::uint32_t count = list.offsets[i + 1] - first;
+  if (count == 0) return 0;
+  const std::uint32_t* indices = list.indices.data();
+  for (std::size_t l = 1; l < kGroup; ++l) {
+    const std::uint32_t begin = first + static_cast<std::uint32_t>(l) * count;
+    if (list.upper[i + l] != begin || list.offsets[i + l + 1] != begin + count) return 0;
+    for (std::uint32_t q = 0; q < count; ++q)
+      if (indices[begin + q] != indices[first + q] + l) return 0;
+  }
+  for (std::uint32_t q = 0; q < count; ++q) {
+    const std::size_t low = indices[first + q], high = low + kGroup - 1;
+    const bool one_side =
+        (high < block_end || low >= block_end) && (high < receivers || low >= receivers);
+    if (!one_side) return 0;
+  }
+  return count;
+}
+
+// The entry count of the group that starts at each receiver as the half-pair loop scans the
+// blocks of `block` receivers (0 where none starts), computed once per neighbour list
+// (NeighbourList::groups): finding the groups on the fly cost ~12 % of the momentum loop.
+inline std::vector<std::uint16_t> group_schedule(const NeighbourList& list, std::size_t receivers,
+                                                 std::size_t block) {
+  std::vector<std::uint16_t> schedule(receivers, 0);
+  for (std::size_t first = 0; first < receivers; first += block) {
+    const std::size_t end = std::min(first + block, receivers);
+    for (std::size_t i = first; i < end;) {
+      const std::uint32_t count = regular_group_count(list, i, end, receivers);
+      const bool grouped = count > 0 && count <= UINT16_MAX;
+      schedule[i] = grouped ? static_cast<std::uint16_t>(count) : 0;
+      i += grouped ? kGroup : 1;
+    }
+  }
+  return schedule;
+}
+
+// No groups: every receiver runs on its own.
+struct NoGroups {};
+
 // Runs, for every receiver i, `receiver(i, begin, end, partners, own)`, which adds the terms of
 // i's entries k in [begin, end) (the pairs (i, j = indices[k]), j > i) to `own`, i's running sum,
 // and to partners.of(j). Each receiver writes its own loop over its entries, so the compiler
 // keeps what it needs of i in registers (it could not across a callable per entry that reads i's
-// data through pointers a partner write might alias). Call inside a parallel region (every
-// thread); `sums` must be sized to `receivers` and `balance` adapted to the team outside the
-// region. Ends with a barrier.
-template <typename Sum, typename Receiver>
+// data through pointers a partner write might alias). With a `group` callable, each regular group
+// of receivers in the list's schedule (NeighbourList::groups, for these receivers and this
+// block; without one every receiver runs on its own) runs as `group(i, count, partners, own)`,
+// own[l] being receiver i + l's sum. Call inside a parallel region (every thread); `sums` must be
+// sized to `receivers` and `balance` adapted to the team outside the region. Ends with a barrier.
+template <typename Sum, typename Receiver, typename Group = NoGroups>
 void for_each_receiver_half_pairs(const NeighbourList& list, std::size_t receivers,
                                   std::size_t block, HalfPairSums<Sum>& sums, LoadBalance& balance,
-                                  Receiver&& receiver) {
+                                  Receiver&& receiver, Group&& group = {}) {
+  constexpr bool kGroups = !std::is_same_v<std::decay_t<Group>, NoGroups>;
+  const bool scheduled =
+      list.groups.size() == receivers && list.span_receivers == receivers && list.span == block;
   const double start = omp_get_wtime();
   const auto [first_block, end_block] = my_blocks(list, receivers, block, balance);
   for (long b = first_block; b < end_block; ++b) {
@@ -123,10 +173,20 @@ void for_each_receiver_half_pairs(const NeighbourList& list, std::size_t receive
     std::fill(sums.next() + (first == 0 ? 0 : end), sums.next() + std::min(end + block, receivers),
               Sum{});
     const PartnerSums<Sum> partners{same, receivers, end};
-    for (std::size_t i = first; i < end; ++i) {
+    for (std::size_t i = first; i < end;) {
+      if constexpr (kGroups) {
+        if (const std::uint32_t count = scheduled ? list.groups[i] : 0) {
+          Sum own[kGroup];
+          group(i, count, partners, own);
+          for (std::size_t l = 0; l < kGroup; ++l) same[i + l].v = own[l].v + same[i + l].v;
+          i += kGroup;
+          continue;
+        }
+      }
       Sum own;
       receiver(i, list.upper[i], list.offsets[i + 1], partners, own);
       same[i].v = own.v + same[i].v;
+      ++i;
     }
   }
   balance.record(omp_get_wtime() - start);

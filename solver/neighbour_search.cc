@@ -1,5 +1,7 @@
 #include "solver/neighbour_search.h"
 
+#include "solver/half_pairs.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -116,6 +118,7 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
   find_upper(list, query_count, threads);
   list.span_receivers = list.lower_from > 0 ? list.lower_from : query_count;
   list.span = pair_index_span(list, list.span_receivers);
+  if (list.lower_from > 0) list.groups = group_schedule(list, list.span_receivers, list.span);
   return list;
 }
 

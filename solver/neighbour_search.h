@@ -23,6 +23,9 @@ struct NeighbourList {
   // pair_index_span(*this, span_receivers), computed once when the list is built, with
   // span_receivers = lower_from for a half list and query_count for a full one.
   std::size_t span_receivers = 0, span = 1;
+  // For each of the span_receivers, the entry count of the regular group of the half-pair loops
+  // that starts there, or 0 (half_pairs.h, group_schedule); filled for half lists.
+  std::vector<std::uint16_t> groups;
 
   std::size_t query_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pair_count() const { return indices.size(); }

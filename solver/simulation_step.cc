@@ -170,8 +170,8 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
 #pragma omp for schedule(static) reduction(max : max_speed) reduction(&& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      MomentumSum sums;
-      cache_.momentum_sums.total(i, sums);
+      PairSum sums;
+      cache_.sums.total(i, sums);
       const Vec2 internal(sums.v[0], sums.v[1]), viscous(sums.v[2], sums.v[3]);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = -loading * v;

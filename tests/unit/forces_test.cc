@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/forces.h"
+#include "solver/half_pairs.h"
 #include "tests/unit/particle_block.h"
 
 namespace slopesph {
@@ -35,8 +36,8 @@ Accelerations accelerations(const Particles& p, bool with_artificial_stress) {
 }
 
 // Random stresses (compressive and tensile, with shear) and velocities on a disordered block.
-Particles random_state(unsigned seed) {
-  Particles p = testing::particle_block(14, 10, 0.2, seed);
+Particles random_state(unsigned seed, int columns = 14, double jitter = 0.2) {
+  Particles p = testing::particle_block(columns, 10, jitter, seed);
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> stress(-4e5, 1e5), speed(-0.5, 0.5);
   for (std::size_t i = 0; i < p.real; ++i) {
@@ -148,6 +149,54 @@ TEST(Momentum, ArtificialStressActsOnTensilePrincipalStressesOnly) {
   EXPECT_LT((artificial_stress(mixed, rho, epsilon).in_plane() - expected).norm(),
             1e-12 * epsilon * tension / (rho * rho));
   EXPECT_EQ(artificial_stress(mixed, rho, epsilon).zz, 0.0);
+}
+
+// A regular block (a lattice: most receivers in regular groups of eight, momentum_pairs.cc) with
+// random stresses, some tensile (artificial stress on), and velocities, on a half list.
+struct HalfListCase {
+  Particles p;
+  NeighbourList list;
+};
+
+HalfListCase regular_block_on_half_list(unsigned seed) {
+  HalfListCase c{random_state(seed, 40, 0.0), {}};
+  c.list = find_neighbours(c.p.position, c.p.real, 2.0 * kBlockH, 1, c.p.soil);
+  return c;
+}
+
+Accelerations half_list_accelerations(const Particles& p, const NeighbourList& list) {
+  PairCache cache;
+  compute_pair_cache(p, list, CubicSplineKernel(kBlockH), cache, 1);
+  Accelerations a;
+  compute_stress_accelerations(p, list, cache, parameters(true), a.internal, a.viscous, 1);
+  return a;
+}
+
+TEST(Momentum, RegularGroupsGiveWhatOneReceiverAtATimeGives) {
+  const HalfListCase c = regular_block_on_half_list(11);
+  std::size_t grouped = 0;
+  for (std::uint16_t count : c.list.groups) grouped += count > 0 ? kGroup : 0;
+  ASSERT_GT(2 * grouped, c.p.soil) << "the lattice should run mostly in groups";
+  NeighbourList one_by_one = c.list;
+  one_by_one.groups.clear();  // no schedule: every receiver on its own
+  const Accelerations grouped_a = half_list_accelerations(c.p, c.list);
+  const Accelerations single_a = half_list_accelerations(c.p, one_by_one);
+  const Accelerations full = accelerations(c.p, true);  // full list, no groups
+  double scale = 0.0, viscous_scale = 0.0;
+  for (std::size_t i = 0; i < c.p.soil; ++i) {
+    scale = std::max(scale, full.internal[i].norm());
+    viscous_scale = std::max(viscous_scale, full.viscous[i].norm());
+  }
+  ASSERT_GT(viscous_scale, 0.0);
+  for (std::size_t i = 0; i < c.p.soil; ++i) {
+    // The group runs the same pair formula on eight lanes, but adds a partner's terms in entry
+    // order rather than receiver order: round-off of a ~20-term sum, relative to the largest.
+    EXPECT_LT((grouped_a.internal[i] - single_a.internal[i]).norm(), 1e-13 * scale) << i;
+    EXPECT_LT((grouped_a.viscous[i] - single_a.viscous[i]).norm(), 1e-13 * viscous_scale) << i;
+    // Against the full list (each pair from both ends): the same round-off.
+    EXPECT_LT((grouped_a.internal[i] - full.internal[i]).norm(), 1e-13 * scale) << i;
+    EXPECT_LT((grouped_a.viscous[i] - full.viscous[i]).norm(), 1e-13 * viscous_scale) << i;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,329 @@
+// The momentum pair loop: seed eq. 7 with sigma / rho^2, Monaghan (1989) artificial viscosity
+// (seed eqs. 12-14) and the artificial stress of Gray, Monaghan & Swift (2001). Each pair is
+// visited once and adds to both ends (half_pairs.h). A regular group of eight receivers (a
+// stretch of a lattice row, most of a slope) runs as one vector per neighbour offset, all
+// partner quantities contiguous loads; the other receivers run one by one through the same pair
+// formula.
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
+
+#include "solver/forces.h"
+#include "solver/pair_terms.h"
+
+namespace slopesph {
+
+namespace {
+
+// Called inside a parallel region, after the arrays were sized. The tensile flag: whether R_j is
+// not zero (R is zero unless a principal stress is tensile).
+void pack_momentum_columns(const Particles& p, MomentumColumns& c) {
+  const auto all = static_cast<long>(p.size());
+#pragma omp for schedule(static)
+  for (long q = 0; q < all; ++q) {
+    const auto j = static_cast<std::size_t>(q);
+    const double rho = p.density[j];
+    const Stress& r = p.artificial_stress[j];
+    const Stress& sigma = p.stress[j];
+    const double per_rho2 = 1.0 / (rho * rho);
+    c.density[j] = rho;
+    c.sxx[j] = sigma.xx * per_rho2;
+    c.sxy[j] = sigma.xy * per_rho2;
+    c.syy[j] = sigma.yy * per_rho2;
+    c.tensile[j] = r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0;
+  }
+}
+
+// What a pair reads: the packed columns, positions and velocities (x, y interleaved), masses, R.
+struct MomentumInputs {
+  const double *x, *u, *mass, *density, *sxx, *sxy, *syy;
+  const Stress* r;
+  const std::uint8_t* tensile;
+  SplinePair spline;
+  Viscosity viscosity;
+  double per_kernel_at_spacing;  // m^2
+  MomentumParameters parameters;
+
+  MomentumInputs(const Particles& p, const PairCache& c, const MomentumParameters& m)
+      : x(p.position.data()->data()),
+        u(p.velocity.data()->data()),
+        mass(p.mass.data()),
+        density(c.momentum.density.data()),
+        sxx(c.momentum.sxx.data()),
+        sxy(c.momentum.sxy.data()),
+        syy(c.momentum.syy.data()),
+        r(p.artificial_stress.data()),
+        tensile(c.momentum.tensile.data()),
+        spline(CubicSplineKernel(m.smoothing_length)),
+        viscosity(m),
+        per_kernel_at_spacing(1.0 / m.kernel_at_spacing),
+        parameters(m) {}
+};
+
+// A particle's quantities in a pair, for one pair (T = double) or for the eight lanes of a group
+// entry (T = Lanes, particle j0 + l in lane l).
+template <typename T>
+struct PairState {
+  T x, y, u, v, mass, density, sxx, sxy, syy;
+};
+
+PairState<double> state_of(const MomentumInputs& in, std::size_t j) {
+  return {in.x[2 * j],   in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.mass[j],
+          in.density[j], in.sxx[j],       in.sxy[j],   in.syy[j]};
+}
+
+Lanes load(const double* from) {
+  Lanes v;
+  std::memcpy(&v, from, sizeof v);
+  return v;
+}
+
+// x and y of eight consecutive Vec2 (x, y interleaved).
+void load_pairs(const double* from, Lanes& x, Lanes& y) {
+  const Lanes low = load(from), high = load(from + kGroup);
+  x = __builtin_shuffle(low, high, LaneIndex{0, 2, 4, 6, 8, 10, 12, 14});
+  y = __builtin_shuffle(low, high, LaneIndex{1, 3, 5, 7, 9, 11, 13, 15});
+}
+
+// By reference (see HalfPairSums::total).
+void state_of(const MomentumInputs& in, std::size_t j0, PairState<Lanes>& s) {
+  load_pairs(in.x + 2 * j0, s.x, s.y);
+  load_pairs(in.u + 2 * j0, s.u, s.v);
+  s.mass = load(in.mass + j0);
+  s.density = load(in.density + j0);
+  s.sxx = load(in.sxx + j0);
+  s.sxy = load(in.sxy + j0);
+  s.syy = load(in.syy + j0);
+}
+
+template <typename T>
+T splat(double value) {
+  if constexpr (std::is_same_v<T, double>) {
+    return value;
+  } else {
+    return T{} + value;
+  }
+}
+
+// std::max and std::min, lane by lane for Lanes (the same selects as std::max's a < b ? b : a).
+template <typename T>
+T larger(T a, T b) {
+  return a < b ? b : a;
+}
+template <typename T>
+T smaller(T a, T b) {
+  return b < a ? b : a;
+}
+
+double root(double value) { return std::sqrt(value); }
+void root(Lanes& value) {
+#ifdef __AVX512F__
+  // The masked form: the unmasked one trips GCC 12's -Wmaybe-uninitialized in its header.
+  const __m512d all = reinterpret_cast<__m512d>(value);
+  value = reinterpret_cast<Lanes>(_mm512_mask_sqrt_pd(all, 0xFF, all));
+#else
+  for (int l = 0; l < static_cast<int>(kGroup); ++l) value[l] = std::sqrt(value[l]);
+#endif
+}
+
+// The artificial stresses R (xx, xy, yy) of one particle or of a group entry's eight.
+template <typename T>
+struct ArtificialState {
+  T xx, xy, yy;
+};
+ArtificialState<double> artificial_of(const MomentumInputs& in, std::size_t j) {
+  return {in.r[j].xx, in.r[j].xy, in.r[j].yy};
+}
+void artificial_of(const MomentumInputs& in, std::size_t j0, ArtificialState<Lanes>& r) {
+  for (std::size_t l = 0; l < kGroup; ++l) {
+    const Stress& s = in.r[j0 + l];
+    r.xx[l] = s.xx, r.xy[l] = s.xy, r.yy[l] = s.yy;
+  }
+}
+
+template <typename T>
+struct Terms {
+  T internal_x, internal_y, viscous_x, viscous_y;
+};
+
+// The pair's terms (P g, -Pi g), with P = sigma_i / rho_i^2 + sigma_j / rho_j^2 (+ f^n (R_i +
+// R_j)) and g = F x_ij = grad_i W, for one pair or for a group entry's eight at once (one
+// formula for both). The kernel comes from the separation
+// here rather than from the pair cache: a few vector operations, cheaper than loading it. With
+// R_i + R_j = 0 (compression, most of a slope) the artificial term adds exactly zero, so running
+// it for a pair that does not need it changes nothing. The spline is SplinePair::evaluate's.
+template <bool kArtificial, bool kFourth, typename T>
+[[gnu::always_inline]] inline Terms<T> pair_terms(const PairState<T>& a, const PairState<T>& b,
+                                                  const ArtificialState<T>* ra,
+                                                  const ArtificialState<T>* rb,
+                                                  const MomentumInputs& in) {
+  const SplinePair& k = in.spline;
+  const T dx = a.x - b.x, dy = a.y - b.y;  // x_ij
+  const T r2 = dx * dx + dy * dy;
+  T r = r2;
+  if constexpr (std::is_same_v<T, double>) {
+    r = root(r2);
+  } else {
+    root(r);
+  }
+  const T q = r * k.inv_h;
+  const T t = larger(2.0 - q, splat<T>(0.0));
+  const T inner_g = k.norm * k.inv_h2 * (-3.0 + 2.25 * q);
+  const T outer_g = -0.75 * k.norm * k.inv_h * t * t / larger(r, splat<T>(1e-300));
+  const T factor = q < 1.0 ? inner_g : outer_g;
+  T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syy = a.syy + b.syy;
+  if constexpr (kArtificial) {
+    const T inner_w = k.norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const T outer_w = 0.25 * k.norm * t * t * t;
+    const T w = q < 1.0 ? inner_w : outer_w;
+    T f = w * in.per_kernel_at_spacing;
+    if constexpr (kFourth) {
+      const T f2 = f * f;
+      f = f2 * f2;
+    } else {
+      if constexpr (std::is_same_v<T, double>) {
+        f = std::pow(f, in.parameters.artificial_exponent);
+      } else {
+        for (std::size_t l = 0; l < kGroup; ++l)
+          f[l] = std::pow(f[l], in.parameters.artificial_exponent);
+      }
+    }
+    sxx += f * (ra->xx + rb->xx);
+    sxy += f * (ra->xy + rb->xy);
+    syy += f * (ra->yy + rb->yy);
+  }
+  const Viscosity& v = in.viscosity;
+  const T approach = (a.u - b.u) * dx + (a.v - b.v) * dy;
+  const T h_approach = v.h * smaller(approach, splat<T>(0.0));
+  const T d = r2 + v.phi2;
+  const T pi = 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) /
+               (d * d * (a.density + b.density));  // viscosity_term
+  const T gx = factor * dx, gy = factor * dy;
+  return {gx * sxx + gy * sxy, gx * sxy + gy * syy, -pi * gx, -pi * gy};
+}
+
+// One receiver's pairs. Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij. The
+// base and ghosts carry no momentum equation.
+template <bool kArtificial, bool kFourth>
+void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std::size_t i,
+                    std::uint32_t begin, std::uint32_t end, const PartnerSums<PairSum>& partners,
+                    PairSum& own) {
+  const PairState<double> a = state_of(in, i);
+  const ArtificialState<double> ra = artificial_of(in, i);
+  const bool tensile_i = in.tensile[i] != 0;
+  Lanes sum = own.v;
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const std::uint32_t j = indices[k];
+    const PairState<double> b = state_of(in, j);
+    Terms<double> t;
+    // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
+    if (kArtificial && (tensile_i || in.tensile[j] != 0)) {
+      const ArtificialState<double> rb = artificial_of(in, j);
+      t = pair_terms<true, kFourth>(a, b, &ra, &rb, in);
+    } else {
+      t = pair_terms<false, kFourth, double>(a, b, nullptr, nullptr, in);
+    }
+    const Lanes terms = {t.internal_x, t.internal_y, t.viscous_x, t.viscous_y};
+    sum += b.mass * terms;
+    if (PairSum* partner = partners.of(j)) partner->v -= a.mass * terms;
+  }
+  own.v = sum;
+}
+
+// The four lane vectors of a group entry as the eight particles' sums (lane l -> sums[l]): the
+// four values in lanes 0-3, repeated in the unused lanes 4-7 (which nothing reads).
+void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
+  const LaneIndex low = {0, 8, 1, 9, 2, 10, 3, 11}, high = {4, 12, 5, 13, 6, 14, 7, 15};
+  const Lanes internal_low = __builtin_shuffle(t.internal_x, t.internal_y, low);
+  const Lanes internal_high = __builtin_shuffle(t.internal_x, t.internal_y, high);
+  const Lanes viscous_low = __builtin_shuffle(t.viscous_x, t.viscous_y, low);
+  const Lanes viscous_high = __builtin_shuffle(t.viscous_x, t.viscous_y, high);
+  for (std::int64_t l = 0; l < 4; ++l) {
+    const LaneIndex pick = {2 * l, 2 * l + 1, 8 + 2 * l, 9 + 2 * l,
+                            2 * l, 2 * l + 1, 8 + 2 * l, 9 + 2 * l};
+    sums[l] = __builtin_shuffle(internal_low, viscous_low, pick);
+    sums[l + 4] = __builtin_shuffle(internal_high, viscous_high, pick);
+  }
+}
+
+// A regular group: receivers i .. i + 7, entry q of receiver i + l being (i + l, j0 + l), all
+// eight pairs of an entry as one vector per quantity.
+template <bool kArtificial, bool kFourth>
+void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const std::uint32_t* upper,
+                 std::size_t i, std::uint32_t count, const PartnerSums<PairSum>& partners,
+                 PairSum* own) {
+  PairState<Lanes> a, b;
+  state_of(in, i, a);
+  ArtificialState<Lanes> ra{}, rb{};
+  std::uint64_t flags_i;
+  std::memcpy(&flags_i, in.tensile + i, sizeof flags_i);
+  const bool tensile_i = flags_i != 0;
+  if (kArtificial && tensile_i) artificial_of(in, i, ra);
+  Terms<Lanes> sum{};
+  for (std::uint32_t q = 0; q < count; ++q) {
+    const std::size_t j0 = indices[upper[i] + q];
+    state_of(in, j0, b);
+    std::uint64_t flags;  // the eight partners' tensile flags at once
+    std::memcpy(&flags, in.tensile + j0, sizeof flags);
+    const bool tensile = tensile_i || flags != 0;
+    Terms<Lanes> t;
+    if (kArtificial && tensile) {
+      artificial_of(in, j0, rb);
+      t = pair_terms<true, kFourth>(a, b, &ra, &rb, in);
+    } else {
+      t = pair_terms<false, kFourth, Lanes>(a, b, nullptr, nullptr, in);
+    }
+    sum.internal_x += b.mass * t.internal_x;
+    sum.internal_y += b.mass * t.internal_y;
+    sum.viscous_x += b.mass * t.viscous_x;
+    sum.viscous_y += b.mass * t.viscous_y;
+    PairSum* partner = partners.of(static_cast<std::uint32_t>(j0));
+    if (!partner) continue;
+    const Terms<Lanes> scaled = {a.mass * t.internal_x, a.mass * t.internal_y, a.mass * t.viscous_x,
+                                 a.mass * t.viscous_y};
+    // One cache line per partner sum: consecutive entries' partner runs overlap by whole lines,
+    // so a store reaches the next entry's load (with half lines it could not be forwarded).
+    Lanes pairs[kGroup];
+    transpose(scaled, pairs);
+    for (std::size_t l = 0; l < kGroup; ++l) partner[l].v = partner[l].v - pairs[l];
+  }
+  Lanes pairs[kGroup];
+  transpose(sum, pairs);
+  for (std::size_t l = 0; l < kGroup; ++l) own[l].v = pairs[l];
+}
+
+template <bool kArtificial, bool kFourth>
+void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
+                         const MomentumParameters& m) {
+  const MomentumInputs in(p, cache, m);
+  const std::uint32_t* indices = list.indices.data();
+  const std::uint32_t* upper = list.upper.data();
+  for_each_receiver_half_pairs(
+      list, p.soil, cache.block, cache.sums, cache.momentum_balance,
+      [&](std::size_t i, std::uint32_t begin, std::uint32_t end,
+          const PartnerSums<PairSum>& partners, PairSum& own) {
+        receiver_pairs<kArtificial, kFourth>(in, indices, i, begin, end, partners, own);
+      },
+      [&](std::size_t i, std::uint32_t count, const PartnerSums<PairSum>& partners, PairSum* own) {
+        group_pairs<kArtificial, kFourth>(in, indices, upper, i, count, partners, own);
+      });
+}
+
+}  // namespace
+
+void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
+                              const MomentumParameters& m) {
+  pack_momentum_columns(p, cache.momentum);
+  if (!m.artificial_stress)
+    momentum_half_pairs<false, false>(p, list, cache, m);
+  else if (m.artificial_exponent == 4.0)
+    momentum_half_pairs<true, true>(p, list, cache, m);
+  else
+    momentum_half_pairs<true, false>(p, list, cache, m);
+}
+
+}  // namespace slopesph

@@ -1,0 +1,69 @@
+// Per-pair formulas shared by the pair-kernel pass (forces.cc) and the momentum loop
+// (momentum_pairs.cc): the cubic spline and its gradient factor, Monaghan's viscosity (seed eqs.
+// 12-13) and the artificial-stress factor of Gray, Monaghan & Swift (2001). Inline and
+// branch-free, so that loops over pairs vectorise with them.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/forces.h"
+#include "solver/kernel.h"
+
+namespace slopesph {
+
+// W(r) and the gradient factor dW/dr / r of kernel.h's cubic spline in one branch-free pass,
+// without a division (Liu & Liu 2003, eq. 3.6; alpha_d = W(0) = 10 / (7 pi h^2)). The bench's
+// reference loop checks these against CubicSplineKernel::value and ::derivative.
+struct SplinePair {
+  double norm, inv_h, inv_h2;  // 1/m^2, 1/m, 1/m^2
+
+  explicit SplinePair(const CubicSplineKernel& kernel)
+      : norm(kernel.value(0.0)), inv_h(1.0 / kernel.h()), inv_h2(inv_h * inv_h) {}
+
+  // Inner branch (q < 1): W = a (1 - 1.5 q^2 + 0.75 q^3), dW/dr / r = a / h^2 (-3 + 2.25 q).
+  // Outer branch (1 <= q < 2): W = a/4 (2 - q)^3, dW/dr / r = -0.75 a / h^2 (2 - q)^2 / q.
+  void evaluate(double r, double& w, double& gradient_factor) const {
+    const double q = r * inv_h;
+    const double t = std::max(2.0 - q, 0.0);
+    const double inner_w = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double inner_g = norm * inv_h2 * (-3.0 + 2.25 * q);
+    const double outer_w = 0.25 * norm * t * t * t;
+    const double outer_g = -0.75 * norm * inv_h * t * t / std::max(r, 1e-300);
+    const bool inner = q < 1.0;
+    w = inner ? inner_w : outer_w;
+    gradient_factor = inner ? inner_g : outer_g;
+  }
+};
+
+// f^n of Gray et al. (2001), f = W_ij / W(dp); n = 4 (the default) without pow.
+template <bool kFourth>
+double artificial_stress_factor(double f, const MomentumParameters& m) {
+  if constexpr (kFourth) {
+    const double f2 = f * f;
+    return f2 * f2;
+  }
+  return std::pow(f, m.artificial_exponent);
+}
+
+// The viscosity constants of Monaghan's Pi_ij (seed eqs. 12-13).
+struct Viscosity {
+  double h, alpha_c, beta, phi2;  // m, m/s, -, m^2
+
+  explicit Viscosity(const MomentumParameters& m)
+      : h(m.smoothing_length),
+        alpha_c(m.viscosity_alpha * m.sound_speed),
+        beta(m.viscosity_beta),
+        phi2(m.viscosity_eta * m.viscosity_eta * m.smoothing_length * m.smoothing_length) {}
+};
+
+// Pi_ij without a branch and with one division: mu = h min(v_ij . x_ij, 0) / (r^2 + phi^2) is zero
+// for separating pairs; Pi = (-alpha c mu + beta mu^2) / rho_mean, rho_mean = (rho_i + rho_j) / 2,
+// written over the common denominator (r^2 + phi^2)^2 (rho_i + rho_j).
+inline double viscosity_term(double approach, double r2, double density_sum, const Viscosity& v) {
+  const double h_approach = v.h * std::min(approach, 0.0);
+  const double d = r2 + v.phi2;
+  return 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) / (d * d * density_sum);
+}
+
+}  // namespace slopesph
