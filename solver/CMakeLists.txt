@@ -28,6 +28,11 @@ target_link_libraries(slopesph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PR
 # maths the compiler may evaluate both sides of a select, which lets the kernel loop vectorise.
 # Neither changes a result.
 target_compile_options(slopesph_solver PRIVATE -fno-math-errno -fno-trapping-math)
+# The eight-lane helpers (solver/lanes.h) pass vectors by value; GCC warns that a build without
+# AVX-512 passes them differently. They are internal to the library, whose sources all share one
+# -march, so no call crosses the two conventions (headers that tests include avoid by-value
+# vectors, see HalfPairSums::total).
+target_compile_options(slopesph_solver PRIVATE -Wno-psabi)
 
 # The solver's instruction set. "native" (the default) tunes it to the machine that builds it, as
 # HPC codes are: fused multiply-add and wider vectors make the pair loops about 1.5x faster

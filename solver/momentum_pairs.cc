@@ -8,11 +8,8 @@
 #include <cstring>
 #include <type_traits>
 
-#ifdef __AVX512F__
-#include <immintrin.h>
-#endif
-
 #include "solver/forces.h"
+#include "solver/lanes.h"
 #include "solver/pair_terms.h"
 
 namespace slopesph {
@@ -76,19 +73,6 @@ PairState<double> state_of(const MomentumInputs& in, std::size_t j) {
           in.density[j], in.sxx[j],       in.sxy[j],   in.syy[j]};
 }
 
-Lanes load(const double* from) {
-  Lanes v;
-  std::memcpy(&v, from, sizeof v);
-  return v;
-}
-
-// x and y of eight consecutive Vec2 (x, y interleaved).
-void load_pairs(const double* from, Lanes& x, Lanes& y) {
-  const Lanes low = load(from), high = load(from + kGroup);
-  x = __builtin_shuffle(low, high, LaneIndex{0, 2, 4, 6, 8, 10, 12, 14});
-  y = __builtin_shuffle(low, high, LaneIndex{1, 3, 5, 7, 9, 11, 13, 15});
-}
-
 // By reference (see HalfPairSums::total).
 void state_of(const MomentumInputs& in, std::size_t j0, PairState<Lanes>& s) {
   load_pairs(in.x + 2 * j0, s.x, s.y);
@@ -98,36 +82,6 @@ void state_of(const MomentumInputs& in, std::size_t j0, PairState<Lanes>& s) {
   s.sxx = load(in.sxx + j0);
   s.sxy = load(in.sxy + j0);
   s.syy = load(in.syy + j0);
-}
-
-template <typename T>
-T splat(double value) {
-  if constexpr (std::is_same_v<T, double>) {
-    return value;
-  } else {
-    return T{} + value;
-  }
-}
-
-// std::max and std::min, lane by lane for Lanes (the same selects as std::max's a < b ? b : a).
-template <typename T>
-T larger(T a, T b) {
-  return a < b ? b : a;
-}
-template <typename T>
-T smaller(T a, T b) {
-  return b < a ? b : a;
-}
-
-double root(double value) { return std::sqrt(value); }
-void root(Lanes& value) {
-#ifdef __AVX512F__
-  // The masked form: the unmasked one trips GCC 12's -Wmaybe-uninitialized in its header.
-  const __m512d all = reinterpret_cast<__m512d>(value);
-  value = reinterpret_cast<Lanes>(_mm512_mask_sqrt_pd(all, 0xFF, all));
-#else
-  for (int l = 0; l < static_cast<int>(kGroup); ++l) value[l] = std::sqrt(value[l]);
-#endif
 }
 
 // The artificial stresses R (xx, xy, yy) of one particle or of a group entry's eight.
