@@ -15,14 +15,12 @@ namespace slopesph {
 // own weights). In a full list the receivers' entries j < i are filled too, harmlessly.
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
-  cache.kernel.resize(list.pair_count());
   cache.gradient_factor.resize(list.pair_count());
   cache.block = list.span_receivers == p.soil ? list.span : pair_index_span(list, p.soil);
   const SplinePair spline(kernel);
   const double* x = p.position.data()->data();
   const std::uint32_t* owner = list.owner.data();
   const std::uint32_t* indices = list.indices.data();
-  double* w = cache.kernel.data();
   double* factor = cache.gradient_factor.data();
   const std::size_t entries = list.offsets[std::min(p.soil, list.query_count())];
   cache.kernel_balance.adapt(threads);
@@ -34,7 +32,7 @@ void compute_pair_cache(const Particles& p, const NeighbourList& list,
     for (std::size_t k = begin; k < end; ++k) {
       const std::size_t i = owner[k], j = indices[k];
       const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-      spline.evaluate(std::sqrt(dx * dx + dy * dy), w[k], factor[k]);
+      factor[k] = spline.gradient_factor(std::sqrt(dx * dx + dy * dy));
     }
     cache.kernel_balance.record(omp_get_wtime() - start);
   }

@@ -106,10 +106,10 @@ struct Terms {
 
 // The pair's terms (P g, -Pi g), with P = sigma_i / rho_i^2 + sigma_j / rho_j^2 (+ f^n (R_i +
 // R_j)) and g = F x_ij = grad_i W, for one pair or for a group entry's eight at once (one
-// formula for both). The kernel comes from the separation
-// here rather than from the pair cache: a few vector operations, cheaper than loading it. With
-// R_i + R_j = 0 (compression, most of a slope) the artificial term adds exactly zero, so running
-// it for a pair that does not need it changes nothing. The spline is SplinePair::evaluate's.
+// formula for both). The kernel comes from the separation here rather than from the pair cache:
+// a few vector operations, cheaper than loading it. With R_i + R_j = 0 (compression, most of a
+// slope) the artificial term adds exactly zero, so running it for a pair that does not need it
+// changes nothing.
 template <bool kArtificial, bool kFourth, typename T>
 [[gnu::always_inline]] inline Terms<T> pair_terms(const PairState<T>& a, const PairState<T>& b,
                                                   const ArtificialState<T>* ra,
@@ -124,16 +124,10 @@ template <bool kArtificial, bool kFourth, typename T>
   } else {
     root(r);
   }
-  const T q = r * k.inv_h;
-  const T t = larger(2.0 - q, splat<T>(0.0));
-  const T inner_g = k.norm * k.inv_h2 * (-3.0 + 2.25 * q);
-  const T outer_g = -0.75 * k.norm * k.inv_h * t * t / larger(r, splat<T>(1e-300));
-  const T factor = q < 1.0 ? inner_g : outer_g;
+  const T factor = k.gradient_factor(r);
   T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syy = a.syy + b.syy;
   if constexpr (kArtificial) {
-    const T inner_w = k.norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const T outer_w = 0.25 * k.norm * t * t * t;
-    const T w = q < 1.0 ? inner_w : outer_w;
+    const T w = k.value(r);
     T f = w * in.per_kernel_at_spacing;
     if constexpr (kFourth) {
       const T f2 = f * f;

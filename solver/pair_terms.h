@@ -1,7 +1,7 @@
 // Per-pair formulas shared by the pair-kernel pass (forces.cc) and the momentum loop
-// (momentum_pairs.cc): the cubic spline and its gradient factor, Monaghan's viscosity (seed eqs.
-// 12-13) and the artificial-stress factor of Gray, Monaghan & Swift (2001). Inline and
-// branch-free, so that loops over pairs vectorise with them.
+// (momentum_pairs.cc); solver sources only (lanes.h): the cubic spline and its gradient factor,
+// Monaghan's viscosity (seed eqs. 12-13) and the artificial-stress factor of Gray, Monaghan & Swift
+// (2001). Inline and branch-free, so that loops over pairs vectorise with them.
 #pragma once
 
 #include <algorithm>
@@ -9,30 +9,39 @@
 
 #include "solver/forces.h"
 #include "solver/kernel.h"
+#include "solver/lanes.h"
 
 namespace slopesph {
 
-// W(r) and the gradient factor dW/dr / r of kernel.h's cubic spline in one branch-free pass,
-// without a division (Liu & Liu 2003, eq. 3.6; alpha_d = W(0) = 10 / (7 pi h^2)). The bench's
-// reference loop checks these against CubicSplineKernel::value and ::derivative.
+// W(r) and the gradient factor dW/dr / r of kernel.h's cubic spline, branch-free, for one
+// distance (double) or eight (Lanes) with the same operations (Liu & Liu 2003, eq. 3.6;
+// alpha_d = W(0) = 10 / (7 pi h^2)). The bench's reference loop checks these against
+// CubicSplineKernel::value and ::derivative.
 struct SplinePair {
   double norm, inv_h, inv_h2;  // 1/m^2, 1/m, 1/m^2
 
   explicit SplinePair(const CubicSplineKernel& kernel)
       : norm(kernel.value(0.0)), inv_h(1.0 / kernel.h()), inv_h2(inv_h * inv_h) {}
 
-  // Inner branch (q < 1): W = a (1 - 1.5 q^2 + 0.75 q^3), dW/dr / r = a / h^2 (-3 + 2.25 q).
-  // Outer branch (1 <= q < 2): W = a/4 (2 - q)^3, dW/dr / r = -0.75 a / h^2 (2 - q)^2 / q.
-  void evaluate(double r, double& w, double& gradient_factor) const {
-    const double q = r * inv_h;
-    const double t = std::max(2.0 - q, 0.0);
-    const double inner_w = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const double inner_g = norm * inv_h2 * (-3.0 + 2.25 * q);
-    const double outer_w = 0.25 * norm * t * t * t;
-    const double outer_g = -0.75 * norm * inv_h * t * t / std::max(r, 1e-300);
-    const bool inner = q < 1.0;
-    w = inner ? inner_w : outer_w;
-    gradient_factor = inner ? inner_g : outer_g;
+  // Inner branch (q < 1): dW/dr / r = a / h^2 (-3 + 2.25 q); outer (1 <= q < 2):
+  // -0.75 a / h^2 (2 - q)^2 / q, written as -0.75 a / h (2 - q)^2 / r.
+  template <typename T>
+  T gradient_factor(T r) const {
+    const T q = r * inv_h;
+    const T t = larger(2.0 - q, splat<T>(0.0));
+    const T inner = norm * inv_h2 * (-3.0 + 2.25 * q);
+    const T outer = -0.75 * norm * inv_h * t * t / larger(r, splat<T>(1e-300));
+    return q < 1.0 ? inner : outer;
+  }
+
+  // Inner branch: W = a (1 - 1.5 q^2 + 0.75 q^3); outer: W = a/4 (2 - q)^3.
+  template <typename T>
+  T value(T r) const {
+    const T q = r * inv_h;
+    const T t = larger(2.0 - q, splat<T>(0.0));
+    const T inner = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const T outer = 0.25 * norm * t * t * t;
+    return q < 1.0 ? inner : outer;
   }
 };
 
