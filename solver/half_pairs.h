@@ -4,8 +4,9 @@
 // Receivers (soil particles, [0, receivers)) are cut into blocks of at least the largest index
 // distance of a receiver pair (pair_index_span), so a pair reaches at most the next block. What i
 // adds to j goes to `same[j]` when j is in i's block and to `next[j]` otherwise; each has one
-// writer (the block itself) adding in ascending i, and particle i's own sum is added to same[i]
-// when the loop reaches it (every i' < i of the block is done by then). After the loop (one
+// writer (the block itself) adding in an order the list fixes (ascending i; entry by entry within
+// a regular group, see kGroup), and particle i's own sum is added to same[i] when the loop is
+// past it (every i' < i of the block is done by then). After the loop (one
 // barrier) the total is same[i] + next[i]. What a block writes (and zeroes) is disjoint from what
 // any other block writes, so the order of every sum is fixed by the particle order alone, whichever
 // thread runs a block and when: the result is the same, bitwise, for any thread count. Each thread
