@@ -128,28 +128,13 @@ template <bool kArtificial, bool kFourth, typename T>
   T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syy = a.syy + b.syy;
   if constexpr (kArtificial) {
     const T w = k.value(r);
-    T f = w * in.per_kernel_at_spacing;
-    if constexpr (kFourth) {
-      const T f2 = f * f;
-      f = f2 * f2;
-    } else {
-      if constexpr (std::is_same_v<T, double>) {
-        f = std::pow(f, in.parameters.artificial_exponent);
-      } else {
-        for (std::size_t l = 0; l < kGroup; ++l)
-          f[l] = std::pow(f[l], in.parameters.artificial_exponent);
-      }
-    }
+    const T f = artificial_stress_factor<kFourth>(w * in.per_kernel_at_spacing, in.parameters);
     sxx += f * (ra->xx + rb->xx);
     sxy += f * (ra->xy + rb->xy);
     syy += f * (ra->yy + rb->yy);
   }
-  const Viscosity& v = in.viscosity;
   const T approach = (a.u - b.u) * dx + (a.v - b.v) * dy;
-  const T h_approach = v.h * smaller(approach, splat<T>(0.0));
-  const T d = r2 + v.phi2;
-  const T pi = 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) /
-               (d * d * (a.density + b.density));  // viscosity_term
+  const T pi = viscosity_term(approach, r2, a.density + b.density, in.viscosity);
   const T gx = factor * dx, gy = factor * dy;
   return {gx * sxx + gy * sxy, gx * sxy + gy * syy, -pi * gx, -pi * gy};
 }

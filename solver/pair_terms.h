@@ -4,8 +4,8 @@
 // (2001). Inline and branch-free, so that loops over pairs vectorise with them.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "solver/forces.h"
 #include "solver/kernel.h"
@@ -46,13 +46,17 @@ struct SplinePair {
 };
 
 // f^n of Gray et al. (2001), f = W_ij / W(dp); n = 4 (the default) without pow.
-template <bool kFourth>
-double artificial_stress_factor(double f, const MomentumParameters& m) {
+template <bool kFourth, typename T>
+T artificial_stress_factor(T f, const MomentumParameters& m) {
   if constexpr (kFourth) {
-    const double f2 = f * f;
+    const T f2 = f * f;
     return f2 * f2;
+  } else if constexpr (std::is_same_v<T, double>) {
+    return std::pow(f, m.artificial_exponent);
+  } else {
+    for (int l = 0; l < static_cast<int>(kGroup); ++l) f[l] = std::pow(f[l], m.artificial_exponent);
+    return f;
   }
-  return std::pow(f, m.artificial_exponent);
 }
 
 // The viscosity constants of Monaghan's Pi_ij (seed eqs. 12-13).
@@ -69,9 +73,10 @@ struct Viscosity {
 // Pi_ij without a branch and with one division: mu = h min(v_ij . x_ij, 0) / (r^2 + phi^2) is zero
 // for separating pairs; Pi = (-alpha c mu + beta mu^2) / rho_mean, rho_mean = (rho_i + rho_j) / 2,
 // written over the common denominator (r^2 + phi^2)^2 (rho_i + rho_j).
-inline double viscosity_term(double approach, double r2, double density_sum, const Viscosity& v) {
-  const double h_approach = v.h * std::min(approach, 0.0);
-  const double d = r2 + v.phi2;
+template <typename T>
+T viscosity_term(T approach, T r2, T density_sum, const Viscosity& v) {
+  const T h_approach = v.h * smaller(approach, splat<T>(0.0));
+  const T d = r2 + v.phi2;
   return 2.0 * h_approach * (v.beta * h_approach - v.alpha_c * d) / (d * d * density_sum);
 }
 

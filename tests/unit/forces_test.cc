@@ -18,9 +18,9 @@ using testing::kBlockDensity;
 using testing::kBlockH;
 using testing::kBlockSpacing;
 
-MomentumParameters parameters(bool with_artificial_stress) {
+MomentumParameters parameters(bool with_artificial_stress, double exponent = 4.0) {
   const CubicSplineKernel w(kBlockH);
-  return {kBlockH, 1137.7, 0.5, 0.5, 0.1, with_artificial_stress, 4.0, w.value(kBlockSpacing)};
+  return {kBlockH, 1137.7, 0.5, 0.5, 0.1, with_artificial_stress, exponent, w.value(kBlockSpacing)};
 }
 
 struct Accelerations {
@@ -164,11 +164,13 @@ HalfListCase regular_block_on_half_list(unsigned seed) {
   return c;
 }
 
-Accelerations half_list_accelerations(const Particles& p, const NeighbourList& list) {
+Accelerations half_list_accelerations(const Particles& p, const NeighbourList& list,
+                                      double exponent = 4.0) {
   PairCache cache;
   compute_pair_cache(p, list, CubicSplineKernel(kBlockH), cache, 1);
   Accelerations a;
-  compute_stress_accelerations(p, list, cache, parameters(true), a.internal, a.viscous, 1);
+  compute_stress_accelerations(p, list, cache, parameters(true, exponent), a.internal, a.viscous,
+                               1);
   return a;
 }
 
@@ -197,6 +199,15 @@ TEST(Momentum, RegularGroupsGiveWhatOneReceiverAtATimeGives) {
     EXPECT_LT((grouped_a.internal[i] - full.internal[i]).norm(), 1e-13 * scale) << i;
     EXPECT_LT((grouped_a.viscous[i] - full.viscous[i]).norm(), 1e-13 * viscous_scale) << i;
   }
+  // Another artificial-stress exponent (pow per lane instead of f^4 by products): the same.
+  const Accelerations grouped_3 = half_list_accelerations(c.p, c.list, 3.0);
+  const Accelerations single_3 = half_list_accelerations(c.p, one_by_one, 3.0);
+  double change = 0.0;
+  for (std::size_t i = 0; i < c.p.soil; ++i) {
+    EXPECT_LT((grouped_3.internal[i] - single_3.internal[i]).norm(), 1e-13 * scale) << i;
+    change = std::max(change, (grouped_3.internal[i] - grouped_a.internal[i]).norm());
+  }
+  EXPECT_GT(change, 1e-6 * scale) << "the exponent should matter where stresses are tensile";
 }
 
 }  // namespace
