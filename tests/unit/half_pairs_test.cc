@@ -109,5 +109,43 @@ TEST(HalfPairs, LoadBalanceMovesWorkTowardsTheFasterThread) {
   EXPECT_NEAR(balance.share[0], 1.0 / 3.0, 1e-15);
 }
 
+// The group schedule (NeighbourList::groups) on a lattice whose upper half is jittered: every
+// scheduled group is what the loops assume. Regularity is a property of the list's indices, not
+// of the positions (the group computes each pair from its own positions), so jittered rows whose
+// neighbour sets are shifted copies group too.
+TEST(HalfPairs, GroupScheduleHoldsOnlyRegularGroupsInsideBlocks) {
+  std::vector<Vec2> x = jittered_lattice(40, 30, 5);
+  for (std::size_t k = 0; k < 600; ++k) x[k] = Vec2(static_cast<double>(k % 40), k / 40);
+  const std::size_t receivers = 1200;
+  const NeighbourList list = find_neighbours(x, x.size(), 2.64, 1, receivers);
+  ASSERT_EQ(list.groups.size(), receivers);
+  const std::size_t block = list.span;
+  std::size_t grouped_regular = 0, grouped = 0;
+  for (std::size_t i = 0; i < receivers; ++i) {
+    const std::uint32_t count = list.groups[i];
+    if (count == 0) continue;
+    grouped += kGroup;
+    if (i + kGroup <= 600) grouped_regular += kGroup;
+    // Inside one block, not overlapping the next group.
+    ASSERT_LE(i + kGroup, (i / block + 1) * block) << i;
+    for (std::size_t l = 1; l < kGroup; ++l) ASSERT_EQ(list.groups[i + l], 0u) << i + l;
+    const std::size_t block_end = std::min((i / block + 1) * block, receivers);
+    for (std::size_t l = 0; l < kGroup; ++l) {
+      ASSERT_EQ(list.offsets[i + l + 1] - list.upper[i + l], count) << i + l;
+      for (std::uint32_t q = 0; q < count; ++q) {
+        const std::uint32_t j = list.indices[list.upper[i + l] + q];
+        ASSERT_EQ(j, list.indices[list.upper[i] + q] + l) << i + l;  // the shifted neighbourhood
+        const std::uint32_t j0 = j - static_cast<std::uint32_t>(l);
+        // The eight partners of an entry lie on one side of the block end and of the receivers.
+        EXPECT_EQ(j0 < block_end, j0 + kGroup - 1 < block_end) << i;
+        EXPECT_EQ(j0 < receivers, j0 + kGroup - 1 < receivers) << i;
+      }
+    }
+  }
+  // Rows 0-14 are a lattice: most of their receivers are grouped; row ends are not.
+  EXPECT_GT(grouped_regular, 300u);
+  EXPECT_LT(grouped, receivers);
+}
+
 }  // namespace
 }  // namespace slopesph
