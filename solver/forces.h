@@ -37,9 +37,8 @@ struct MomentumColumns {
 // Per listed entry k = (i, j) of a receiver i (soil particle; the pair loops read the entries
 // k >= upper[i], each pair once from its lower index): the gradient factor F_ij,
 // grad_i W(x_i - x_j) = F_ij (x_i - x_j), for the CSPH loop (the momentum loop evaluates the
-// kernel where it needs it). Entries of other queries are not filled. The
-// mutable members are scratch the pair loops refill on every call and keep only to reuse their
-// memory.
+// kernel where it needs it). Entries of other queries are not filled. The mutable members are
+// scratch the pair loops refill on every call and keep only to reuse their memory.
 struct PairCache {
   std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)

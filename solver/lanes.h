@@ -49,13 +49,14 @@ T smaller(T a, T b) {
 }
 
 inline double root(double value) { return std::sqrt(value); }
-inline void root(Lanes& value) {
+inline Lanes root(Lanes value) {
 #ifdef __AVX512F__
   // The masked form: the unmasked one trips GCC 12's -Wmaybe-uninitialized in its header.
   const __m512d all = reinterpret_cast<__m512d>(value);
-  value = reinterpret_cast<Lanes>(_mm512_mask_sqrt_pd(all, 0xFF, all));
+  return reinterpret_cast<Lanes>(_mm512_mask_sqrt_pd(all, 0xFF, all));
 #else
   for (int l = 0; l < static_cast<int>(kGroup); ++l) value[l] = std::sqrt(value[l]);
+  return value;
 #endif
 }
 

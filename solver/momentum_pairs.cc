@@ -68,20 +68,23 @@ struct PairState {
   T x, y, u, v, mass, density, sxx, sxy, syy;
 };
 
-PairState<double> state_of(const MomentumInputs& in, std::size_t j) {
-  return {in.x[2 * j],   in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.mass[j],
-          in.density[j], in.sxx[j],       in.sxy[j],   in.syy[j]};
-}
-
-// By reference (see HalfPairSums::total).
-void state_of(const MomentumInputs& in, std::size_t j0, PairState<Lanes>& s) {
-  load_pairs(in.x + 2 * j0, s.x, s.y);
-  load_pairs(in.u + 2 * j0, s.u, s.v);
-  s.mass = load(in.mass + j0);
-  s.density = load(in.density + j0);
-  s.sxx = load(in.sxx + j0);
-  s.sxy = load(in.sxy + j0);
-  s.syy = load(in.syy + j0);
+// Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes).
+template <typename T>
+PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
+  if constexpr (std::is_same_v<T, double>) {
+    return {in.x[2 * j],   in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.mass[j],
+            in.density[j], in.sxx[j],       in.sxy[j],   in.syy[j]};
+  } else {
+    PairState<Lanes> s;
+    load_pairs(in.x + 2 * j, s.x, s.y);
+    load_pairs(in.u + 2 * j, s.u, s.v);
+    s.mass = load(in.mass + j);
+    s.density = load(in.density + j);
+    s.sxx = load(in.sxx + j);
+    s.sxy = load(in.sxy + j);
+    s.syy = load(in.syy + j);
+    return s;
+  }
 }
 
 // The artificial stresses R (xx, xy, yy) of one particle or of a group entry's eight.
@@ -89,13 +92,18 @@ template <typename T>
 struct ArtificialState {
   T xx, xy, yy;
 };
-ArtificialState<double> artificial_of(const MomentumInputs& in, std::size_t j) {
-  return {in.r[j].xx, in.r[j].xy, in.r[j].yy};
-}
-void artificial_of(const MomentumInputs& in, std::size_t j0, ArtificialState<Lanes>& r) {
-  for (std::size_t l = 0; l < kGroup; ++l) {
-    const Stress& s = in.r[j0 + l];
-    r.xx[l] = s.xx, r.xy[l] = s.xy, r.yy[l] = s.yy;
+
+template <typename T>
+ArtificialState<T> artificial_of(const MomentumInputs& in, std::size_t j) {
+  if constexpr (std::is_same_v<T, double>) {
+    return {in.r[j].xx, in.r[j].xy, in.r[j].yy};
+  } else {
+    ArtificialState<Lanes> r;
+    for (std::size_t l = 0; l < kGroup; ++l) {
+      const Stress& s = in.r[j + l];
+      r.xx[l] = s.xx, r.xy[l] = s.xy, r.yy[l] = s.yy;
+    }
+    return r;
   }
 }
 
@@ -115,19 +123,13 @@ template <bool kArtificial, bool kFourth, typename T>
                                                   const ArtificialState<T>* ra,
                                                   const ArtificialState<T>* rb,
                                                   const MomentumInputs& in) {
-  const SplinePair& k = in.spline;
   const T dx = a.x - b.x, dy = a.y - b.y;  // x_ij
   const T r2 = dx * dx + dy * dy;
-  T r = r2;
-  if constexpr (std::is_same_v<T, double>) {
-    r = root(r2);
-  } else {
-    root(r);
-  }
-  const T factor = k.gradient_factor(r);
+  const T r = root(r2);
+  const T factor = in.spline.gradient_factor(r);
   T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syy = a.syy + b.syy;
   if constexpr (kArtificial) {
-    const T w = k.value(r);
+    const T w = in.spline.value(r);
     const T f = artificial_stress_factor<kFourth>(w * in.per_kernel_at_spacing, in.parameters);
     sxx += f * (ra->xx + rb->xx);
     sxy += f * (ra->xy + rb->xy);
@@ -145,17 +147,17 @@ template <bool kArtificial, bool kFourth>
 void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std::size_t i,
                     std::uint32_t begin, std::uint32_t end, const PartnerSums<PairSum>& partners,
                     PairSum& own) {
-  const PairState<double> a = state_of(in, i);
-  const ArtificialState<double> ra = artificial_of(in, i);
+  const PairState<double> a = state_of<double>(in, i);
+  const ArtificialState<double> ra = artificial_of<double>(in, i);
   const bool tensile_i = in.tensile[i] != 0;
   Lanes sum = own.v;
   for (std::uint32_t k = begin; k < end; ++k) {
     const std::uint32_t j = indices[k];
-    const PairState<double> b = state_of(in, j);
+    const PairState<double> b = state_of<double>(in, j);
     Terms<double> t;
     // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
     if (kArtificial && (tensile_i || in.tensile[j] != 0)) {
-      const ArtificialState<double> rb = artificial_of(in, j);
+      const ArtificialState<double> rb = artificial_of<double>(in, j);
       t = pair_terms<true, kFourth>(a, b, &ra, &rb, in);
     } else {
       t = pair_terms<false, kFourth, double>(a, b, nullptr, nullptr, in);
@@ -189,23 +191,22 @@ template <bool kArtificial, bool kFourth>
 void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const std::uint32_t* upper,
                  std::size_t i, std::uint32_t count, const PartnerSums<PairSum>& partners,
                  PairSum* own) {
-  PairState<Lanes> a, b;
-  state_of(in, i, a);
-  ArtificialState<Lanes> ra{}, rb{};
-  std::uint64_t flags_i;
+  const PairState<Lanes> a = state_of<Lanes>(in, i);
+  std::uint64_t flags_i;  // the eight receivers' tensile flags at once
   std::memcpy(&flags_i, in.tensile + i, sizeof flags_i);
   const bool tensile_i = flags_i != 0;
-  if (kArtificial && tensile_i) artificial_of(in, i, ra);
+  const ArtificialState<Lanes> ra =
+      kArtificial && tensile_i ? artificial_of<Lanes>(in, i) : ArtificialState<Lanes>{};
   Terms<Lanes> sum{};
   for (std::uint32_t q = 0; q < count; ++q) {
     const std::size_t j0 = indices[upper[i] + q];
-    state_of(in, j0, b);
+    const PairState<Lanes> b = state_of<Lanes>(in, j0);
     std::uint64_t flags;  // the eight partners' tensile flags at once
     std::memcpy(&flags, in.tensile + j0, sizeof flags);
     const bool tensile = tensile_i || flags != 0;
     Terms<Lanes> t;
     if (kArtificial && tensile) {
-      artificial_of(in, j0, rb);
+      const ArtificialState<Lanes> rb = artificial_of<Lanes>(in, j0);
       t = pair_terms<true, kFourth>(a, b, &ra, &rb, in);
     } else {
       t = pair_terms<false, kFourth, Lanes>(a, b, nullptr, nullptr, in);
