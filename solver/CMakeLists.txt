@@ -20,6 +20,7 @@ add_library(slopesph_solver
   particles.cc
   simulation_run.cc
   simulation_step.cc
+  stress_update.cc
   summary.cc
 )
 target_include_directories(slopesph_solver PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include "solver/csph.h"
 #include "solver/elasticity.h"
 #include "solver/pair_terms.h"
+#include "solver/stress_terms.h"
 
 namespace slopesph {
 
@@ -48,19 +49,7 @@ MomentumParameters momentum_parameters(const Scenario& s) {
 }
 
 Stress artificial_stress(const Stress& s, double density, double coefficient) {
-  const double centre = 0.5 * (s.xx + s.yy);
-  const double half_diff = 0.5 * (s.xx - s.yy);
-  const double radius =
-      std::sqrt(half_diff * half_diff +
-                s.xy * s.xy);  // stresses never overflow a square; hypot is a libm call
-  const double major = centre + radius, minor = centre - radius;
-  const double scale = -coefficient / (density * density);
-  const double r_major = major > 0.0 ? scale * major : 0.0;
-  const double r_minor = minor > 0.0 ? scale * minor : 0.0;
-  const double cos2 = radius > 0.0 ? half_diff / radius : 1.0;
-  const double sin2 = radius > 0.0 ? s.xy / radius : 0.0;
-  const double r_centre = 0.5 * (r_major + r_minor), r_radius = 0.5 * (r_major - r_minor);
-  return {r_centre + r_radius * cos2, r_centre - r_radius * cos2, 0.0, r_radius * sin2};
+  return artificial_stress_of(s, mohr_circle<double>(s), density, coefficient);
 }
 
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {

@@ -48,6 +48,12 @@ T smaller(T a, T b) {
   return b < a ? b : a;
 }
 
+// mask ? a : b, lane by lane for Lanes and their comparison masks.
+template <typename Mask, typename T>
+T choose(Mask mask, T a, T b) {
+  return mask ? a : b;
+}
+
 inline double root(double value) { return std::sqrt(value); }
 inline Lanes root(Lanes value) {
 #ifdef __AVX512F__

@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "solver/stress_terms.h"
+
 namespace slopesph {
 
 namespace {
@@ -46,14 +48,9 @@ double yield_principal(const Principal& s, const YieldSurface& f) {
   return (s[0] - s[2]) + (s[0] + s[2]) * f.sin_phi - f.two_c_cos_phi;
 }
 
-// f from the largest and smallest principal stress without sorting all three: the elastic check
-// every particle makes every step.
+// The elastic check every particle makes every step.
 double yield_value(const Stress& s, const YieldSurface& f) {
-  const double centre = 0.5 * (s.xx + s.yy);
-  const double half_diff = 0.5 * (s.xx - s.yy);
-  const double radius = std::sqrt(half_diff * half_diff + s.xy * s.xy);
-  const double s1 = std::max(centre + radius, s.zz), s3 = std::min(centre - radius, s.zz);
-  return (s1 - s3) + (s1 + s3) * f.sin_phi - f.two_c_cos_phi;
+  return yield_value_of(mohr_circle<double>(s), s.zz, f);
 }
 
 // Gradient of the plane (a, b) yield function f = s_a - s_b + (s_a + s_b) sin(angle).

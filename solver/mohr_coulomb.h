@@ -48,6 +48,8 @@ class MohrCoulomb {
 
   const Strength& peak() const { return peak_; }
   const Strength& residual() const { return residual_; }
+  const YieldSurface& peak_surface() const { return peak_surface_; }
+  const YieldSurface& residual_surface() const { return residual_surface_; }
 
  private:
   PlasticReturn return_to(const Stress& trial, const YieldSurface& surface) const;

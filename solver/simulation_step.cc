@@ -11,8 +11,8 @@
 #include "solver/damping.h"
 #include "solver/geometry.h"
 #include "solver/highest_frequency.h"
-#include "solver/kinematics.h"
 #include "solver/simulation_impl.h"
+#include "solver/stress_update.h"
 
 namespace slopesph {
 
@@ -118,29 +118,22 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 // continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
 void SimulationImpl::update_stress(double dt) {
   prepare_gradient_sums(p_, cache_, threads_);
-  const double epsilon = scenario_.artificial_stress.coefficient;
+  const StressModel model{elastic_, material_, scenario_.artificial_stress.coefficient};
+  const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
   long fallbacks = 0;
   stress_balance_.adapt(threads_);
 #pragma omp parallel num_threads(threads_)
   {
     accumulate_gradient_sums(p_, list_, cache_);
     // Plastic returns cost several times an elastic update and cluster in the slope: the split
-    // follows the measured times (each particle's update is independent of the split).
+    // follows the measured times, in whole groups (each particle's update is independent of the
+    // split).
     const double start = omp_get_wtime();
-    const auto [begin, end] = stress_balance_.my_range(p_.soil);
-    long mine = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      Eigen::Matrix2d L;
-      mine += corrected_gradient(cache_, i, L).fallback ? 1 : 0;
-      p_.density[i] *= std::max(0.5, 1.0 - L.trace() * dt);  // continuity, d rho/dt = -rho div v
-      const Stress rotated = p_.stress[i] + jaumann_rotation(p_.stress[i], spin(L), dt);
-      const Stress trial = rotated + hooke_increment(elastic_, strain_increment(L, dt));
-      const PlasticReturn r = material_.return_map(trial, p_.failed[i]);
-      p_.stress[i] = r.stress;
-      p_.plastic_strain[i] += r.plastic_shear;
-      plastic_work_[i] += r.plastic_work * p_.mass[i] / p_.density[i];
-      p_.artificial_stress[i] = artificial_stress(r.stress, p_.density[i], epsilon);
-    }
+    const auto [first_group, end_group] = stress_balance_.my_range(groups);
+    const std::size_t begin = first_group * kStressGroup;
+    const std::size_t end = std::min(end_group * kStressGroup, p_.soil);
+    const long mine =
+        update_stresses(p_, cache_, model, dt, begin, end, plastic_work_).csph_fallbacks;
     stress_balance_.record(omp_get_wtime() - start);
 #pragma omp atomic
     fallbacks += mine;

@@ -1,0 +1,41 @@
+// Each soil particle's stress update of a step, after the CSPH sums: corrected velocity gradient
+// (seed eq. 5), continuity, Jaumann rotation and Hooke increment, the Mohr-Coulomb check with the
+// peak -> residual strength drop (seed eq. 17, MohrCoulomb::return_map for the particles that
+// yield), and the artificial stress of Gray et al. (2001). Eight particles at a time, one lane
+// each: the elastic update is one vector formula, and only a particle whose trial stress is
+// outside its surface runs the scalar return.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "solver/elasticity.h"
+#include "solver/forces.h"
+#include "solver/mohr_coulomb.h"
+#include "solver/particles.h"
+
+namespace slopesph {
+
+struct StressModel {
+  ElasticConstants elastic;
+  const MohrCoulomb& material;
+  double artificial_coefficient;  // epsilon of Gray et al. (2001), -
+};
+
+// Particles per group of the update. A caller splitting the soil between threads cuts it at
+// multiples of this, so that which particles form a group, and so every result, depends on the
+// particle order alone.
+constexpr std::size_t kStressGroup = 8;
+
+struct StressUpdateCounts {
+  long csph_fallbacks = 0;  // particles whose CSPH moment matrix was near-singular
+};
+
+// Updates density, stress, failure flag, plastic strain, plastic work (J/m, added to
+// plastic_work) and artificial stress of the soil particles [begin, end) over a step dt, from the
+// gradient sums in cache.sums (accumulate_gradient_sums); begin a multiple of kStressGroup.
+StressUpdateCounts update_stresses(Particles& p, const PairCache& cache, const StressModel& model,
+                                   double dt, std::size_t begin, std::size_t end,
+                                   std::vector<double>& plastic_work);
+
+}  // namespace slopesph

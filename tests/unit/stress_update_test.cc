@@ -1,0 +1,158 @@
+// The eight-particle stress update (solver/stress_update.h) against the same step written one
+// particle at a time with the scalar functions it must reproduce: corrected_gradient (seed eq. 5),
+// continuity, jaumann_rotation, hooke_increment, MohrCoulomb::return_map (seed eq. 17) and
+// artificial_stress (Gray et al. 2001). Those functions carry the closed-form tests
+// (kinematics_test, mohr_coulomb_test, csph_test, forces_test); this test pins the vector form to
+// them, on a state where every branch of the update occurs.
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "solver/csph.h"
+#include "solver/kinematics.h"
+#include "solver/stress_update.h"
+
+namespace slopesph {
+namespace {
+
+constexpr std::size_t kParticles = 37;  // four groups of eight and a tail of five
+constexpr double kDt = 1e-4;            // s
+constexpr std::size_t kFallback = 5, kNotFinite = 11;
+
+const ElasticConstants kElastic{3.8e7, 5.7e7, 8.23e7, 1.33e8};  // G, lambda, K, M in Pa (nu 0.3)
+constexpr double kDegree = M_PI / 180.0;
+const MohrCoulomb kMaterial(kElastic, {1e4, 35.0 * kDegree}, {0.0, 25.0 * kDegree}, 0.0);
+
+struct State {
+  Particles p;
+  PairCache cache;
+  std::vector<double> plastic_work;
+};
+
+// Compressive stresses about 1e5 Pa with shear up to 8e4 Pa (inside both surfaces, between them,
+// outside both), a few tensile ones (artificial stress), 30 % already failed; moment matrices
+// near the identity, one near-singular (fallback), one raw gradient NaN (non-finite trial).
+State random_state() {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  State s;
+  Particles& p = s.p;
+  p.soil = p.real = kParticles;
+  p.density.resize(kParticles);
+  p.mass.resize(kParticles);
+  p.stress.resize(kParticles);
+  p.artificial_stress.resize(kParticles);
+  p.plastic_strain.resize(kParticles);
+  p.failed.resize(kParticles);
+  s.plastic_work.resize(kParticles);
+  s.cache.sums.resize(kParticles);
+  for (std::size_t i = 0; i < kParticles; ++i) {
+    p.density[i] = 2000.0 + 50.0 * u(rng);
+    p.mass[i] = 0.25 * p.density[i];
+    const bool tensile = i % 9 == 4;
+    const double mean = tensile ? 3e3 : -1e5 + 2e4 * u(rng);
+    p.stress[i] = {mean + 1e4 * u(rng), mean + 1e4 * u(rng), mean, (tensile ? 1e3 : 8e4) * u(rng)};
+    p.plastic_strain[i] = 1e-3 * (1.0 + u(rng));
+    p.failed[i] = u(rng) < -0.4 ? 1 : 0;
+    s.plastic_work[i] = 10.0 * (1.0 + u(rng));
+    double* sums = reinterpret_cast<double*>(&s.cache.sums.line[i]);
+    const double m = i == kFallback ? 1e-3 : 1.0;
+    sums[0] = m * (1.0 + 0.1 * u(rng));
+    sums[1] = m * 0.05 * u(rng);
+    sums[2] = m * (1.0 + 0.1 * u(rng));
+    for (int k = 3; k < 7; ++k) sums[k] = 2.0 * u(rng);  // 1/s: strain increments ~2e-4
+    if (i == kNotFinite) sums[4] = std::nan("");
+  }
+  return s;
+}
+
+// The update one particle at a time, as the solver's step wrote it before the vector form.
+struct Reference {
+  long fallbacks = 0, yielded = 0, newly_failed = 0;
+};
+Reference reference_update(State& s) {
+  Reference r;
+  Particles& p = s.p;
+  for (std::size_t i = 0; i < kParticles; ++i) {
+    Eigen::Matrix2d L;
+    r.fallbacks += corrected_gradient(s.cache, i, L).fallback ? 1 : 0;
+    p.density[i] *= std::max(0.5, 1.0 - L.trace() * kDt);
+    const Stress rotated = p.stress[i] + jaumann_rotation(p.stress[i], spin(L), kDt);
+    const Stress trial = rotated + hooke_increment(kElastic, strain_increment(L, kDt));
+    const std::uint8_t was_failed = p.failed[i];
+    const PlasticReturn back = kMaterial.return_map(trial, p.failed[i]);
+    r.yielded += back.yielded ? 1 : 0;
+    r.newly_failed += p.failed[i] != was_failed ? 1 : 0;
+    p.stress[i] = back.stress;
+    p.plastic_strain[i] += back.plastic_shear;
+    s.plastic_work[i] += back.plastic_work * p.mass[i] / p.density[i];
+    p.artificial_stress[i] = artificial_stress(back.stress, p.density[i], 0.3);
+  }
+  return r;
+}
+
+const StressModel kModel{kElastic, kMaterial, 0.3};
+
+// Equal within `tolerance`, or both NaN (the non-finite particle passes through).
+void expect_close(double a, double b, double tolerance, std::size_t i) {
+  if (std::isnan(a) && std::isnan(b)) return;
+  EXPECT_NEAR(a, b, tolerance) << "particle " << i;
+}
+
+TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
+  State expected = random_state(), actual = random_state();
+  const Reference r = reference_update(expected);
+  // The state must hold every branch, or the comparison below would not cover it.
+  EXPECT_EQ(r.fallbacks, 1);
+  EXPECT_GE(r.yielded, 3);
+  EXPECT_GE(r.newly_failed, 1);
+  EXPECT_LT(r.yielded, static_cast<long>(kParticles) - 10);
+
+  const StressUpdateCounts counts =
+      update_stresses(actual.p, actual.cache, kModel, kDt, 0, kParticles, actual.plastic_work);
+  EXPECT_EQ(counts.csph_fallbacks, r.fallbacks);
+  // The same formulas in another association (M^-1 as products with 1/det; fused multiply-adds
+  // where the compiler contracts differently for vectors): a few ulps of 1e5 Pa (1.5e-11 Pa each),
+  // so 1e-13 of the stress scale. Densities likewise, 1e-13 of 2000 kg/m^3.
+  const double stress_tolerance = 1e-8,
+               artificial_tolerance = 1e-13 * 0.3 * 1e4 / (2000.0 * 2000.0);
+  for (std::size_t i = 0; i < kParticles; ++i) {
+    const Particles &a = actual.p, &e = expected.p;
+    EXPECT_EQ(a.failed[i], e.failed[i]) << "particle " << i;
+    expect_close(a.density[i], e.density[i], 2e-10, i);
+    expect_close(a.stress[i].xx, e.stress[i].xx, stress_tolerance, i);
+    expect_close(a.stress[i].yy, e.stress[i].yy, stress_tolerance, i);
+    expect_close(a.stress[i].zz, e.stress[i].zz, stress_tolerance, i);
+    expect_close(a.stress[i].xy, e.stress[i].xy, stress_tolerance, i);
+    expect_close(a.artificial_stress[i].xx, e.artificial_stress[i].xx, artificial_tolerance, i);
+    expect_close(a.artificial_stress[i].yy, e.artificial_stress[i].yy, artificial_tolerance, i);
+    expect_close(a.artificial_stress[i].xy, e.artificial_stress[i].xy, artificial_tolerance, i);
+    expect_close(a.plastic_strain[i], e.plastic_strain[i], 1e-16, i);          // strains ~1e-3
+    expect_close(actual.plastic_work[i], expected.plastic_work[i], 1e-12, i);  // J/m ~10
+  }
+  EXPECT_TRUE(std::isnan(actual.p.stress[kNotFinite].xy));
+}
+
+// A thread's part starts at a multiple of the group size: any such split gives bitwise the
+// result of one call over all particles.
+TEST(StressUpdate, SplitAtGroupBoundariesChangesNoBit) {
+  State whole = random_state(), parts = random_state();
+  update_stresses(whole.p, whole.cache, kModel, kDt, 0, kParticles, whole.plastic_work);
+  update_stresses(parts.p, parts.cache, kModel, kDt, 0, 2 * kStressGroup, parts.plastic_work);
+  update_stresses(parts.p, parts.cache, kModel, kDt, 2 * kStressGroup, kParticles,
+                  parts.plastic_work);
+  const auto bytes = kParticles * sizeof(Stress);
+  EXPECT_EQ(std::memcmp(whole.p.stress.data(), parts.p.stress.data(), bytes), 0);
+  EXPECT_EQ(std::memcmp(whole.p.artificial_stress.data(), parts.p.artificial_stress.data(), bytes),
+            0);
+  EXPECT_EQ(
+      std::memcmp(whole.p.density.data(), parts.p.density.data(), kParticles * sizeof(double)), 0);
+  EXPECT_EQ(whole.p.failed, parts.p.failed);
+  EXPECT_EQ(whole.plastic_work, parts.plastic_work);
+}
+
+}  // namespace
+}  // namespace slopesph
