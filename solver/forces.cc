@@ -10,30 +10,70 @@
 
 namespace slopesph {
 
-// One flat loop over the entries of the receivers (soil queries), which are contiguous in the list:
-// no branches and no dependences between iterations, so the compiler vectorises it, sqrt and
-// division included. Entries of the base queries are not needed (the base stress evaluates its
-// own weights). In a full list the receivers' entries j < i are filled too, harmlessly.
+namespace {
+
+// The factors of receiver i's entries, one by one.
+void receiver_factors(const double* x, const NeighbourList& list, const SplinePair& spline,
+                      std::size_t i, double* factor) {
+  for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
+    const std::uint32_t j = list.indices[k];
+    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+    factor[k] = spline.gradient_factor(root(dx * dx + dy * dy));
+  }
+}
+
+// The factors of a regular group (half_pairs.h): entry q of receiver i + l is (i + l, j_q + l), so
+// each entry's eight separations come from contiguous positions, with no gathers.
+void group_factors(const double* x, const NeighbourList& list, const SplinePair& spline,
+                   std::size_t i, std::uint32_t count, double* factor) {
+  Lanes xi, yi;
+  load_pairs(x + 2 * i, xi, yi);
+  const std::uint32_t first = list.upper[i];
+  for (std::uint32_t q = 0; q < count; ++q) {
+    Lanes xj, yj;
+    load_pairs(x + 2 * std::size_t{list.indices[first + q]}, xj, yj);
+    const Lanes dx = xi - xj, dy = yi - yj;
+    const Lanes f = spline.gradient_factor(root(dx * dx + dy * dy));
+    for (std::uint32_t l = 0; l < kGroup; ++l) factor[first + l * count + q] = f[l];
+  }
+}
+
+// The first receiver at or after `first` that no group starting before `first` covers: a thread
+// whose range begins inside a group leaves it to the thread where it starts.
+std::size_t after_covering_group(const NeighbourList& list, std::size_t first) {
+  std::size_t start = first;
+  for (std::size_t s = first >= kGroup ? first - kGroup + 1 : 0; s < first; ++s)
+    if (list.groups[s] != 0) start = std::max(start, s + kGroup);
+  return start;
+}
+
+}  // namespace
+
+// Receiver by receiver, each regular group of the list's schedule as eight lanes. Each factor is a
+// function of its pair alone (the group or one-by-one form fixed by the list), so the split
+// between threads changes no result.
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads) {
   cache.gradient_factor.resize(list.pair_count());
   cache.block = list.span_receivers == p.soil ? list.span : pair_index_span(list, p.soil);
   const SplinePair spline(kernel);
   const double* x = p.position.data()->data();
-  const std::uint32_t* owner = list.owner.data();
-  const std::uint32_t* indices = list.indices.data();
   double* factor = cache.gradient_factor.data();
-  const std::size_t entries = list.offsets[std::min(p.soil, list.query_count())];
+  const std::size_t receivers = std::min(p.soil, list.query_count());
+  const bool scheduled = list.groups.size() == receivers;
   cache.kernel_balance.adapt(threads);
 #pragma omp parallel num_threads(threads)
   {
     const double start = omp_get_wtime();
-    const auto [begin, end] = cache.kernel_balance.my_range(entries);
-#pragma omp simd
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t i = owner[k], j = indices[k];
-      const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-      factor[k] = spline.gradient_factor(std::sqrt(dx * dx + dy * dy));
+    const auto [first, end] = cache.kernel_balance.my_range(receivers);
+    for (std::size_t i = scheduled ? after_covering_group(list, first) : first; i < end;) {
+      if (const std::uint32_t count = scheduled ? list.groups[i] : 0) {
+        group_factors(x, list, spline, i, count, factor);
+        i += kGroup;
+      } else {
+        receiver_factors(x, list, spline, i, factor);
+        ++i;
+      }
     }
     cache.kernel_balance.record(omp_get_wtime() - start);
   }
