@@ -104,7 +104,6 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
   }
   for (std::size_t i = 0; i < query_count; ++i) list.offsets[i + 1] += list.offsets[i];
   list.indices.resize(list.offsets.back());
-  list.owner.resize(list.offsets.back());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = 0; q < queries; ++q) {
     const auto i = static_cast<std::size_t>(q);
@@ -112,8 +111,6 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t query
     std::uint32_t* begin = out;
     visit_neighbours(i, [&](std::uint32_t j) { *out++ = j; });
     std::sort(begin, out);
-    std::fill(list.owner.begin() + list.offsets[i], list.owner.begin() + list.offsets[i + 1],
-              static_cast<std::uint32_t>(i));
   }
   find_upper(list, query_count, threads);
   list.span_receivers = list.lower_from > 0 ? list.lower_from : query_count;
@@ -145,7 +142,6 @@ NeighbourList find_neighbours_brute_force(const std::vector<Vec2>& points, std::
         list.indices.push_back(static_cast<std::uint32_t>(j));
     }
     list.offsets[i + 1] = static_cast<std::uint32_t>(list.indices.size());
-    list.owner.resize(list.indices.size(), static_cast<std::uint32_t>(i));
   }
   find_upper(list, query_count, 1);
   return list;

@@ -18,7 +18,6 @@ struct NeighbourList {
   std::vector<std::uint32_t> offsets;
   std::vector<std::uint32_t> indices;
   std::vector<std::uint32_t> upper;
-  std::vector<std::uint32_t> owner;  // owner[k] = the query whose entry k is (flat pair loops)
   std::size_t lower_from = 0;        // queries i >= lower_from also list their neighbours j < i
   // pair_index_span(*this, span_receivers), computed once when the list is built, with
   // span_receivers = lower_from for a half list and query_count for a full one.

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "solver/forces.h"
 #include "solver/half_pairs.h"
+#include "solver/kernel.h"
 
 namespace slopesph {
 namespace {
@@ -145,6 +147,49 @@ TEST(HalfPairs, GroupScheduleHoldsOnlyRegularGroupsInsideBlocks) {
   // Rows 0-14 are a lattice: most of their receivers are grouped; row ends are not.
   EXPECT_GT(grouped_regular, 300u);
   EXPECT_LT(grouped, receivers);
+}
+
+// The pair-kernel pass (compute_pair_cache) on the same half-regular lattice: every receiver's
+// entry holds dW/dr / r of the cubic spline at its separation, whether its receiver ran in a
+// regular group (eight lanes from contiguous positions) or on its own; and a split between
+// threads that starts inside a group changes no bit.
+TEST(HalfPairs, PairKernelPassGivesTheSplineGradientInGroupsAndAlone) {
+  Particles p;
+  p.position = jittered_lattice(40, 30, 5);
+  for (std::size_t k = 0; k < 600; ++k) p.position[k] = Vec2(static_cast<double>(k % 40), k / 40);
+  p.soil = p.real = p.position.size();
+  const CubicSplineKernel kernel(1.2);
+  const NeighbourList list = find_neighbours(p.position, p.real, 2.64, 1, p.soil);
+  PairCache one;
+  compute_pair_cache(p, list, kernel, one, 1);
+  std::size_t grouped = 0, checked = 0;
+  for (std::size_t i = 0; i < p.soil; ++i) {
+    grouped += list.groups[i] != 0 ? kGroup : 0;
+    for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k) {
+      const double r = (p.position[i] - p.position[list.indices[k]]).norm();
+      const double expected = r > 0.0 ? kernel.derivative(r) / r : 0.0;
+      // The branch-free form and the kernel's own differ by a few roundings (1e-15 relative);
+      // 1e-13 of the factor's scale W(0) / h^2 bounds them.
+      EXPECT_NEAR(one.gradient_factor[k], expected, 1e-13 * kernel.value(0.0) / 1.44) << i;
+      ++checked;
+    }
+  }
+  EXPECT_GT(grouped, 300u);  // both forms ran
+  EXPECT_GT(checked, 5000u);
+
+  // Thread 1 starts three receivers into a group: the group stays with thread 0.
+  std::size_t inside = 0;
+  for (std::size_t i = 400; i < p.soil && inside == 0; ++i)
+    if (list.groups[i] != 0) inside = i + 3;
+  ASSERT_GT(inside, 0u);
+  PairCache two;
+  const double first = (static_cast<double>(inside) + 0.5) / static_cast<double>(p.soil);
+  two.kernel_balance.share = {first, 1.0 - first};
+  two.kernel_balance.seconds = {0.0, 0.0};  // unmeasured: adapt() keeps the shares
+  compute_pair_cache(p, list, kernel, two, 2);
+  for (std::size_t i = 0; i < p.soil; ++i)
+    for (std::uint32_t k = list.upper[i]; k < list.offsets[i + 1]; ++k)
+      ASSERT_EQ(one.gradient_factor[k], two.gradient_factor[k]) << i;
 }
 
 }  // namespace
