@@ -64,23 +64,24 @@ void SimulationImpl::measure_highest_frequency(int iterations) {
 }
 
 // v += a dt, with the side columns held; returns the largest soil speed (NaN when any is NaN).
+// The largest square is taken and its root once: sqrt is monotonic, so the result is the same.
 double SimulationImpl::kick(double dt) {
-  double fastest = 0.0;
+  double fastest2 = 0.0;
   bool nan = false;
   const auto soil = static_cast<long>(p_.soil);
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max        \
-                                                                          : fastest) \
-    reduction(||                                                                     \
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max         \
+                                                                          : fastest2) \
+    reduction(|                                                                       \
               : nan)
   for (long q = 0; q < soil; ++q) {
     const auto i = static_cast<std::size_t>(q);
     p_.velocity[i] += p_.acceleration[i] * dt;
     hold_on_side_wall(p_, i);
-    const double speed = p_.velocity[i].norm();
-    nan = nan || std::isnan(speed);
-    fastest = std::max(fastest, speed);
+    const double speed2 = p_.velocity[i].squaredNorm();
+    nan |= std::isnan(speed2);
+    fastest2 = std::max(fastest2, speed2);
   }
-  return nan ? std::numeric_limits<double>::quiet_NaN() : fastest;
+  return nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
 }
 
 // x += v dt; returns the largest squared distance of a real particle from where it was at the
@@ -153,14 +154,14 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
 
   const RayleighDamping& rd = scenario_.damping;
   const double loading = f.loading_damping / dt;  // seed eq. 19, 1/s
-  double max_speed = 0.0;
+  double max_speed2 = 0.0;                        // the largest squared speed, as in kick()
   bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
   prepare_momentum_sums(p_, cache_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
     accumulate_momentum_sums(p_, list_, cache_, momentum_);
-#pragma omp for schedule(static) reduction(max : max_speed) reduction(&& : finite)
+#pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
       PairSum sums;
@@ -176,11 +177,11 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
       p_.acceleration[i] = internal + viscous + damping + f.body;
       damping_work_[i] -= p_.mass[i] * (damping + viscous).dot(v) * dt;
       hold_on_side_wall(p_, i);
-      max_speed = std::max(max_speed, v.norm());
-      finite = finite && p_.acceleration[i].allFinite();
+      max_speed2 = std::max(max_speed2, v.squaredNorm());
+      finite &= p_.acceleration[i].allFinite();
     }
   }
-  max_speed_ = max_speed;
+  max_speed_ = std::sqrt(max_speed2);
   accelerations_finite_ = finite;
 }
 
