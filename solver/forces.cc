@@ -92,11 +92,15 @@ Stress artificial_stress(const Stress& s, double density, double coefficient) {
   return artificial_stress_of(s, mohr_circle<double>(s), density, coefficient);
 }
 
-void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {
-  cache.momentum_balance.adapt(threads);
+void size_momentum_columns(const Particles& p, const PairCache& cache) {
   MomentumColumns& c = cache.momentum;
   for (auto* column : {&c.density, &c.sxx, &c.sxy, &c.syy}) column->resize(p.size());
   c.tensile.resize(p.size());
+}
+
+void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {
+  cache.momentum_balance.adapt(threads);
+  size_momentum_columns(p, cache);
   cache.sums.resize(p.soil);
 }
 

@@ -74,9 +74,14 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 // it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
 // then cache.sums.total(i, sum) gives internal (v[0], v[1]) and viscous (v[2], v[3])
 // accelerations.
+// `packed`: the particles [0, packed) whose columns (cache.momentum) the stress update already
+// wrote for the current stresses (update_stresses); the rest are packed here.
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                              const MomentumParameters& parameters);
+                              const MomentumParameters& parameters, std::size_t packed = 0);
+
+// Sizes cache.momentum's columns to the particles (prepare_momentum_sums does it too).
+void size_momentum_columns(const Particles& p, const PairCache& cache);
 
 // Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations.
 void compute_stress_accelerations(const Particles& p, const NeighbourList& list,

@@ -11,6 +11,7 @@
 #include "solver/forces.h"
 #include "solver/lanes.h"
 #include "solver/pair_terms.h"
+#include "solver/stress_terms.h"
 
 namespace slopesph {
 
@@ -18,20 +19,17 @@ namespace {
 
 // Called inside a parallel region, after the arrays were sized. The tensile flag: whether R_j is
 // not zero (R is zero unless a principal stress is tensile).
-void pack_momentum_columns(const Particles& p, MomentumColumns& c) {
-  const auto all = static_cast<long>(p.size());
+void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
+  const auto first = static_cast<long>(from), all = static_cast<long>(p.size());
 #pragma omp for schedule(static)
-  for (long q = 0; q < all; ++q) {
+  for (long q = first; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
-    const double rho = p.density[j];
-    const Stress& r = p.artificial_stress[j];
-    const Stress& sigma = p.stress[j];
-    const double per_rho2 = 1.0 / (rho * rho);
-    c.density[j] = rho;
-    c.sxx[j] = sigma.xx * per_rho2;
-    c.sxy[j] = sigma.xy * per_rho2;
-    c.syy[j] = sigma.yy * per_rho2;
-    c.tensile[j] = r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0;
+    const StressPerDensitySquared<double> s = stress_per_density_squared(p.stress[j], p.density[j]);
+    c.density[j] = p.density[j];
+    c.sxx[j] = s.xx;
+    c.sxy[j] = s.xy;
+    c.syy[j] = s.yy;
+    c.tensile[j] = is_tensile(p.artificial_stress[j]);
   }
 }
 
@@ -250,8 +248,8 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 }  // namespace
 
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                              const MomentumParameters& m) {
-  pack_momentum_columns(p, cache.momentum);
+                              const MomentumParameters& m, std::size_t packed) {
+  pack_momentum_columns(p, cache.momentum, packed);
   if (!m.artificial_stress)
     momentum_half_pairs<false, false>(p, list, cache, m);
   else if (m.artificial_exponent == 4.0)

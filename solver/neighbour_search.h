@@ -18,7 +18,7 @@ struct NeighbourList {
   std::vector<std::uint32_t> offsets;
   std::vector<std::uint32_t> indices;
   std::vector<std::uint32_t> upper;
-  std::size_t lower_from = 0;        // queries i >= lower_from also list their neighbours j < i
+  std::size_t lower_from = 0;  // queries i >= lower_from also list their neighbours j < i
   // pair_index_span(*this, span_receivers), computed once when the list is built, with
   // span_receivers = lower_from for a half list and query_count for a full one.
   std::size_t span_receivers = 0, span = 1;

@@ -60,7 +60,8 @@ class SimulationImpl {
   double drift(double dt);
   void refresh_neighbours(double moved2);
   void update_stress(double dt);
-  void compute_forces(double dt, const Forcing& forcing);
+  // soil_packed: update_stress wrote the soil's momentum columns for the current stresses.
+  void compute_forces(double dt, const Forcing& forcing, bool soil_packed);
   // Throws NumericalInstability naming `step` (1-based) and `time` when any soil particle is
   // faster than Vp or not finite.
   void check_stability(long step, double time) const;

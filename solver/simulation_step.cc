@@ -119,6 +119,7 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 // continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
 void SimulationImpl::update_stress(double dt) {
   prepare_gradient_sums(p_, cache_, threads_);
+  size_momentum_columns(p_, cache_);
   const StressModel model{elastic_, material_, scenario_.artificial_stress.coefficient};
   const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
   long fallbacks = 0;
@@ -144,7 +145,7 @@ void SimulationImpl::update_stress(double dt) {
 
 // Base stress and ghosts, then the momentum sums and, in the same parallel region, each
 // particle's acceleration with damping (seed eqs. 8-11 or 19) and the side walls held.
-void SimulationImpl::compute_forces(double dt, const Forcing& f) {
+void SimulationImpl::compute_forces(double dt, const Forcing& f, bool soil_packed) {
   const double lateral = lateral_stress_ratio(scenario_.material);
   assign_base_stress(p_, list_, kernel_, f.body, lateral, threads_);
   for (std::size_t b = p_.soil; b < p_.real; ++b)
@@ -160,7 +161,7 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   prepare_momentum_sums(p_, cache_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
-    accumulate_momentum_sums(p_, list_, cache_, momentum_);
+    accumulate_momentum_sums(p_, list_, cache_, momentum_, soil_packed ? p_.soil : 0);
 #pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
@@ -210,7 +211,7 @@ void SimulationImpl::check_stability(long step, double time) const {
 
 void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
-  compute_forces(dt, forcing);
+  compute_forces(dt, forcing, false);
 }
 
 void SimulationImpl::step(double dt, const Forcing& forcing) {
@@ -220,7 +221,7 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   refresh_neighbours(drift(dt));
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
   update_stress(dt);
-  compute_forces(dt, forcing);
+  compute_forces(dt, forcing, true);
   time_ += dt;
   ++steps_;
   check_stability(steps_, time_);

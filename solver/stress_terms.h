@@ -63,4 +63,18 @@ S artificial_stress_of(const S& s, const MohrCircle<T>& c, T density, double coe
   return {r_centre + r_radius * cos2, r_centre - r_radius * cos2, zero, r_radius * sin2};
 }
 
+// sigma / rho^2 (xx, xy, yy), as the momentum loop reads it (MomentumColumns).
+template <typename T>
+struct StressPerDensitySquared {
+  T xx, xy, yy;
+};
+template <typename T, typename S>
+StressPerDensitySquared<T> stress_per_density_squared(const S& s, T density) {
+  const T per_rho2 = 1.0 / (density * density);
+  return {s.xx * per_rho2, s.xy * per_rho2, s.yy * per_rho2};
+}
+
+// Whether R is not zero (it is zero unless a principal stress is tensile).
+inline bool is_tensile(const Stress& r) { return r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0; }
+
 }  // namespace slopesph

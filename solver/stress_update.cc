@@ -4,6 +4,7 @@
 // strength drop (seed eq. 17), artificial stress (Gray et al. 2001).
 #include "solver/stress_update.h"
 
+#include <cstring>
 #include <type_traits>
 
 #include "solver/csph.h"
@@ -76,6 +77,25 @@ Stress lane_stress(const StressT<T>& s, std::size_t l) {
 template <typename T>
 void scatter_stress(std::vector<Stress>& to, std::size_t i, const StressT<T>& s) {
   for (std::size_t l = 0; l < kWidth<T>; ++l) to[i + l] = lane_stress<T>(s, l);
+}
+
+template <typename T>
+void store(double* to, const T& value) {
+  std::memcpy(to, &value, sizeof value);
+}
+
+// What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
+// values still in registers).
+template <typename T>
+void write_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t i,
+                            const StressT<T>& stress, const T& density) {
+  const StressPerDensitySquared<T> s = stress_per_density_squared(stress, density);
+  store(c.density.data() + i, density);
+  store(c.sxx.data() + i, s.xx);
+  store(c.sxy.data() + i, s.xy);
+  store(c.syy.data() + i, s.yy);
+  for (std::size_t l = 0; l < kWidth<T>; ++l)
+    c.tensile[i + l] = is_tensile(p.artificial_stress[i + l]);
 }
 
 // The CSPH loop's sums (csph.cc): moment matrix M (xx, xy = yx, yy) and raw gradient.
@@ -156,6 +176,7 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
   const MohrCircle<T> final_circle = all_inside ? circle : mohr_circle<T>(stress);
   scatter_stress<T>(p.artificial_stress, i,
                     artificial_stress_of(stress, final_circle, density, m.artificial_coefficient));
+  write_momentum_columns<T>(p, cache.momentum, i, stress, density);
   return fallbacks;
 }
 

@@ -33,7 +33,8 @@ struct StressUpdateCounts {
 
 // Updates density, stress, failure flag, plastic strain, plastic work (J/m, added to
 // plastic_work) and artificial stress of the soil particles [begin, end) over a step dt, from the
-// gradient sums in cache.sums (accumulate_gradient_sums); begin a multiple of kStressGroup.
+// gradient sums in cache.sums (accumulate_gradient_sums), and writes their momentum columns
+// (cache.momentum, sized by size_momentum_columns); begin a multiple of kStressGroup.
 StressUpdateCounts update_stresses(Particles& p, const PairCache& cache, const StressModel& model,
                                    double dt, std::size_t begin, std::size_t end,
                                    std::vector<double>& plastic_work);

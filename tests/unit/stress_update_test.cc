@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/csph.h"
+#include "solver/forces.h"
 #include "solver/kinematics.h"
 #include "solver/stress_update.h"
 
@@ -41,6 +42,7 @@ State random_state() {
   State s;
   Particles& p = s.p;
   p.soil = p.real = kParticles;
+  p.position.resize(kParticles);  // the particle count; the update reads no position
   p.density.resize(kParticles);
   p.mass.resize(kParticles);
   p.stress.resize(kParticles);
@@ -49,21 +51,24 @@ State random_state() {
   p.failed.resize(kParticles);
   s.plastic_work.resize(kParticles);
   s.cache.sums.resize(kParticles);
+  size_momentum_columns(p, s.cache);
   for (std::size_t i = 0; i < kParticles; ++i) {
     p.density[i] = 2000.0 + 50.0 * u(rng);
     p.mass[i] = 0.25 * p.density[i];
-    const bool tensile = i % 9 == 4;
-    const double mean = tensile ? 3e3 : -1e5 + 2e4 * u(rng);
-    p.stress[i] = {mean + 1e4 * u(rng), mean + 1e4 * u(rng), mean, (tensile ? 1e3 : 8e4) * u(rng)};
+    const bool tensile = i % 9 == 4;  // inside the peak surface, which has a tensile strength
+    const double mean = tensile ? 1e3 : -1e5 + 2e4 * u(rng);
+    const double spread = tensile ? 2e3 : 1e4, shear = tensile ? 5e2 : 8e4;
+    p.stress[i] = {mean + spread * u(rng), mean + spread * u(rng), mean, shear * u(rng)};
     p.plastic_strain[i] = 1e-3 * (1.0 + u(rng));
-    p.failed[i] = u(rng) < -0.4 ? 1 : 0;
+    const bool failed = u(rng) < -0.4;
+    p.failed[i] = failed && !tensile ? 1 : 0;
     s.plastic_work[i] = 10.0 * (1.0 + u(rng));
     double* sums = reinterpret_cast<double*>(&s.cache.sums.line[i]);
     const double m = i == kFallback ? 1e-3 : 1.0;
     sums[0] = m * (1.0 + 0.1 * u(rng));
     sums[1] = m * 0.05 * u(rng);
     sums[2] = m * (1.0 + 0.1 * u(rng));
-    for (int k = 3; k < 7; ++k) sums[k] = 2.0 * u(rng);  // 1/s: strain increments ~2e-4
+    for (int k = 3; k < 7; ++k) sums[k] = 0.2 * u(rng);  // 1/s: strain increments ~2e-5
     if (i == kNotFinite) sums[4] = std::nan("");
   }
   return s;
@@ -134,6 +139,22 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
     expect_close(actual.plastic_work[i], expected.plastic_work[i], 1e-12, i);  // J/m ~10
   }
   EXPECT_TRUE(std::isnan(actual.p.stress[kNotFinite].xy));
+
+  // The momentum columns: rho, sigma / rho^2 and the tensile flag of what was just written.
+  const MomentumColumns& c = actual.cache.momentum;
+  long tensile = 0;
+  for (std::size_t i = 0; i < kParticles; ++i) {
+    const double rho = actual.p.density[i];
+    const Stress& sigma = actual.p.stress[i];
+    const Stress& R = actual.p.artificial_stress[i];
+    EXPECT_EQ(c.density[i], rho);
+    expect_close(c.sxx[i] * rho * rho, sigma.xx, 1e-15 * 1e5, i);  // one rounding each way
+    expect_close(c.sxy[i] * rho * rho, sigma.xy, 1e-15 * 1e5, i);
+    expect_close(c.syy[i] * rho * rho, sigma.yy, 1e-15 * 1e5, i);
+    EXPECT_EQ(c.tensile[i] != 0, R.xx != 0.0 || R.xy != 0.0 || R.yy != 0.0) << i;
+    tensile += c.tensile[i];
+  }
+  EXPECT_GE(tensile, 3);  // the tensile particles (and NaN's, which compare unequal to 0)
 }
 
 // A thread's part starts at a multiple of the group size: any such split gives bitwise the
