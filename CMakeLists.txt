@@ -27,19 +27,15 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-# The git commit, recorded in results and benchmarks.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SLOPESPH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SLOPESPH_GIT_COMMIT)
-  set(SLOPESPH_GIT_COMMIT "unknown")
-endif()
-# Re-configure after each commit or checkout (git appends to logs/HEAD), so the recorded commit
-# does not go stale in an existing build folder.
-execute_process(COMMAND git rev-parse --absolute-git-dir WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SLOPESPH_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(SLOPESPH_GIT_DIR AND EXISTS ${SLOPESPH_GIT_DIR}/logs/HEAD)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SLOPESPH_GIT_DIR}/logs/HEAD)
-endif()
+# The git commit, recorded in results and benchmarks: a header rewritten at every build when the
+# commit (or whether the tracked files differ from it) changed, included by the two users.
+set(SLOPESPH_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(slopesph_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUT=${SLOPESPH_GENERATED_DIR}/slopesph_version.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${SLOPESPH_GENERATED_DIR}/slopesph_version.h
+  VERBATIM)
 
 add_subdirectory(solver)
 add_subdirectory(api)

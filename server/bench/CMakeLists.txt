@@ -4,4 +4,6 @@ add_library(slopesph_bench bench_command.cc bench_case.cc bench_options.cc machi
 target_include_directories(slopesph_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_bench PUBLIC slopesph_solver
                       PRIVATE nlohmann_json::nlohmann_json slopesph_warnings)
-target_compile_definitions(slopesph_bench PRIVATE SLOPESPH_GIT_COMMIT="${SLOPESPH_GIT_COMMIT}")
+# slopesph_version.h: the commit of the compiled code (top-level CMakeLists.txt).
+target_include_directories(slopesph_bench PRIVATE ${SLOPESPH_GENERATED_DIR})
+add_dependencies(slopesph_bench slopesph_version)

@@ -5,9 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#ifndef SLOPESPH_GIT_COMMIT
-#define SLOPESPH_GIT_COMMIT "unknown"
-#endif
+#include "slopesph_version.h"  // SLOPESPH_GIT_COMMIT, generated at build time
 
 namespace slopesph::bench {
 

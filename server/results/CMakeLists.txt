@@ -14,5 +14,6 @@ target_include_directories(slopesph_results PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_results
   PUBLIC slopesph_solver hdf5::hdf5
   PRIVATE nlohmann_json::nlohmann_json slopesph_warnings)
-target_compile_definitions(slopesph_results
-  PRIVATE SLOPESPH_GIT_COMMIT="${SLOPESPH_GIT_COMMIT}")
+# slopesph_version.h: the commit of the compiled code (top-level CMakeLists.txt).
+target_include_directories(slopesph_results PRIVATE ${SLOPESPH_GENERATED_DIR})
+add_dependencies(slopesph_results slopesph_version)

@@ -6,9 +6,7 @@
 
 #include "server/results/h5_file.h"
 
-#ifndef SLOPESPH_GIT_COMMIT
-#define SLOPESPH_GIT_COMMIT "unknown"
-#endif
+#include "slopesph_version.h"  // SLOPESPH_GIT_COMMIT, generated at build time
 
 namespace slopesph::results {
 namespace {
