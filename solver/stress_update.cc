@@ -61,12 +61,44 @@ T gather(std::size_t i, Field&& field) {
   return v;
 }
 
+// Eight stresses (xx, yy, zz, xy each, 32 bytes) are four Lanes in memory; a 4 x 8 transpose of
+// shuffles turns them into one Lanes per component, and back.
+static_assert(sizeof(Stress) == 4 * sizeof(double), "Stress is four packed doubles");
+const LaneIndex kLowHalves = {0, 1, 2, 3, 8, 9, 10, 11}, kHighHalves = {4, 5, 6, 7, 12, 13, 14, 15};
+const LaneIndex kEvenPairs = {0, 4, 8, 12, 1, 5, 9, 13}, kOddPairs = {2, 6, 10, 14, 3, 7, 11, 15};
+
+StressOf<Lanes> stresses_to_lanes(const Stress* s) {
+  const Lanes l0 = load(&s[0].xx), l1 = load(&s[2].xx), l2 = load(&s[4].xx), l3 = load(&s[6].xx);
+  // (xx, yy) and (zz, xy) of particles 0-3, then of 4-7.
+  const Lanes xy_low = __builtin_shuffle(l0, l1, kEvenPairs);
+  const Lanes zs_low = __builtin_shuffle(l0, l1, kOddPairs);
+  const Lanes xy_high = __builtin_shuffle(l2, l3, kEvenPairs);
+  const Lanes zs_high = __builtin_shuffle(l2, l3, kOddPairs);
+  return {__builtin_shuffle(xy_low, xy_high, kLowHalves),
+          __builtin_shuffle(xy_low, xy_high, kHighHalves),
+          __builtin_shuffle(zs_low, zs_high, kLowHalves),
+          __builtin_shuffle(zs_low, zs_high, kHighHalves)};
+}
+
+void lanes_to_stresses(const StressOf<Lanes>& v, Stress* s) {
+  const Lanes xy_low = __builtin_shuffle(v.xx, v.yy, kLowHalves);
+  const Lanes xy_high = __builtin_shuffle(v.xx, v.yy, kHighHalves);
+  const Lanes zs_low = __builtin_shuffle(v.zz, v.xy, kLowHalves);
+  const Lanes zs_high = __builtin_shuffle(v.zz, v.xy, kHighHalves);
+  const Lanes out[4] = {__builtin_shuffle(xy_low, zs_low, kEvenPairs),
+                        __builtin_shuffle(xy_low, zs_low, kOddPairs),
+                        __builtin_shuffle(xy_high, zs_high, kEvenPairs),
+                        __builtin_shuffle(xy_high, zs_high, kOddPairs)};
+  std::memcpy(&s[0].xx, out, sizeof out);
+}
+
 template <typename T>
 StressT<T> gather_stress(const std::vector<Stress>& s, std::size_t i) {
-  return {gather<T>(i, [&](std::size_t k) { return s[k].xx; }),
-          gather<T>(i, [&](std::size_t k) { return s[k].yy; }),
-          gather<T>(i, [&](std::size_t k) { return s[k].zz; }),
-          gather<T>(i, [&](std::size_t k) { return s[k].xy; })};
+  if constexpr (kScalar<T>) {
+    return s[i];
+  } else {
+    return stresses_to_lanes(s.data() + i);
+  }
 }
 
 template <typename T>
@@ -76,7 +108,20 @@ Stress lane_stress(const StressT<T>& s, std::size_t l) {
 
 template <typename T>
 void scatter_stress(std::vector<Stress>& to, std::size_t i, const StressT<T>& s) {
-  for (std::size_t l = 0; l < kWidth<T>; ++l) to[i + l] = lane_stress<T>(s, l);
+  if constexpr (kScalar<T>) {
+    to[i] = s;
+  } else {
+    lanes_to_stresses(s, to.data() + i);
+  }
+}
+
+template <typename T>
+T load_column(const std::vector<double>& column, std::size_t i) {
+  if constexpr (kScalar<T>) {
+    return column[i];
+  } else {
+    return load(column.data() + i);
+  }
 }
 
 template <typename T>
@@ -85,17 +130,18 @@ void store(double* to, const T& value) {
 }
 
 // What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
-// values still in registers).
+// values still in registers): rho, sigma / rho^2, and whether R is not zero.
 template <typename T>
-void write_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t i,
-                            const StressT<T>& stress, const T& density) {
+void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>& stress,
+                            const StressT<T>& artificial, const T& density) {
   const StressPerDensitySquared<T> s = stress_per_density_squared(stress, density);
   store(c.density.data() + i, density);
   store(c.sxx.data() + i, s.xx);
   store(c.sxy.data() + i, s.xy);
   store(c.syy.data() + i, s.yy);
-  for (std::size_t l = 0; l < kWidth<T>; ++l)
-    c.tensile[i + l] = is_tensile(p.artificial_stress[i + l]);
+  const MaskOf<T> tensile =
+      (artificial.xx != 0.0) | (artificial.xy != 0.0) | (artificial.yy != 0.0);
+  for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = lane_true(tensile, l) ? 1 : 0;
 }
 
 // The CSPH loop's sums (csph.cc): moment matrix M (xx, xy = yx, yy) and raw gradient.
@@ -104,12 +150,42 @@ struct GradientSums {
   T mxx, mxy, myy, rxx, rxy, ryx, ryy;
 };
 
+// The 8 x 8 transpose: lane l of columns[k] is rows[l][k]. Three rounds of two-source shuffles
+// (single doubles, pairs, halves).
+void transpose8(const Lanes (&rows)[kGroup], Lanes (&columns)[kGroup]) {
+  Lanes singles[kGroup], pairs[kGroup];
+  for (std::size_t r = 0; r < kGroup; r += 2) {
+    singles[r] = __builtin_shuffle(rows[r], rows[r + 1], LaneIndex{0, 8, 2, 10, 4, 12, 6, 14});
+    singles[r + 1] = __builtin_shuffle(rows[r], rows[r + 1], LaneIndex{1, 9, 3, 11, 5, 13, 7, 15});
+  }
+  for (std::size_t r : {0, 1, 4, 5}) {
+    pairs[r] = __builtin_shuffle(singles[r], singles[r + 2], LaneIndex{0, 1, 8, 9, 4, 5, 12, 13});
+    pairs[r + 2] =
+        __builtin_shuffle(singles[r], singles[r + 2], LaneIndex{2, 3, 10, 11, 6, 7, 14, 15});
+  }
+  // pairs[k] (k < 4) holds columns k and k + 4 of rows 0-3; pairs[k + 4] those of rows 4-7.
+  for (std::size_t k = 0; k < 4; ++k) {
+    columns[k] = __builtin_shuffle(pairs[k], pairs[k + 4], kLowHalves);
+    columns[k + 4] = __builtin_shuffle(pairs[k], pairs[k + 4], kHighHalves);
+  }
+}
+
 template <typename T>
 GradientSums<T> gradient_sums(const PairCache& c, std::size_t i) {
-  PairSum total[kWidth<T>];
-  for (std::size_t l = 0; l < kWidth<T>; ++l) c.sums.total(i + l, total[l]);
-  auto slot = [&](int s) { return gather<T>(i, [&](std::size_t k) { return total[k - i].v[s]; }); };
-  return {slot(0), slot(1), slot(2), slot(3), slot(4), slot(5), slot(6)};
+  if constexpr (kScalar<T>) {
+    PairSum t;
+    c.sums.total(i, t);
+    return {t.v[0], t.v[1], t.v[2], t.v[3], t.v[4], t.v[5], t.v[6]};
+  } else {
+    Lanes rows[kGroup], columns[kGroup];
+    for (std::size_t l = 0; l < kGroup; ++l) {
+      PairSum t;
+      c.sums.total(i + l, t);
+      rows[l] = t.v;
+    }
+    transpose8(rows, columns);
+    return {columns[0], columns[1], columns[2], columns[3], columns[4], columns[5], columns[6]};
+  }
 }
 
 // L = raw M^-1, the identity standing for M^-1 where M is near-singular or not finite (as
@@ -133,14 +209,35 @@ Gradient<T> corrected_gradient_of(const GradientSums<T>& s) {
           s.ryx * i01 + s.ryy * i11, usable == 0};
 }
 
+template <typename T>
+bool all_true(const MaskOf<T>& mask) {
+  for (std::size_t l = 0; l < kWidth<T>; ++l)
+    if (!lane_true(mask, l)) return false;
+  return true;
+}
+
+// The particles' failure flags as a mask: eight bytes at once, and no lane loop when none has
+// failed (most of a slope).
+template <typename T>
+MaskOf<T> failed_mask(const std::vector<std::uint8_t>& failed, std::size_t i) {
+  if constexpr (kScalar<T>) {
+    return failed[i] != 0;
+  } else {
+    std::uint64_t bytes;
+    std::memcpy(&bytes, failed.data() + i, sizeof bytes);
+    if (bytes == 0) return MaskOf<T>{};
+    return gather<T>(i, [&](std::size_t k) { return failed[k] ? 1.0 : 0.0; }) != 0.0;
+  }
+}
+
 // Particles i .. i + width - 1; returns their CSPH fallbacks.
 template <typename T>
 long update_group(Particles& p, const PairCache& cache, const StressModel& m, double dt,
                   std::size_t i, std::vector<double>& plastic_work) {
   const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(cache, i));
   // Continuity, d rho/dt = -rho div v, the factor bounded against a runaway compression step.
-  const T density = gather<T>(i, [&](std::size_t k) { return p.density[k]; }) *
-                    larger(splat<T>(0.5), 1.0 - (L.xx + L.yy) * dt);
+  const T density = load_column<T>(p.density, i) * larger(splat<T>(0.5), 1.0 - (L.xx + L.yy) * dt);
+  store(p.density.data() + i, density);
   const StressT<T> s = gather_stress<T>(p.stress, i);
   const StressT<T> rotated = s + jaumann_rotation_of(s, spin_of(L.xy, L.yx), dt);
   const StressT<T> trial =
@@ -150,20 +247,15 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
   // Inside its surface (peak until failed, residual after), a trial stress stands; any other
   // particle, a non-finite one included, takes the scalar return, which also sets `failed`.
   const MohrCircle<T> circle = mohr_circle<T>(trial);
-  const MaskOf<T> failed =
-      gather<T>(i, [&](std::size_t k) { return p.failed[k] ? 1.0 : 0.0; }) != 0.0;
+  const MaskOf<T> failed = failed_mask<T>(p.failed, i);
   const MaskOf<T> inside =
       choose(failed, yield_value_of(circle, trial.zz, m.material.residual_surface()) <= 0.0,
              yield_value_of(circle, trial.zz, m.material.peak_surface()) <= 0.0);
   StressT<T> stress = trial;
-  bool all_inside = true;
-  long fallbacks = 0;
-  for (std::size_t l = 0; l < kWidth<T>; ++l) {
-    const std::size_t k = i + l;
-    p.density[k] = lane(density, l);
-    fallbacks += lane_true(L.fallback, l) ? 1 : 0;
+  const bool all_inside = all_true<T>(inside);
+  for (std::size_t l = 0; l < kWidth<T> && !all_inside; ++l) {
     if (lane_true(inside, l)) continue;
-    all_inside = false;
+    const std::size_t k = i + l;
     const PlasticReturn r = m.material.return_map(lane_stress<T>(trial, l), p.failed[k]);
     set_lane(stress.xx, l, r.stress.xx);
     set_lane(stress.yy, l, r.stress.yy);
@@ -174,9 +266,12 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
   }
   scatter_stress<T>(p.stress, i, stress);
   const MohrCircle<T> final_circle = all_inside ? circle : mohr_circle<T>(stress);
-  scatter_stress<T>(p.artificial_stress, i,
-                    artificial_stress_of(stress, final_circle, density, m.artificial_coefficient));
-  write_momentum_columns<T>(p, cache.momentum, i, stress, density);
+  const StressT<T> artificial =
+      artificial_stress_of(stress, final_circle, density, m.artificial_coefficient);
+  scatter_stress<T>(p.artificial_stress, i, artificial);
+  write_momentum_columns<T>(cache.momentum, i, stress, artificial, density);
+  long fallbacks = 0;
+  for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.fallback, l) ? 1 : 0;
   return fallbacks;
 }
 
