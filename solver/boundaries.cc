@@ -6,23 +6,6 @@ namespace slopesph {
 
 namespace {
 
-// New entries of the vector fields start at zero: Eigen's default constructor leaves them
-// uninitialised, and a ghost's acceleration is never written.
-void resize_to(Particles& p, std::size_t n) {
-  p.position.resize(n, Vec2::Zero());
-  p.velocity.resize(n, Vec2::Zero());
-  p.acceleration.resize(n, Vec2::Zero());
-  p.internal_acceleration.resize(n, Vec2::Zero());
-  p.displacement.resize(n, Vec2::Zero());
-  p.density.resize(n);
-  p.mass.resize(n);
-  p.stress.resize(n);
-  p.artificial_stress.resize(n);
-  p.plastic_strain.resize(n);
-  p.failed.resize(n);
-  p.side_fixed.resize(n);
-}
-
 Stress mirrored(const Stress& s) { return {s.xx, s.yy, s.zz, -s.xy}; }
 
 }  // namespace
@@ -41,7 +24,7 @@ void make_ghosts(Particles& p, const SideWalls& walls, double range) {
     if (x - walls.left < range) add(i, p.mirror_ghosts ? walls.left : width);
     if (walls.right - x < range) add(i, p.mirror_ghosts ? walls.right : -width);
   }
-  resize_to(p, p.real + p.ghost_source.size());
+  resize_particles(p, p.real + p.ghost_source.size());
   update_ghosts(p);
 }
 

@@ -60,4 +60,19 @@ ParticleTable particle_table(const Particles& p, const Scenario& scenario) {
   return table;
 }
 
+void resize_particles(Particles& p, std::size_t n) {
+  p.position.resize(n, Vec2::Zero());
+  p.velocity.resize(n, Vec2::Zero());
+  p.acceleration.resize(n, Vec2::Zero());
+  p.internal_acceleration.resize(n, Vec2::Zero());
+  p.displacement.resize(n, Vec2::Zero());
+  p.density.resize(n);
+  p.mass.resize(n);
+  p.stress.resize(n);
+  p.artificial_stress.resize(n);
+  p.plastic_strain.resize(n);
+  p.failed.resize(n);
+  p.side_fixed.resize(n);
+}
+
 }  // namespace slopesph

@@ -39,6 +39,10 @@ struct Particles {
   bool is_soil(std::size_t i) const { return i < soil; }
 };
 
+// Sizes every per-particle array to n; new vector entries start at zero (Eigen's default
+// constructor leaves them uninitialised).
+void resize_particles(Particles& p, std::size_t n);
+
 // Builds the soil lattice inside the scenario's polygon and the base layers under it.
 Particles build_particles(const Scenario& scenario);
 

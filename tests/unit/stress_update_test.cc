@@ -42,13 +42,7 @@ State random_state() {
   State s;
   Particles& p = s.p;
   p.soil = p.real = kParticles;
-  p.position.resize(kParticles);  // the particle count; the update reads no position
-  p.density.resize(kParticles);
-  p.mass.resize(kParticles);
-  p.stress.resize(kParticles);
-  p.artificial_stress.resize(kParticles);
-  p.plastic_strain.resize(kParticles);
-  p.failed.resize(kParticles);
+  resize_particles(p, kParticles);
   s.plastic_work.resize(kParticles);
   s.cache.sums.resize(kParticles);
   size_momentum_columns(p, s.cache);
