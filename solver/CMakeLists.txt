@@ -25,6 +25,12 @@ add_library(slopesph_solver
 )
 target_include_directories(slopesph_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE slopesph_warnings)
+# Eigen aligns fixed-size types to the widest vector the -march allows: a Matrix2d is 32-byte
+# aligned in the solver (-march=native) and 16-byte in the tests and server, so a struct holding
+# one (CsphCorrection, 48 against 64 bytes) or a vector of them would differ in layout across the
+# call. One limit for every target that uses the solver's headers keeps one layout; the solver's
+# hot loops do not use Eigen.
+target_compile_definitions(slopesph_solver PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
 # errno-free maths makes sqrt/atan2 inline in the per-particle stress update; without trapping
 # maths the compiler may evaluate both sides of a select, which lets the kernel loop vectorise.
 # Neither changes a result.
