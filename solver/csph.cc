@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/LU>
+#include "solver/csph_terms.h"
 
 namespace slopesph {
 
 CsphCorrection csph_correction(const Eigen::Matrix2d& moment) {
-  const double det = moment.determinant();
-  if (!std::isfinite(det) || std::abs(det) < kCsphMinDeterminant)
-    return {Eigen::Matrix2d::Identity(), true};
-  return {moment.inverse(), false};
+  const CsphInverse<double> m = csph_inverse(moment(0, 0), moment(0, 1), moment(1, 1));
+  Eigen::Matrix2d inverse;
+  inverse << m.xx, m.xy, m.xy, m.yy;
+  return {inverse, m.fallback};
 }
 
 namespace {

@@ -22,6 +22,7 @@ struct CsphCorrection {
   bool fallback;            // true when M was near-singular and the uncorrected gradient is used
 };
 
+// M is symmetric (its lower triangle is not read).
 CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 
 // L_i = dv/dx at every soil particle; returns the number of CSPH fallbacks. One loop over pairs

@@ -44,7 +44,7 @@ struct PairCache {
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
   mutable std::vector<GradientState> gradient_state;  // CSPH loop, all particles
   mutable MomentumColumns momentum;                   // momentum loop, all particles
-  mutable HalfPairSums<PairSum> sums;                 // both loops, one after the other
+  mutable HalfPairSums sums;                          // both loops, one after the other
   LoadBalance kernel_balance;                         // the split of compute_pair_cache's flat loop
   mutable LoadBalance gradient_balance, momentum_balance;
 };

@@ -42,20 +42,19 @@ struct alignas(64) PairSum {
 
 // `same` sums at [0, receivers) and `next` sums at [receivers, 2 receivers) of one array, so that
 // a pair finds its partner's sum by one offset instead of choosing between two arrays.
-template <typename Sum>
 struct HalfPairSums {
-  std::vector<Sum> line;
+  std::vector<PairSum> line;
   std::size_t receivers = 0;
 
   void resize(std::size_t count) {
     receivers = count;
     line.resize(2 * count);
   }
-  Sum* same() { return line.data(); }
-  Sum* next() { return line.data() + receivers; }
+  PairSum* same() { return line.data(); }
+  PairSum* next() { return line.data() + receivers; }
   // By reference, not by value: the solver is built with -march=native and its tests are not,
   // and an inline function that returned a vector by value would have two ABIs for one symbol.
-  void total(std::size_t i, Sum& sum) const { sum.v = line[i].v + line[receivers + i].v; }
+  void total(std::size_t i, PairSum& sum) const { sum.v = line[i].v + line[receivers + i].v; }
 };
 
 // The blocks [first, end) of the calling thread: contiguous, holding about its part of the
@@ -84,12 +83,11 @@ inline std::pair<long, long> my_blocks(const NeighbourList& list, std::size_t re
 
 // Where the half-pair loop adds a pair's terms for its partner j: same[j] inside the receiver's
 // block, next[j] = same[j + receivers] beyond it, nowhere for j that is not a receiver.
-template <typename Sum>
 struct PartnerSums {
-  Sum* same;
+  PairSum* same;
   std::size_t receivers, block_end;
 
-  Sum* of(std::uint32_t j) const {
+  PairSum* of(std::uint32_t j) const {
     return j < receivers ? same + j + (j < block_end ? 0 : receivers) : nullptr;
   }
 };
@@ -155,9 +153,9 @@ struct NoGroups {};
 // block; without one every receiver runs on its own) runs as `group(i, count, partners, own)`,
 // own[l] being receiver i + l's sum. Call inside a parallel region (every thread); `sums` must be
 // sized to `receivers` and `balance` adapted to the team outside the region. Ends with a barrier.
-template <typename Sum, typename Receiver, typename Group = NoGroups>
+template <typename Receiver, typename Group = NoGroups>
 void for_each_receiver_half_pairs(const NeighbourList& list, std::size_t receivers,
-                                  std::size_t block, HalfPairSums<Sum>& sums, LoadBalance& balance,
+                                  std::size_t block, HalfPairSums& sums, LoadBalance& balance,
                                   Receiver&& receiver, Group&& group = {}) {
   constexpr bool kGroups = !std::is_same_v<std::decay_t<Group>, NoGroups>;
   const bool scheduled =
@@ -169,22 +167,22 @@ void for_each_receiver_half_pairs(const NeighbourList& list, std::size_t receive
     const std::size_t end = std::min(first + block, receivers);
     // Zero what this block accumulates into: its own `same`, the `next` of the following block,
     // and `next` of block 0 (no block feeds it).
-    Sum* same = sums.same();
-    std::fill(same + first, same + end, Sum{});
+    PairSum* same = sums.same();
+    std::fill(same + first, same + end, PairSum{});
     std::fill(sums.next() + (first == 0 ? 0 : end), sums.next() + std::min(end + block, receivers),
-              Sum{});
-    const PartnerSums<Sum> partners{same, receivers, end};
+              PairSum{});
+    const PartnerSums partners{same, receivers, end};
     for (std::size_t i = first; i < end;) {
       if constexpr (kGroups) {
         if (const std::uint32_t count = scheduled ? list.groups[i] : 0) {
-          Sum own[kGroup];
+          PairSum own[kGroup];
           group(i, count, partners, own);
           for (std::size_t l = 0; l < kGroup; ++l) same[i + l].v = own[l].v + same[i + l].v;
           i += kGroup;
           continue;
         }
       }
-      Sum own;
+      PairSum own;
       receiver(i, list.upper[i], list.offsets[i + 1], partners, own);
       same[i].v = own.v + same[i].v;
       ++i;
@@ -195,12 +193,12 @@ void for_each_receiver_half_pairs(const NeighbourList& list, std::size_t receive
 }
 
 // for_each_receiver_half_pairs with `pair(i, k, j, own, partner)` for every entry.
-template <typename Sum, typename Pair>
+template <typename Pair>
 void for_each_half_pair(const NeighbourList& list, std::size_t receivers, std::size_t block,
-                        HalfPairSums<Sum>& sums, LoadBalance& balance, Pair&& pair) {
+                        HalfPairSums& sums, LoadBalance& balance, Pair&& pair) {
   for_each_receiver_half_pairs(list, receivers, block, sums, balance,
                                [&](std::size_t i, std::uint32_t begin, std::uint32_t end,
-                                   const PartnerSums<Sum>& partners, Sum& own) {
+                                   const PartnerSums& partners, PairSum& own) {
                                  for (std::uint32_t k = begin; k < end; ++k) {
                                    const std::uint32_t j = list.indices[k];
                                    pair(i, k, j, own, partners.of(j));

@@ -22,6 +22,12 @@ inline Lanes load(const double* from) {
   return v;
 }
 
+// A double, or eight consecutive ones (the twin of load).
+template <typename T>
+void store(double* to, const T& value) {
+  std::memcpy(to, &value, sizeof value);
+}
+
 // x and y of eight consecutive Vec2 (x, y interleaved).
 inline void load_pairs(const double* from, Lanes& x, Lanes& y) {
   const Lanes low = load(from), high = load(from + kGroup);

@@ -29,7 +29,7 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
     c.sxx[j] = s.xx;
     c.sxy[j] = s.xy;
     c.syy[j] = s.yy;
-    c.tensile[j] = is_tensile(p.artificial_stress[j]);
+    c.tensile[j] = is_tensile(p.artificial_stress[j]) != 0;
   }
 }
 
@@ -143,7 +143,7 @@ template <bool kArtificial, bool kFourth, typename T>
 // base and ghosts carry no momentum equation.
 template <bool kArtificial, bool kFourth>
 void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std::size_t i,
-                    std::uint32_t begin, std::uint32_t end, const PartnerSums<PairSum>& partners,
+                    std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
                     PairSum& own) {
   const PairState<double> a = state_of<double>(in, i);
   const ArtificialState<double> ra = artificial_of<double>(in, i);
@@ -187,8 +187,7 @@ void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
 // eight pairs of an entry as one vector per quantity.
 template <bool kArtificial, bool kFourth>
 void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const std::uint32_t* upper,
-                 std::size_t i, std::uint32_t count, const PartnerSums<PairSum>& partners,
-                 PairSum* own) {
+                 std::size_t i, std::uint32_t count, const PartnerSums& partners, PairSum* own) {
   const PairState<Lanes> a = state_of<Lanes>(in, i);
   std::uint64_t flags_i;  // the eight receivers' tensile flags at once
   std::memcpy(&flags_i, in.tensile + i, sizeof flags_i);
@@ -236,11 +235,11 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
   const std::uint32_t* upper = list.upper.data();
   for_each_receiver_half_pairs(
       list, p.soil, cache.block, cache.sums, cache.momentum_balance,
-      [&](std::size_t i, std::uint32_t begin, std::uint32_t end,
-          const PartnerSums<PairSum>& partners, PairSum& own) {
+      [&](std::size_t i, std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
+          PairSum& own) {
         receiver_pairs<kArtificial, kFourth>(in, indices, i, begin, end, partners, own);
       },
-      [&](std::size_t i, std::uint32_t count, const PartnerSums<PairSum>& partners, PairSum* own) {
+      [&](std::size_t i, std::uint32_t count, const PartnerSums& partners, PairSum* own) {
         group_pairs<kArtificial, kFourth>(in, indices, upper, i, count, partners, own);
       });
 }

@@ -134,8 +134,7 @@ void SimulationImpl::update_stress(double dt) {
     const auto [first_group, end_group] = stress_balance_.my_range(groups);
     const std::size_t begin = first_group * kStressGroup;
     const std::size_t end = std::min(end_group * kStressGroup, p_.soil);
-    const long mine =
-        update_stresses(p_, cache_, model, dt, begin, end, plastic_work_).csph_fallbacks;
+    const long mine = update_stresses(p_, cache_, model, dt, begin, end, plastic_work_);
     stress_balance_.record(omp_get_wtime() - start);
 #pragma omp atomic
     fallbacks += mine;

@@ -74,7 +74,11 @@ StressPerDensitySquared<T> stress_per_density_squared(const S& s, T density) {
   return {s.xx * per_rho2, s.xy * per_rho2, s.yy * per_rho2};
 }
 
-// Whether R is not zero (it is zero unless a principal stress is tensile).
-inline bool is_tensile(const Stress& r) { return r.xx != 0.0 || r.xy != 0.0 || r.yy != 0.0; }
+// Whether R is not zero (it is zero unless a principal stress is tensile): nonzero, or a mask
+// per lane.
+template <typename S>
+auto is_tensile(const S& r) {
+  return (r.xx != 0.0) | (r.xy != 0.0) | (r.yy != 0.0);
+}
 
 }  // namespace slopesph

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <type_traits>
 
-#include "solver/csph.h"
+#include "solver/csph_terms.h"
 #include "solver/kinematics.h"
 #include "solver/stress_terms.h"
 
@@ -124,11 +124,6 @@ T load_column(const std::vector<double>& column, std::size_t i) {
   }
 }
 
-template <typename T>
-void store(double* to, const T& value) {
-  std::memcpy(to, &value, sizeof value);
-}
-
 // What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
 // values still in registers): rho, sigma / rho^2, and whether R is not zero.
 template <typename T>
@@ -139,8 +134,7 @@ void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>&
   store(c.sxx.data() + i, s.xx);
   store(c.sxy.data() + i, s.xy);
   store(c.syy.data() + i, s.yy);
-  const MaskOf<T> tensile =
-      (artificial.xx != 0.0) | (artificial.xy != 0.0) | (artificial.yy != 0.0);
+  const MaskOf<T> tensile = is_tensile(artificial) != 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = lane_true(tensile, l) ? 1 : 0;
 }
 
@@ -198,15 +192,9 @@ struct Gradient {
 
 template <typename T>
 Gradient<T> corrected_gradient_of(const GradientSums<T>& s) {
-  const T det = s.mxx * s.myy - s.mxy * s.mxy;
-  const MaskOf<T> usable = (det - det == 0.0) & (larger(det, -det) >= kCsphMinDeterminant);
-  const T inverse_det = 1.0 / det;
-  const T one = splat<T>(1.0), zero = splat<T>(0.0);
-  const T i00 = choose(usable, s.myy * inverse_det, one);
-  const T i01 = choose(usable, -s.mxy * inverse_det, zero);  // M^-1 is symmetric as M is
-  const T i11 = choose(usable, s.mxx * inverse_det, one);
-  return {s.rxx * i00 + s.rxy * i01, s.rxx * i01 + s.rxy * i11, s.ryx * i00 + s.ryy * i01,
-          s.ryx * i01 + s.ryy * i11, usable == 0};
+  const CsphInverse<T> m = csph_inverse(s.mxx, s.mxy, s.myy);
+  return {s.rxx * m.xx + s.rxy * m.xy, s.rxx * m.xy + s.rxy * m.yy, s.ryx * m.xx + s.ryy * m.xy,
+          s.ryx * m.xy + s.ryy * m.yy, m.fallback};
 }
 
 template <typename T>
@@ -277,16 +265,14 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
 
 }  // namespace
 
-StressUpdateCounts update_stresses(Particles& p, const PairCache& cache, const StressModel& model,
-                                   double dt, std::size_t begin, std::size_t end,
-                                   std::vector<double>& plastic_work) {
-  StressUpdateCounts counts;
+long update_stresses(Particles& p, const PairCache& cache, const StressModel& model, double dt,
+                     std::size_t begin, std::size_t end, std::vector<double>& plastic_work) {
+  long fallbacks = 0;
   std::size_t i = begin;
   for (; i + kStressGroup <= end; i += kStressGroup)
-    counts.csph_fallbacks += update_group<Lanes>(p, cache, model, dt, i, plastic_work);
-  for (; i < end; ++i)
-    counts.csph_fallbacks += update_group<double>(p, cache, model, dt, i, plastic_work);
-  return counts;
+    fallbacks += update_group<Lanes>(p, cache, model, dt, i, plastic_work);
+  for (; i < end; ++i) fallbacks += update_group<double>(p, cache, model, dt, i, plastic_work);
+  return fallbacks;
 }
 
 }  // namespace slopesph

@@ -27,16 +27,12 @@ struct StressModel {
 // particle order alone.
 constexpr std::size_t kStressGroup = 8;
 
-struct StressUpdateCounts {
-  long csph_fallbacks = 0;  // particles whose CSPH moment matrix was near-singular
-};
-
-// Updates density, stress, failure flag, plastic strain, plastic work (J/m, added to
-// plastic_work) and artificial stress of the soil particles [begin, end) over a step dt, from the
-// gradient sums in cache.sums (accumulate_gradient_sums), and writes their momentum columns
-// (cache.momentum, sized by size_momentum_columns); begin a multiple of kStressGroup.
-StressUpdateCounts update_stresses(Particles& p, const PairCache& cache, const StressModel& model,
-                                   double dt, std::size_t begin, std::size_t end,
-                                   std::vector<double>& plastic_work);
+// Updates density, stress, failure flag, plastic strain, plastic work (J/m, added to plastic_work)
+// and artificial stress of the soil particles [begin, end) over a step dt, from the gradient sums
+// in cache.sums (accumulate_gradient_sums), and writes their momentum columns (cache.momentum,
+// sized by size_momentum_columns); begin a multiple of kStressGroup. Returns how many of them had a
+// near-singular CSPH moment matrix (fallbacks).
+long update_stresses(Particles& p, const PairCache& cache, const StressModel& model, double dt,
+                     std::size_t begin, std::size_t end, std::vector<double>& plastic_work);
 
 }  // namespace slopesph

@@ -24,6 +24,13 @@ std::vector<Vec2> jittered_lattice(int columns, int rows, unsigned seed) {
   return points;
 }
 
+// 40 x 30 points, rows 0-14 an exact unit lattice (regular groups) and rows 15-29 jittered.
+std::vector<Vec2> half_regular_lattice() {
+  std::vector<Vec2> x = jittered_lattice(40, 30, 5);
+  for (std::size_t k = 0; k < 600; ++k) x[k] = Vec2(static_cast<double>(k % 40), k / 40);
+  return x;
+}
+
 // An antisymmetric pair term (as the momentum terms are) and a symmetric one (as the CSPH
 // moment is), both of the pair's separation only.
 double odd_term(const Vec2& xi, const Vec2& xj) {
@@ -35,7 +42,7 @@ double even_term(const Vec2& xi, const Vec2& xj) { return 1.0 / (1.0 + (xi - xj)
 std::vector<PairSum> half_pair_sums(const std::vector<Vec2>& x, const NeighbourList& list,
                                     std::size_t receivers, int threads,
                                     const std::vector<double>& forced_share = {}) {
-  HalfPairSums<PairSum> sums;
+  HalfPairSums sums;
   sums.resize(receivers);
   LoadBalance balance;
   balance.adapt(threads);
@@ -116,8 +123,7 @@ TEST(HalfPairs, LoadBalanceMovesWorkTowardsTheFasterThread) {
 // of the positions (the group computes each pair from its own positions), so jittered rows whose
 // neighbour sets are shifted copies group too.
 TEST(HalfPairs, GroupScheduleHoldsOnlyRegularGroupsInsideBlocks) {
-  std::vector<Vec2> x = jittered_lattice(40, 30, 5);
-  for (std::size_t k = 0; k < 600; ++k) x[k] = Vec2(static_cast<double>(k % 40), k / 40);
+  const std::vector<Vec2> x = half_regular_lattice();
   const std::size_t receivers = 1200;
   const NeighbourList list = find_neighbours(x, x.size(), 2.64, 1, receivers);
   ASSERT_EQ(list.groups.size(), receivers);
@@ -155,8 +161,7 @@ TEST(HalfPairs, GroupScheduleHoldsOnlyRegularGroupsInsideBlocks) {
 // threads that starts inside a group changes no bit.
 TEST(HalfPairs, PairKernelPassGivesTheSplineGradientInGroupsAndAlone) {
   Particles p;
-  p.position = jittered_lattice(40, 30, 5);
-  for (std::size_t k = 0; k < 600; ++k) p.position[k] = Vec2(static_cast<double>(k % 40), k / 40);
+  p.position = half_regular_lattice();
   p.soil = p.real = p.position.size();
   const CubicSplineKernel kernel(1.2);
   const NeighbourList list = find_neighbours(p.position, p.real, 2.64, 1, p.soil);
@@ -170,14 +175,16 @@ TEST(HalfPairs, PairKernelPassGivesTheSplineGradientInGroupsAndAlone) {
       const double expected = r > 0.0 ? kernel.derivative(r) / r : 0.0;
       // The branch-free form and the kernel's own differ by a few roundings (1e-15 relative);
       // 1e-13 of the factor's scale W(0) / h^2 bounds them.
-      EXPECT_NEAR(one.gradient_factor[k], expected, 1e-13 * kernel.value(0.0) / 1.44) << i;
+      const double scale = kernel.value(0.0) / (kernel.h() * kernel.h());
+      EXPECT_NEAR(one.gradient_factor[k], expected, 1e-13 * scale) << i;
       ++checked;
     }
   }
   EXPECT_GT(grouped, 300u);  // both forms ran
   EXPECT_GT(checked, 5000u);
 
-  // Thread 1 starts three receivers into a group: the group stays with thread 0.
+  // Thread 1 starts three receivers into a group, which stays with thread 0: every entry must
+  // still be written (a fresh cache holds zeros), and with the value one thread gives.
   std::size_t inside = 0;
   for (std::size_t i = 400; i < p.soil && inside == 0; ++i)
     if (list.groups[i] != 0) inside = i + 3;

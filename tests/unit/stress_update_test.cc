@@ -110,9 +110,9 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
   EXPECT_GE(r.newly_failed, 1);
   EXPECT_LT(r.yielded, static_cast<long>(kParticles) - 10);
 
-  const StressUpdateCounts counts =
+  const long fallbacks =
       update_stresses(actual.p, actual.cache, kModel, kDt, 0, kParticles, actual.plastic_work);
-  EXPECT_EQ(counts.csph_fallbacks, r.fallbacks);
+  EXPECT_EQ(fallbacks, r.fallbacks);
   // The same formulas in another association (M^-1 as products with 1/det; fused multiply-adds
   // where the compiler contracts differently for vectors): a few ulps of 1e5 Pa (1.5e-11 Pa each),
   // so 1e-13 of the stress scale. Densities likewise, 1e-13 of 2000 kg/m^3.
