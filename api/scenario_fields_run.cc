@@ -166,9 +166,12 @@ const ObjectSpec& artificial_viscosity_spec() {
 
 const ObjectSpec& artificial_stress_spec() {
   static const ObjectSpec spec{
-      .doc = "Monaghan (2000) repulsive term where the stress is tensile.",
+      .doc = "Monaghan (2000) repulsive term where the stress is tensile. Off by default: it is "
+             "a pair force that no energy defines, so it does work of its own (reported as "
+             "/energy/artificial_stress_work); on an undamped elastic slope it drove a growing "
+             "mode. Tension is bounded by material.tensile_strength_pa instead.",
       .fields = {
-          boolean("enabled", true, "Apply the artificial stress.",
+          boolean("enabled", false, "Apply the artificial stress.",
                   [](Scenario& s, bool v) { s.artificial_stress.enabled = v; }),
           number("coefficient", "", 0.3, closed(0, 1), "epsilon.",
                  [](Scenario& s, double v) { s.artificial_stress.coefficient = v; }),

@@ -7,6 +7,8 @@ add_library(slopesph_solver
   boundaries.cc
   csph.cc
   damping.cc
+  domain.cc
+  domain_guard.cc
   estimate.cc
   forces.cc
   geometry.cc
@@ -18,10 +20,12 @@ add_library(slopesph_solver
   neighbour_search.cc
   observer.cc
   particles.cc
+  reference_forces.cc
   simulation_run.cc
   simulation_step.cc
   stress_update.cc
   summary.cc
+  trust.cc
 )
 target_include_directories(slopesph_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE slopesph_warnings)

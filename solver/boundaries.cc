@@ -1,12 +1,14 @@
 #include "solver/boundaries.h"
 
 #include "solver/csph.h"
+#include "solver/kinematics.h"
 
 namespace slopesph {
 
 namespace {
 
 Stress mirrored(const Stress& s) { return {s.xx, s.yy, s.zz, -s.xy}; }
+GradientCorrection mirrored(const GradientCorrection& c) { return {c.xx, -c.xy, c.yy}; }
 
 }  // namespace
 
@@ -39,11 +41,13 @@ void update_ghosts(Particles& p) {
       p.velocity[k] = {-p.velocity[s].x(), p.velocity[s].y()};
       p.stress[k] = mirrored(p.stress[s]);
       p.artificial_stress[k] = mirrored(p.artificial_stress[s]);
+      p.correction[k] = mirrored(p.correction[s]);
     } else {
       p.position[k] = {p.position[s].x() + offset, p.position[s].y()};
       p.velocity[k] = p.velocity[s];
       p.stress[k] = p.stress[s];
       p.artificial_stress[k] = p.artificial_stress[s];
+      p.correction[k] = p.correction[s];
     }
   }
 }
@@ -74,6 +78,42 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
     }
     p.stress[b] = shepard_average(weighted, weights, Stress{});
   }
+}
+
+double advance_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
+                           const ElasticConstants& elastic, double dt, int threads) {
+  const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
+  std::vector<double> power(p.real - p.soil, 0.0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = first; q < last; ++q) {
+    const auto b = static_cast<std::size_t>(q);
+    const Eigen::Matrix2d L = base_velocity_gradient(p, list, kernel, b);
+    const Stress before = p.stress[b];
+    p.stress[b] = before + jaumann_rotation(before, spin(L), dt) +
+                  hooke_increment(elastic, strain_increment(L, dt));
+    // V sigma : L at the step's middle, the stress averaged over it.
+    const Stress& after = p.stress[b];
+    const double sxy = 0.5 * (before.xy + after.xy);
+    power[b - p.soil] = p.mass[b] / p.density[b] *
+                        (0.5 * (before.xx + after.xx) * L(0, 0) + sxy * (L(0, 1) + L(1, 0)) +
+                         0.5 * (before.yy + after.yy) * L(1, 1));
+  }
+  double total = 0.0;  // in particle order: the same for any thread count
+  for (double w : power) total += w;
+  return total;
+}
+
+Eigen::Matrix2d base_velocity_gradient(const Particles& p, const NeighbourList& list,
+                                       const CubicSplineKernel& kernel, std::size_t b) {
+  Eigen::Matrix2d L = Eigen::Matrix2d::Zero();
+  for (std::uint32_t k = list.offsets[b]; k < list.offsets[b + 1]; ++k) {
+    const std::uint32_t j = list.indices[k];
+    const Vec2 xbj = p.position[b] - p.position[j];
+    const double r = xbj.norm();
+    if (r >= kernel.support_radius()) continue;
+    L += p.mass[j] * (p.velocity[j] - p.velocity[b]) * kernel.gradient(xbj, r).transpose();
+  }
+  return L / p.density[b];
 }
 
 void enforce_side_walls(Particles& p) {

@@ -1,9 +1,11 @@
 // Boundary conditions of seed Figure 2: a rigid base of fixed particles below the soil, and
 // side boundaries whose horizontal displacement is fixed.
-//  - Base particles stay at rest in the frame of the base and carry a stress extrapolated from the
-//    soil they support: a Shepard average (seed eq. 4) of the neighbouring soil stress plus the
-//    hydrostatic increment of the body force over the distance (the solid analogue of Adami, Hu &
-//    Adams 2012), so the soil next to the base feels no spurious traction jump (sph-solids.md).
+//  - Base particles stay at rest in the frame of the base and carry a stress. During gravity
+//    loading it is extrapolated from the soil they support: a Shepard average (seed eq. 4) of the
+//    neighbouring soil stress plus the hydrostatic increment of the body force over the distance
+//    (the solid analogue of Adami, Hu & Adams 2012), so the soil next to the base feels no
+//    spurious traction jump (sph-solids.md). During shaking it advances from the base's own
+//    strain rate (advance_base_stress), so that the boundary does no work of its own.
 //  - Side walls are roller walls: the lattice column next to each wall has v_x = 0, and particles
 //    within the kernel support of a wall are mirrored across it as ghosts (x -> 2 x_w - x,
 //    v_x -> -v_x, sigma_xy -> -sigma_xy), which completes the truncated kernel support.
@@ -13,16 +15,13 @@
 
 #include <vector>
 
+#include "solver/domain.h"  // SideWalls, where the walls stand
+#include "solver/elasticity.h"
 #include "solver/kernel.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
 
 namespace slopesph {
-
-struct SideWalls {
-  double left;   // m, x of the left wall
-  double right;  // m, x of the right wall
-};
 
 // Recreates the ghost particles of every real particle closer than `range` to a wall.
 void make_ghosts(Particles& p, const SideWalls& walls, double range);
@@ -35,6 +34,24 @@ void update_ghosts(Particles& p);
 // sigma_xx and sigma_zz as in a laterally confined column.
 void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
                         const Vec2& body, double lateral_ratio, int threads);
+
+// The base's velocity gradient L_b = sum_j m_j (v_j - v_b) (x) C_b g_bj with C_b = I / rho_b
+// (forces.h: the correction the momentum loop gives the base), over b's full neighbour list.
+Eigen::Matrix2d base_velocity_gradient(const Particles& p, const NeighbourList& list,
+                                       const CubicSplineKernel& kernel, std::size_t b);
+
+// Advances each base particle's stress over dt from its own strain rate (Jaumann rotation and
+// Hooke increment, kinematics.h), as if the base were soil held at rest; returns the base's
+// stress power sum_b V_b sigma_b : L_b (W per m), the stress taken at mid-step. Why: the momentum
+// equation's forces are -dP/dv of the stress power P of soil and base together (forces.h), so the
+// base's term is work the soil does on the base's stress. A stress that follows the soil by
+// extrapolation (assign_base_stress) is not a function of what the base's own strain did, and
+// that work then goes nowhere: measured on an undamped elastic slope, it pumped a growing mode
+// next to the base (unstable after 14 s at 2 m). A stress that follows Hooke stores it as elastic
+// energy and gives it back, so the soil and the base exchange energy and create none. The base
+// starts shaking with the extrapolated geostatic stress of gravity loading.
+double advance_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
+                           const ElasticConstants& elastic, double dt, int threads);
 
 // Holds v_x = 0 (and a_x = 0) on soil particle i when it is on a side column.
 inline void hold_on_side_wall(Particles& p, std::size_t i) {

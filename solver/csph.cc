@@ -23,13 +23,13 @@ void pack_gradient_states(const Particles& p, std::vector<GradientState>& state)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
     state[j].lanes = Lanes{p.position[j].x(), p.position[j].y(), p.velocity[j].x(),
-                           p.velocity[j].y(), p.mass[j] / p.density[j]};
+                           p.velocity[j].y(), p.mass[j]};
   }
 }
 
 // Sums of M (xx, xy, yy: symmetric, since g_ij is parallel to x_i - x_j) and of the raw
-// gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6. For j the pair factor is the same:
-// (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by V_i instead of V_j.
+// gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6, mass weighted. For j the pair factor
+// is the same: (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by m_i instead of m_j.
 // With d = state_j - state_i = (dx, dy, dvx, dvy, ...) and g_ij = -F (dx, dy), the seven terms
 // are -F (dx dx, dx dy, dy dy, dvx dx, dvx dy, dvy dx, dvy dy): two lane shuffles of d and two
 // vector products, then one vector add per end (lane 7 pairs the zero padding with itself).
@@ -42,8 +42,8 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
         const Lanes d = st[j].lanes - st[i].lanes;
         const Lanes terms = __builtin_shuffle(d, rows) * __builtin_shuffle(d, columns) * -factor[k];
-        own.v += st[j].lanes[kVolumeLane] * terms;
-        if (partner) partner->v += st[i].lanes[kVolumeLane] * terms;
+        own.v += st[j].lanes[kMassLane] * terms;
+        if (partner) partner->v += st[i].lanes[kMassLane] * terms;
       });
 }
 
@@ -60,18 +60,26 @@ void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, con
   gradient_half_pairs(p, list, c);
 }
 
-CsphCorrection corrected_gradient(const PairCache& c, std::size_t i, Eigen::Matrix2d& gradient) {
+CsphCorrection corrected_gradient(const PairCache& c, std::size_t i, double density,
+                                  Eigen::Matrix2d& gradient) {
   PairSum t;
   c.sums.total(i, t);
+  const double per_density = 1.0 / density;  // as the stress update: one product per sum
   Eigen::Matrix2d moment, raw;
-  moment << t.v[0], t.v[1], t.v[1], t.v[2];
-  raw << t.v[3], t.v[4], t.v[5], t.v[6];
+  moment << t.v[0] * per_density, t.v[1] * per_density, t.v[1] * per_density, t.v[2] * per_density;
+  raw << t.v[3] * per_density, t.v[4] * per_density, t.v[5] * per_density, t.v[6] * per_density;
   const CsphCorrection correction = csph_correction(moment);
   gradient.noalias() = raw * correction.inverse;
   return correction;
 }
 
-long compute_velocity_gradients(const Particles& p, const NeighbourList& list, const PairCache& c,
+GradientCorrection gradient_correction(const CsphCorrection& c, double density) {
+  const double per_density = 1.0 / density;
+  return {c.inverse(0, 0) * per_density, c.inverse(0, 1) * per_density,
+          c.inverse(1, 1) * per_density};
+}
+
+long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& c,
                                 std::vector<Eigen::Matrix2d>& gradients, int threads) {
   gradients.resize(p.soil);
   prepare_gradient_sums(p, c, threads);
@@ -83,7 +91,9 @@ long compute_velocity_gradients(const Particles& p, const NeighbourList& list, c
 #pragma omp for schedule(static) reduction(+ : fallbacks)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      fallbacks += corrected_gradient(c, i, gradients[i]).fallback ? 1 : 0;
+      const CsphCorrection correction = corrected_gradient(c, i, p.density[i], gradients[i]);
+      p.correction[i] = gradient_correction(correction, p.density[i]);
+      fallbacks += correction.fallback ? 1 : 0;
     }
   }
   return fallbacks;

@@ -1,8 +1,11 @@
 // Corrective SPH (Chen, Beraun & Carney 1999; seed eqs. 4-5).
-// With the pair gradient g_ij = grad_i W(x_i - x_j) and V_j = m_j / rho_j:
-//   M_i = sum_j V_j (x_j - x_i) (x) g_ij           (~ identity with full support)
-//   grad f_i = M_i^-T sum_j V_j (f_j - f_i) g_ij    (exact for linear f)
-// For a vector field v: L_i = [sum_j V_j (v_j - v_i) (x) g_ij] M_i^-1, L_ab = dv_a / dx_b.
+// With the pair gradient g_ij = grad_i W(x_i - x_j) and mass weights m_j (seed eq. 5 has
+// m_j / rho_j; any common weight gives a gradient exact for linear fields, and mass weights make
+// the momentum equation's adjoint the seed's sigma / rho^2 form, forces.h):
+//   M_i = sum_j m_j (x_j - x_i) (x) g_ij / rho_i     (~ identity with full support, symmetric)
+//   grad f_i = M_i^-1 sum_j m_j (f_j - f_i) g_ij / rho_i    (exact for linear f)
+// For a vector field v: L_i = [sum_j m_j (v_j - v_i) (x) g_ij / rho_i] M_i^-1, L_ab = dv_a / dx_b,
+// and the particle's GradientCorrection is C_i = M_i^-1 / rho_i (I / rho_i on fallback).
 #pragma once
 
 #include <vector>
@@ -18,29 +21,33 @@ namespace slopesph {
 constexpr double kCsphMinDeterminant = 0.05;
 
 struct CsphCorrection {
-  Eigen::Matrix2d inverse;  // M^-1, or the identity on fallback
+  Eigen::Matrix2d inverse;  // M^-1 (normalised by rho_i, dimensionless), or the identity on fallback
   bool fallback;            // true when M was near-singular and the uncorrected gradient is used
 };
 
 // M is symmetric (its lower triangle is not read).
 CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 
-// L_i = dv/dx at every soil particle; returns the number of CSPH fallbacks. One loop over pairs
-// accumulates M and the raw gradient of both ends (the pair factor (x_j - x_i) (x) g_ij is the
-// same for i and j, weighted by V_j and V_i), with the blocks of half_pairs.h, so the
-// result does not depend on the thread count. Fills cache.gradient_state.
-long compute_velocity_gradients(const Particles& p, const NeighbourList& list,
-                                const PairCache& cache, std::vector<Eigen::Matrix2d>& gradients,
-                                int threads);
+// L_i = dv/dx at every soil particle, and its GradientCorrection in p.correction; returns the
+// number of CSPH fallbacks. One loop over pairs accumulates M and the raw gradient of both ends
+// (the pair factor (x_j - x_i) (x) g_ij is the same for i and j, weighted by m_j and m_i), with
+// the blocks of half_pairs.h, so the result does not depend on the thread count. Fills
+// cache.gradient_state.
+long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& cache,
+                                std::vector<Eigen::Matrix2d>& gradients, int threads);
 
 // The two halves of compute_velocity_gradients, for a caller that fuses the per-particle work
 // after it into the same parallel region. Call inside the region, with cache.gradient_state and
 // cache.sums sized (prepare_gradient_sums); corrected_gradient(i) is valid after
-// accumulate_gradient_sums returned on every thread (its orphaned loop ends with a barrier).
+// accumulate_gradient_sums returned on every thread (its orphaned loop ends with a barrier);
+// `density` is rho_i, the normalisation of M_i.
 void prepare_gradient_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list,
                               const PairCache& cache);
-CsphCorrection corrected_gradient(const PairCache& cache, std::size_t i, Eigen::Matrix2d& gradient);
+CsphCorrection corrected_gradient(const PairCache& cache, std::size_t i, double density,
+                                  Eigen::Matrix2d& gradient);
+// C_i = M_i^-1 / rho_i of a correction (particles.h).
+GradientCorrection gradient_correction(const CsphCorrection& correction, double density);
 
 // Shepard-normalised interpolation (seed eq. 4): sum V_j f_j W_ij / sum V_j W_ij.
 template <typename Value>

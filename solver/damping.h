@@ -23,6 +23,21 @@ double max_lattice_frequency(const Scenario& scenario);
 // xi = beta w_max / 2, w_max in rad/s (max_lattice_frequency when it is not positive and finite).
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active,
                         double w_max);
+// The damping acceleration of seed eq. 19 during gravity loading, -(xi / dt) v (m/s^2), v the
+// velocity relative to the base.
+inline Vec2 loading_damping(double xi, double dt, const Vec2& v) { return -(xi / dt) * v; }
+
+// The Rayleigh damping acceleration of seed eqs. 8-11 during shaking (m/s^2): the mass part
+// -alpha_R v on the velocity relative to the base (validation.md section 4), and the stiffness
+// part -beta_R K v read through seed eqs. 9-10 as beta_R times the rate of the internal force over
+// the last step, (a_int(t) - a_int(t - dt)) / dt, a_int = div(sigma) / rho; with a_int = -K u that
+// is -beta_R K v. Sign convention: tension positive, a_int the stress part of the momentum
+// equation (forces.h).
+inline Vec2 rayleigh_damping(const RayleighDamping& d, double dt, const Vec2& v,
+                             const Vec2& internal, const Vec2& previous_internal) {
+  return -d.alpha * v + (d.beta / dt) * (internal - previous_internal);
+}
+
 // The same with w_max = max_lattice_frequency(scenario).
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active);
 

@@ -92,9 +92,18 @@ Stress artificial_stress(const Stress& s, double density, double coefficient) {
   return artificial_stress_of(s, mohr_circle<double>(s), density, coefficient);
 }
 
+MomentumAccelerations momentum_accelerations(const PairCache& cache, std::size_t i,
+                                             bool artificial_stress) {
+  PairSum t;
+  cache.sums.total(i, t);
+  // Lanes 4-5 repeat lanes 0-1 when the artificial stress is off (momentum_pairs.cc).
+  const Vec2 artificial = artificial_stress ? Vec2(t.v[4], t.v[5]) : Vec2::Zero();
+  return {Vec2(t.v[0], t.v[1]), Vec2(t.v[2], t.v[3]), artificial};
+}
+
 void size_momentum_columns(const Particles& p, const PairCache& cache) {
   MomentumColumns& c = cache.momentum;
-  for (auto* column : {&c.density, &c.sxx, &c.sxy, &c.syy}) column->resize(p.size());
+  for (auto* column : {&c.density, &c.sxx, &c.sxy, &c.syx, &c.syy}) column->resize(p.size());
   c.tensile.resize(p.size());
 }
 
@@ -118,10 +127,9 @@ void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
 #pragma omp for schedule(static)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      PairSum total;
-      cache.sums.total(i, total);
-      internal[i] = Vec2(total.v[0], total.v[1]);
-      viscous[i] = Vec2(total.v[2], total.v[3]);
+      const MomentumAccelerations a = momentum_accelerations(cache, i, m.artificial_stress);
+      internal[i] = a.internal();
+      viscous[i] = a.viscous;
     }
   }
 }

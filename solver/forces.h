@@ -1,7 +1,19 @@
 // The two pair loops of a step, over a precomputed neighbour list:
-//  1. velocity gradient with the CSPH correction (Chen et al. 1999; seed eq. 5);
-//  2. momentum (seed eq. 7) with Monaghan (1989) artificial viscosity (seed eqs. 12-14) and the
-//     artificial stress of Gray, Monaghan & Swift (2001) against tensile instability.
+//  1. velocity gradient with the CSPH correction (Chen et al. 1999; seed eq. 5):
+//       L_i = sum_j m_j (v_j - v_i) (x) C_i g_ij,   g_ij = grad_i W(x_i - x_j),
+//     C_i the particle's GradientCorrection (particles.h);
+//  2. momentum, seed eq. 7 in its energy-conjugate corrected form (Bonet & Lok 1999, CMAME 180):
+//       a_i = sum_j m_j (S_i + S_j) g_ij + (viscosity, artificial stress),   S = sigma C / rho,
+//     which is seed eq. 7's sigma_i / rho_i^2 + sigma_j / rho_j^2 where C = I / rho. It is
+//     -dP/dv of the stress power P = sum_i V_i sigma_i : L_i (V = m / rho), so for any state
+//     sum_i m_i v_i . a_i = -P to round-off, the pair forces cancel (linear momentum) and, where
+//     every L_i is exact for linear fields, so do their moments (angular momentum). Sign
+//     convention: tension positive, g_ij points from i toward j (dW/dr < 0), so a compressed
+//     pair pushes apart. The base enters as partners with S = sigma / rho^2 (C = I / rho, its
+//     stress extrapolated, boundaries.h) and the wall ghosts with their source's S mirrored:
+//     the identity then includes the base's own term V_b sigma_b : L_b (v_b = 0).
+//     Monaghan (1989) artificial viscosity (seed eqs. 12-14) and the artificial stress of Gray,
+//     Monaghan & Swift (2001) against tensile instability are pair terms on plain g_ij.
 // Pair terms know nothing about how the neighbours were found. Every loop gives each thread a
 // fixed range of particles and sums each particle's terms in list order: results do not depend
 // on the thread count, bitwise.
@@ -20,18 +32,18 @@ namespace slopesph {
 
 // What the CSPH loop reads of a particle, packed into one cache line: a pair then loads one line
 // of its partner instead of one from each of three arrays (~10 % of that loop,
-// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), volume m / rho (m^2), then three zeros.
+// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), mass m (kg/m), then three zeros.
 struct GradientState {
   Lanes lanes;
 };
-constexpr int kVolumeLane = 4;
+constexpr int kMassLane = 4;
 
 // What the momentum loop reads of a particle besides its mass, position and velocity, one array
 // per quantity: a run of consecutive particles is then one vector load (momentum_pairs.cc).
 struct MomentumColumns {
-  std::vector<double> density;        // kg/m^3
-  std::vector<double> sxx, sxy, syy;  // sigma / rho^2, Pa m^6/kg^2
-  std::vector<std::uint8_t> tensile;  // R_j != 0
+  std::vector<double> density;             // kg/m^3
+  std::vector<double> sxx, sxy, syx, syy;  // S = sigma C / rho, Pa m^6/kg^2 (sigma / rho^2 at C = I / rho)
+  std::vector<std::uint8_t> tensile;       // R_j != 0
 };
 
 // Per listed entry k = (i, j) of a receiver i (soil particle; the pair loops read the entries
@@ -72,13 +84,21 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 
 // The halves of compute_stress_accelerations, for a caller that fuses the per-particle work after
 // it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
-// then cache.sums.total(i, sum) gives internal (v[0], v[1]) and viscous (v[2], v[3])
-// accelerations.
+// then momentum_accelerations(cache, i, ...) gives particle i's parts.
 // `packed`: the particles [0, packed) whose columns (cache.momentum) the stress update already
 // wrote for the current stresses (update_stresses); the rest are packed here.
 void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumParameters& parameters, std::size_t packed = 0);
+
+// Soil particle i's accelerations after accumulate_momentum_sums, m/s^2: from the stresses (seed
+// eq. 7), the artificial viscosity and the artificial stress (zero when it is off).
+struct MomentumAccelerations {
+  Vec2 stress, viscous, artificial;
+  Vec2 internal() const { return stress + artificial; }  // what the stresses and R exert
+};
+MomentumAccelerations momentum_accelerations(const PairCache& cache, std::size_t i,
+                                             bool artificial_stress);
 
 // Sizes cache.momentum's columns to the particles (prepare_momentum_sums does it too).
 void size_momentum_columns(const Particles& p, const PairCache& cache);

@@ -85,15 +85,30 @@ BoundingBox bounding_box(const Polygon& p) {
   return box;
 }
 
-std::vector<Vec2> fill_lattice(const Polygon& polygon, double spacing) {
+namespace {
+
+// Cells along `extent` m whose centres (k + 1/2) dp fall short of its end: k < extent / dp - 1/2.
+// The 1e-9 dp margin puts a centre that falls on the end (to round-off) outside, as
+// point_in_polygon does for a centre on the edge.
+long cells_along(double extent, double spacing) {
+  const long cells = std::lround(std::ceil(extent / spacing - 0.5 - 1e-9));
+  return std::max(1L, cells);
+}
+
+}  // namespace
+
+Lattice polygon_lattice(const Polygon& polygon, double spacing) {
   const BoundingBox box = bounding_box(polygon);
-  const long columns = std::lround(std::floor((box.max.x() - box.min.x()) / spacing + 1e-9));
-  const long rows = std::lround(std::floor((box.max.y() - box.min.y()) / spacing + 1e-9));
+  return {box.min, spacing, cells_along(box.max.x() - box.min.x(), spacing),
+          cells_along(box.max.y() - box.min.y(), spacing)};
+}
+
+std::vector<Vec2> fill_lattice(const Polygon& polygon, double spacing) {
+  const Lattice lattice = polygon_lattice(polygon, spacing);
   std::vector<Vec2> points;
-  for (long j = 0; j < rows; ++j) {
-    for (long i = 0; i < columns; ++i) {
-      const Vec2 q(box.min.x() + (static_cast<double>(i) + 0.5) * spacing,
-                   box.min.y() + (static_cast<double>(j) + 0.5) * spacing);
+  for (long j = 0; j < lattice.rows; ++j) {
+    for (long i = 0; i < lattice.columns; ++i) {
+      const Vec2 q(lattice.column_x(i), lattice.row_y(j));
       if (point_in_polygon(q, polygon)) points.push_back(q);
     }
   }
@@ -101,13 +116,12 @@ std::vector<Vec2> fill_lattice(const Polygon& polygon, double spacing) {
 }
 
 std::vector<Vec2> base_lattice(const Polygon& polygon, double spacing, int layers) {
-  const BoundingBox box = bounding_box(polygon);
-  const long columns = std::lround(std::floor((box.max.x() - box.min.x()) / spacing + 1e-9));
+  const Lattice lattice = polygon_lattice(polygon, spacing);
   std::vector<Vec2> points;
   for (int k = 0; k < layers; ++k) {
-    for (long i = 0; i < columns; ++i) {
-      points.emplace_back(box.min.x() + (static_cast<double>(i) + 0.5) * spacing,
-                          box.min.y() - (static_cast<double>(k) + 0.5) * spacing);
+    for (long i = 0; i < lattice.columns; ++i) {
+      points.emplace_back(lattice.column_x(i),
+                          lattice.origin.y() - (static_cast<double>(k) + 0.5) * spacing);
     }
   }
   return points;

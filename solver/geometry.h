@@ -24,9 +24,25 @@ struct BoundingBox {
 };
 BoundingBox bounding_box(const Polygon& polygon);
 
-// Cell centres of a square lattice of `spacing` anchored at the polygon's lower-left corner.
+// The square lattice that every part of the model shares, anchored at the polygon's lower-left
+// corner: cell (i, j) is centred at origin + ((i + 1/2) dp, (j + 1/2) dp). It has every column
+// whose centre lies inside the polygon's x-range and every row whose centre lies below its top, so
+// each cell whose centre is inside the polygon is one of its cells, whatever the polygon's width
+// and height in units of dp (a centre on the box's edge, to round-off, is outside).
+struct Lattice {
+  Vec2 origin;     // m, lower-left corner of the polygon's bounding box
+  double spacing;  // m, dp
+  long columns;    // at least 1
+  long rows;       // at least 1
+  double column_x(long i) const { return origin.x() + (static_cast<double>(i) + 0.5) * spacing; }
+  double row_y(long j) const { return origin.y() + (static_cast<double>(j) + 0.5) * spacing; }
+};
+Lattice polygon_lattice(const Polygon& polygon, double spacing);
+
+// The soil: the centres of the lattice cells that lie inside the polygon.
 std::vector<Vec2> fill_lattice(const Polygon& polygon, double spacing);
-// `layers` rows of fixed particles below y_min, under every lattice column of the bounding box.
+// `layers` rows of fixed particles below the lattice's bottom edge, under every lattice column
+// (the same x values as the soil's, bit for bit).
 std::vector<Vec2> base_lattice(const Polygon& polygon, double spacing, int layers);
 
 // Characteristic points of the model, used by the engineering summary.

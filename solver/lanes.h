@@ -72,4 +72,24 @@ inline Lanes root(Lanes value) {
 #endif
 }
 
+// The 8 x 8 transpose: lane l of columns[k] is rows[l][k]. Three rounds of two-source shuffles
+// (single doubles, pairs, halves).
+inline void transpose8(const Lanes (&rows)[kGroup], Lanes (&columns)[kGroup]) {
+  Lanes singles[kGroup], pairs[kGroup];
+  for (std::size_t r = 0; r < kGroup; r += 2) {
+    singles[r] = __builtin_shuffle(rows[r], rows[r + 1], LaneIndex{0, 8, 2, 10, 4, 12, 6, 14});
+    singles[r + 1] = __builtin_shuffle(rows[r], rows[r + 1], LaneIndex{1, 9, 3, 11, 5, 13, 7, 15});
+  }
+  for (std::size_t r : {0, 1, 4, 5}) {
+    pairs[r] = __builtin_shuffle(singles[r], singles[r + 2], LaneIndex{0, 1, 8, 9, 4, 5, 12, 13});
+    pairs[r + 2] =
+        __builtin_shuffle(singles[r], singles[r + 2], LaneIndex{2, 3, 10, 11, 6, 7, 14, 15});
+  }
+  // pairs[k] (k < 4) holds columns k and k + 4 of rows 0-3; pairs[k + 4] those of rows 4-7.
+  for (std::size_t k = 0; k < 4; ++k) {
+    columns[k] = __builtin_shuffle(pairs[k], pairs[k + 4], LaneIndex{0, 1, 2, 3, 8, 9, 10, 11});
+    columns[k + 4] = __builtin_shuffle(pairs[k], pairs[k + 4], LaneIndex{4, 5, 6, 7, 12, 13, 14, 15});
+  }
+}
+
 }  // namespace slopesph

@@ -1,4 +1,5 @@
-// The momentum pair loop: seed eq. 7 with sigma / rho^2, Monaghan (1989) artificial viscosity
+// The momentum pair loop: seed eq. 7 in its energy-conjugate corrected form (forces.h: S_i + S_j
+// with S = sigma C / rho, sigma / rho^2 where C = I / rho), Monaghan (1989) artificial viscosity
 // (seed eqs. 12-14) and the artificial stress of Gray, Monaghan & Swift (2001). Each pair is
 // visited once and adds to both ends (half_pairs.h). A regular group of eight receivers (a
 // stretch of a lattice row, most of a slope) runs as one vector per neighbour offset, all
@@ -17,25 +18,42 @@ namespace slopesph {
 
 namespace {
 
-// Called inside a parallel region, after the arrays were sized. The tensile flag: whether R_j is
-// not zero (R is zero unless a principal stress is tensile).
+// Called inside a parallel region, after the arrays were sized: the particles [from, real) from
+// their own stress, correction and density, then each ghost from its source's columns (a mirror
+// across a wall, x -> -x, turns S into Q S Q with Q = diag(-1, 1): S_xy and S_yx change sign).
+// The tensile flag: whether R_j is not zero (R is zero unless a principal stress is tensile).
 void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
-  const auto first = static_cast<long>(from), all = static_cast<long>(p.size());
+  const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
 #pragma omp for schedule(static)
-  for (long q = first; q < all; ++q) {
+  for (long q = first; q < real; ++q) {
     const auto j = static_cast<std::size_t>(q);
-    const StressPerDensitySquared<double> s = stress_per_density_squared(p.stress[j], p.density[j]);
+    const GradientCorrection& k = p.correction[j];
+    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
     c.density[j] = p.density[j];
     c.sxx[j] = s.xx;
     c.sxy[j] = s.xy;
+    c.syx[j] = s.yx;
     c.syy[j] = s.yy;
     c.tensile[j] = is_tensile(p.artificial_stress[j]) != 0;
+  }
+  const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
+  const auto ghosts = static_cast<long>(p.ghost_source.size());
+#pragma omp for schedule(static)
+  for (long g = 0; g < ghosts; ++g) {
+    const std::size_t j = p.real + static_cast<std::size_t>(g);
+    const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
+    c.density[j] = c.density[source];
+    c.sxx[j] = c.sxx[source];
+    c.sxy[j] = shear_sign * c.sxy[source];
+    c.syx[j] = shear_sign * c.syx[source];
+    c.syy[j] = c.syy[source];
+    c.tensile[j] = c.tensile[source];
   }
 }
 
 // What a pair reads: the packed columns, positions and velocities (x, y interleaved), masses, R.
 struct MomentumInputs {
-  const double *x, *u, *mass, *density, *sxx, *sxy, *syy;
+  const double *x, *u, *mass, *density, *sxx, *sxy, *syx, *syy;
   const Stress* r;
   const std::uint8_t* tensile;
   SplinePair spline;
@@ -50,6 +68,7 @@ struct MomentumInputs {
         density(c.momentum.density.data()),
         sxx(c.momentum.sxx.data()),
         sxy(c.momentum.sxy.data()),
+        syx(c.momentum.syx.data()),
         syy(c.momentum.syy.data()),
         r(p.artificial_stress.data()),
         tensile(c.momentum.tensile.data()),
@@ -63,15 +82,15 @@ struct MomentumInputs {
 // entry (T = Lanes, particle j0 + l in lane l).
 template <typename T>
 struct PairState {
-  T x, y, u, v, mass, density, sxx, sxy, syy;
+  T x, y, u, v, mass, density, sxx, sxy, syx, syy;
 };
 
 // Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes).
 template <typename T>
 PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
   if constexpr (std::is_same_v<T, double>) {
-    return {in.x[2 * j],   in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.mass[j],
-            in.density[j], in.sxx[j],       in.sxy[j],   in.syy[j]};
+    return {in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.mass[j],
+            in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
   } else {
     PairState<Lanes> s;
     load_pairs(in.x + 2 * j, s.x, s.y);
@@ -80,6 +99,7 @@ PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
     s.density = load(in.density + j);
     s.sxx = load(in.sxx + j);
     s.sxy = load(in.sxy + j);
+    s.syx = load(in.syx + j);
     s.syy = load(in.syy + j);
     return s;
   }
@@ -105,16 +125,18 @@ ArtificialState<T> artificial_of(const MomentumInputs& in, std::size_t j) {
   }
 }
 
+// A pair's accelerations per unit partner mass: stress, viscosity and artificial stress (zero
+// unless kArtificial), kept apart for the energy budget (observer.h).
 template <typename T>
 struct Terms {
-  T internal_x, internal_y, viscous_x, viscous_y;
+  T internal_x, internal_y, viscous_x, viscous_y, artificial_x, artificial_y;
 };
 
-// The pair's terms (P g, -Pi g), with P = sigma_i / rho_i^2 + sigma_j / rho_j^2 (+ f^n (R_i +
-// R_j)) and g = F x_ij = grad_i W, for one pair or for a group entry's eight at once (one
+// The pair's terms (P g, -Pi g, f^n (R_i + R_j) g), with P = S_i + S_j, S = sigma C / rho
+// (forces.h), and g = F x_ij = grad_i W, for one pair or for a group entry's eight at once (one
 // formula for both). The kernel comes from the separation here rather than from the pair cache:
 // a few vector operations, cheaper than loading it. With R_i + R_j = 0 (compression, most of a
-// slope) the artificial term adds exactly zero, so running it for a pair that does not need it
+// slope) the artificial term is exactly zero, so running it for a pair that does not need it
 // changes nothing.
 template <bool kArtificial, bool kFourth, typename T>
 [[gnu::always_inline]] inline Terms<T> pair_terms(const PairState<T>& a, const PairState<T>& b,
@@ -125,21 +147,27 @@ template <bool kArtificial, bool kFourth, typename T>
   const T r2 = dx * dx + dy * dy;
   const T r = root(r2);
   const T factor = in.spline.gradient_factor(r);
-  T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syy = a.syy + b.syy;
-  if constexpr (kArtificial) {
-    const T w = in.spline.value(r);
-    const T f = artificial_stress_factor<kFourth>(w * in.per_kernel_at_spacing, in.parameters);
-    sxx += f * (ra->xx + rb->xx);
-    sxy += f * (ra->xy + rb->xy);
-    syy += f * (ra->yy + rb->yy);
-  }
+  const T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syx = a.syx + b.syx, syy = a.syy + b.syy;
   const T approach = (a.u - b.u) * dx + (a.v - b.v) * dy;
   const T pi = viscosity_term(approach, r2, a.density + b.density, in.viscosity);
   const T gx = factor * dx, gy = factor * dy;
-  return {gx * sxx + gy * sxy, gx * sxy + gy * syy, -pi * gx, -pi * gy};
+  Terms<T> t{gx * sxx + gy * sxy, gx * syx + gy * syy, -pi * gx, -pi * gy, T{}, T{}};
+  if constexpr (kArtificial) {
+    const T w = in.spline.value(r);
+    const T f = artificial_stress_factor<kFourth>(w * in.per_kernel_at_spacing, in.parameters);
+    const T rxx = f * (ra->xx + rb->xx), rxy = f * (ra->xy + rb->xy), ryy = f * (ra->yy + rb->yy);
+    t.artificial_x = gx * rxx + gy * rxy;
+    t.artificial_y = gx * rxy + gy * ryy;
+  }
+  return t;
 }
 
-// One receiver's pairs. Pair (j, i): P is symmetric, grad_j W = -grad_i W, Pi_ji = Pi_ij. The
+// The sums' lanes (PairSum): stress 0-1, viscosity 2-3, artificial stress 4-5 (kMomentumLanes).
+inline Lanes as_lanes(const Terms<double>& t) {
+  return Lanes{t.internal_x, t.internal_y, t.viscous_x, t.viscous_y, t.artificial_x, t.artificial_y};
+}
+
+// One receiver's pairs. Pair (j, i): P is the same, grad_j W = -grad_i W, Pi_ji = Pi_ij. The
 // base and ghosts carry no momentum equation.
 template <bool kArtificial, bool kFourth>
 void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std::size_t i,
@@ -160,16 +188,24 @@ void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std:
     } else {
       t = pair_terms<false, kFourth, double>(a, b, nullptr, nullptr, in);
     }
-    const Lanes terms = {t.internal_x, t.internal_y, t.viscous_x, t.viscous_y};
+    const Lanes terms = as_lanes(t);
     sum += b.mass * terms;
     if (PairSum* partner = partners.of(j)) partner->v -= a.mass * terms;
   }
   own.v = sum;
 }
 
-// The four lane vectors of a group entry as the eight particles' sums (lane l -> sums[l]): the
-// four values in lanes 0-3, repeated in the unused lanes 4-7 (which nothing reads).
+// The lane vectors of a group entry as the eight particles' sums (lane l -> sums[l]). Without the
+// artificial stress: the four values in lanes 0-3, repeated in lanes 4-7 (which nothing reads
+// then); with it, an 8 x 8 transpose puts the artificial terms in lanes 4-5.
+template <bool kArtificial>
 void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
+  if constexpr (kArtificial) {
+    const Lanes rows[kGroup] = {t.internal_x,   t.internal_y,   t.viscous_x, t.viscous_y,
+                                t.artificial_x, t.artificial_y, Lanes{},     Lanes{}};
+    transpose8(rows, sums);
+    return;
+  }
   const LaneIndex low = {0, 8, 1, 9, 2, 10, 3, 11}, high = {4, 12, 5, 13, 6, 14, 7, 15};
   const Lanes internal_low = __builtin_shuffle(t.internal_x, t.internal_y, low);
   const Lanes internal_high = __builtin_shuffle(t.internal_x, t.internal_y, high);
@@ -212,18 +248,23 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
     sum.internal_y += b.mass * t.internal_y;
     sum.viscous_x += b.mass * t.viscous_x;
     sum.viscous_y += b.mass * t.viscous_y;
+    if constexpr (kArtificial) {
+      sum.artificial_x += b.mass * t.artificial_x;
+      sum.artificial_y += b.mass * t.artificial_y;
+    }
     PairSum* partner = partners.of(static_cast<std::uint32_t>(j0));
     if (!partner) continue;
-    const Terms<Lanes> scaled = {a.mass * t.internal_x, a.mass * t.internal_y, a.mass * t.viscous_x,
-                                 a.mass * t.viscous_y};
+    const Terms<Lanes> scaled = {a.mass * t.internal_x,   a.mass * t.internal_y,
+                                 a.mass * t.viscous_x,    a.mass * t.viscous_y,
+                                 a.mass * t.artificial_x, a.mass * t.artificial_y};
     // One cache line per partner sum: consecutive entries' partner runs overlap by whole lines,
     // so a store reaches the next entry's load (with half lines it could not be forwarded).
     Lanes pairs[kGroup];
-    transpose(scaled, pairs);
+    transpose<kArtificial>(scaled, pairs);
     for (std::size_t l = 0; l < kGroup; ++l) partner[l].v = partner[l].v - pairs[l];
   }
   Lanes pairs[kGroup];
-  transpose(sum, pairs);
+  transpose<kArtificial>(sum, pairs);
   for (std::size_t l = 0; l < kGroup; ++l) own[l].v = pairs[l];
 }
 

@@ -54,11 +54,29 @@ struct MonitorValue {
   Vec2 acceleration;  // m/s^2, absolute (base acceleration added)
 };
 
+// The energy budget of the soil (energy-and-boundaries.md section 2), J per m of out-of-plane
+// thickness. Stocks (kinetic, strain) are values at the sample's time; every other member is
+// accumulated since shaking began. The balance
+//   kinetic + strain - (kinetic + strain at t = 0)
+//     = gravity_work + base_work + artificial_stress_work + boundary_work
+//       - rayleigh - viscosity - plastic
+// holds to the time-integration error (Simulation's energy_balance_error).
 struct Energies {
-  double kinetic = 0.0;  // J per m of out-of-plane thickness, relative motion
-  double strain = 0.0;   // J/m, elastic strain energy
-  double plastic = 0.0;  // J/m, dissipated by plastic flow since shaking began
-  double damped = 0.0;   // J/m, dissipated by Rayleigh damping + artificial viscosity since shaking
+  double kinetic = 0.0;  // relative motion, 1/2 m |v|^2
+  double strain = 0.0;   // elastic strain energy, sum V sigma : C^-1 : sigma / 2
+  double gravity_work = 0.0;  // work of gravity, integral of sum m g . v dt (= -potential change)
+  double base_work = 0.0;     // work of the base motion's inertial force -m a_g in the base frame
+  double plastic = 0.0;       // dissipated by plastic flow, integral of sum V sigma : D^p dt
+  double rayleigh = 0.0;      // dissipated by Rayleigh damping (seed eqs. 8-11)
+  double viscosity = 0.0;     // dissipated by the artificial viscosity (seed eqs. 12-14)
+  // Work of the artificial stress (Gray et al. 2001) on the soil: not a physical force, shown so
+  // that the account closes.
+  double artificial_stress_work = 0.0;
+  // Work of the rigid base's particles on the soil through their stress (boundaries.h): the
+  // base is at rest in its frame and its stress follows its own strain during shaking, so this
+  // is elastic energy lent to the base and given back, not work created.
+  double boundary_work = 0.0;
+  double damped() const { return rayleigh + viscosity; }  // the former single damping figure
 };
 
 struct Sample {

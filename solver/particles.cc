@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "solver/domain.h"
 #include "solver/geometry.h"
 
 namespace slopesph {
@@ -15,6 +16,7 @@ void resize_state(Particles& p, std::size_t n) {
   p.displacement.assign(n, Vec2::Zero());
   p.stress.assign(n, Stress{});
   p.artificial_stress.assign(n, Stress{});
+  p.correction.assign(n, GradientCorrection{});
   p.plastic_strain.assign(n, 0.0);
   p.failed.assign(n, 0);
   p.side_fixed.assign(n, 0);
@@ -36,15 +38,15 @@ Particles build_particles(const Scenario& scenario) {
   resize_state(p, p.real);
   p.density.assign(p.real, scenario.material.density);
   p.mass.assign(p.real, scenario.material.density * dp * dp);
+  p.correction.assign(p.real, uncorrected(scenario.material.density));
 
-  // The first lattice column next to each side wall keeps its horizontal displacement fixed.
-  const BoundingBox box = bounding_box(polygon);
+  // The lattice column next to each side wall keeps its horizontal displacement fixed: the first
+  // and last columns of the lattice, whose outer edges the walls are (domain.h).
   p.mirror_ghosts = scenario.discretization.side_boundary == SideBoundary::roller;
   if (!p.mirror_ghosts) return p;  // periodic sides constrain nothing
-  for (std::size_t i = 0; i < p.soil; ++i) {
-    const double x = p.position[i].x();
-    p.side_fixed[i] = (x - box.min.x() < dp || box.max.x() - x < dp) ? 1 : 0;
-  }
+  const ModelDomain domain = model_domain(polygon, dp);
+  for (std::size_t i = 0; i < p.soil; ++i)
+    p.side_fixed[i] = on_side_column(domain, p.position[i].x()) ? 1 : 0;
   return p;
 }
 
@@ -70,6 +72,7 @@ void resize_particles(Particles& p, std::size_t n) {
   p.mass.resize(n);
   p.stress.resize(n);
   p.artificial_stress.resize(n);
+  p.correction.resize(n);
   p.plastic_strain.resize(n);
   p.failed.resize(n);
   p.side_fixed.resize(n);

@@ -92,8 +92,11 @@ struct ArtificialViscosity {
 };
 
 // Monaghan (2000) / Gray, Monaghan & Swift (2001) artificial stress against tensile instability.
+// Off by default: a pair force that no energy defines, it does work of its own, and on an undamped
+// elastic slope it drove a growing mode (docs/validation.md); tension is bounded by the tension
+// cut-off of Material instead.
 struct ArtificialStress {
-  bool enabled = true;
+  bool enabled = false;
   double coefficient = 0.3;  // epsilon
   double exponent = 4.0;     // n in f_ij^n
 };

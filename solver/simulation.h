@@ -22,6 +22,17 @@ class NumericalInstability : public std::runtime_error {
   long particle;  // index, -1 when not one particle
 };
 
+// A soil particle left the model: below the rigid base or beyond a side wall, where no boundary
+// holds it any more (solver/domain_guard.h). Carries where and when.
+class ParticleLeftDomain : public std::runtime_error {
+ public:
+  ParticleLeftDomain(const std::string& what, long at_step, double at_time, long at_particle)
+      : std::runtime_error(what), step(at_step), time(at_time), particle(at_particle) {}
+  long step;
+  double time;    // s since the start of the run
+  long particle;  // index of the lowest-numbered soil particle outside
+};
+
 // The CancelToken was set; thrown out of run() within one step.
 class Cancelled : public std::runtime_error {
  public:
@@ -41,8 +52,8 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Runs gravity loading then shaking, reporting to `observer`. Throws NumericalInstability
-  // or Cancelled. Returns the engineering summary.
+  // Runs gravity loading then shaking, reporting to `observer`. Throws NumericalInstability,
+  // ParticleLeftDomain or Cancelled. Returns the engineering summary.
   Summary run(Observer& observer, const CancelToken& cancel);
 
   long particle_count() const;  // soil + boundary

@@ -7,7 +7,9 @@
 #include <Eigen/Core>
 
 #include "solver/boundaries.h"
+#include "solver/domain.h"
 #include "solver/elasticity.h"
+#include "solver/energy_account.h"
 #include "solver/forces.h"
 #include "solver/kernel.h"
 #include "solver/load_balance.h"
@@ -18,11 +20,21 @@
 
 namespace slopesph {
 
-// What drives one step: the body force and which damping is active.
+// What drives one step: the body force, which damping is active and how the base carries stress.
 struct Forcing {
   Vec2 body = Vec2::Zero();      // m/s^2 per unit mass in the base frame: (-a_g(t), -g(t))
   double loading_damping = 0.0;  // xi of seed eq. 19 (gravity stage), 0 when off
   bool rayleigh = false;         // seed eqs. 8-11 (shaking stage)
+  // The base's stress: extrapolated from the soil (gravity loading, which builds the geostatic
+  // state), or advanced from its own strain rate (shaking: no spurious work, boundaries.h).
+  bool elastic_base = false;
+};
+
+// The parts of each soil particle's acceleration at the last force evaluation that the budget
+// needs besides the stress part (Particles::internal_acceleration), m/s^2.
+struct AccelerationParts {
+  std::vector<Vec2> artificial, viscous, damping;
+  Vec2 body = Vec2::Zero();
 };
 
 class SimulationImpl {
@@ -43,7 +55,11 @@ class SimulationImpl {
   // whose step limit is the only one that needs it.
   void measure_highest_frequency(int iterations);
   double highest_frequency() const { return highest_frequency_; }
+  // The budget's stocks (kinetic, strain) now and its integrals since the last reset.
   Energies energies() const;
+  // Work and dissipation integrals since the start of the run (gravity loading included): the
+  // gravity-loading damping is works()[kDampingWork] before the reset.
+  const Works& works() const { return works_; }
   void reset_after_gravity();
 
   Particles& particles() { return p_; }
@@ -56,7 +72,14 @@ class SimulationImpl {
   double max_speed() const { return max_speed_; }
 
  private:
+  // The stages of run(): gravity loading, then shaking (returns the shaking time simulated).
+  GravityEquilibrium load_gravity(Observer& observer, const CancelToken& cancel,
+                                  Progress& progress);
+  double shake(Observer& observer, const CancelToken& cancel, Progress& progress,
+               long gravity_steps);
   double kick(double dt);
+  // The base stress and the ghosts: the boundary stage of a force evaluation.
+  void apply_boundaries(double dt, const Forcing& forcing);
   double drift(double dt);
   void refresh_neighbours(double moved2);
   void update_stress(double dt);
@@ -67,6 +90,7 @@ class SimulationImpl {
   void check_stability(long step, double time) const;
 
   Scenario scenario_;
+  ModelDomain domain_;
   int threads_;
   ElasticConstants elastic_;
   CubicSplineKernel kernel_;
@@ -81,7 +105,10 @@ class SimulationImpl {
   LoadBalance stress_balance_;         // the split of the per-particle stress update
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
   std::vector<double> plastic_work_;   // J/m per particle, cumulative
-  std::vector<double> damping_work_;   // J/m per particle, cumulative, dissipated
+  AccelerationParts parts_;
+  std::vector<Works> work_chunks_;     // scratch of kick's deterministic sums
+  Works works_{};                      // J/m, cumulative since the last reset
+  double boundary_work_ = 0.0;         // J/m, work of the base's stress on the soil, cumulative
 
   long steps_ = 0;
   long csph_fallbacks_ = 0;

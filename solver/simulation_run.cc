@@ -7,6 +7,7 @@
 #include "solver/kinematics.h"
 #include "solver/simulation_impl.h"
 #include "solver/summary_builder.h"
+#include "solver/trust.h"
 
 namespace slopesph {
 
@@ -64,8 +65,13 @@ Energies SimulationImpl::energies() const {
     e.kinetic += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
     e.strain += volume * strain_energy_density(elastic_, p_.stress[i]);
     e.plastic += plastic_work_[i];
-    e.damped += damping_work_[i];
   }
+  e.gravity_work = works_[kGravityWork];
+  e.base_work = works_[kBaseWork];
+  e.viscosity = -works_[kViscousWork];
+  e.rayleigh = -works_[kDampingWork];  // shaking: the only damping after the reset
+  e.artificial_stress_work = works_[kArtificialWork];
+  e.boundary_work = boundary_work_;
   return e;
 }
 
@@ -76,34 +82,27 @@ void SimulationImpl::reset_after_gravity() {
     p_.plastic_strain[i] = 0.0;
     // failed stays: a particle that reached its peak strength during loading keeps the residual.
     plastic_work_[i] = 0.0;
-    damping_work_[i] = 0.0;
   }
+  works_ = Works{};
+  boundary_work_ = 0.0;
 }
 
-Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
+// Gravity loading (seed eqs. 18-19): ramped gravity, velocity damping (xi / dt) v, no Rayleigh
+// damping, the base's stress extrapolated (geostatic).
+GravityEquilibrium SimulationImpl::load_gravity(Observer& observer, const CancelToken& cancel,
+                                                Progress& progress) {
   const GravityLoading& loading = scenario_.gravity_loading;
-  const double shaking = shaking_duration(scenario_.ground_motion);
-  Progress progress;
-  progress.total_time = loading.duration + shaking;
-  observer.on_start(particle_table(p_, scenario_));
-
-  // Gravity loading: ramped gravity, velocity damping (xi / dt) v, no Rayleigh damping.
   progress.stage = Stage::gravity;
   progress.stage_duration = loading.duration;
   observer.on_progress(progress);
   double t = 0.0;
-  double gravity_work = 0.0;  // J/m, work of gravity on the soil
   evaluate(stable_step(false),
            {Vec2(0.0, -ramped_gravity(loading, 0.0)), loading.damping_ratio, false});
   while (t < loading.duration) {
     if (cancel.cancelled()) throw Cancelled();
     const double dt = std::min(stable_step(false), loading.duration - t);
-    const double g = ramped_gravity(loading, t + dt);
-    step(dt, {Vec2(0.0, -g), loading.damping_ratio, false});
+    step(dt, {Vec2(0.0, -ramped_gravity(loading, t + dt)), loading.damping_ratio, false});
     t += dt;
-    double drop = 0.0;
-    for (std::size_t i = 0; i < p_.soil; ++i) drop -= p_.mass[i] * p_.velocity[i].y() * dt;
-    gravity_work += g * drop;
     if (steps_ % kProgressEverySteps == 0) {
       progress.time = progress.stage_time = t;
       progress.step = steps_;
@@ -112,21 +111,27 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
     }
   }
   GravityEquilibrium equilibrium;
-  equilibrium.kinetic_energy_ratio = gravity_work > 0.0 ? energies().kinetic / gravity_work : 0.0;
+  equilibrium.kinetic_energy = energies().kinetic;
+  const double gravity_work = works_[kGravityWork];
+  equilibrium.kinetic_energy_ratio =
+      gravity_work > 0.0 ? equilibrium.kinetic_energy / gravity_work : 0.0;
   equilibrium.max_velocity = max_speed_;
   equilibrium.steps = steps_;
-  reset_after_gravity();
-  measure_highest_frequency(kFirstFrequencyIterations);
+  equilibrium.damping_dissipated = -works_[kDampingWork];
+  return equilibrium;
+}
 
-  // Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on.
+// Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on, the base's stress
+// advanced from its own strain rate. Returns the shaking time simulated.
+double SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progress& progress,
+                             long gravity_steps) {
+  const double shaking = shaking_duration(scenario_.ground_motion);
   progress.stage = Stage::shaking;
   progress.stage_duration = shaking;
   const std::vector<std::size_t> monitors = monitor_particles(p_, scenario_.output.monitors);
-  const std::vector<Vec2> shaking_start(p_.position.begin(),
-                                        p_.position.begin() + static_cast<long>(p_.soil));
   FrameBuffers buffers;
   double next_frame = 0.0, next_sample = 0.0, ts = 0.0;
-  const double g = loading.gravity;
+  const double g = scenario_.gravity_loading.gravity;
   auto observe = [&](double time) {
     const double a_g = base_acceleration(scenario_.ground_motion, time);
     if (time >= next_sample - 1e-12) {
@@ -145,21 +150,22 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
       next_frame += scenario_.output.frame_interval;
     }
   };
-  evaluate(stable_step(true),
-           {Vec2(-base_acceleration(scenario_.ground_motion, 0.0), -g), 0.0, true});
+  auto forcing = [&](double time) {
+    return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true};
+  };
+  evaluate(stable_step(true), forcing(0.0));
   observe(0.0);
   while (ts < shaking) {
     if (cancel.cancelled()) throw Cancelled();
-    const long shaking_steps = steps_ - equilibrium.steps;  // done so far
+    const long shaking_steps = steps_ - gravity_steps;  // done so far
     if (shaking_steps > 0 && shaking_steps % kFrequencyEverySteps == 0)
       measure_highest_frequency(kFrequencyIterations);
     const double dt = std::min(stable_step(true), shaking - ts);
-    const double a_g = base_acceleration(scenario_.ground_motion, ts + dt);
-    step(dt, {Vec2(-a_g, -g), 0.0, true});
+    step(dt, forcing(ts + dt));
     ts += dt;
     observe(ts);
     if (steps_ % kProgressEverySteps == 0 || ts >= shaking) {
-      progress.time = loading.duration + ts;
+      progress.time = scenario_.gravity_loading.duration + ts;
       progress.stage_time = ts;
       progress.step = steps_;
       progress.time_step = dt;
@@ -168,13 +174,30 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   }
   if (next_frame - scenario_.output.frame_interval < ts - 1e-9)
     observer.on_frame(buffers.capture(p_, ts));
+  return ts;
+}
+
+Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
+  Progress progress;
+  progress.total_time =
+      scenario_.gravity_loading.duration + shaking_duration(scenario_.ground_motion);
+  observer.on_start(particle_table(p_, scenario_));
+  const GravityEquilibrium equilibrium = load_gravity(observer, cancel, progress);
+  reset_after_gravity();
+  measure_highest_frequency(kFirstFrequencyIterations);
+  const std::vector<Vec2> shaking_start(p_.position.begin(),
+                                        p_.position.begin() + static_cast<long>(p_.soil));
+  const Energies at_start = energies();
+  const double shaken = shake(observer, cancel, progress, equilibrium.steps);
 
   Summary summary = summarize(p_, scenario_, shaking_start, kernel_.h());
   summary.gravity = equilibrium;
   summary.steps = steps_;
-  summary.simulated_time = ts;
+  summary.simulated_time = shaken;
   summary.csph_fallbacks = csph_fallbacks_;
   summary.highest_frequency = highest_frequency_;
+  summary.energy = energy_budget(at_start, energies(), equilibrium.damping_dissipated);
+  summary.warnings = trust_warnings(summary, scenario_, p_.soil);
   return summary;
 }
 

@@ -9,6 +9,7 @@
 
 #include "solver/csph.h"
 #include "solver/damping.h"
+#include "solver/domain_guard.h"
 #include "solver/geometry.h"
 #include "solver/highest_frequency.h"
 #include "solver/simulation_impl.h"
@@ -23,26 +24,23 @@ MohrCoulomb make_material(const Material& m) {
                      {m.cohesion_residual, m.friction_angle_residual}, m.dilation_angle);
 }
 
-SideWalls side_walls(const Scenario& s) {
-  const BoundingBox box = bounding_box(soil_polygon(s.geometry));
-  return {box.min.x(), box.max.x()};
-}
-
 }  // namespace
 
 SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& options)
     : scenario_(scenario),
+      domain_(model_domain(scenario)),
       threads_(std::max(1, options.threads)),
       elastic_(elastic_constants(scenario.material)),
       kernel_(scenario.discretization.particle_spacing *
               scenario.discretization.smoothing_length_ratio),
       material_(make_material(scenario.material)),
-      walls_(side_walls(scenario)),
+      walls_(domain_.walls),
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)) {
   momentum_ = momentum_parameters(scenario);
   plastic_work_.assign(p_.soil, 0.0);
-  damping_work_.assign(p_.soil, 0.0);
+  for (auto* part : {&parts_.artificial, &parts_.viscous, &parts_.damping})
+    part->assign(p_.soil, Vec2::Zero());
   listed_position_.clear();
   refresh_neighbours(std::numeric_limits<double>::infinity());
 }
@@ -65,22 +63,39 @@ void SimulationImpl::measure_highest_frequency(int iterations) {
 
 // v += a dt, with the side columns held; returns the largest soil speed (NaN when any is NaN).
 // The largest square is taken and its root once: sqrt is monotonic, so the result is the same.
+// Adds each force's work over the kick to works_ (energy_account.h).
 double SimulationImpl::kick(double dt) {
   double fastest2 = 0.0;
   bool nan = false;
-  const auto soil = static_cast<long>(p_.soil);
+  const std::size_t chunks = (p_.soil + kWorkChunk - 1) / kWorkChunk;
+  work_chunks_.assign(chunks, Works{});
+  const auto chunk_count = static_cast<long>(chunks);
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(max         \
                                                                           : fastest2) \
     reduction(|                                                                       \
               : nan)
-  for (long q = 0; q < soil; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    p_.velocity[i] += p_.acceleration[i] * dt;
-    hold_on_side_wall(p_, i);
-    const double speed2 = p_.velocity[i].squaredNorm();
-    nan |= std::isnan(speed2);
-    fastest2 = std::max(fastest2, speed2);
+  for (long c = 0; c < chunk_count; ++c) {
+    const auto first = static_cast<std::size_t>(c) * kWorkChunk;
+    const std::size_t end = std::min(first + kWorkChunk, p_.soil);
+    Works& w = work_chunks_[static_cast<std::size_t>(c)];
+    for (std::size_t i = first; i < end; ++i) {
+      const Vec2 before = p_.velocity[i];
+      p_.velocity[i] += p_.acceleration[i] * dt;
+      hold_on_side_wall(p_, i);
+      const Vec2 mean = 0.5 * (before + p_.velocity[i]) * (p_.mass[i] * dt);  // m v dt
+      w[kStressWork] += mean.dot(p_.internal_acceleration[i]);
+      w[kArtificialWork] += mean.dot(parts_.artificial[i]);
+      w[kViscousWork] += mean.dot(parts_.viscous[i]);
+      w[kDampingWork] += mean.dot(parts_.damping[i]);
+      w[kGravityWork] += mean.y() * parts_.body.y();
+      w[kBaseWork] += mean.x() * parts_.body.x();
+      const double speed2 = p_.velocity[i].squaredNorm();
+      nan |= std::isnan(speed2);
+      fastest2 = std::max(fastest2, speed2);
+    }
   }
+  const Works kicked = sum_chunks(work_chunks_);
+  for (std::size_t k = 0; k < kWorkTerms; ++k) works_[k] += kicked[k];
   return nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
 }
 
@@ -142,21 +157,29 @@ void SimulationImpl::update_stress(double dt) {
   csph_fallbacks_ += fallbacks;
 }
 
-// Base stress and ghosts, then the momentum sums and, in the same parallel region, each
-// particle's acceleration with damping (seed eqs. 8-11 or 19) and the side walls held.
-void SimulationImpl::compute_forces(double dt, const Forcing& f, bool soil_packed) {
-  const double lateral = lateral_stress_ratio(scenario_.material);
-  assign_base_stress(p_, list_, kernel_, f.body, lateral, threads_);
+void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
+  if (f.elastic_base) {
+    // The soil's work on the base's stress is minus the base's stress power (forces.h).
+    boundary_work_ -= advance_base_stress(p_, list_, kernel_, elastic_, dt, threads_) * dt;
+  } else {
+    assign_base_stress(p_, list_, kernel_, f.body, lateral_stress_ratio(scenario_.material),
+                       threads_);
+  }
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);
   update_ghosts(p_);
+}
 
+// The boundary stage, then the momentum sums and, in the same parallel region, each particle's
+// acceleration with damping (seed eqs. 8-11 or 19, damping.h) and the side walls held.
+void SimulationImpl::compute_forces(double dt, const Forcing& f, bool soil_packed) {
+  apply_boundaries(dt, f);
   const RayleighDamping& rd = scenario_.damping;
-  const double loading = f.loading_damping / dt;  // seed eq. 19, 1/s
-  double max_speed2 = 0.0;                        // the largest squared speed, as in kick()
+  double max_speed2 = 0.0;  // the largest squared speed, as in kick()
   bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
+  parts_.body = f.body;
   prepare_momentum_sums(p_, cache_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
@@ -164,18 +187,16 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f, bool soil_packe
 #pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      PairSum sums;
-      cache_.sums.total(i, sums);
-      const Vec2 internal(sums.v[0], sums.v[1]), viscous(sums.v[2], sums.v[3]);
+      const MomentumAccelerations a = momentum_accelerations(cache_, i, momentum_.artificial_stress);
       const Vec2& v = p_.velocity[i];
-      Vec2 damping = -loading * v;
-      if (f.rayleigh) {
-        // alpha_R v_rel + beta_R d(f_int)/dt, the internal-force rate over the last step.
-        damping += -rd.alpha * v + (rd.beta / dt) * (internal - p_.internal_acceleration[i]);
-      }
-      p_.internal_acceleration[i] = internal;
-      p_.acceleration[i] = internal + viscous + damping + f.body;
-      damping_work_[i] -= p_.mass[i] * (damping + viscous).dot(v) * dt;
+      Vec2 damping = loading_damping(f.loading_damping, dt, v);
+      if (f.rayleigh)
+        damping += rayleigh_damping(rd, dt, v, a.stress, p_.internal_acceleration[i]);
+      p_.internal_acceleration[i] = a.stress;
+      parts_.artificial[i] = a.artificial;
+      parts_.viscous[i] = a.viscous;
+      parts_.damping[i] = damping;
+      p_.acceleration[i] = a.stress + a.artificial + a.viscous + damping + f.body;
       hold_on_side_wall(p_, i);
       max_speed2 = std::max(max_speed2, v.squaredNorm());
       finite &= p_.acceleration[i].allFinite();
@@ -224,6 +245,7 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   time_ += dt;
   ++steps_;
   check_stability(steps_, time_);
+  check_particles_inside(p_, domain_, steps_, time_, threads_);
 }
 
 }  // namespace slopesph

@@ -125,14 +125,17 @@ T load_column(const std::vector<double>& column, std::size_t i) {
 }
 
 // What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
-// values still in registers): rho, sigma / rho^2, and whether R is not zero.
+// values still in registers): rho, S = sigma C / rho (forces.h), and whether R is not zero.
 template <typename T>
 void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>& stress,
-                            const StressT<T>& artificial, const T& density) {
-  const StressPerDensitySquared<T> s = stress_per_density_squared(stress, density);
+                            const StressT<T>& artificial, const T& density,
+                            const CsphInverse<T>& correction) {
+  const CorrectedStress<T> s =
+      corrected_stress_of(stress, correction.xx, correction.xy, correction.yy, density);
   store(c.density.data() + i, density);
   store(c.sxx.data() + i, s.xx);
   store(c.sxy.data() + i, s.xy);
+  store(c.syx.data() + i, s.yx);
   store(c.syy.data() + i, s.yy);
   const MaskOf<T> tensile = is_tensile(artificial) != 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = lane_true(tensile, l) ? 1 : 0;
@@ -143,26 +146,6 @@ template <typename T>
 struct GradientSums {
   T mxx, mxy, myy, rxx, rxy, ryx, ryy;
 };
-
-// The 8 x 8 transpose: lane l of columns[k] is rows[l][k]. Three rounds of two-source shuffles
-// (single doubles, pairs, halves).
-void transpose8(const Lanes (&rows)[kGroup], Lanes (&columns)[kGroup]) {
-  Lanes singles[kGroup], pairs[kGroup];
-  for (std::size_t r = 0; r < kGroup; r += 2) {
-    singles[r] = __builtin_shuffle(rows[r], rows[r + 1], LaneIndex{0, 8, 2, 10, 4, 12, 6, 14});
-    singles[r + 1] = __builtin_shuffle(rows[r], rows[r + 1], LaneIndex{1, 9, 3, 11, 5, 13, 7, 15});
-  }
-  for (std::size_t r : {0, 1, 4, 5}) {
-    pairs[r] = __builtin_shuffle(singles[r], singles[r + 2], LaneIndex{0, 1, 8, 9, 4, 5, 12, 13});
-    pairs[r + 2] =
-        __builtin_shuffle(singles[r], singles[r + 2], LaneIndex{2, 3, 10, 11, 6, 7, 14, 15});
-  }
-  // pairs[k] (k < 4) holds columns k and k + 4 of rows 0-3; pairs[k + 4] those of rows 4-7.
-  for (std::size_t k = 0; k < 4; ++k) {
-    columns[k] = __builtin_shuffle(pairs[k], pairs[k + 4], kLowHalves);
-    columns[k + 4] = __builtin_shuffle(pairs[k], pairs[k + 4], kHighHalves);
-  }
-}
 
 template <typename T>
 GradientSums<T> gradient_sums(const PairCache& c, std::size_t i) {
@@ -183,18 +166,28 @@ GradientSums<T> gradient_sums(const PairCache& c, std::size_t i) {
 }
 
 // L = raw M^-1, the identity standing for M^-1 where M is near-singular or not finite (as
-// csph_correction).
+// csph_correction), and M^-1 itself (the particle's correction times rho, particles.h).
 template <typename T>
 struct Gradient {
   T xx, xy, yx, yy;
-  MaskOf<T> fallback;
+  CsphInverse<T> inverse;
 };
 
+// The sums are mass weighted (csph.cc); divided by rho_i they are the normalised M and raw
+// gradient of csph.h, with one product per sum as corrected_gradient.
 template <typename T>
-Gradient<T> corrected_gradient_of(const GradientSums<T>& s) {
+Gradient<T> corrected_gradient_of(GradientSums<T> s, T per_density) {
+  for (T* sum : {&s.mxx, &s.mxy, &s.myy, &s.rxx, &s.rxy, &s.ryx, &s.ryy}) *sum = *sum * per_density;
   const CsphInverse<T> m = csph_inverse(s.mxx, s.mxy, s.myy);
   return {s.rxx * m.xx + s.rxy * m.xy, s.rxx * m.xy + s.rxy * m.yy, s.ryx * m.xx + s.ryy * m.xy,
-          s.ryx * m.xy + s.ryy * m.yy, m.fallback};
+          s.ryx * m.xy + s.ryy * m.yy, m};
+}
+
+// C = M^-1 / rho of each particle into p.correction.
+template <typename T>
+void store_corrections(Particles& p, std::size_t i, const CsphInverse<T>& c) {
+  for (std::size_t l = 0; l < kWidth<T>; ++l)
+    p.correction[i + l] = {lane(c.xx, l), lane(c.xy, l), lane(c.yy, l)};
 }
 
 template <typename T>
@@ -222,9 +215,16 @@ MaskOf<T> failed_mask(const std::vector<std::uint8_t>& failed, std::size_t i) {
 template <typename T>
 long update_group(Particles& p, const PairCache& cache, const StressModel& m, double dt,
                   std::size_t i, std::vector<double>& plastic_work) {
-  const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(cache, i));
+  const T old_density = load_column<T>(p.density, i);
+  const T per_old_density = 1.0 / old_density;
+  const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(cache, i), per_old_density);
+  // C = M^-1 / rho with the rho that normalised M: L_i = sum_j m_j (v_j - v_i) (x) C_i g_ij.
+  const CsphInverse<T> correction = {L.inverse.xx * per_old_density,
+                                     L.inverse.xy * per_old_density,
+                                     L.inverse.yy * per_old_density, L.inverse.fallback};
+  store_corrections<T>(p, i, correction);
   // Continuity, d rho/dt = -rho div v, the factor bounded against a runaway compression step.
-  const T density = load_column<T>(p.density, i) * larger(splat<T>(0.5), 1.0 - (L.xx + L.yy) * dt);
+  const T density = old_density * larger(splat<T>(0.5), 1.0 - (L.xx + L.yy) * dt);
   store(p.density.data() + i, density);
   const StressT<T> s = gather_stress<T>(p.stress, i);
   const StressT<T> rotated = s + jaumann_rotation_of(s, spin_of(L.xy, L.yx), dt);
@@ -257,9 +257,9 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
   const StressT<T> artificial =
       artificial_stress_of(stress, final_circle, density, m.artificial_coefficient);
   scatter_stress<T>(p.artificial_stress, i, artificial);
-  write_momentum_columns<T>(cache.momentum, i, stress, artificial, density);
+  write_momentum_columns<T>(cache.momentum, i, stress, artificial, density, correction);
   long fallbacks = 0;
-  for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.fallback, l) ? 1 : 0;
+  for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.inverse.fallback, l) ? 1 : 0;
   return fallbacks;
 }
 

@@ -1,6 +1,7 @@
 // Engineering summary of a finished run: what a geotechnical engineer reads first.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "solver/scenario.h"
@@ -8,9 +9,29 @@
 namespace slopesph {
 
 struct GravityEquilibrium {
+  double kinetic_energy = 0.0;        // J/m at the end of loading (before the reset)
   double kinetic_energy_ratio = 0.0;  // kinetic energy / work of gravity at the end of loading, -
+  double damping_dissipated = 0.0;    // J/m dissipated by the loading damping (seed eq. 19)
   double max_velocity = 0.0;          // m/s at the end of loading
   long steps = 0;
+};
+
+// Something a user must know before trusting the figures: a stable code a pipeline can match and
+// a sentence for a person.
+struct Warning {
+  std::string code;     // e.g. "energy_balance", "csph_fallbacks", "near_instability"
+  std::string message;  // says what was measured and what it means
+};
+
+// The energy budget over the shaking stage (observer.h Energies), J/m.
+struct EnergyBudget {
+  double work_in = 0.0;       // gravity + base + artificial stress + boundary work
+  double artificial_stress_work = 0.0;  // the artificial stress's part of work_in
+  double stored = 0.0;        // change of kinetic + strain energy
+  double dissipated = 0.0;    // Rayleigh + viscosity + plastic
+  // |work_in - (stored + dissipated)| / max(|work_in|, |stored| + dissipated), -
+  double balance_error = 0.0;
+  double loading_damping = 0.0;  // J/m dissipated by the gravity-loading damping (seed eq. 19)
 };
 
 struct Summary {
@@ -32,6 +53,8 @@ struct Summary {
   // rad/s, the last measured highest frequency of the elastic operator (highest_frequency.h),
   // which set the damped step limit; 0 when nothing was measured (no stiffness damping, no soil)
   double highest_frequency = 0.0;
+  EnergyBudget energy;
+  std::vector<Warning> warnings;  // empty when nothing calls for caution
 };
 
 }  // namespace slopesph

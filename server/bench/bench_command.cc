@@ -14,7 +14,7 @@
 #include "server/bench/bench_options.h"
 #include "server/bench/machine_info.h"
 #include "server/bench/phase_probe.h"
-#include "server/bench/reference_forces.h"
+#include "solver/reference_forces.h"
 #include "server/commands.h"
 #include "solver/forces.h"
 
@@ -85,17 +85,17 @@ json validate(const SimulationImpl& sim, int threads) {
   const Scenario& s = sim.scenario();
   const CubicSplineKernel kernel(s.discretization.particle_spacing *
                                  s.discretization.smoothing_length_ratio);
-  const bench::ReferenceForces ref = bench::reference_forces(p, kernel, momentum_parameters(s));
+  const ReferenceForces ref = reference_forces(p, kernel, momentum_parameters(s));
   const bench::FastForces fast = bench::fast_forces(sim, threads);
   std::vector<Vec2> reference_total(ref.internal.size());
   for (std::size_t i = 0; i < reference_total.size(); ++i)
     reference_total[i] = ref.internal[i] + ref.viscous[i];
   const std::vector<Vec2> stepped(p.internal_acceleration.begin(),
                                   p.internal_acceleration.begin() + static_cast<long>(p.soil));
-  const double total = bench::max_relative_difference(fast.total, reference_total);
-  const double step_internal = bench::max_relative_difference(stepped, ref.internal);
+  const double total = max_relative_difference(fast.total, reference_total);
+  const double step_internal = max_relative_difference(stepped, ref.internal);
   const double gradient =
-      bench::max_relative_difference(fast.velocity_gradient, ref.velocity_gradient);
+      max_relative_difference(fast.velocity_gradient, ref.velocity_gradient);
   const double worst = std::max({total, step_internal, gradient});
   return {{"max_relative_difference", std::max(total, step_internal)},
           {"acceleration", total},

@@ -37,7 +37,7 @@ double median_ms(int repeat, Work&& work) {
 }  // namespace
 
 PhaseTimes probe_phases(const SimulationImpl& sim, int threads, int repeat) {
-  const Particles& p = sim.particles();
+  Particles p = sim.particles();  // the gradient pass writes the corrections
   const NeighbourList& list = sim.neighbours();
   const CubicSplineKernel kernel = kernel_of(sim.scenario());
   const MomentumParameters m = momentum_parameters(sim.scenario());
@@ -59,7 +59,7 @@ PhaseTimes probe_phases(const SimulationImpl& sim, int threads, int repeat) {
 }
 
 FastForces fast_forces(const SimulationImpl& sim, int threads) {
-  const Particles& p = sim.particles();
+  Particles p = sim.particles();  // the gradient pass writes the corrections the momentum reads
   const NeighbourList& list = sim.neighbours();
   PairCache cache;
   FastForces f;

@@ -1,6 +1,7 @@
 // slopesph run SCENARIO.json --out DIR [--threads T]: one scenario to DIR/result.h5, result.xdmf
 // and summary.json. Exit codes: 0 done, 1 I/O failure or out of memory, 2 bad arguments or a bad
-// scenario file, 3 numerical instability, 130 interrupted. Every failure is one line on stderr.
+// scenario file, 3 numerical instability or soil that left the model, 130 interrupted. Every
+// failure is one line on stderr, and so is each warning of a finished run.
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include <new>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -238,6 +240,15 @@ void print_finished(const results::JobFiles& files) {
   }
 }
 
+// On stderr, after the headline numbers: a script that keeps stdout for itself still shows them
+// to whoever ran it. A run with warnings has still succeeded (exit 0), as a service job does.
+void print_warnings(const std::vector<Warning>& warnings) {
+  for (const Warning& warning : warnings) {
+    std::fprintf(stderr, "slopesph run: warning [%s]: %s\n", warning.code.c_str(),
+                 warning.message.c_str());
+  }
+}
+
 int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
   ProgressDisplay display;
   CancelToken cancel;
@@ -247,16 +258,23 @@ int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
   options.progress_interval_s = display.interval_s();
   options.on_progress = [&display](const Progress& progress) { display.show(progress); };
   try {
-    const results::JobFiles files =
+    const results::JobResult result =
         results::run_job(*parsed.scenario, parsed.normalized.dump(), args.out, options, cancel);
     display.end_bar();
-    print_finished(files);
+    print_finished(result.files);
+    print_warnings(result.summary.warnings);
     return 0;
   } catch (const NumericalInstability& error) {
     display.end_bar();
     fail_line(std::string("the simulation became numerically unstable (") + error.what() +
               "); no result files were written. A smaller time_integration.cfl or more "
               "artificial viscosity may help");
+    return kExitUnstable;
+  } catch (const ParticleLeftDomain& error) {
+    display.end_bar();
+    fail_line(std::string("soil left the model (") + error.what() +
+              "); no result files were written. The rigid base or a side wall did not hold it: "
+              "more discretization.boundary_layers or a smaller time_integration.cfl may help");
     return kExitUnstable;
   } catch (const Cancelled&) {
     display.end_bar();

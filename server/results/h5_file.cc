@@ -28,6 +28,14 @@ void silence_hdf5_error_stack() {
   (void)silenced;
 }
 
+// Variable-length UTF-8: h5py reads it as str, and long texts (the scenario) live on the heap.
+Handle utf8_string_type() {
+  Handle type(check(H5Tcopy(H5T_C_S1), "copy the string type"), H5Tclose);
+  check_status(H5Tset_size(type.id(), H5T_VARIABLE), "set the string size");
+  check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "set the string encoding");
+  return type;
+}
+
 Handle scalar_space() { return {check(H5Screate(H5S_SCALAR), "create a dataspace"), H5Sclose}; }
 
 void write_attribute(hid_t object, const std::string& name, hid_t file_type, hid_t memory_type,
@@ -121,11 +129,8 @@ void set_attribute(hid_t object, const std::string& name, const std::string& val
   set_attribute(object, name, value.c_str());
 }
 
-// Variable-length UTF-8: h5py reads it as str, and long texts (the scenario) live on the heap.
 void set_attribute(hid_t object, const std::string& name, const char* value) {
-  Handle type(check(H5Tcopy(H5T_C_S1), "copy the string type"), H5Tclose);
-  check_status(H5Tset_size(type.id(), H5T_VARIABLE), "set the string size");
-  check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "set the string encoding");
+  Handle type = utf8_string_type();
   write_attribute(object, name, type.id(), type.id(), &value);
 }
 
@@ -157,6 +162,33 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<std:
                    Shape shape, const std::string& units) {
   write_typed(parent, name, values.data(), values.size(), shape, H5T_STD_I32LE, H5T_NATIVE_INT32,
               sizeof(std::int32_t), units);
+}
+
+void write_text_records(hid_t parent, const std::string& name,
+                        const std::vector<std::string>& members,
+                        const std::vector<std::vector<std::string>>& rows,
+                        const std::string& units) {
+  // In memory a record is one `const char*` per member, which is what HDF5 converts a
+  // variable-length string member from.
+  const std::size_t record_bytes = members.size() * sizeof(const char*);
+  Handle string_type = utf8_string_type();
+  Handle record(check(H5Tcreate(H5T_COMPOUND, record_bytes), "create the record type"), H5Tclose);
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    check_status(
+        H5Tinsert(record.id(), members[m].c_str(), m * sizeof(const char*), string_type.id()),
+        "add member " + members[m]);
+  }
+  std::vector<const char*> cells;
+  cells.reserve(rows.size() * members.size());
+  for (const std::vector<std::string>& row : rows) {
+    if (row.size() != members.size()) {
+      throw std::logic_error("dataset " + name + ": a record of " + std::to_string(row.size()) +
+                             " strings for " + std::to_string(members.size()) + " members");
+    }
+    for (const std::string& cell : row) cells.push_back(cell.c_str());
+  }
+  write_typed(parent, name, cells.data(), rows.size(), Shape{rows.size(), 0}, record.id(),
+              record.id(), record_bytes, units);
 }
 
 }  // namespace slopesph::results::h5

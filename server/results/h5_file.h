@@ -57,4 +57,12 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<std:
 void write_dataset(hid_t parent, const std::string& name, const std::vector<std::int32_t>& values,
                    Shape shape, const std::string& units);
 
+// Text records: a one-dimensional dataset of compound records, one variable-length UTF-8 string
+// member per entry of `members` (h5py reads it as a structured array). `rows[r][m]` is member m
+// of record r. Chunked and deflated like every dataset, with its `units` attribute.
+void write_text_records(hid_t parent, const std::string& name,
+                        const std::vector<std::string>& members,
+                        const std::vector<std::vector<std::string>>& rows,
+                        const std::string& units);
+
 }  // namespace slopesph::results::h5

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
@@ -20,9 +21,9 @@ struct Hdf5ResultWriter::OpenFile {
 };
 
 struct Hdf5ResultWriter::Series {
-  std::vector<double> time;                              // s
-  std::vector<double> input_acceleration;                // m/s^2
-  std::vector<double> kinetic, strain, plastic, damped;  // J/m
+  std::vector<double> time;                // s
+  std::vector<double> input_acceleration;  // m/s^2
+  std::vector<Energies> energies;          // J/m
   struct MonitorSeries {
     std::vector<double> displacement, velocity, acceleration;  // T x 2, row-major
   };
@@ -58,6 +59,34 @@ std::vector<double> flatten(const std::vector<Stress>& stresses) {
   return values;
 }
 
+// The /energy datasets: every member of Energies (observer.h, which states their balance).
+struct EnergyComponent {
+  const char* name;
+  double Energies::*member;
+};
+constexpr EnergyComponent kEnergyComponents[] = {
+    {"kinetic", &Energies::kinetic},
+    {"strain", &Energies::strain},
+    {"gravity_work", &Energies::gravity_work},
+    {"base_work", &Energies::base_work},
+    {"plastic", &Energies::plastic},
+    {"rayleigh", &Energies::rayleigh},
+    {"viscosity", &Energies::viscosity},
+    {"artificial_stress_work", &Energies::artificial_stress_work},
+    {"boundary_work", &Energies::boundary_work},
+};
+// A member added to Energies must get its dataset (and its line in docs/results-format.md).
+static_assert(sizeof(Energies) == std::size(kEnergyComponents) * sizeof(double),
+              "every member of Energies needs an entry in kEnergyComponents");
+
+template <typename Value>
+std::vector<double> column(const std::vector<Energies>& energies, Value value) {
+  std::vector<double> values;
+  values.reserve(energies.size());
+  for (const Energies& e : energies) values.push_back(value(e));
+  return values;
+}
+
 void append(std::vector<double>& series, const Vec2& value) {
   series.push_back(value.x());
   series.push_back(value.y());
@@ -72,6 +101,19 @@ const std::vector<T>& require(const std::vector<T>* field, std::size_t count, co
                            " particles");
   }
   return *field;
+}
+
+// /summary/warnings, one record per warning, even when there is none: a reader need not ask
+// whether it exists. Text has no dimension, hence units "1". Caller holds hdf5_mutex().
+void write_warnings(hid_t summary_group, const std::vector<Warning>& warnings) {
+  std::vector<std::string> members;
+  for (const WarningMember& m : kWarningMembers) members.emplace_back(m.name);
+  std::vector<std::vector<std::string>> rows;
+  for (const Warning& warning : warnings) {
+    std::vector<std::string>& row = rows.emplace_back();
+    for (const WarningMember& m : kWarningMembers) row.push_back(warning.*m.member);
+  }
+  h5::write_text_records(summary_group, kWarningsName, members, rows, "1");
 }
 
 std::string frame_group_name(std::size_t index) {
@@ -189,10 +231,7 @@ void Hdf5ResultWriter::on_sample(const Sample& sample) {
   Series& s = *series_;
   s.time.push_back(sample.time);
   s.input_acceleration.push_back(sample.input_acceleration);
-  s.kinetic.push_back(sample.energies.kinetic);
-  s.strain.push_back(sample.energies.strain);
-  s.plastic.push_back(sample.energies.plastic);
-  s.damped.push_back(sample.energies.damped);
+  s.energies.push_back(sample.energies);
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
     append(s.monitors[i].displacement, sample.monitors[i].displacement);
     append(s.monitors[i].velocity, sample.monitors[i].velocity);
@@ -229,10 +268,13 @@ void Hdf5ResultWriter::write_series() {
   {
     h5::Handle energy = h5::create_group(file, "energy");
     h5::write_dataset(energy.id(), "time_s", s.time, Shape{t, 0}, "s");
-    h5::write_dataset(energy.id(), "kinetic", s.kinetic, Shape{t, 0}, "J/m");
-    h5::write_dataset(energy.id(), "strain", s.strain, Shape{t, 0}, "J/m");
-    h5::write_dataset(energy.id(), "plastic", s.plastic, Shape{t, 0}, "J/m");
-    h5::write_dataset(energy.id(), "damped", s.damped, Shape{t, 0}, "J/m");
+    for (const auto& [name, member] : kEnergyComponents) {
+      const auto value = [member](const Energies& e) { return e.*member; };
+      h5::write_dataset(energy.id(), name, column(s.energies, value), Shape{t, 0}, "J/m");
+    }
+    // Format 1.0's single damping series: readers written for it keep working.
+    const auto damped = [](const Energies& e) { return e.damped(); };
+    h5::write_dataset(energy.id(), "damped", column(s.energies, damped), Shape{t, 0}, "J/m");
   }
   h5::Handle monitors = h5::create_group(file, "monitors");
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
@@ -266,6 +308,7 @@ void Hdf5ResultWriter::write_summary(const Summary& summary) {
         },
         field.value);
   }
+  write_warnings(group.id(), summary.warnings);
 }
 
 }  // namespace slopesph::results

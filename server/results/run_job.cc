@@ -73,9 +73,9 @@ void remove_result_files(const JobFiles& files) noexcept {
 
 }  // namespace
 
-JobFiles run_job(const Scenario& scenario, const std::string& scenario_json,
-                 const std::filesystem::path& out_dir, const JobOptions& options,
-                 const CancelToken& cancel) {
+JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
+                  const std::filesystem::path& out_dir, const JobOptions& options,
+                  const CancelToken& cancel) {
   std::filesystem::create_directories(out_dir);
   const JobFiles files = files_in(out_dir);
   // A failed run must not leave a previous run's files looking like its own.
@@ -97,7 +97,7 @@ JobFiles run_job(const Scenario& scenario, const std::string& scenario_json,
     throw;
   }
   observer.enter_stage(Stage::done);
-  return files;
+  return {files, summary};
 }
 
 }  // namespace slopesph::results

@@ -19,6 +19,13 @@ struct JobFiles {
   std::filesystem::path summary;  // summary.json
 };
 
+// What a finished run leaves: its files, and the summary they carry (for callers that act on
+// it, as on its warnings).
+struct JobResult {
+  JobFiles files;
+  Summary summary;
+};
+
 struct JobOptions {
   int threads = 1;
   // Called from the solver thread at most every `progress_interval_s` of wall time, and at every
@@ -28,13 +35,14 @@ struct JobOptions {
 };
 
 // `scenario_json` is the normalized scenario document (api::ParsedScenario::normalized, dumped),
-// stored verbatim in /metadata. Throws slopesph::NumericalInstability, slopesph::Cancelled,
-// or std::runtime_error for I/O failures.
-JobFiles run_job(const Scenario& scenario, const std::string& scenario_json,
-                 const std::filesystem::path& out_dir, const JobOptions& options,
-                 const CancelToken& cancel);
+// stored verbatim in /metadata. Throws slopesph::NumericalInstability,
+// slopesph::ParticleLeftDomain, slopesph::Cancelled, or std::runtime_error for I/O failures.
+JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
+                  const std::filesystem::path& out_dir, const JobOptions& options,
+                  const CancelToken& cancel);
 
-// Summary as JSON text (the same numbers as the /summary attributes in result.h5).
+// Summary as JSON text: its warnings first, then the same numbers as the /summary attributes in
+// result.h5 (summary_fields.h).
 std::string summary_to_json(const Summary& summary);
 
 }  // namespace slopesph::results

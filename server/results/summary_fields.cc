@@ -26,6 +26,8 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
       {"failed_particles", I{s.failed_particles}, "particles on residual strength"},
       {"gravity_kinetic_energy_ratio", s.gravity.kinetic_energy_ratio,
        "kinetic energy / work of gravity at the end of gravity loading"},
+      {"gravity_kinetic_energy_j_per_m", s.gravity.kinetic_energy,
+       "kinetic energy of the soil at the end of gravity loading"},
       {"gravity_max_velocity_m_s", s.gravity.max_velocity,
        "largest particle speed at the end of gravity loading"},
       {"gravity_steps", I{s.gravity.steps}, "time steps of gravity loading"},
@@ -36,11 +38,31 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
       {"highest_frequency_rad_s", s.highest_frequency,
        "highest frequency of the elastic operator, last measured; sets the damped step limit "
        "(0: not measured, without stiffness damping)"},
+      {"energy_work_in_j_per_m", s.energy.work_in,
+       "work done on the soil during shaking: gravity, base motion, artificial stress, boundary"},
+      {"energy_artificial_stress_work_j_per_m", s.energy.artificial_stress_work,
+       "the artificial stress's part of the work in (a numerical device, 0 when it is off)"},
+      {"energy_stored_j_per_m", s.energy.stored,
+       "change of the soil's kinetic + elastic strain energy during shaking"},
+      {"energy_dissipated_j_per_m", s.energy.dissipated,
+       "dissipated during shaking by Rayleigh damping, artificial viscosity and plastic flow"},
+      {"energy_balance_error", s.energy.balance_error,
+       "|work in - (stored + dissipated)| / max(|work in|, |stored| + dissipated, 1e-6 of the "
+       "energy at the start of shaking): how far the energy account fails to close"},
+      {"gravity_loading_damping_j_per_m", s.energy.loading_damping,
+       "dissipated by the velocity damping of gravity loading (seed eq. 19), before shaking"},
   };
 }
 
 std::string summary_to_json(const Summary& summary) {
-  nlohmann::ordered_json document;
+  nlohmann::ordered_json warnings = nlohmann::ordered_json::array();
+  for (const Warning& warning : summary.warnings) {
+    nlohmann::ordered_json& entry = warnings.emplace_back(nlohmann::ordered_json::object());
+    for (const auto& [name, member] : kWarningMembers) entry[name] = warning.*member;
+  }
+  // First: a pipeline, or a person, reading the top of the file sees them before any number.
+  nlohmann::ordered_json document = nlohmann::ordered_json::object();
+  document[kWarningsName] = warnings;
   for (const SummaryField& field : summary_fields(summary)) {
     std::visit([&](const auto& value) { document[field.name] = value; }, field.value);
   }

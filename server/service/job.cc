@@ -62,6 +62,20 @@ bool is_retryable(FailureReason reason) {
   return reason == FailureReason::interrupted || reason == FailureReason::internal;
 }
 
+nlohmann::json warnings_to_json(const std::vector<Warning>& warnings) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Warning& w : warnings) list.push_back({{"code", w.code}, {"message", w.message}});
+  return list;
+}
+
+std::vector<Warning> warnings_from_json(const nlohmann::json& list) {
+  std::vector<Warning> warnings;
+  for (const nlohmann::json& w : list) {
+    warnings.push_back({w.at("code").get<std::string>(), w.at("message").get<std::string>()});
+  }
+  return warnings;
+}
+
 std::string rfc3339_now() {
   const auto now = std::chrono::system_clock::now();
   const auto millis =

@@ -5,6 +5,11 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/summary.h"
 
 namespace slopesph::service {
 
@@ -54,7 +59,13 @@ struct JobRecord {
   JobProgress progress;
   int attempt = 1;
   std::optional<Failure> failure;
+  std::vector<Warning> warnings;  // the finished run's (its summary.json's); empty before
 };
+
+// Warnings as summary.json lists them, [{"code": ..., "message": ...}]: the store keeps them in
+// this form and the status document shows them in it. from_json throws nlohmann's errors.
+nlohmann::json warnings_to_json(const std::vector<Warning>& warnings);
+std::vector<Warning> warnings_from_json(const nlohmann::json& list);
 
 // Seconds since the epoch as RFC 3339 UTC with milliseconds, e.g. 2026-12-13T09:27:20.123Z.
 std::string rfc3339_now();

@@ -20,12 +20,19 @@ JobRunner make_solver_runner() {
     options.threads = request.threads;
     options.on_progress = on_progress;
     try {
-      results::run_job(*parsed.scenario, request.scenario_json, request.out_dir, options, cancel);
+      return results::run_job(*parsed.scenario, request.scenario_json, request.out_dir, options,
+                              cancel)
+          .summary.warnings;
     } catch (const NumericalInstability& instability) {
       throw JobFailure(FailureReason::numerical_instability,
                        std::string(instability.what()) + " (step " +
                            std::to_string(instability.step) +
                            ", t = " + std::to_string(instability.time) + " s)");
+    } catch (const ParticleLeftDomain& escape) {
+      // The boundaries failed to hold the soil: a numerical failure of the model, as
+      // deterministic (and as little retryable) as a divergence.
+      throw JobFailure(FailureReason::numerical_instability,
+                       std::string(escape.what()) + " (step " + std::to_string(escape.step) + ")");
     }
   };
 }

@@ -7,9 +7,11 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "server/service/job.h"
 #include "solver/observer.h"
+#include "solver/summary.h"
 
 namespace slopesph::service {
 
@@ -30,10 +32,11 @@ class JobFailure : public std::runtime_error {
 
 using ProgressSink = std::function<void(const Progress&)>;
 
-// Runs the job to files in request.out_dir. Throws slopesph::Cancelled when `cancel` was set,
-// JobFailure for a classified failure; any other exception counts as an internal failure.
-using JobRunner = std::function<void(const RunRequest& request, const ProgressSink& on_progress,
-                                     const CancelToken& cancel)>;
+// Runs the job to files in request.out_dir and returns the run's warnings (Summary::warnings,
+// those of its summary.json), for the job's status. Throws slopesph::Cancelled when `cancel`
+// was set, JobFailure for a classified failure; any other exception counts as an internal one.
+using JobRunner = std::function<std::vector<Warning>(
+    const RunRequest& request, const ProgressSink& on_progress, const CancelToken& cancel)>;
 
 JobRunner make_solver_runner();
 

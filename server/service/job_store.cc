@@ -1,6 +1,7 @@
 #include "server/service/job_store.h"
 
 #include <initializer_list>
+#include <iterator>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -8,7 +9,8 @@
 namespace slopesph::service {
 namespace {
 
-// Version 1 of the schema. A later version appends a migration; never edit a released one.
+// kMigrations[v] takes the schema from version v to v + 1. A later version appends a migration;
+// never edit a released one.
 const char* const kMigrations[] = {
     R"sql(
 CREATE TABLE jobs (
@@ -36,11 +38,17 @@ CREATE TABLE jobs (
 CREATE INDEX jobs_by_status ON jobs (status, sequence);
 CREATE INDEX jobs_by_owner ON jobs (owner, sequence);
 )sql",
+    // 2: the warnings of a successful run, as a JSON array (warnings_to_json).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN warnings TEXT NOT NULL DEFAULT '[]';
+)sql",
 };
+static_assert(std::size(kMigrations) == JobStore::kSchemaVersion);
 
 const char* const kColumns =
     "sequence, id, owner, status, message, scenario, tags, created, started, finished, updated, "
-    "stage, simulated_time_s, total_time_s, step, eta_s, attempt, failure_reason, failure_detail";
+    "stage, simulated_time_s, total_time_s, step, eta_s, attempt, failure_reason, failure_detail, "
+    "warnings";
 
 // The state machine of a job, in one place: the statuses a job may enter `to` from.
 std::vector<JobStatus> allowed_sources(JobStatus to) {
@@ -91,6 +99,7 @@ JobRecord read_record(const Statement& row) {
     job.failure =
         Failure{parse_reason(row.text(17)).value_or(FailureReason::internal), row.text(18)};
   }
+  job.warnings = warnings_from_json(nlohmann::json::parse(row.text(19)));
   return job;
 }
 
@@ -105,6 +114,7 @@ struct JobStore::Transition {
   bool reset_run = false;  // back in the queue: clear started, stage, progress
   int attempt_increment = 0;
   std::optional<Failure> failure;
+  std::optional<std::vector<Warning>> warnings{};  // nullopt: keep the stored ones
 };
 
 JobStore::JobStore(const std::filesystem::path& database_file) : db_(database_file) { migrate(); }
@@ -226,7 +236,8 @@ bool JobStore::apply(const std::string& id, const Transition& transition) {
       "simulated_time_s = CASE WHEN ?7 THEN 0 ELSE simulated_time_s END, "
       "step = CASE WHEN ?7 THEN 0 ELSE step END, eta_s = CASE WHEN ?7 THEN NULL ELSE eta_s END, "
       "attempt = attempt + ?8, failure_reason = coalesce(?9, failure_reason), "
-      "failure_detail = CASE WHEN ?9 IS NULL THEN failure_detail ELSE ?10 END "
+      "failure_detail = CASE WHEN ?9 IS NULL THEN failure_detail ELSE ?10 END, "
+      "warnings = coalesce(?11, warnings) "
       "WHERE id = ?1 AND status IN " +
       sql_status_list(allowed_sources(transition.to)));
   update.bind(1, id).bind(2, std::string(status_name(transition.to))).bind(3, transition.message);
@@ -240,14 +251,23 @@ bool JobStore::apply(const std::string& id, const Transition& transition) {
   } else {
     update.bind_null(9).bind_null(10);
   }
+  if (transition.warnings) {
+    update.bind(11, warnings_to_json(*transition.warnings).dump());
+  } else {
+    update.bind_null(11);
+  }
   update.run();
   return db_.changes() > 0;
 }
 
-bool JobStore::mark_successful(const std::string& id, const std::string& message) {
+bool JobStore::mark_successful(const std::string& id, const std::string& message,
+                               const std::vector<Warning>& warnings) {
   std::lock_guard lock(mutex_);
-  return apply(
-      id, {.to = JobStatus::successful, .message = message, .stamp_finished = true, .failure = {}});
+  return apply(id, {.to = JobStatus::successful,
+                    .message = message,
+                    .stamp_finished = true,
+                    .failure = {},
+                    .warnings = warnings});
 }
 
 bool JobStore::mark_failed(const std::string& id, const Failure& failure) {

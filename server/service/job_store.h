@@ -46,7 +46,7 @@ struct RecoveryReport {
 
 class JobStore {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
 
   // Opens DIR/jobs.sqlite3, creating or migrating the schema. Throws if the file was written by a
   // newer version of the service.
@@ -62,7 +62,9 @@ class JobStore {
   std::optional<JobRecord> claim_next();
   // Progress of a running job; ignored once the job is no longer running.
   void record_progress(const std::string& id, const JobProgress& progress);
-  bool mark_successful(const std::string& id, const std::string& message);
+  // running -> successful, with the run's warnings (kept across restarts like every field).
+  bool mark_successful(const std::string& id, const std::string& message,
+                       const std::vector<Warning>& warnings = {});
   bool mark_failed(const std::string& id, const Failure& failure);
   // running -> accepted with the same attempt: the server stopped it on purpose.
   bool requeue_after_shutdown(const std::string& id);

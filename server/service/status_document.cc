@@ -47,6 +47,8 @@ nlohmann::json status_document(const JobRecord& job) {
                            {"retryable", is_retryable(job.failure->reason)},
                            {"detail", job.failure->detail}};
   }
+  // Only when there are some: a client that sees the key knows there is something to read.
+  if (!job.warnings.empty()) document["warnings"] = warnings_to_json(job.warnings);
   nlohmann::json links = nlohmann::json::array();
   links.push_back(link(self, "self", "application/json", "this job's status"));
   links.push_back(link("/jobs", "up", "application/json", "every job"));

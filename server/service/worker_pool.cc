@@ -33,6 +33,12 @@ std::string format_seconds(double seconds) {
   return text;
 }
 
+// A job with warnings has succeeded; its message says there is more to read.
+std::string finished_message(std::size_t warnings) {
+  if (warnings == 0) return "finished";
+  return "finished with " + std::to_string(warnings) + (warnings == 1 ? " warning" : " warnings");
+}
+
 }  // namespace
 
 struct WorkerPool::RunningJob {
@@ -189,8 +195,8 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
   std::filesystem::remove_all(partial, ignored);
   std::filesystem::create_directories(partial);
   try {
-    runner_(request, on_progress, running.token);
-    publish(partial, job);
+    const std::vector<Warning> warnings = runner_(request, on_progress, running.token);
+    publish(partial, job, warnings);
     return;
   } catch (const Cancelled&) {
     settle_stopped(job, running.stop_reason.load(), "the solver stopped on a cancellation");
@@ -212,12 +218,13 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
   std::filesystem::remove_all(partial, ignored);
 }
 
-void WorkerPool::publish(const std::filesystem::path& partial, const JobRecord& job) {
+void WorkerPool::publish(const std::filesystem::path& partial, const JobRecord& job,
+                         const std::vector<Warning>& warnings) {
   const std::filesystem::path final_directory = job_directory(job.id);
   std::filesystem::remove_all(final_directory);
   std::filesystem::rename(partial, final_directory);
   fsync_directory(options_.results_root);
-  if (!store_.mark_successful(job.id, "finished")) {
+  if (!store_.mark_successful(job.id, finished_message(warnings.size()), warnings)) {
     // Dismissed while the last files were written: nobody may download them any more.
     std::error_code ignored;
     std::filesystem::remove_all(final_directory, ignored);

@@ -64,7 +64,8 @@ class WorkerPool {
   void work();
   void watch_deadlines();
   void execute(const JobRecord& job, RunningJob& running);
-  void publish(const std::filesystem::path& partial, const JobRecord& job);
+  void publish(const std::filesystem::path& partial, const JobRecord& job,
+               const std::vector<Warning>& warnings);
   void settle_stopped(const JobRecord& job, StopReason reason, const std::string& detail);
   static void request_stop(RunningJob& running, StopReason reason);
 

@@ -6,7 +6,7 @@ target_include_directories(slopesph_results_testing PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(slopesph_results_testing PUBLIC slopesph_results PRIVATE slopesph_warnings)
 
 slopesph_add_gtest(results_writer_test unit result_writer_test.cc
-                   LIBS slopesph_results_testing)
+                   LIBS slopesph_results_testing nlohmann_json::nlohmann_json)
 slopesph_add_gtest(results_progress_meter_test unit progress_meter_test.cc LIBS slopesph_results)
 slopesph_add_gtest(results_run_job_test regression run_job_test.cc
                    LIBS slopesph_results_testing nlohmann_json::nlohmann_json)

@@ -6,10 +6,15 @@ With a COMMAND, runs it first (it must write DIR/result.h5, result.xdmf, summary
 
 Checks: every HDF5 path the XDMF names exists with the stated shape and number type; hyperslabs
 fit their dataset; times agree; every dataset has the units attribute its name calls for and is
-chunked and compressed; summary.json equals /summary; /metadata carries the scenario as JSON.
-With --solver-run (the files came from the solver, not a synthetic writer) also what any real run
-satisfies: displacement is the motion since frame 0, boundary particles stay put, the soil is in
-compression under gravity (tension positive), energies are non-negative.
+chunked and compressed; /energy has every series and damped = rayleigh + viscosity; summary.json
+starts with its warnings, which equal /summary/warnings, and its numbers equal /summary (the
+energy balance error agreeing with the budget beside it); /metadata carries the scenario as JSON.
+Without --solver-run the files are write_synthetic_result's, and the values synthetic_run.cc
+puts in them are checked too.
+With --solver-run (the files came from `slopesph run`) also what any real run satisfies:
+displacement is the motion since frame 0, boundary particles stay put, the soil is in
+compression under gravity (tension positive), energies are non-negative, and the command printed
+every warning of summary.json on stderr.
 """
 import json
 import math
@@ -25,8 +30,14 @@ import numpy as np
 UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "Pa",
          "stress_zz": "Pa", "stress_xy": "Pa", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
          "velocity_xyz": "m/s", "acceleration": "m/s^2", "stress": "Pa", "plastic_strain": "1",
-         "failed": "1", "kind": "1", "material": "1", "time_s": "s", "kinetic": "J/m",
-         "strain": "J/m", "plastic": "J/m", "damped": "J/m"}
+         "failed": "1", "kind": "1", "material": "1", "time_s": "s", "warnings": "1"}
+# The /energy series, in the order of the members of Energies (solver/observer.h), then the sum
+# kept from format 1.0.
+ENERGY_SERIES = ("kinetic", "strain", "gravity_work", "base_work", "plastic", "rayleigh",
+                 "viscosity", "artificial_stress_work", "boundary_work")
+UNITS.update({name: "J/m" for name in ENERGY_SERIES + ("damped",)})
+BUDGET = ("energy_work_in_j_per_m", "energy_stored_j_per_m", "energy_dissipated_j_per_m",
+          "energy_balance_error", "gravity_loading_damping_j_per_m")
 XDMF_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32,
               ("UChar", "1"): np.uint8, ("Int", "4"): np.int32, ("Int", "8"): np.int64}
 
@@ -111,7 +122,7 @@ def check_xdmf(folder):
 def check_hdf5_as_a_user(folder, grids):
     with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
         metadata = f["metadata"].attrs
-        check(metadata["format_version"] == "1.0", "format_version 1.0")
+        check(metadata["format_version"] == "1.1", "format_version 1.1")
         check(isinstance(json.loads(metadata["scenario"]), dict), "/metadata scenario is JSON")
         datasets = []
         f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
@@ -140,19 +151,80 @@ def check_hdf5_as_a_user(folder, grids):
         check(times == sorted(times), "frames in time order")
         energy = f["energy"]
         t = energy["time_s"].shape[0]
-        for series in ("kinetic", "strain", "plastic", "damped"):
-            check(energy[series].shape == (t,), f"energy/{series} has one value per sample")
+        check(set(energy) == set(ENERGY_SERIES) | {"time_s", "damped"},
+              f"/energy holds {sorted(energy)}")
+        for series in ENERGY_SERIES + ("damped",):
+            check(series in energy and energy[series].shape == (t,),
+                  f"energy/{series} has one value per sample")
+        if not failures:
+            check(np.allclose(energy["damped"][:], energy["rayleigh"][:] + energy["viscosity"][:],
+                              rtol=1e-15, atol=0.0), "energy/damped = rayleigh + viscosity")
         for name, monitor in f["monitors"].items():
             for series in ("displacement", "velocity", "acceleration"):
                 check(monitor[series].shape == (t, 2), f"monitors/{name}/{series} is T x 2")
-        with open(os.path.join(folder, "summary.json")) as handle:
-            summary = json.load(handle)
-        attributes = f["summary"].attrs
-        check(set(summary) == set(attributes), "summary.json and /summary have the same keys")
-        for key, value in summary.items():
-            stored = attributes[key]
-            same = (value is None and np.isnan(stored)) or (value is not None and stored == value)
-            check(bool(same), f"summary {key}: json {value}, hdf5 {stored}")
+        check_summary(folder, f["summary"])
+
+
+def stored_warnings(group):
+    """/summary/warnings as summary.json lists them: h5py gives the strings as UTF-8 bytes."""
+    records = group["warnings"]
+    check(records.dtype.names == ("code", "message"), f"warnings members {records.dtype.names}")
+    return [{name: row[name].decode("utf-8") for name in records.dtype.names} for row in records[()]]
+
+
+def check_summary(folder, group):
+    with open(os.path.join(folder, "summary.json"), encoding="utf-8") as handle:
+        summary = json.load(handle)
+    check(next(iter(summary), None) == "warnings", "summary.json starts with its warnings")
+    warnings = summary.pop("warnings", None)
+    check(warnings == stored_warnings(group),
+          f"warnings: json {warnings}, hdf5 {stored_warnings(group)}")
+    attributes = group.attrs
+    check(set(summary) == set(attributes), "summary.json and /summary have the same keys")
+    check(set(BUDGET) <= set(summary), "the energy budget is in the summary")
+    for key, value in summary.items():
+        if key not in attributes:
+            continue  # reported above
+        stored = attributes[key]
+        same = (value is None and np.isnan(stored)) or (value is not None and stored == value)
+        check(bool(same), f"summary {key}: json {value}, hdf5 {stored}")
+    work_in, stored, dissipated, error = (summary.get(key) for key in BUDGET[:4])
+    scale = max(abs(work_in or 0.0), abs(stored or 0.0) + (dissipated or 0.0))
+    if scale > 0.0:
+        closing = abs(work_in - (stored + dissipated)) / scale
+        check(math.isclose(error, closing, rel_tol=1e-9, abs_tol=1e-12),
+              f"energy_balance_error {error}, the budget says {closing}")
+
+
+def check_synthetic_values(folder):
+    """What synthetic_run.cc wrote: the k-th energy member is k + t; the summary's budget and
+    its two warnings."""
+    with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
+        t = f["energy/time_s"][:]
+        check(len(t) > 1 and t[1] > 0.0, "synthetic samples")
+        for k, series in enumerate(ENERGY_SERIES, start=1):
+            check(np.allclose(f["energy"][series][:], k + t, rtol=1e-15, atol=1e-15),
+                  f"energy/{series} is {k} + t")
+        check(np.allclose(f["energy/damped"][:], 13.0 + 2.0 * t), "energy/damped is 13 + 2 t")
+    with open(os.path.join(folder, "summary.json"), encoding="utf-8") as handle:
+        summary = json.load(handle)
+    check([summary[key] for key in BUDGET] == [100.0, 30.0, 68.0, 0.02, 12.5],
+          f"budget {[summary.get(key) for key in BUDGET]}")
+    warnings = summary["warnings"]
+    check([w["code"] for w in warnings] == ["energy_balance", "csph_fallbacks"],
+          f"warning codes {warnings}")
+    check(warnings[1]["message"].endswith("(det M \u2248 0)"), f"UTF-8 message {warnings[1]}")
+
+
+def check_warnings_printed(folder, stderr):
+    """`slopesph run` ends with one stderr line per warning of summary.json."""
+    with open(os.path.join(folder, "summary.json"), encoding="utf-8") as handle:
+        warnings = json.load(handle)["warnings"]
+    lines = stderr.splitlines()
+    printed = [line for line in lines if line.startswith("slopesph run: warning [")]
+    expected = [f"slopesph run: warning [{w['code']}]: {w['message']}" for w in warnings]
+    check(printed == expected, f"stderr warnings {printed}, summary.json {expected}")
+    check(lines[len(lines) - len(expected):] == expected, "the warnings are the last lines")
 
 
 def check_solver_physics(folder):
@@ -190,9 +262,12 @@ def main():
     args = sys.argv[1:]
     folder = args[0]
     solver_run = "--solver-run" in args[:args.index("--") if "--" in args else len(args)]
+    stderr = ""
     if "--" in args:
         command = args[args.index("--") + 1:]
-        result = subprocess.run(command)
+        result = subprocess.run(command, stderr=subprocess.PIPE, text=True, errors="replace")
+        sys.stderr.write(result.stderr)
+        stderr = result.stderr
         if result.returncode != 0:
             sys.exit(f"{command[0]} exited with {result.returncode}")
     for name in ("result.h5", "result.xdmf", "summary.json"):
@@ -202,6 +277,9 @@ def main():
         check_hdf5_as_a_user(folder, check_xdmf(folder))
     if not failures and solver_run:
         check_solver_physics(folder)
+        check_warnings_printed(folder, stderr)
+    elif not failures:
+        check_synthetic_values(folder)
     for failure in failures:
         print("FAIL:", failure)
     sys.exit(1 if failures else 0)

@@ -85,6 +85,42 @@ std::vector<std::uint8_t> H5Reader::bytes(const std::string& dataset) const {
   return read_all<std::uint8_t>(file_, dataset, H5T_NATIVE_UINT8);
 }
 
+H5Reader::TextRecords H5Reader::text_records(const std::string& path) const {
+  std::lock_guard lock(hdf5_mutex());
+  Closer dataset{check(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), path), H5Dclose};
+  Closer file_type{check(H5Dget_type(dataset.id), path), H5Tclose};
+  if (H5Tget_class(file_type.id) != H5T_COMPOUND) throw std::runtime_error(path + ": not records");
+  TextRecords records;
+  const int count = H5Tget_nmembers(file_type.id);
+  Closer string_type{check(H5Tcopy(H5T_C_S1), "string type"), H5Tclose};
+  check(H5Tset_size(string_type.id, H5T_VARIABLE), "string size");
+  check(H5Tset_cset(string_type.id, H5T_CSET_UTF8), "string encoding");
+  const std::size_t width = static_cast<std::size_t>(count) * sizeof(char*);
+  Closer memory_type{check(H5Tcreate(H5T_COMPOUND, width), "record type"), H5Tclose};
+  for (int m = 0; m < count; ++m) {
+    char* name = H5Tget_member_name(file_type.id, static_cast<unsigned>(m));
+    records.members.emplace_back(name);
+    H5free_memory(name);
+    check(H5Tinsert(memory_type.id, records.members.back().c_str(),
+                    static_cast<std::size_t>(m) * sizeof(char*), string_type.id),
+          "record member");
+  }
+  Closer space{check(H5Dget_space(dataset.id), path), H5Sclose};
+  const auto rows = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
+  std::vector<char*> cells(rows * static_cast<std::size_t>(count), nullptr);
+  if (rows == 0) return records;
+  check(H5Dread(dataset.id, memory_type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, cells.data()), path);
+  for (std::size_t r = 0; r < rows; ++r) {
+    auto& row = records.rows.emplace_back();
+    for (int m = 0; m < count; ++m) {
+      const char* cell = cells[r * static_cast<std::size_t>(count) + static_cast<std::size_t>(m)];
+      row.emplace_back(cell != nullptr ? cell : "");
+    }
+  }
+  H5Dvlen_reclaim(memory_type.id, space.id, H5P_DEFAULT, cells.data());
+  return records;
+}
+
 bool H5Reader::has_attribute(const std::string& object, const std::string& name) const {
   std::lock_guard lock(hdf5_mutex());
   return H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;

@@ -21,6 +21,12 @@ class H5Reader {
   std::vector<std::size_t> shape(const std::string& dataset) const;
   std::vector<double> doubles(const std::string& dataset) const;
   std::vector<std::uint8_t> bytes(const std::string& dataset) const;
+  // A dataset of compound records whose members are all variable-length strings.
+  struct TextRecords {
+    std::vector<std::string> members;            // in the file's order
+    std::vector<std::vector<std::string>> rows;  // rows[r][m]
+  };
+  TextRecords text_records(const std::string& dataset) const;
 
   bool has_attribute(const std::string& object, const std::string& name) const;
   std::string string_attribute(const std::string& object, const std::string& name) const;

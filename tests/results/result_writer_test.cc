@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "server/results/hdf5_writer.h"
 #include "server/results/result_metadata.h"
+#include "server/results/run_job.h"
 #include "server/results/summary_fields.h"
 #include "tests/results/h5_reader.h"
 #include "tests/results/synthetic_run.h"
@@ -31,12 +35,13 @@ class ResultWriterTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path write_synthetic(SyntheticSize size) {
+  fs::path write_synthetic(SyntheticSize size,
+                           const Summary& summary = testing::synthetic_summary()) {
     const Scenario scenario = testing::synthetic_scenario();
     const fs::path path = dir_ / "result.h5";
     Hdf5ResultWriter writer(path, scenario, R"({"name": "synthetic"})");
     testing::feed_synthetic_run(writer, scenario, size);
-    writer.finish(testing::synthetic_summary());
+    writer.finish(summary);
     return path;
   }
 
@@ -44,6 +49,24 @@ class ResultWriterTest : public ::testing::Test {
 };
 
 using Shape = std::vector<std::size_t>;
+
+// The /energy series by name (docs/results-format.md), and the member of Energies each holds.
+struct EnergySeries {
+  const char* name;
+  double (*value)(const Energies&);
+};
+const EnergySeries kEnergySeries[] = {
+    {"kinetic", [](const Energies& e) { return e.kinetic; }},
+    {"strain", [](const Energies& e) { return e.strain; }},
+    {"gravity_work", [](const Energies& e) { return e.gravity_work; }},
+    {"base_work", [](const Energies& e) { return e.base_work; }},
+    {"plastic", [](const Energies& e) { return e.plastic; }},
+    {"rayleigh", [](const Energies& e) { return e.rayleigh; }},
+    {"viscosity", [](const Energies& e) { return e.viscosity; }},
+    {"artificial_stress_work", [](const Energies& e) { return e.artificial_stress_work; }},
+    {"boundary_work", [](const Energies& e) { return e.boundary_work; }},
+    {"damped", [](const Energies& e) { return e.rayleigh + e.viscosity; }},
+};
 
 TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
   const SyntheticSize size{7, 3, 11};
@@ -78,16 +101,19 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
   }
   EXPECT_EQ(file.shape("/input_motion/time_s"), (Shape{t}));
   EXPECT_EQ(file.shape("/input_motion/acceleration"), (Shape{t}));
-  for (const char* series : {"time_s", "kinetic", "strain", "plastic", "damped"}) {
-    EXPECT_EQ(file.shape(std::string("/energy/") + series), (Shape{t})) << series;
+  EXPECT_EQ(file.shape("/energy/time_s"), (Shape{t}));
+  for (const EnergySeries& series : kEnergySeries) {
+    EXPECT_EQ(file.shape(std::string("/energy/") + series.name), (Shape{t})) << series.name;
   }
+  EXPECT_EQ(file.shape("/summary/warnings"), (Shape{2}));
 }
 
 TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   H5Reader file(write_synthetic({5, 2, 4}));
   const std::vector<std::string> paths = file.dataset_paths();
-  // 4 particle + 2 frames x 12 + 2 monitors x 4 + 2 input motion + 5 energy datasets.
-  EXPECT_EQ(paths.size(), 43u);
+  // 4 particle + 2 frames x 12 + 2 monitors x 4 + 2 input motion + 11 energy datasets, and
+  // /summary/warnings.
+  EXPECT_EQ(paths.size(), 50u);
   const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
   for (const std::string& path : paths) {
     ASSERT_TRUE(file.has_attribute(path, "units")) << path;
@@ -96,7 +122,11 @@ TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   }
   EXPECT_EQ(file.string_attribute("/frames/000001/stress", "units"), "Pa");
   EXPECT_EQ(file.string_attribute("/monitors/crest/acceleration", "units"), "m/s^2");
-  EXPECT_EQ(file.string_attribute("/energy/damped", "units"), "J/m");
+  for (const EnergySeries& series : kEnergySeries) {
+    EXPECT_EQ(file.string_attribute(std::string("/energy/") + series.name, "units"), "J/m")
+        << series.name;
+  }
+  EXPECT_EQ(file.string_attribute("/summary/warnings", "units"), "1");
 }
 
 TEST_F(ResultWriterTest, FrameValuesAndTimesRoundTrip) {
@@ -141,6 +171,20 @@ TEST_F(ResultWriterTest, SeriesAreBufferedInSampleOrder) {
   EXPECT_DOUBLE_EQ(file.doubles("/input_motion/acceleration")[8], 6.0 * time[8]);
 }
 
+TEST_F(ResultWriterTest, EnergySeriesHoldEveryMemberOfEnergies) {
+  const SyntheticSize size{4, 1, 9};
+  H5Reader file(write_synthetic(size));
+  for (const EnergySeries& series : kEnergySeries) {
+    const std::vector<double> values = file.doubles(std::string("/energy/") + series.name);
+    ASSERT_EQ(values.size(), size.samples) << series.name;
+    for (std::size_t i = 0; i < size.samples; ++i) {
+      // Sums of two doubles, written and read unchanged: exact.
+      EXPECT_EQ(values[i], series.value(testing::synthetic_energies(i))) << series.name << i;
+    }
+  }
+  EXPECT_DOUBLE_EQ(file.doubles("/energy/boundary_work")[8], 9.08);  // the k-th member is k + t
+}
+
 TEST_F(ResultWriterTest, MetadataDescribesTheRun) {
   H5Reader file(write_synthetic({3, 1, 2}));
   EXPECT_EQ(file.string_attribute("/metadata", "format_version"), kFormatVersion);
@@ -166,6 +210,67 @@ TEST_F(ResultWriterTest, SummaryAttributesMatchTheSummaryTable) {
   EXPECT_EQ(file.integer_attribute("/summary", "slip_surface_formed"), 1);
   EXPECT_EQ(file.integer_attribute("/summary", "gravity_steps"), 1234);
   EXPECT_EQ(file.double_attribute("/summary", "highest_frequency_rad_s"), 2538.5);
+  EXPECT_EQ(file.double_attribute("/summary", "energy_work_in_j_per_m"), 100.0);
+  EXPECT_EQ(file.double_attribute("/summary", "energy_stored_j_per_m"), 30.0);
+  EXPECT_EQ(file.double_attribute("/summary", "energy_dissipated_j_per_m"), 68.0);
+  EXPECT_EQ(file.double_attribute("/summary", "energy_balance_error"), 0.02);
+  EXPECT_EQ(file.double_attribute("/summary", "gravity_loading_damping_j_per_m"), 12.5);
+}
+
+TEST_F(ResultWriterTest, WarningsAreRecordsOfCodeAndMessage) {
+  H5Reader file(write_synthetic({3, 1, 2}));
+  const H5Reader::TextRecords warnings = file.text_records("/summary/warnings");
+  EXPECT_EQ(warnings.members, (std::vector<std::string>{"code", "message"}));
+  const std::vector<Warning> expected = testing::synthetic_summary().warnings;
+  ASSERT_EQ(warnings.rows.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(warnings.rows[i], (std::vector<std::string>{expected[i].code, expected[i].message}));
+  }
+}
+
+TEST_F(ResultWriterTest, ARunWithoutWarningsHasAnEmptyWarningsDataset) {
+  Summary quiet = testing::synthetic_summary();
+  quiet.warnings.clear();
+  H5Reader file(write_synthetic({3, 1, 2}, quiet));
+  EXPECT_EQ(file.shape("/summary/warnings"), (Shape{0}));
+  EXPECT_EQ(file.text_records("/summary/warnings").members,
+            (std::vector<std::string>{"code", "message"}));
+}
+
+TEST(SummaryJson, ListsTheWarningsFirstThenEveryFieldOfTheTable) {
+  const Summary summary = testing::synthetic_summary();
+  const auto document = nlohmann::ordered_json::parse(summary_to_json(summary));
+  ASSERT_TRUE(document.is_object());
+  EXPECT_EQ(document.begin().key(), "warnings");
+  const nlohmann::ordered_json expected_warnings = {
+      {{"code", "energy_balance"},
+       {"message", "the energy account closes to 2 % (work in 100 J/m, out 98 J/m)"}},
+      {{"code", "csph_fallbacks"},
+       {"message", "3 particle-steps fell back to the plain SPH gradient (det M \u2248 0)"}}};
+  EXPECT_EQ(document.at("warnings"), expected_warnings);
+  const std::vector<SummaryField> fields = summary_fields(summary);
+  EXPECT_EQ(document.size(), fields.size() + 1);
+  EXPECT_EQ(document.at("energy_work_in_j_per_m").get<double>(), 100.0);
+  EXPECT_EQ(document.at("energy_stored_j_per_m").get<double>(), 30.0);
+  EXPECT_EQ(document.at("energy_dissipated_j_per_m").get<double>(), 68.0);
+  EXPECT_EQ(document.at("energy_balance_error").get<double>(), 0.02);
+  EXPECT_EQ(document.at("gravity_loading_damping_j_per_m").get<double>(), 12.5);
+  EXPECT_EQ(document.at("failed_particles").get<std::int64_t>(), 17);
+  // The table's order follows the warnings.
+  auto key = std::next(document.begin());
+  for (const SummaryField& field : fields) {
+    ASSERT_NE(key, document.end());
+    EXPECT_EQ(key.key(), field.name);
+    ++key;
+  }
+}
+
+TEST(SummaryJson, AQuietRunStillStartsWithAnEmptyWarningsList) {
+  Summary quiet = testing::synthetic_summary();
+  quiet.warnings.clear();
+  const auto document = nlohmann::ordered_json::parse(summary_to_json(quiet));
+  EXPECT_EQ(document.begin().key(), "warnings");
+  EXPECT_EQ(document.at("warnings"), nlohmann::ordered_json::array());
 }
 
 TEST_F(ResultWriterTest, ResultAppearsOnlyWhenFinished) {
@@ -186,6 +291,7 @@ TEST_F(ResultWriterTest, EmptySeriesAreStillChunkedDatasets) {
   EXPECT_EQ(file.shape("/energy/time_s"), (Shape{0}));
   EXPECT_EQ(file.shape("/monitors/crest/displacement"), (Shape{0, 2}));
   EXPECT_EQ(file.string_attribute("/energy/kinetic", "units"), "J/m");
+  EXPECT_EQ(file.shape("/energy/boundary_work"), (Shape{0}));
 }
 
 TEST_F(ResultWriterTest, AbandonedWriterLeavesNoFile) {

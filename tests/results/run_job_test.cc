@@ -48,7 +48,8 @@ class RunJobTest : public ::testing::Test {
 
 TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   const Scenario scenario = testing::tiny_slope_scenario();
-  const JobFiles files = run_job(scenario, kScenarioJson, dir_, {}, CancelToken{});
+  const JobResult result = run_job(scenario, kScenarioJson, dir_, {}, CancelToken{});
+  const JobFiles& files = result.files;
   EXPECT_EQ(files.hdf5, dir_ / "result.h5");
   EXPECT_EQ(files.xdmf, dir_ / "result.xdmf");
   EXPECT_EQ(files.summary, dir_ / "summary.json");
@@ -68,6 +69,18 @@ TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
   EXPECT_EQ(summary.at("steps").get<std::int64_t>(), file.integer_attribute("/summary", "steps"));
   EXPECT_DOUBLE_EQ(summary.at("simulated_time_s").get<double>(), 0.5);
+  // What run_job returns is what the files say.
+  EXPECT_EQ(summary.at("steps").get<long>(), result.summary.steps);
+  EXPECT_EQ(summary.at("energy_work_in_j_per_m").get<double>(), result.summary.energy.work_in);
+  EXPECT_EQ(file.double_attribute("/summary", "energy_balance_error"),
+            result.summary.energy.balance_error);
+  const nlohmann::json& warnings = summary.at("warnings");
+  ASSERT_EQ(warnings.size(), result.summary.warnings.size());
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    EXPECT_EQ(warnings[i].at("code"), result.summary.warnings[i].code);
+    EXPECT_EQ(warnings[i].at("message"), result.summary.warnings[i].message);
+  }
+  EXPECT_EQ(file.shape("/summary/warnings"), (std::vector<std::size_t>{warnings.size()}));
 }
 
 TEST_F(RunJobTest, ReportsEveryStageInOrder) {

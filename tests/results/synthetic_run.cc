@@ -24,11 +24,23 @@ Summary synthetic_summary() {
   summary.slip_surface_formed = true;
   summary.max_plastic_strain = 0.42;
   summary.failed_particles = 17;
-  summary.gravity = {1e-6, 2e-4, 1234};
+  summary.gravity.kinetic_energy_ratio = 1e-6;
+  summary.gravity.max_velocity = 2e-4;
+  summary.gravity.steps = 1234;
   summary.steps = 98765;
   summary.simulated_time = 0.2;
   summary.csph_fallbacks = 3;
   summary.highest_frequency = 2538.5;
+  // |100 - (30 + 68)| / max(100, 30 + 68) = 0.02
+  summary.energy = {.work_in = 100.0,
+                    .stored = 30.0,
+                    .dissipated = 68.0,
+                    .balance_error = 0.02,
+                    .loading_damping = 12.5};
+  summary.warnings = {
+      {"energy_balance", "the energy account closes to 2 % (work in 100 J/m, out 98 J/m)"},
+      {"csph_fallbacks", "3 particle-steps fell back to the plain SPH gradient (det M \u2248 0)"},
+  };
   return summary;
 }
 
@@ -37,6 +49,21 @@ double synthetic_value(std::size_t frame, std::size_t particle, int component) {
 }
 
 double synthetic_frame_time(std::size_t frame) { return 0.5 * static_cast<double>(frame); }
+
+double synthetic_sample_time(std::size_t sample) { return 0.01 * static_cast<double>(sample); }
+
+Energies synthetic_energies(std::size_t sample) {
+  const double t = synthetic_sample_time(sample);
+  return {.kinetic = 1.0 + t,
+          .strain = 2.0 + t,
+          .gravity_work = 3.0 + t,
+          .base_work = 4.0 + t,
+          .plastic = 5.0 + t,
+          .rayleigh = 6.0 + t,
+          .viscosity = 7.0 + t,
+          .artificial_stress_work = 8.0 + t,
+          .boundary_work = 9.0 + t};
+}
 
 namespace {
 
@@ -62,11 +89,11 @@ FrameData synthetic_frame(std::size_t frame, std::size_t particles) {
 }
 
 Sample synthetic_sample(std::size_t index, std::size_t monitors) {
-  const double t = 0.01 * static_cast<double>(index);
+  const double t = synthetic_sample_time(index);
   Sample sample;
   sample.time = t;
   sample.input_acceleration = 6.0 * t;
-  sample.energies = {1.0 + t, 2.0 + t, 3.0 + t, 4.0 + t};
+  sample.energies = synthetic_energies(index);
   for (std::size_t m = 0; m < monitors; ++m) {
     const double k = static_cast<double>(m + 1);
     sample.monitors.push_back({Vec2(k * t, -k * t), Vec2(k, -k), Vec2(10 * k, -10 * k)});

@@ -17,11 +17,17 @@ struct SyntheticSize {
 };
 
 Scenario synthetic_scenario();  // two monitors: "crest", "toe"
+// Every field nonzero and distinct, a consistent energy budget, and two warnings (one message
+// with a non-ASCII character).
 Summary synthetic_summary();
 
 // The value every field holds: distinct per frame, particle and component.
 double synthetic_value(std::size_t frame, std::size_t particle, int component);
-double synthetic_frame_time(std::size_t frame);  // s
+double synthetic_frame_time(std::size_t frame);    // s
+double synthetic_sample_time(std::size_t sample);  // s
+// The energies of a sample: every member distinct (k + t for the k-th member of Energies), so a
+// series written under the wrong name shows.
+Energies synthetic_energies(std::size_t sample);
 
 // Calls on_start, then interleaves samples and frames as a solver would.
 void feed_synthetic_run(Observer& observer, const Scenario& scenario, SyntheticSize size);

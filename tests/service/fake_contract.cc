@@ -86,6 +86,8 @@ JobRunner fake_runner(FakeRunLog& log) {
     write_file(request.out_dir / "result.h5", std::string(1000, 'h'));
     write_file(request.out_dir / "result.xdmf", "<Xdmf/>\n");
     write_file(request.out_dir / "summary.json", request.scenario_json);
+    if (!document.contains("warnings")) return std::vector<Warning>{};
+    return warnings_from_json(document.at("warnings"));
   };
 }
 

@@ -1,8 +1,9 @@
 // A stand-in scenario contract and job runner, so the store, the workers and the HTTP layer can
 // be tested without the solver. A "scenario" here is any JSON object:
 //   {"steps": N, "step_ms": M, "fail": "numerical_instability", "invalid": ["/pointer", ...],
-//    "tags": {...}}
-// The runner takes N steps of M ms, checks the cancel token every step, and writes three files.
+//    "tags": {...}, "warnings": [{"code": ..., "message": ...}, ...]}
+// The runner takes N steps of M ms, checks the cancel token every step, writes three files and
+// returns the scenario's "warnings" as the run's.
 #pragma once
 
 #include <atomic>

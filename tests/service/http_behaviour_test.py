@@ -15,6 +15,9 @@ COMMAND = []
 QUICK = {"steps": 20, "step_ms": 5}        # finishes in ~0.1 s
 LONG = {"steps": 100000, "step_ms": 5}     # runs until stopped
 RESTARTABLE = {"steps": 100, "step_ms": 10}  # ~1 s: long enough to interrupt, short to finish
+WARNINGS = [{"code": "energy_balance", "message": "the energy account closes to 2 %"},
+            {"code": "csph_fallbacks", "message": "3 particle-steps used the plain gradient"}]
+WARNED = dict(QUICK, warnings=WARNINGS)  # the fake run reports these as its warnings
 
 
 class ServerTest(unittest.TestCase):
@@ -56,6 +59,18 @@ class Jobs(ServerTest):
             self.assertIn(status["status"], ("accepted", "running", "successful"))
             self.assertEqual(status["processID"], "slope-sph")
             self.server.wait_for_status(status["jobID"], ["successful"])
+
+    def test_a_run_with_warnings_is_successful_and_lists_them(self):
+        job_id = self.submit(WARNED)
+        done = self.server.wait_for_status(job_id, ["successful", "failed"])
+        self.assertEqual(done["status"], "successful")
+        self.assertEqual(done["message"], "finished with 2 warnings")
+        self.assertEqual(done["warnings"], WARNINGS)
+        listed = self.server.request("GET", "/jobs?limit=50").json()["jobs"]
+        self.assertEqual([j.get("warnings") for j in listed if j["jobID"] == job_id], [WARNINGS])
+        quiet = self.server.wait_for_status(self.submit(QUICK), ["successful"])
+        self.assertEqual(quiet["message"], "finished")
+        self.assertNotIn("warnings", quiet)
 
     def test_progress_comes_from_the_run(self):
         job_id = self.submit(LONG)
@@ -297,6 +312,18 @@ class Lifecycle(unittest.TestCase):
             done = server.wait_for_status(job_id, ["successful", "failed"])
             self.assertEqual(done["status"], "successful")
             self.assertEqual(done["attempt"], 2)
+
+    def test_warnings_of_a_finished_job_survive_a_restart(self):
+        server = service_client.Server(COMMAND).start()
+        with server_closing(server):
+            job_id = server.request("POST", "/jobs", WARNED).json()["jobID"]
+            before = server.wait_for_status(job_id, ["successful"])
+            self.assertEqual(server.stop(signal.SIGTERM), 0)
+            server.start()
+            after = server.job(job_id)
+            self.assertEqual(after["warnings"], WARNINGS)
+            self.assertEqual(after["message"], "finished with 2 warnings")
+            self.assertEqual(after["finished"], before["finished"])
 
     def test_attempt_limit_fails_an_interrupted_job(self):
         server, job_id, _ = self.restart_after(signal.SIGKILL, ("--max-attempts", "1"))

@@ -89,6 +89,41 @@ TEST_F(JobStoreTest, TransitionsOnlyFromAllowedStatuses) {
   EXPECT_FALSE(found->failure);
 }
 
+TEST_F(JobStoreTest, SuccessfulJobKeepsItsWarningsAcrossARestart) {
+  const std::vector<Warning> warnings = {
+      {"energy_balance", "the energy account closes to 2 %"},
+      {"csph_fallbacks", "3 particle-steps used the plain gradient (det M \u2248 0)"}};
+  {
+    JobStore store(database());
+    store.insert_accepted(job("warned"), 10);
+    store.insert_accepted(job("quiet"), 10);
+    store.claim_next();
+    store.claim_next();
+    EXPECT_TRUE(store.mark_successful("warned", "finished with 2 warnings", warnings));
+    EXPECT_TRUE(store.mark_successful("quiet", "finished"));
+  }
+  JobStore store(database());  // a new process on the same file
+  const auto warned = store.find("warned", std::nullopt);
+  ASSERT_EQ(warned->warnings.size(), 2u);
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    EXPECT_EQ(warned->warnings[i].code, warnings[i].code);
+    EXPECT_EQ(warned->warnings[i].message, warnings[i].message);
+  }
+  EXPECT_EQ(warned->message, "finished with 2 warnings");
+  EXPECT_EQ(warned->status, JobStatus::successful);
+  EXPECT_TRUE(store.find("quiet", std::nullopt)->warnings.empty());
+  // Listing reads the same column.
+  JobQuery successful;
+  successful.statuses = {JobStatus::successful};
+  const JobPage page = store.list(successful);
+  ASSERT_EQ(page.jobs.size(), 2u);
+  EXPECT_EQ(page.jobs[1].id, "warned");
+  EXPECT_EQ(page.jobs[1].warnings.at(1).code, "csph_fallbacks");
+  // A later dismissal (which deletes the files) keeps the record of what the run said.
+  store.dismiss("warned", "by test");
+  EXPECT_EQ(store.find("warned", std::nullopt)->warnings.size(), 2u);
+}
+
 TEST_F(JobStoreTest, ProgressIsRecordedOnlyWhileRunning) {
   JobStore store(database());
   store.insert_accepted(job("a"), 10);
@@ -204,6 +239,45 @@ TEST_F(JobStoreTest, DatabaseIsWalWithTheSchemaVersion) {
   sqlite3_exec(db, "PRAGMA user_version = 99", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   EXPECT_THROW(JobStore{database()}, std::runtime_error);  // written by a newer slopesph
+}
+
+// A file written by schema version 1 (before warnings): the version-1 table as it was released.
+TEST_F(JobStoreTest, MigratesAVersion1DatabaseKeepingItsJobs) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(database().c_str(), &db), SQLITE_OK);
+  const char* const version_1 = R"sql(
+CREATE TABLE jobs (
+  sequence INTEGER PRIMARY KEY, id TEXT NOT NULL UNIQUE, owner TEXT NOT NULL,
+  status TEXT NOT NULL
+    CHECK (status IN ('accepted', 'running', 'successful', 'failed', 'dismissed')),
+  message TEXT NOT NULL, scenario TEXT NOT NULL, tags TEXT NOT NULL, created TEXT NOT NULL,
+  started TEXT, finished TEXT, updated TEXT NOT NULL, stage TEXT,
+  simulated_time_s REAL NOT NULL DEFAULT 0, total_time_s REAL NOT NULL,
+  step INTEGER NOT NULL DEFAULT 0, eta_s REAL, attempt INTEGER NOT NULL DEFAULT 1,
+  failure_reason TEXT, failure_detail TEXT
+) STRICT;
+CREATE INDEX jobs_by_status ON jobs (status, sequence);
+CREATE INDEX jobs_by_owner ON jobs (owner, sequence);
+INSERT INTO jobs (id, owner, status, message, scenario, tags, created, started, finished,
+                  updated, stage, simulated_time_s, total_time_s, step)
+  VALUES ('old', '', 'successful', 'finished', '{"steps": 1}', '{}', '2026-01-01T00:00:00.000Z',
+          '2026-01-01T00:00:01.000Z', '2026-01-01T00:00:02.000Z', '2026-01-01T00:00:02.000Z',
+          'done', 25.0, 25.0, 40);
+PRAGMA user_version = 1;
+)sql";
+  ASSERT_EQ(sqlite3_exec(db, version_1, nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+
+  JobStore store(database());
+  const auto old = store.find("old", std::nullopt);
+  ASSERT_TRUE(old);
+  EXPECT_EQ(old->status, JobStatus::successful);
+  EXPECT_EQ(old->progress.step, 40);
+  EXPECT_TRUE(old->warnings.empty());
+  store.insert_accepted(job("new"), 10);
+  store.claim_next();
+  EXPECT_TRUE(store.mark_successful("new", "finished with 1 warning", {{"w", "text"}}));
+  EXPECT_EQ(store.find("new", std::nullopt)->warnings.at(0).message, "text");
 }
 
 TEST_F(JobStoreTest, TwoStoresOnOneFileDoNotReportLocked) {

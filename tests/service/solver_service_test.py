@@ -56,8 +56,15 @@ class SolverService(unittest.TestCase):
                     result.visititems(lambda name, item: datasets.append(name)
                                       if isinstance(item, h5py.Dataset) else None)
                     self.assertTrue(datasets)
-            summary = self.server.request("GET", links["summary.json"]["href"])
-            self.assertIsInstance(summary.json(), dict)
+            summary = self.server.request("GET", links["summary.json"]["href"]).json()
+            self.assertIsInstance(summary, dict)
+            self.assertEqual(next(iter(summary)), "warnings")
+            # The status carries the run's warnings as summary.json lists them, when there are any.
+            status = self.server.job(job_id)
+            self.assertEqual(status.get("warnings", []), summary["warnings"])
+            count = len(summary["warnings"])
+            self.assertEqual(status["message"], "finished with %d warning%s"
+                             % (count, "" if count == 1 else "s") if count else "finished")
             xdmf = self.server.request("GET", links["result.xdmf"]["href"])
             self.assertIn(b"Xdmf", xdmf.body)
 

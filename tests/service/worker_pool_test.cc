@@ -56,6 +56,33 @@ TEST_F(WorkerPoolTest, RunPublishesFilesThenMarksSuccessful) {
   EXPECT_EQ(job->progress.simulated_time_s, 25.0);
 }
 
+TEST_F(WorkerPoolTest, TheRunsWarningsReachTheStoreAndItsMessage) {
+  start_pool();
+  submit("two", R"({"steps": 2, "step_ms": 1, "warnings": [
+      {"code": "energy_balance", "message": "closes to 2 %"},
+      {"code": "csph_fallbacks", "message": "3 fallbacks"}]})");
+  submit("one", R"({"steps": 2, "step_ms": 1,
+      "warnings": [{"code": "near_instability", "message": "dt at 99 % of the limit"}]})");
+  submit("none", R"({"steps": 2, "step_ms": 1})");
+  for (const char* id : {"two", "one", "none"}) {
+    ASSERT_TRUE(eventually([&] { return status(id) == JobStatus::successful; })) << id;
+  }
+  const auto two = store_->find("two", std::nullopt);
+  EXPECT_EQ(two->message, "finished with 2 warnings");
+  ASSERT_EQ(two->warnings.size(), 2u);
+  EXPECT_EQ(two->warnings[0].code, "energy_balance");
+  EXPECT_EQ(two->warnings[0].message, "closes to 2 %");
+  EXPECT_EQ(two->warnings[1].code, "csph_fallbacks");
+  EXPECT_EQ(two->warnings[1].message, "3 fallbacks");
+  const auto one = store_->find("one", std::nullopt);
+  EXPECT_EQ(one->message, "finished with 1 warning");
+  ASSERT_EQ(one->warnings.size(), 1u);
+  EXPECT_EQ(one->warnings[0].code, "near_instability");
+  const auto none = store_->find("none", std::nullopt);
+  EXPECT_EQ(none->message, "finished");
+  EXPECT_TRUE(none->warnings.empty());
+}
+
 TEST_F(WorkerPoolTest, ProgressIsWhatTheRunReported) {
   start_pool();
   submit("a", R"({"steps": 100000, "step_ms": 1})");

@@ -42,7 +42,7 @@ struct Gradients {
   long fallbacks;
 };
 
-Gradients velocity_gradients(const Particles& p) {
+Gradients velocity_gradients(Particles p) {
   const testing::Pairs pairs = testing::pairs_of(p);
   const NeighbourList& list = pairs.list;
   const CubicSplineKernel kernel(testing::kBlockH);

@@ -1,4 +1,4 @@
-#include "server/bench/reference_forces.h"
+#include "solver/reference_forces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "solver/csph.h"
 
-namespace slopesph::bench {
+namespace slopesph {
 
 namespace {
 
@@ -48,33 +48,68 @@ Eigen::Matrix2d in_plane(const Stress& s) {
   return m;
 }
 
+Eigen::Matrix2d matrix(const GradientCorrection& c) {
+  Eigen::Matrix2d m;
+  m << c.xx, c.xy, c.xy, c.yy;
+  return m;
+}
+
+// Calls visit(j, x_ij, r, g_ij) for every particle j within the support of x_i.
+template <typename Visit>
+void for_each_neighbour(const Particles& p, const Bins& bins, const CubicSplineKernel& kernel,
+                        std::size_t i, Visit&& visit) {
+  bins.around(p.position[i], [&](std::size_t j) {
+    const Vec2 xij = p.position[i] - p.position[j];
+    const double r = xij.norm();
+    if (j == i || r >= kernel.support_radius()) return;
+    visit(j, xij, r, Vec2(kernel.derivative(r) / r * xij));
+  });
+}
+
+// Pass 1: C_i and L_i of the soil; the base's and ghosts' C.
+void corrections_and_gradients(const Particles& p, const Bins& bins,
+                               const CubicSplineKernel& kernel, ReferenceForces& out) {
+  out.correction.resize(p.size());
+  out.velocity_gradient.resize(p.soil);
+  for (std::size_t i = 0; i < p.soil; ++i) {
+    Eigen::Matrix2d moment = Eigen::Matrix2d::Zero(), raw = Eigen::Matrix2d::Zero();
+    for_each_neighbour(p, bins, kernel, i, [&](std::size_t j, const Vec2&, double, const Vec2& g) {
+      moment += p.mass[j] / p.density[i] * (p.position[j] - p.position[i]) * g.transpose();
+      raw += p.mass[j] / p.density[i] * (p.velocity[j] - p.velocity[i]) * g.transpose();
+    });
+    const double det = moment.determinant();
+    const bool fallback = !std::isfinite(det) || std::abs(det) < kCsphMinDeterminant;
+    const Eigen::Matrix2d inverse =
+        fallback ? Eigen::Matrix2d(Eigen::Matrix2d::Identity()) : Eigen::Matrix2d(moment.inverse());
+    out.velocity_gradient[i] = raw * inverse;
+    const Eigen::Matrix2d c = inverse / p.density[i];
+    out.correction[i] = {c(0, 0), c(0, 1), c(1, 1)};
+  }
+  for (std::size_t b = p.soil; b < p.real; ++b) out.correction[b] = uncorrected(p.density[b]);
+  for (std::size_t g = 0; g < p.ghost_source.size(); ++g) {
+    GradientCorrection c = out.correction[p.ghost_source[g]];
+    if (p.mirror_ghosts) c.xy = -c.xy;  // Q C Q, Q = diag(-1, 1)
+    out.correction[p.real + g] = c;
+  }
+}
+
 }  // namespace
 
 ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& kernel,
                                  const MomentumParameters& m) {
-  const double support = kernel.support_radius();
-  const Bins bins(p.position, support);
+  const Bins bins(p.position, kernel.support_radius());
   ReferenceForces out;
-  out.velocity_gradient.resize(p.soil);
+  corrections_and_gradients(p, bins, kernel, out);
   out.internal.resize(p.soil);
   out.viscous.resize(p.soil);
   for (std::size_t i = 0; i < p.soil; ++i) {
-    Eigen::Matrix2d moment = Eigen::Matrix2d::Zero(), raw = Eigen::Matrix2d::Zero();
     Vec2 internal = Vec2::Zero(), viscous = Vec2::Zero();
-    bins.around(p.position[i], [&](std::size_t j) {
-      const Vec2 xij = p.position[i] - p.position[j];
-      const double r = xij.norm();
-      if (j == i || r >= support) return;
-      const double w = kernel.value(r);
-      const Vec2 g = kernel.derivative(r) / r * xij;
-      const double volume = p.mass[j] / p.density[j];
-      moment += volume * (p.position[j] - p.position[i]) * g.transpose();
-      raw += volume * (p.velocity[j] - p.velocity[i]) * g.transpose();
-
-      Eigen::Matrix2d pair = in_plane(p.stress[i]) / (p.density[i] * p.density[i]) +
-                             in_plane(p.stress[j]) / (p.density[j] * p.density[j]);
+    const Eigen::Matrix2d s_i = in_plane(p.stress[i]) * matrix(out.correction[i]) / p.density[i];
+    for_each_neighbour(p, bins, kernel, i, [&](std::size_t j, const Vec2& xij, double r, const Vec2& g) {
+      const Eigen::Matrix2d s_j = in_plane(p.stress[j]) * matrix(out.correction[j]) / p.density[j];
+      Eigen::Matrix2d pair = s_i + s_j;
       if (m.artificial_stress)
-        pair += std::pow(w / m.kernel_at_spacing, m.artificial_exponent) *
+        pair += std::pow(kernel.value(r) / m.kernel_at_spacing, m.artificial_exponent) *
                 (in_plane(p.artificial_stress[i]) + in_plane(p.artificial_stress[j]));
       internal += p.mass[j] * pair * g;
 
@@ -89,9 +124,6 @@ ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& ke
         viscous -= p.mass[j] * pi_ij * g;
       }
     });
-    const double det = moment.determinant();
-    const bool fallback = !std::isfinite(det) || std::abs(det) < kCsphMinDeterminant;
-    out.velocity_gradient[i] = fallback ? raw : Eigen::Matrix2d(raw * moment.inverse());
     out.internal[i] = internal;
     out.viscous[i] = viscous;
   }
@@ -117,4 +149,4 @@ double max_relative_difference(const std::vector<Eigen::Matrix2d>& a,
   return scale > 0.0 ? difference / scale : difference;
 }
 
-}  // namespace slopesph::bench
+}  // namespace slopesph

@@ -1,0 +1,46 @@
+// Guard against soil that leaves the model (domain.h): a particle below the top of the rigid base
+// or beyond a side wall is no longer held by any boundary and falls or flies on unchecked, and the
+// summary would report its travel as a displacement of the slope. One pass over the soil
+// positions, cheap enough for every step.
+//
+// Tolerance: 0.5 dp past the base's top or a wall. A soil centre starts dp/2 inside (domain.h);
+// one that has passed the boundary line by another dp/2 is level with the base's top row, or with
+// the first mirror images beyond a wall: it has gone through the boundary's own particles, which
+// no boundary force lets a held particle do. Anything less is soil resting on a boundary, settled
+// or squeezed against it (under gravity the seed's soil strains by about 0.2 % at the base).
+#pragma once
+
+#include <string>
+
+#include "solver/domain.h"
+#include "solver/particles.h"
+
+namespace slopesph {
+
+enum class ExitSide { inside, below_base, left_wall, right_wall };
+
+struct DomainExit {
+  long particle = -1;            // lowest index of a soil particle outside, -1 when all are inside
+  Vec2 position = Vec2::Zero();  // m
+  ExitSide side = ExitSide::inside;
+};
+
+constexpr double kDomainTolerance = 0.5;  // in dp, see above
+
+// Which boundary `x` has crossed by more than the tolerance (below the base first, then the
+// walls); inside for a NaN position, which the stability guard reports.
+ExitSide exit_side(const Vec2& x, const ModelDomain& domain);
+
+// The lowest-numbered soil particle outside the domain. The result does not depend on `threads`.
+DomainExit find_particle_outside(const Particles& p, const ModelDomain& domain, int threads);
+
+// "particle 51 left the domain at (106.8, -1.4) m at t = 3.2 s (below the rigid base at y = 0 m)",
+// or "... (beyond the right wall at x = 106 m)".
+std::string describe_exit(const DomainExit& exit, const ModelDomain& domain, double time);
+
+// Throws ParticleLeftDomain (solver/simulation.h) naming `step` and `time` when a soil particle is
+// outside the domain.
+void check_particles_inside(const Particles& p, const ModelDomain& domain, long step, double time,
+                            int threads);
+
+}  // namespace slopesph
