@@ -17,6 +17,7 @@
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
 #include "solver/simulation.h"
+#include "solver/trust.h"
 
 namespace slopesph {
 
@@ -76,7 +77,7 @@ class SimulationImpl {
   GravityEquilibrium load_gravity(Observer& observer, const CancelToken& cancel,
                                   Progress& progress);
   double shake(Observer& observer, const CancelToken& cancel, Progress& progress,
-               long gravity_steps);
+               long gravity_steps, BalanceTracker& balance);
   double kick(double dt);
   // The base stress and the ghosts: the boundary stage of a force evaluation.
   void apply_boundaries(double dt, const Forcing& forcing);

@@ -124,7 +124,7 @@ GravityEquilibrium SimulationImpl::load_gravity(Observer& observer, const Cancel
 // Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on, the base's stress
 // advanced from its own strain rate. Returns the shaking time simulated.
 double SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progress& progress,
-                             long gravity_steps) {
+                             long gravity_steps, BalanceTracker& balance) {
   const double shaking = shaking_duration(scenario_.ground_motion);
   progress.stage = Stage::shaking;
   progress.stage_duration = shaking;
@@ -139,6 +139,7 @@ double SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Prog
       sample.time = time;
       sample.input_acceleration = a_g;
       sample.energies = energies();
+      balance.add(sample.energies);
       for (std::size_t m : monitors)
         sample.monitors.push_back(
             {p_.displacement[m], p_.velocity[m], p_.acceleration[m] + Vec2(a_g, 0.0)});
@@ -188,7 +189,10 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   const std::vector<Vec2> shaking_start(p_.position.begin(),
                                         p_.position.begin() + static_cast<long>(p_.soil));
   const Energies at_start = energies();
-  const double shaken = shake(observer, cancel, progress, equilibrium.steps);
+  BalanceTracker balance(at_start);
+  const double shaken = shake(observer, cancel, progress, equilibrium.steps, balance);
+  const Energies at_end = energies();
+  balance.add(at_end);
 
   Summary summary = summarize(p_, scenario_, shaking_start, kernel_.h());
   summary.gravity = equilibrium;
@@ -196,7 +200,8 @@ Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   summary.simulated_time = shaken;
   summary.csph_fallbacks = csph_fallbacks_;
   summary.highest_frequency = highest_frequency_;
-  summary.energy = energy_budget(at_start, energies(), equilibrium.damping_dissipated);
+  summary.energy = energy_budget(at_start, at_end, equilibrium.damping_dissipated);
+  summary.energy.balance_error = balance.error();
   summary.warnings = trust_warnings(summary, scenario_, p_.soil);
   return summary;
 }

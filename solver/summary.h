@@ -29,7 +29,8 @@ struct EnergyBudget {
   double artificial_stress_work = 0.0;  // the artificial stress's part of work_in
   double stored = 0.0;        // change of kinetic + strain energy
   double dissipated = 0.0;    // Rayleigh + viscosity + plastic
-  // |work_in - (stored + dissipated)| / max(|work_in|, |stored| + dissipated), -
+  // the largest |work_in - (stored + dissipated)| over the shaking / the largest energy that
+  // moved (trust.h BalanceTracker), -
   double balance_error = 0.0;
   double loading_damping = 0.0;  // J/m dissipated by the gravity-loading damping (seed eq. 19)
 };

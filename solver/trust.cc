@@ -6,20 +6,28 @@
 
 namespace slopesph {
 
-EnergyBudget energy_budget(const Energies& start, const Energies& end, double loading_damping) {
+EnergyBudget energy_budget(const Energies& start, const Energies& now, double loading_damping) {
   EnergyBudget b;
-  b.work_in = (end.gravity_work - start.gravity_work) + (end.base_work - start.base_work) +
-              (end.artificial_stress_work - start.artificial_stress_work) +
-              (end.boundary_work - start.boundary_work);
-  b.artificial_stress_work = end.artificial_stress_work - start.artificial_stress_work;
-  b.stored = (end.kinetic + end.strain) - (start.kinetic + start.strain);
-  b.dissipated = (end.rayleigh - start.rayleigh) + (end.viscosity - start.viscosity) +
-                 (end.plastic - start.plastic);
-  const double scale = std::max({std::abs(b.work_in), std::abs(b.stored) + b.dissipated,
-                                 1e-6 * (start.kinetic + start.strain)});
-  b.balance_error = scale > 0.0 ? std::abs(b.work_in - b.stored - b.dissipated) / scale : 0.0;
+  b.artificial_stress_work = now.artificial_stress_work - start.artificial_stress_work;
+  b.work_in = (now.gravity_work - start.gravity_work) + (now.base_work - start.base_work) +
+              b.artificial_stress_work + (now.boundary_work - start.boundary_work);
+  b.stored = (now.kinetic + now.strain) - (start.kinetic + start.strain);
+  b.dissipated = (now.rayleigh - start.rayleigh) + (now.viscosity - start.viscosity) +
+                 (now.plastic - start.plastic);
   b.loading_damping = loading_damping;
   return b;
+}
+
+void BalanceTracker::add(const Energies& now) {
+  const EnergyBudget b = energy_budget(start_, now, 0.0);
+  largest_residual_ = std::max(largest_residual_, std::abs(b.work_in - b.stored - b.dissipated));
+  largest_scale_ =
+      std::max({largest_scale_, std::abs(b.work_in), std::abs(b.stored) + b.dissipated});
+}
+
+double BalanceTracker::error() const {
+  const double scale = std::max(largest_scale_, 1e-6 * (start_.kinetic + start_.strain));
+  return scale > 0.0 ? largest_residual_ / scale : 0.0;
 }
 
 namespace {

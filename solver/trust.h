@@ -21,13 +21,27 @@ constexpr double kFallbackShare = 1e-4;
 // Warn when gravity loading ended with this much kinetic energy per unit work of gravity.
 constexpr double kEquilibriumRatio = 1e-3;
 
-// The shaking stage's budget from the energies at its start and end (observer.h):
+// The shaking stage's budget from the energies at its start and at time t (observer.h):
 //   work in = gravity + base + artificial stress + boundary work,
 //   stored = change of kinetic + strain energy, dissipated = Rayleigh + viscosity + plastic,
-//   balance_error = |work in - stored - dissipated| / scale, with scale the larger of |work in|
-//   and |stored| + dissipated (the energy that moved), and at least 1e-6 of the energy stored
-//   at the start, so that a slope at rest does not divide round-off by round-off.
-EnergyBudget energy_budget(const Energies& start, const Energies& end, double loading_damping);
+//   residual = work in - stored - dissipated.
+EnergyBudget energy_budget(const Energies& start, const Energies& now, double loading_damping);
+
+// The balance error of a run: the largest |residual| over the samples of the shaking divided by
+// the largest energy that moved, max(|work in|, |stored| + dissipated), at least 1e-6 of the
+// energy stored at the start (so a slope at rest does not divide round-off by round-off). Over
+// time rather than at the end: an undamped elastic slope gives back to the base most of what it
+// took, so the final work in is a small difference of large works and would magnify any miss.
+class BalanceTracker {
+ public:
+  explicit BalanceTracker(const Energies& start) : start_(start) {}
+  void add(const Energies& now);
+  double error() const;
+
+ private:
+  Energies start_;
+  double largest_residual_ = 0.0, largest_scale_ = 0.0;
+};
 
 // The warnings a finished run's summary calls for (codes: energy_balance, artificial_stress_work,
 // csph_fallbacks, gravity_equilibrium).

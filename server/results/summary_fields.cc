@@ -47,8 +47,8 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
       {"energy_dissipated_j_per_m", s.energy.dissipated,
        "dissipated during shaking by Rayleigh damping, artificial viscosity and plastic flow"},
       {"energy_balance_error", s.energy.balance_error,
-       "|work in - (stored + dissipated)| / max(|work in|, |stored| + dissipated, 1e-6 of the "
-       "energy at the start of shaking): how far the energy account fails to close"},
+       "largest |work in - (stored + dissipated)| over the shaking / largest max(|work in|, "
+       "|stored| + dissipated): how far the energy account fails to close"},
       {"gravity_loading_damping_j_per_m", s.energy.loading_damping,
        "dissipated by the velocity damping of gravity loading (seed eq. 19), before shaking"},
   };
