@@ -99,6 +99,14 @@ const ObjectSpec& material_spec() {
           number("dilation_angle_deg", "deg", 0, half_open(0, 90),
                  "Dilation angle of the non-associated flow rule; not above the friction angles.",
                  [](Scenario& s, double v) { s.material.dilation_angle = v; }),
+          number("tensile_strength_pa", "pa", nullptr, closed(0, 1.0e10),
+                 "Tension cut-off: the largest principal stress (tension positive) stays at or "
+                 "below it. Absent: none besides the Mohr-Coulomb apex c cot(phi).",
+                 [](Scenario& s, double v) { s.material.tensile_strength = v; }),
+          number("softening_plastic_strain", "", nullptr, open_closed(0, 10),
+                 "Accumulated plastic shear strain over which cohesion and friction soften "
+                 "linearly from peak to residual. Absent: the seed's drop at first yield.",
+                 [](Scenario& s, double v) { s.material.softening_plastic_strain = v; }),
       }};
   return spec;
 }

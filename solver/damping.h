@@ -27,7 +27,8 @@ double stable_time_step(const Scenario& scenario, double max_speed, bool rayleig
 // velocity relative to the base.
 inline Vec2 loading_damping(double xi, double dt, const Vec2& v) { return -(xi / dt) * v; }
 
-// The Rayleigh damping acceleration of seed eqs. 8-11 during shaking (m/s^2): the mass part
+// The Rayleigh damping acceleration of seed eq. 11 (from eqs. 8-10) during shaking (m/s^2), the
+// damping force c_R u_dot divided by rho and applied against the motion: the mass part
 // -alpha_R v on the velocity relative to the base (validation.md section 4), and the stiffness
 // part -beta_R K v read through seed eqs. 9-10 as beta_R times the rate of the internal force over
 // the last step, (a_int(t) - a_int(t - dt)) / dt, a_int = div(sigma) / rho; with a_int = -K u that

@@ -83,8 +83,10 @@ YieldSurface::YieldSurface(const Strength& s)
       apex(s.cohesion / std::tan(s.friction)) {}
 
 MohrCoulomb::MohrCoulomb(const ElasticConstants& elastic, const Strength& peak,
-                         const Strength& residual, double dilation)
+                         const Strength& residual, double dilation,
+                         const PlasticityOptions& options)
     : elastic_(elastic),
+      options_(options),
       peak_(peak),
       residual_(residual),
       peak_surface_(peak),
@@ -96,14 +98,81 @@ double MohrCoulomb::yield_function(const Stress& stress, const Strength& strengt
 }
 
 PlasticReturn MohrCoulomb::return_map(const Stress& trial, std::uint8_t& failed) const {
+  double accumulated = 0.0;  // unread without softening
+  return return_map(trial, failed, accumulated);
+}
+
+Strength MohrCoulomb::softened(double accumulated) const {
+  const double share = softens() ? std::min(1.0, accumulated / options_.softening_strain) : 1.0;
+  return {peak_.cohesion + share * (residual_.cohesion - peak_.cohesion),
+          peak_.friction + share * (residual_.friction - peak_.friction)};
+}
+
+PlasticReturn MohrCoulomb::return_map(const Stress& trial, std::uint8_t& failed,
+                                      double& accumulated) const {
   // A non-finite trial passes through untouched so that the stability guard sees it.
   if (!std::isfinite(trial.xx + trial.yy + trial.zz + trial.xy)) return {trial, 0.0, 0.0, false};
-  if (!failed) {
-    if (yield_value(trial, peak_surface_) <= 0.0) return {trial, 0.0, 0.0, false};
-    failed = 1;  // first time on the peak failure line: the strength drops for good
+  PlasticReturn sheared;
+  if (softens()) {
+    // The strength of the accumulated strain at the step's start (explicit in the softening).
+    const YieldSurface surface(failed ? residual_ : softened(accumulated));
+    sheared = return_to(trial, surface);
+  } else {
+    if (!failed && yield_value(trial, peak_surface_) <= 0.0) {
+      sheared = {trial, 0.0, 0.0, false};
+    } else {
+      failed = 1;  // on the peak failure line once: the strength drops for good
+      sheared = return_to(trial, residual_surface_);
+    }
   }
-  if (yield_value(trial, residual_surface_) <= 0.0) return {trial, 0.0, 0.0, false};
-  return return_to(trial, residual_surface_);
+  const PlasticReturn out = cut_tension(sheared);
+  accumulated += out.plastic_shear;
+  if (softens() && accumulated >= options_.softening_strain) failed = 1;
+  return out;
+}
+
+namespace {
+
+// Principal stresses above sigma_t returned to it with associated flow (n = the unit vector of
+// each active principal direction): for the active set A, s_k - sum_{j in A} D_kj gamma_j = t,
+// D = lambda 1 1^T + 2 G I; A grows from {1} to {1, 2} (edge) to all three (apex) until the
+// others are below t. Returns the plastic strain increments.
+Principal tension_return(Principal& s, double t, const ElasticConstants& e) {
+  const double a = e.lambda + 2.0 * e.shear, b = e.lambda;
+  Principal gamma = Principal::Zero();
+  if (s[0] <= t) return gamma;
+  gamma[0] = (s[0] - t) / a;
+  if (s[1] - b * gamma[0] > t) {
+    // Edge: gamma_1 and gamma_2 from [[a, b], [b, a]] gamma = (s1 - t, s2 - t).
+    const double d1 = s[0] - t, d2 = s[1] - t, det = a * a - b * b;
+    gamma[0] = (a * d1 - b * d2) / det;
+    gamma[1] = (a * d2 - b * d1) / det;
+    if (s[2] - b * (gamma[0] + gamma[1]) > t) {
+      gamma = elastic_compliance(e, s - Principal::Constant(t));  // apex: all three at t
+      s = Principal::Constant(t);
+      return gamma;
+    }
+  }
+  s -= elastic_image(e, gamma);
+  return gamma;
+}
+
+}  // namespace
+
+PlasticReturn MohrCoulomb::cut_tension(const PlasticReturn& sheared) const {
+  const double t = options_.tensile_strength;
+  const Decomposition d = decompose(sheared.stress);
+  if (!(d.values[0] > t)) return sheared;
+  Principal s = d.values;
+  const Principal plastic = tension_return(s, t, elastic_);
+  PlasticReturn out = sheared;
+  out.stress = recompose(d, s);
+  // The tension increment is coaxial with the shear one (the same principal frame): its plastic
+  // shear strain, max - min, adds to the accumulated measure.
+  out.plastic_shear += plastic.maxCoeff() - plastic.minCoeff();
+  out.plastic_work += s.dot(plastic);
+  out.yielded = true;
+  return out;
 }
 
 PlasticReturn MohrCoulomb::return_to(const Stress& trial, const YieldSurface& m) const {

@@ -3,10 +3,16 @@
 // (c_R, phi_R) from then on. Return mapping in principal stresses to the main plane, an edge or the
 // apex (de Souza Neto, Peric & Owen 2008, ch. 8), non-associated flow with dilation angle psi.
 // Principal stresses s1 >= s2 >= s3, tension positive:
-//   f = (s1 - s3) + (s1 + s3) sin(phi) - 2 c cos(phi) <= 0.
+//   f = (s1 - s3) + (s1 + s3) sin(phi) - 2 c cos(phi) <= 0,
+// and, optionally, a tension cut-off (Rankine) s1 <= sigma_t with associated flow, returned to
+// its plane, its edge or its apex in closed form after the shear return (energy-and-boundaries.md
+// section 3); cutting tension lowers s1 more than the coupling lowers s3, so the result stays
+// inside the shear surface. Optionally, instead of the seed's drop at first yield, a linear
+// softening of c and phi from peak to residual over an accumulated plastic shear strain.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "solver/elasticity.h"
 #include "solver/stress.h"
@@ -34,17 +40,33 @@ struct PlasticReturn {
   bool yielded = false;
 };
 
+// What a MohrCoulomb has besides its two strengths: no tension cut-off (the apex c cot(phi)) and
+// the seed's drop at first yield unless set.
+struct PlasticityOptions {
+  double tensile_strength = std::numeric_limits<double>::infinity();  // sigma_t, Pa
+  double softening_strain = 0.0;  // plastic shear strain from peak to residual; 0: sudden drop
+};
+
 class MohrCoulomb {
  public:
   MohrCoulomb(const ElasticConstants& elastic, const Strength& peak, const Strength& residual,
-              double dilation);
+              double dilation, const PlasticityOptions& options = {});
 
   // Yield function f of `stress` for `strength` (Pa; > 0 outside the surface).
   static double yield_function(const Stress& stress, const Strength& strength);
 
   // Returns the admissible stress for the elastic trial stress. `failed` is the particle's
-  // strength-drop flag: set when the trial first reaches the peak surface.
+  // strength-drop flag: set when the trial first reaches the peak surface (with softening: when
+  // the particle is fully softened). `accumulated` is its plastic shear strain since the start of
+  // the run, which softening reads and this adds to.
+  PlasticReturn return_map(const Stress& trial, std::uint8_t& failed, double& accumulated) const;
+  // Without a softening state: the seed's drop (softening_strain must be 0).
   PlasticReturn return_map(const Stress& trial, std::uint8_t& failed) const;
+
+  // The strength after `accumulated` plastic shear strain (peak to residual, linear in it).
+  Strength softened(double accumulated) const;
+  bool softens() const { return options_.softening_strain > 0.0; }
+  double tensile_strength() const { return options_.tensile_strength; }
 
   const Strength& peak() const { return peak_; }
   const Strength& residual() const { return residual_; }
@@ -53,8 +75,11 @@ class MohrCoulomb {
 
  private:
   PlasticReturn return_to(const Stress& trial, const YieldSurface& surface) const;
+  // The trial after the shear return: back to the cut-off where s1 > sigma_t.
+  PlasticReturn cut_tension(const PlasticReturn& sheared) const;
 
   ElasticConstants elastic_;
+  PlasticityOptions options_;
   Strength peak_, residual_;
   YieldSurface peak_surface_, residual_surface_;
   double sin_psi_;

@@ -132,6 +132,10 @@ struct Terms {
   T internal_x, internal_y, viscous_x, viscous_y, artificial_x, artificial_y;
 };
 
+// Seed eq. 7 (eq. 14 with the viscosity) for one pair. The seed writes -m_j (sigma_i / rho_i^2 +
+// sigma_j / rho_j^2) dW^ij / dx with its own derivative convention; here, tension positive and
+// g = grad_i W(x_i - x_j) pointing from i toward j, the stress term is +m_j P g, so a compressed
+// pair (P negative) pushes i away from j.
 // The pair's terms (P g, -Pi g, f^n (R_i + R_j) g), with P = S_i + S_j, S = sigma C / rho
 // (forces.h), and g = F x_ij = grad_i W, for one pair or for a group entry's eight at once (one
 // formula for both). The kernel comes from the separation here rather than from the pair cache:

@@ -70,6 +70,10 @@ struct Viscosity {
         phi2(m.viscosity_eta * m.viscosity_eta * m.smoothing_length * m.smoothing_length) {}
 };
 
+// Seed eq. 13, phi_ij = h (v_j - v_i) . (x_j - x_i) / (|x_j - x_i|^2 + phi^2) (written here with
+// v_ij . x_ij, the same product), and seed eq. 12, Pi_ij = (-alpha c phi_ij + beta phi_ij^2) /
+// rho_mean, acting on approaching pairs only (phi_ij < 0), as in Monaghan (1989); seed eq. 14 adds
+// Pi_ij to the pair's stress term, so the viscous acceleration is -sum_j m_j Pi_ij grad_i W_ij.
 // Pi_ij without a branch and with one division: mu = h min(v_ij . x_ij, 0) / (r^2 + phi^2) is zero
 // for separating pairs; Pi = (-alpha c mu + beta mu^2) / rho_mean, rho_mean = (rho_i + rho_j) / 2,
 // written over the common denominator (r^2 + phi^2)^2 (rho_i + rho_j).

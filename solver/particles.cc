@@ -18,6 +18,7 @@ void resize_state(Particles& p, std::size_t n) {
   p.artificial_stress.assign(n, Stress{});
   p.correction.assign(n, GradientCorrection{});
   p.plastic_strain.assign(n, 0.0);
+  p.plastic_history.assign(n, 0.0);
   p.failed.assign(n, 0);
   p.side_fixed.assign(n, 0);
 }
@@ -74,6 +75,7 @@ void resize_particles(Particles& p, std::size_t n) {
   p.artificial_stress.resize(n);
   p.correction.resize(n);
   p.plastic_strain.resize(n);
+  p.plastic_history.resize(n);
   p.failed.resize(n);
   p.side_fixed.resize(n);
 }

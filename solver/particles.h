@@ -42,7 +42,8 @@ struct Particles {
   std::vector<Stress> artificial_stress;  // R of Gray et al. (2001), Pa m^6/kg^2 (already / rho^2)
   // Of the last stress update (soil; csph.h), I / rho for the base, mirrored for ghosts.
   std::vector<GradientCorrection> correction;
-  std::vector<double> plastic_strain;     // accumulated plastic shear strain, -
+  std::vector<double> plastic_strain;     // accumulated plastic shear strain since shaking, -
+  std::vector<double> plastic_history;    // the same since the start of the run (softening), -
   std::vector<std::uint8_t> failed;       // on residual strength
   std::vector<std::uint8_t> side_fixed;   // horizontal velocity held at zero (side boundaries)
 

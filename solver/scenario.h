@@ -3,6 +3,7 @@
 // (seed Table 1 for the soil, section 3 for the model set-up).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ struct Material {
   double cohesion_residual = 103100.0;                 // Pa
   double friction_angle_residual = 5.9 * kPi / 180.0;  // rad
   double dilation_angle = 0.0;                         // rad
+  // Tension cut-off: the largest principal stress stays at or below it (Pa, tension positive);
+  // infinity: none besides the Mohr-Coulomb apex c cot(phi) (1.39 MPa for the seed soil).
+  double tensile_strength = std::numeric_limits<double>::infinity();
+  // Plastic shear strain over which c and phi soften linearly from peak to residual; 0: the seed's
+  // drop at first yield.
+  double softening_plastic_strain = 0.0;
 };
 
 // Side boundaries. roller (seed Figure 2): horizontal displacement fixed, walls mirror the soil.

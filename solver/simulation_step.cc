@@ -21,7 +21,8 @@ namespace {
 
 MohrCoulomb make_material(const Material& m) {
   return MohrCoulomb(elastic_constants(m), {m.cohesion_peak, m.friction_angle_peak},
-                     {m.cohesion_residual, m.friction_angle_residual}, m.dilation_angle);
+                     {m.cohesion_residual, m.friction_angle_residual}, m.dilation_angle,
+                     {m.tensile_strength, m.softening_plastic_strain});
 }
 
 }  // namespace

@@ -40,7 +40,9 @@ MohrCircle<T> mohr_circle(const S& s) {
   return {centre, half_diff, root(half_diff * half_diff + s.xy * s.xy)};
 }
 
-// f = (s1 - s3) + (s1 + s3) sin(phi) - 2 c cos(phi) from the largest and smallest principal
+// Seed eq. 17, tau_f = c + sigma tan(phi) (compression positive there), in principal stresses
+// with tension positive: f = (s1 - s3) + (s1 + s3) sin(phi) - 2 c cos(phi) <= 0, from the largest
+// and smallest principal
 // stress, sigma_zz included, without sorting all three.
 template <typename T>
 T yield_value_of(const MohrCircle<T>& c, T zz, const YieldSurface& f) {

@@ -236,15 +236,21 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
   // particle, a non-finite one included, takes the scalar return, which also sets `failed`.
   const MohrCircle<T> circle = mohr_circle<T>(trial);
   const MaskOf<T> failed = failed_mask<T>(p.failed, i);
-  const MaskOf<T> inside =
+  MaskOf<T> inside =
       choose(failed, yield_value_of(circle, trial.zz, m.material.residual_surface()) <= 0.0,
              yield_value_of(circle, trial.zz, m.material.peak_surface()) <= 0.0);
+  // Below the tension cut-off too; a particle part-way through its softening has a strength of
+  // its own, which the scalar return computes.
+  inside = inside & (larger(circle.centre + circle.radius, trial.zz) <= m.material.tensile_strength());
+  if (m.material.softens())
+    inside = inside & ((load_column<T>(p.plastic_history, i) == 0.0) | failed);
   StressT<T> stress = trial;
   const bool all_inside = all_true<T>(inside);
   for (std::size_t l = 0; l < kWidth<T> && !all_inside; ++l) {
     if (lane_true(inside, l)) continue;
     const std::size_t k = i + l;
-    const PlasticReturn r = m.material.return_map(lane_stress<T>(trial, l), p.failed[k]);
+    const PlasticReturn r =
+        m.material.return_map(lane_stress<T>(trial, l), p.failed[k], p.plastic_history[k]);
     set_lane(stress.xx, l, r.stress.xx);
     set_lane(stress.yy, l, r.stress.yy);
     set_lane(stress.zz, l, r.stress.zz);

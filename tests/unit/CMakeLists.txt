@@ -19,5 +19,7 @@ slopesph_add_gtest(verification_kernel verification kernel_test.cc LIBS slopesph
 slopesph_add_gtest(verification_neighbour_search verification neighbour_search_test.cc
                    LIBS slopesph_solver)
 slopesph_add_gtest(verification_csph verification csph_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(verification_tension_softening verification tension_softening_test.cc
+                   LIBS slopesph_solver)
 slopesph_add_gtest(verification_mohr_coulomb verification mohr_coulomb_test.cc
                    LIBS slopesph_solver)

@@ -26,6 +26,10 @@ constexpr std::size_t kFallback = 5, kNotFinite = 11;
 const ElasticConstants kElastic{3.8e7, 5.7e7, 8.23e7, 1.33e8};  // G, lambda, K, M in Pa (nu 0.3)
 constexpr double kDegree = M_PI / 180.0;
 const MohrCoulomb kMaterial(kElastic, {1e4, 35.0 * kDegree}, {0.0, 25.0 * kDegree}, 0.0);
+// With a tension cut-off the tensile particles exceed (1.5 kPa) and a softening over 2e-3 that
+// the random plastic histories (0 to 2e-3) sit inside.
+const MohrCoulomb kSoftening(kElastic, {1e4, 35.0 * kDegree}, {0.0, 25.0 * kDegree}, 0.0,
+                             {1.5e3, 2e-3});
 
 struct State {
   Particles p;
@@ -54,6 +58,7 @@ State random_state() {
     const double spread = tensile ? 2e3 : 1e4, shear = tensile ? 5e2 : 8e4;
     p.stress[i] = {mean + spread * u(rng), mean + spread * u(rng), mean, shear * u(rng)};
     p.plastic_strain[i] = 1e-3 * (1.0 + u(rng));
+    p.plastic_history[i] = i % 3 == 0 ? 0.0 : p.plastic_strain[i];
     const bool failed = u(rng) < -0.4;
     p.failed[i] = failed && !tensile ? 1 : 0;
     s.plastic_work[i] = 10.0 * (1.0 + u(rng));
@@ -74,7 +79,7 @@ State random_state() {
 struct Reference {
   long fallbacks = 0, yielded = 0, newly_failed = 0;
 };
-Reference reference_update(State& s) {
+Reference reference_update(State& s, const MohrCoulomb& material) {
   Reference r;
   Particles& p = s.p;
   for (std::size_t i = 0; i < kParticles; ++i) {
@@ -86,7 +91,7 @@ Reference reference_update(State& s) {
     const Stress rotated = p.stress[i] + jaumann_rotation(p.stress[i], spin(L), kDt);
     const Stress trial = rotated + hooke_increment(kElastic, strain_increment(L, kDt));
     const std::uint8_t was_failed = p.failed[i];
-    const PlasticReturn back = kMaterial.return_map(trial, p.failed[i]);
+    const PlasticReturn back = material.return_map(trial, p.failed[i], p.plastic_history[i]);
     r.yielded += back.yielded ? 1 : 0;
     r.newly_failed += p.failed[i] != was_failed ? 1 : 0;
     p.stress[i] = back.stress;
@@ -98,6 +103,7 @@ Reference reference_update(State& s) {
 }
 
 const StressModel kModel{kElastic, kMaterial, 0.3};
+const StressModel kSofteningModel{kElastic, kSoftening, 0.3};
 
 // Equal within `tolerance`, or both NaN (the non-finite particle passes through).
 void expect_close(double a, double b, double tolerance, std::size_t i) {
@@ -105,9 +111,9 @@ void expect_close(double a, double b, double tolerance, std::size_t i) {
   EXPECT_NEAR(a, b, tolerance) << "particle " << i;
 }
 
-TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
+void expect_eight_at_a_time_as_one_at_a_time(const StressModel& model) {
   State expected = random_state(), actual = random_state();
-  const Reference r = reference_update(expected);
+  const Reference r = reference_update(expected, model.material);
   // The state must hold every branch, or the comparison below would not cover it.
   EXPECT_EQ(r.fallbacks, 1);
   EXPECT_GE(r.yielded, 3);
@@ -115,7 +121,7 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
   EXPECT_LT(r.yielded, static_cast<long>(kParticles) - 10);
 
   const long fallbacks =
-      update_stresses(actual.p, actual.cache, kModel, kDt, 0, kParticles, actual.plastic_work);
+      update_stresses(actual.p, actual.cache, model, kDt, 0, kParticles, actual.plastic_work);
   EXPECT_EQ(fallbacks, r.fallbacks);
   // The same formulas in another association (M^-1 as products with 1/det; fused multiply-adds
   // where the compiler contracts differently for vectors): a few ulps of 1e5 Pa (1.5e-11 Pa each),
@@ -134,6 +140,7 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
     expect_close(a.artificial_stress[i].yy, e.artificial_stress[i].yy, artificial_tolerance, i);
     expect_close(a.artificial_stress[i].xy, e.artificial_stress[i].xy, artificial_tolerance, i);
     expect_close(a.plastic_strain[i], e.plastic_strain[i], 1e-16, i);          // strains ~1e-3
+    expect_close(a.plastic_history[i], e.plastic_history[i], 1e-16, i);
     expect_close(actual.plastic_work[i], expected.plastic_work[i], 1e-12, i);  // J/m ~10
   }
   EXPECT_TRUE(std::isnan(actual.p.stress[kNotFinite].xy));
@@ -162,6 +169,16 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
     tensile += c.tensile[i];
   }
   EXPECT_GE(tensile, 3);  // the tensile particles (and NaN's, which compare unequal to 0)
+}
+
+TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
+  expect_eight_at_a_time_as_one_at_a_time(kModel);
+}
+
+// The cut-off and the softening route particles to the scalar return where the vector check
+// cannot decide (above the cut-off, part-way through softening): the same result.
+TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGivesWithCutOffAndSoftening) {
+  expect_eight_at_a_time_as_one_at_a_time(kSofteningModel);
 }
 
 // A thread's part starts at a multiple of the group size: any such split gives bitwise the
