@@ -1,6 +1,7 @@
 // Engineering summary of a finished run: what a geotechnical engineer reads first.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,12 @@ struct EnergyBudget {
   double loading_damping = 0.0;  // J/m dissipated by the gravity-loading damping (seed eq. 19)
 };
 
+// Soil whose accumulated plastic shear strain exceeds a threshold.
+struct ShearedSoil {
+  long particles = 0;
+  double area = 0.0;  // m^2, particles x dp^2
+};
+
 struct Summary {
   double crest_displacement_x = 0.0;    // m, permanent horizontal displacement of the crest monitor
   double crest_displacement_y = 0.0;    // m, permanent vertical displacement (settlement negative)
@@ -45,8 +52,21 @@ struct Summary {
   double runout_distance =
       0.0;  // m, how far displaced soil travelled past the toe, toward the face
   bool slip_surface_formed = false;  // a connected band of plastic shear crosses the slope
-  double max_plastic_strain = 0.0;   // accumulated plastic shear strain, -
-  long failed_particles = 0;         // particles on residual strength
+  // m, positions at the start of shaking: the slip surface along that band, from its exit of
+  // lower x to the other (summary_builder.h slip_surface_polyline); empty when none formed
+  std::vector<Vec2> slip_surface;
+  // m: its first and last points, where the band comes out on the soil's outline (the free
+  // surface, or a side wall), the one of lower x first; NaN when none formed
+  Vec2 slip_surface_exits[2] = {Vec2::Constant(std::numeric_limits<double>::quiet_NaN()),
+                                Vec2::Constant(std::numeric_limits<double>::quiet_NaN())};
+  // m, the smallest distance from slip_surface to a side wall (domain.h); NaN when none formed
+  double slip_surface_wall_clearance = std::numeric_limits<double>::quiet_NaN();
+  double max_plastic_strain = 0.0;  // accumulated plastic shear strain, -
+  ShearedSoil sheared_1pct;         // plastic shear strain above 1 % (kShearedStrainLow)
+  ShearedSoil sheared_10pct;        // above 10 % (kShearedStrainHigh)
+  // particles that reached peak strength at least once (on residual strength since): the seed's
+  // drop at first yield, so it counts yielding, not failure; sheared_* say how far it went
+  long failed_particles = 0;
   GravityEquilibrium gravity;
   long steps = 0;               // total time steps, gravity + shaking
   double simulated_time = 0.0;  // s of shaking simulated

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/domain.h"
+
 namespace slopesph {
 
 EnergyBudget energy_budget(const Energies& start, const Energies& now, double loading_damping) {
@@ -37,6 +39,51 @@ std::string percent(double fraction) {
   s.precision(3);
   s << 100.0 * fraction << " %";
   return s.str();
+}
+
+std::string metres(double length) {
+  std::ostringstream s;
+  s.precision(3);
+  s << length << " m";
+  return s.str();
+}
+
+// Warn when the slip surface comes closer than this many particle spacings to a side wall: the
+// roller wall, not the soil, then bounds the sliding mass (issue item 6).
+constexpr double kWallClearanceSpacings = 2.0;
+
+// Says how close the slip surface comes to each wall it nears, and what to widen there.
+std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
+  const ModelDomain domain = model_domain(scenario);
+  double low = INFINITY, high = -INFINITY;
+  for (const Vec2& x : s.slip_surface) low = std::min(low, x.x()), high = std::max(high, x.x());
+  struct Side {
+    const char* name;
+    double wall;       // m, x of the wall
+    double clearance;  // m
+    const char* platform;
+  };
+  const Side sides[] = {{"left", domain.walls.left, std::max(0.0, low - domain.walls.left),
+                         "the toe platform (geometry.toe_width_m)"},
+                        {"right", domain.walls.right, std::max(0.0, domain.walls.right - high),
+                         "the crest platform (geometry.crest_width_m)"}};
+  std::string where, widen;
+  for (const Side& side : sides) {
+    if (!(side.clearance < kWallClearanceSpacings * domain.spacing)) continue;
+    const std::string wall = std::string(side.name) + " side wall at x = " + metres(side.wall);
+    std::ostringstream spacings;
+    spacings.precision(2);
+    spacings << side.clearance / domain.spacing;
+    where += (where.empty() ? "" : " and ") +
+             (side.clearance > 0.0 ? "comes within " + metres(side.clearance) + " (" +
+                                         spacings.str() + " particle spacings) of the " + wall
+                                   : "runs into the " + wall);
+    widen += (widen.empty() ? "widen " : " and ") + std::string(side.platform);
+  }
+  if (scenario.geometry.type != Geometry::Type::slope) widen = "extend the model on that side";
+  return "the slip surface " + where +
+         ": the domain, not the soil, may set the failure mechanism and its displacements; " +
+         widen + " and run again";
 }
 
 }  // namespace
@@ -75,6 +122,9 @@ std::vector<Warning> trust_warnings(const Summary& s, const Scenario& scenario,
                             percent(s.gravity.kinetic_energy_ratio) +
                             " of the work of gravity: the initial stress is not in "
                             "equilibrium; lengthen gravity_loading.duration_s"});
+  const double dp = scenario.discretization.particle_spacing;
+  if (!s.slip_surface.empty() && s.slip_surface_wall_clearance < kWallClearanceSpacings * dp)
+    warnings.push_back({"slip_surface_at_wall", slip_surface_at_wall(s, scenario)});
   return warnings;
 }
 

@@ -44,7 +44,7 @@ class BalanceTracker {
 };
 
 // The warnings a finished run's summary calls for (codes: energy_balance, artificial_stress_work,
-// csph_fallbacks, gravity_equilibrium).
+// csph_fallbacks, gravity_equilibrium, slip_surface_at_wall).
 std::vector<Warning> trust_warnings(const Summary& summary, const Scenario& scenario,
                                     std::size_t soil_particles);
 

@@ -309,6 +309,11 @@ void Hdf5ResultWriter::write_summary(const Summary& summary) {
         field.value);
   }
   write_warnings(group.id(), summary.warnings);
+  for (const SummaryPolyline& polyline : kSummaryPolylines) {
+    const std::vector<Vec2>& points = summary.*polyline.member;
+    h5::write_dataset(group.id(), polyline.dataset_name, flatten(points), Shape{points.size(), 2},
+                      "m");
+  }
 }
 
 }  // namespace slopesph::results

@@ -1,10 +1,22 @@
 #include "server/results/summary_fields.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "server/results/run_job.h"
 
 namespace slopesph::results {
+
+namespace {
+
+// The double nearest to a whole number of `resolution`s (1e-3: printed with at most 3 decimals).
+double round_to(double value, double resolution) {
+  const double per_unit = std::round(1.0 / resolution);
+  return std::round(value * per_unit) / per_unit;
+}
+
+}  // namespace
 
 std::vector<SummaryField> summary_fields(const Summary& s) {
   using I = std::int64_t;
@@ -22,8 +34,25 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
        "how far displaced soil travelled past the toe, toward the face"},
       {"slip_surface_formed", s.slip_surface_formed,
        "a connected band of plastic shear crosses the slope"},
+      {"slip_surface_left_exit_x_m", s.slip_surface_exits[0].x(),
+       "where the slip surface comes out, its exit of lower x (a slope's toe side): x; NaN "
+       "when none formed"},
+      {"slip_surface_left_exit_y_m", s.slip_surface_exits[0].y(), "and y"},
+      {"slip_surface_right_exit_x_m", s.slip_surface_exits[1].x(),
+       "its exit of higher x (behind a slope's crest): x"},
+      {"slip_surface_right_exit_y_m", s.slip_surface_exits[1].y(), "and y"},
+      {"slip_surface_wall_clearance_m", s.slip_surface_wall_clearance,
+       "smallest distance from the slip surface to a side wall (slip_surface_at_wall warns "
+       "below 2 particle spacings); NaN when none formed"},
       {"max_plastic_strain", s.max_plastic_strain, "largest accumulated plastic shear strain"},
-      {"failed_particles", I{s.failed_particles}, "particles on residual strength"},
+      {"sheared_particles_1pct", I{s.sheared_1pct.particles},
+       "soil particles whose accumulated plastic shear strain exceeds 1 %"},
+      {"sheared_area_1pct_m2", s.sheared_1pct.area, "their area"},
+      {"sheared_particles_10pct", I{s.sheared_10pct.particles},
+       "soil particles whose accumulated plastic shear strain exceeds 10 %"},
+      {"sheared_area_10pct_m2", s.sheared_10pct.area, "their area"},
+      {"failed_particles", I{s.failed_particles},
+       "particles that reached peak strength at least once (on residual strength since)"},
       {"gravity_kinetic_energy_ratio", s.gravity.kinetic_energy_ratio,
        "kinetic energy / work of gravity at the end of gravity loading"},
       {"gravity_kinetic_energy_j_per_m", s.gravity.kinetic_energy,
@@ -65,6 +94,12 @@ std::string summary_to_json(const Summary& summary) {
   document[kWarningsName] = warnings;
   for (const SummaryField& field : summary_fields(summary)) {
     std::visit([&](const auto& value) { document[field.name] = value; }, field.value);
+  }
+  for (const SummaryPolyline& polyline : kSummaryPolylines) {
+    nlohmann::ordered_json& points = document[polyline.json_name] = nlohmann::ordered_json::array();
+    for (const Vec2& x : summary.*polyline.member)
+      points.push_back(
+          {round_to(x.x(), kPolylineResolution), round_to(x.y(), kPolylineResolution)});
   }
   return document.dump(2) + "\n";
 }

@@ -31,4 +31,16 @@ struct WarningMember {
 inline constexpr WarningMember kWarningMembers[] = {{"code", &Warning::code},
                                                     {"message", &Warning::message}};
 
+// Polylines are lists of points, not values of the table: summary.json's last keys (an array of
+// [x, y] pairs, in metres rounded to kPolylineResolution) and datasets of /summary in result.h5
+// (N x 2, full precision, units "m"; 0 x 2 when the polyline is empty).
+struct SummaryPolyline {
+  const char* json_name;     // unit-suffixed, e.g. "slip_surface_m"
+  const char* dataset_name;  // its dataset in /summary, e.g. "slip_surface"
+  std::vector<Vec2> Summary::*member;
+};
+inline constexpr SummaryPolyline kSummaryPolylines[] = {
+    {"slip_surface_m", "slip_surface", &Summary::slip_surface}};
+inline constexpr double kPolylineResolution = 1e-3;  // m: summary.json rounds to the millimetre
+
 }  // namespace slopesph::results

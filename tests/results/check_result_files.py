@@ -7,8 +7,9 @@ With a COMMAND, runs it first (it must write DIR/result.h5, result.xdmf, summary
 Checks: every HDF5 path the XDMF names exists with the stated shape and number type; hyperslabs
 fit their dataset; times agree; every dataset has the units attribute its name calls for and is
 chunked and compressed; /energy has every series and damped = rayleigh + viscosity; summary.json
-starts with its warnings, which equal /summary/warnings, and its numbers equal /summary (the
-energy balance error agreeing with the budget beside it); /metadata carries the scenario as JSON.
+starts with its warnings, which equal /summary/warnings, its numbers equal /summary (the
+energy balance error agreeing with the budget beside it) and its slip_surface_m the N x 2
+/summary/slip_surface to the millimetre; /metadata carries the scenario as JSON.
 Without --solver-run the files are write_synthetic_result's, and the values synthetic_run.cc
 puts in them are checked too.
 With --solver-run (the files came from `slopesph run`) also what any real run satisfies:
@@ -30,12 +31,16 @@ import numpy as np
 UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "Pa",
          "stress_zz": "Pa", "stress_xy": "Pa", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
          "velocity_xyz": "m/s", "acceleration": "m/s^2", "stress": "Pa", "plastic_strain": "1",
-         "failed": "1", "kind": "1", "material": "1", "time_s": "s", "warnings": "1"}
+         "failed": "1", "kind": "1", "material": "1", "time_s": "s", "warnings": "1",
+         "slip_surface": "m"}
 # The /energy series, in the order of the members of Energies (solver/observer.h), then the sum
 # kept from format 1.0.
 ENERGY_SERIES = ("kinetic", "strain", "gravity_work", "base_work", "plastic", "rayleigh",
                  "viscosity", "artificial_stress_work", "boundary_work")
 UNITS.update({name: "J/m" for name in ENERGY_SERIES + ("damped",)})
+# summary.json's polylines (server/results/summary_fields.h kSummaryPolylines): key -> dataset of
+# /summary, whose points the key gives rounded to the millimetre.
+POLYLINES = {"slip_surface_m": "slip_surface"}
 BUDGET = ("energy_work_in_j_per_m", "energy_stored_j_per_m", "energy_dissipated_j_per_m",
           "energy_balance_error", "gravity_loading_damping_j_per_m")
 XDMF_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32,
@@ -122,7 +127,7 @@ def check_xdmf(folder):
 def check_hdf5_as_a_user(folder, grids):
     with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
         metadata = f["metadata"].attrs
-        check(metadata["format_version"] == "1.1", "format_version 1.1")
+        check(metadata["format_version"] == "1.2", "format_version 1.2")
         check(isinstance(json.loads(metadata["scenario"]), dict), "/metadata scenario is JSON")
         datasets = []
         f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
@@ -179,6 +184,15 @@ def check_summary(folder, group):
     warnings = summary.pop("warnings", None)
     check(warnings == stored_warnings(group),
           f"warnings: json {warnings}, hdf5 {stored_warnings(group)}")
+    for key, dataset in POLYLINES.items():
+        points = summary.pop(key, None)
+        stored = group[dataset][()] if dataset in group else None
+        if check(points is not None and stored is not None, f"summary {key} and /summary/{dataset}"):
+            check(stored.ndim == 2 and stored.shape[1] == 2, f"/summary/{dataset} is N x 2")
+            check(len(points) == len(stored) and all(
+                len(p) == 2 and abs(p[0] - x) <= 5e-4 + 1e-9 and abs(p[1] - y) <= 5e-4 + 1e-9
+                for p, (x, y) in zip(points, stored)),
+                f"summary {key}: json {points}, hdf5 {stored.tolist()} (to the millimetre)")
     attributes = group.attrs
     check(set(summary) == set(attributes), "summary.json and /summary have the same keys")
     check(set(BUDGET) <= set(summary), "the energy budget is in the summary")
@@ -188,17 +202,39 @@ def check_summary(folder, group):
         stored = attributes[key]
         same = (value is None and np.isnan(stored)) or (value is not None and stored == value)
         check(bool(same), f"summary {key}: json {value}, hdf5 {stored}")
+
+
+def check_balance_error(folder):
+    """energy_balance_error is the largest miss over the shaking's samples and its end, over the
+    largest energy that moved (solver/trust.h): recomputed from /energy and the final budget."""
+    with open(os.path.join(folder, "summary.json")) as g:
+        summary = json.load(g)
     work_in, stored, dissipated, error = (summary.get(key) for key in BUDGET[:4])
-    scale = max(abs(work_in or 0.0), abs(stored or 0.0) + (dissipated or 0.0))
+    with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
+        e = {name: f["energy"][name][:] for name in f["energy"]}
+    if len(e["time_s"]) == 0 or error is None:
+        return
+    work = (e["gravity_work"] + e["base_work"] + e["artificial_stress_work"] + e["boundary_work"]
+            - (e["gravity_work"][0] + e["base_work"][0] + e["artificial_stress_work"][0]
+               + e["boundary_work"][0]))
+    stock = e["kinetic"] + e["strain"]
+    kept = stock - stock[0]
+    lost = (e["rayleigh"] + e["viscosity"] + e["plastic"]
+            - (e["rayleigh"][0] + e["viscosity"][0] + e["plastic"][0]))
+    residual = max(float(np.max(np.abs(work - kept - lost))), abs(work_in - stored - dissipated))
+    scale = max(float(np.max(np.maximum(np.abs(work), np.abs(kept) + lost))), abs(work_in),
+                abs(stored) + dissipated, 1e-6 * float(stock[0]))
     if scale > 0.0:
-        closing = abs(work_in - (stored + dissipated)) / scale
-        check(math.isclose(error, closing, rel_tol=1e-9, abs_tol=1e-12),
-              f"energy_balance_error {error}, the budget says {closing}")
+        expected = residual / scale
+        # The residual is a small difference of large works, here recomputed from the figures as
+        # summary.json and /energy store them: agreement to 0.1 % of itself (measured 4e-5).
+        check(math.isclose(error, expected, rel_tol=1e-3, abs_tol=1e-9),
+              f"energy_balance_error {error}, the /energy series and the budget say {expected}")
 
 
 def check_synthetic_values(folder):
-    """What synthetic_run.cc wrote: the k-th energy member is k + t; the summary's budget and
-    its two warnings."""
+    """What synthetic_run.cc wrote: the k-th energy member is k + t; the summary's budget, slip
+    surface and sheared soil, and its two warnings."""
     with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
         t = f["energy/time_s"][:]
         check(len(t) > 1 and t[1] > 0.0, "synthetic samples")
@@ -210,6 +246,11 @@ def check_synthetic_values(folder):
         summary = json.load(handle)
     check([summary[key] for key in BUDGET] == [100.0, 30.0, 68.0, 0.02, 12.5],
           f"budget {[summary.get(key) for key in BUDGET]}")
+    check(summary["slip_surface_m"] == [[30.5, 10.0], [55.123, 6.988], [87.25, 50.0]],
+          f"slip_surface_m {summary.get('slip_surface_m')}")
+    check([summary[key] for key in ("sheared_particles_1pct", "sheared_area_10pct_m2",
+                                    "slip_surface_wall_clearance_m")] == [40, 36.0, 12.75],
+          "sheared soil and wall clearance")
     warnings = summary["warnings"]
     check([w["code"] for w in warnings] == ["energy_balance", "csph_fallbacks"],
           f"warning codes {warnings}")
@@ -277,6 +318,7 @@ def main():
         check_hdf5_as_a_user(folder, check_xdmf(folder))
     if not failures and solver_run:
         check_solver_physics(folder)
+        check_balance_error(folder)
         check_warnings_printed(folder, stderr)
     elif not failures:
         check_synthetic_values(folder)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <limits>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -106,14 +107,15 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
     EXPECT_EQ(file.shape(std::string("/energy/") + series.name), (Shape{t})) << series.name;
   }
   EXPECT_EQ(file.shape("/summary/warnings"), (Shape{2}));
+  EXPECT_EQ(file.shape("/summary/slip_surface"), (Shape{3, 2}));
 }
 
 TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   H5Reader file(write_synthetic({5, 2, 4}));
   const std::vector<std::string> paths = file.dataset_paths();
   // 4 particle + 2 frames x 12 + 2 monitors x 4 + 2 input motion + 11 energy datasets, and
-  // /summary/warnings.
-  EXPECT_EQ(paths.size(), 50u);
+  // /summary/warnings and /summary/slip_surface.
+  EXPECT_EQ(paths.size(), 51u);
   const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
   for (const std::string& path : paths) {
     ASSERT_TRUE(file.has_attribute(path, "units")) << path;
@@ -127,6 +129,7 @@ TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
         << series.name;
   }
   EXPECT_EQ(file.string_attribute("/summary/warnings", "units"), "1");
+  EXPECT_EQ(file.string_attribute("/summary/slip_surface", "units"), "m");
 }
 
 TEST_F(ResultWriterTest, FrameValuesAndTimesRoundTrip) {
@@ -208,6 +211,13 @@ TEST_F(ResultWriterTest, SummaryAttributesMatchTheSummaryTable) {
   EXPECT_EQ(file.double_attribute("/summary", "crest_displacement_x_m"), 1.25);
   EXPECT_EQ(file.integer_attribute("/summary", "failed_particles"), 17);
   EXPECT_EQ(file.integer_attribute("/summary", "slip_surface_formed"), 1);
+  EXPECT_EQ(file.integer_attribute("/summary", "sheared_particles_1pct"), 40);
+  EXPECT_EQ(file.double_attribute("/summary", "sheared_area_1pct_m2"), 160.0);
+  EXPECT_EQ(file.integer_attribute("/summary", "sheared_particles_10pct"), 9);
+  EXPECT_EQ(file.double_attribute("/summary", "sheared_area_10pct_m2"), 36.0);
+  EXPECT_EQ(file.double_attribute("/summary", "slip_surface_wall_clearance_m"), 12.75);
+  EXPECT_EQ(file.double_attribute("/summary", "slip_surface_left_exit_x_m"), 30.5);
+  EXPECT_EQ(file.double_attribute("/summary", "slip_surface_right_exit_y_m"), 50.0);
   EXPECT_EQ(file.integer_attribute("/summary", "gravity_steps"), 1234);
   EXPECT_EQ(file.double_attribute("/summary", "highest_frequency_rad_s"), 2538.5);
   EXPECT_EQ(file.double_attribute("/summary", "energy_work_in_j_per_m"), 100.0);
@@ -215,6 +225,21 @@ TEST_F(ResultWriterTest, SummaryAttributesMatchTheSummaryTable) {
   EXPECT_EQ(file.double_attribute("/summary", "energy_dissipated_j_per_m"), 68.0);
   EXPECT_EQ(file.double_attribute("/summary", "energy_balance_error"), 0.02);
   EXPECT_EQ(file.double_attribute("/summary", "gravity_loading_damping_j_per_m"), 12.5);
+}
+
+TEST_F(ResultWriterTest, SlipSurfaceIsAnNx2DatasetInMetres) {
+  H5Reader file(write_synthetic({3, 1, 2}));
+  EXPECT_EQ(file.shape("/summary/slip_surface"), (Shape{3, 2}));
+  EXPECT_EQ(file.string_attribute("/summary/slip_surface", "units"), "m");
+  EXPECT_EQ(file.doubles("/summary/slip_surface"),
+            (std::vector<double>{30.5, 10.0, 55.123456, 6.987654, 87.25, 50.0}));
+}
+
+TEST_F(ResultWriterTest, NoSlipSurfaceIsAnEmptyDataset) {
+  Summary standing = testing::synthetic_summary();
+  standing.slip_surface.clear();
+  H5Reader file(write_synthetic({3, 1, 2}, standing));
+  EXPECT_EQ(file.shape("/summary/slip_surface"), (Shape{0, 2}));
 }
 
 TEST_F(ResultWriterTest, WarningsAreRecordsOfCodeAndMessage) {
@@ -249,20 +274,38 @@ TEST(SummaryJson, ListsTheWarningsFirstThenEveryFieldOfTheTable) {
        {"message", "3 particle-steps fell back to the plain SPH gradient (det M \u2248 0)"}}};
   EXPECT_EQ(document.at("warnings"), expected_warnings);
   const std::vector<SummaryField> fields = summary_fields(summary);
-  EXPECT_EQ(document.size(), fields.size() + 1);
+  EXPECT_EQ(document.size(), fields.size() + 1 + std::size(kSummaryPolylines));
   EXPECT_EQ(document.at("energy_work_in_j_per_m").get<double>(), 100.0);
   EXPECT_EQ(document.at("energy_stored_j_per_m").get<double>(), 30.0);
   EXPECT_EQ(document.at("energy_dissipated_j_per_m").get<double>(), 68.0);
   EXPECT_EQ(document.at("energy_balance_error").get<double>(), 0.02);
   EXPECT_EQ(document.at("gravity_loading_damping_j_per_m").get<double>(), 12.5);
   EXPECT_EQ(document.at("failed_particles").get<std::int64_t>(), 17);
-  // The table's order follows the warnings.
+  EXPECT_EQ(document.at("sheared_particles_1pct").get<std::int64_t>(), 40);
+  EXPECT_EQ(document.at("sheared_area_10pct_m2").get<double>(), 36.0);
+  EXPECT_EQ(document.at("slip_surface_wall_clearance_m").get<double>(), 12.75);
+  // The table's order follows the warnings, then the polylines.
   auto key = std::next(document.begin());
   for (const SummaryField& field : fields) {
     ASSERT_NE(key, document.end());
     EXPECT_EQ(key.key(), field.name);
     ++key;
   }
+  ASSERT_NE(key, document.end());
+  EXPECT_EQ(key.key(), "slip_surface_m");
+}
+
+TEST(SummaryJson, SlipSurfaceIsXYPairsRoundedToTheMillimetre) {
+  const auto document =
+      nlohmann::ordered_json::parse(summary_to_json(testing::synthetic_summary()));
+  EXPECT_EQ(document.at("slip_surface_m"),
+            nlohmann::ordered_json::parse("[[30.5, 10.0], [55.123, 6.988], [87.25, 50.0]]"));
+  Summary standing = testing::synthetic_summary();
+  standing.slip_surface.clear();
+  standing.slip_surface_wall_clearance = std::numeric_limits<double>::quiet_NaN();
+  const auto none = nlohmann::ordered_json::parse(summary_to_json(standing));
+  EXPECT_EQ(none.at("slip_surface_m"), nlohmann::ordered_json::array());
+  EXPECT_TRUE(none.at("slip_surface_wall_clearance_m").is_null());
 }
 
 TEST(SummaryJson, AQuietRunStillStartsWithAnEmptyWarningsList) {

@@ -22,7 +22,14 @@ Summary synthetic_summary() {
   summary.displacement_threshold = 0.1;
   summary.runout_distance = 3.75;
   summary.slip_surface_formed = true;
+  // m; the middle point has more than millimetre precision, which summary.json rounds away
+  summary.slip_surface = {{30.5, 10.0}, {55.123456, 6.987654}, {87.25, 50.0}};
+  summary.slip_surface_exits[0] = summary.slip_surface.front();
+  summary.slip_surface_exits[1] = summary.slip_surface.back();
+  summary.slip_surface_wall_clearance = 12.75;
   summary.max_plastic_strain = 0.42;
+  summary.sheared_1pct = {.particles = 40, .area = 160.0};
+  summary.sheared_10pct = {.particles = 9, .area = 36.0};
   summary.failed_particles = 17;
   summary.gravity.kinetic_energy_ratio = 1e-6;
   summary.gravity.max_velocity = 2e-4;
