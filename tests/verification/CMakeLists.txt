@@ -6,3 +6,6 @@ slopesph_add_gtest(verification_site_response verification site_response_test.cc
 slopesph_add_gtest(verification_thread_determinism verification thread_determinism_test.cc LIBS slopesph_solver)
 # The model's extent over slopes that are not multiples of the spacing (construction only).
 slopesph_add_gtest(verification_domain_sweep verification domain_sweep_test.cc LIBS slopesph_solver)
+# The issue's deliverables 2 and 3: at rest with no damping at all, and the energy budget's closure.
+slopesph_add_gtest(verification_undamped_stability verification undamped_stability_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(verification_energy_budget verification energy_budget_test.cc LIBS slopesph_solver)
