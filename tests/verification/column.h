@@ -32,6 +32,13 @@ inline Scenario elastic_column(const ColumnSpec& c) {
   return s;
 }
 
+// Elastic soil (strength so high that it never yields) with the artificial viscosity off: the
+// conservative set-up of the energy and stability checks.
+inline void make_elastic_and_inviscid(Scenario& s) {
+  s.material.cohesion_peak = s.material.cohesion_residual = 1e9;  // Pa: never yields
+  s.artificial_viscosity.alpha = s.artificial_viscosity.beta = 0.0;
+}
+
 // Soil particles of one lattice column (the one starting nearest to x), bottom to top.
 inline std::vector<std::size_t> lattice_column(const Particles& p, double x) {
   double best = INFINITY;

@@ -10,8 +10,6 @@
 // The seed slope at 2 m, 1.2 Hz sine with 1.5 s ramps, 6 s of shaking instead of the 20 s of the
 // examples (measured at 20 s, commit 3be0458: 0.16 % undamped, 0.086 % with Rayleigh, 6.7e-5 for
 // the 600 gal failure case).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,9 +17,12 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "solver/damping.h"
 #include "solver/simulation_impl.h"
 #include "solver/trust.h"
+#include "tests/verification/column.h"
 
 namespace slopesph::testing {
 namespace {
@@ -73,10 +74,7 @@ Scenario shaken(double amplitude_gal, Soil soil, bool rayleigh) {
   s.ground_motion.ramp = 1.5;
   s.damping = rayleigh ? rayleigh_from_ratio(0.05, 1.0, 10.0) : RayleighDamping{0.0, 0.0};
   s.output.frame_interval = 2.0 * kShaking;  // frames are not looked at
-  if (soil == Soil::elastic) {
-    s.material.cohesion_peak = s.material.cohesion_residual = 1e9;  // Pa: never yields
-    s.artificial_viscosity.alpha = s.artificial_viscosity.beta = 0.0;
-  }
+  if (soil == Soil::elastic) make_elastic_and_inviscid(s);
   return s;
 }
 

@@ -8,16 +8,17 @@
 // Coarse spacing (2 m) and 10 s at 0 gal after the seed's 5 s of gravity loading keep the file to
 // about a minute on 2 threads; the 30 s runs at 2, 1 and 0.5 m are examples/stability/ and their
 // figures are in docs/validation.md ("Stability with no damping").
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "solver/geometry.h"
 #include "solver/simulation_impl.h"
+#include "tests/verification/column.h"
 
 namespace slopesph::testing {
 namespace {
@@ -83,10 +84,7 @@ Scenario at_rest(const Geometry& geometry, Soil soil) {
   s.ground_motion.duration = kRestDuration;
   s.damping = {0.0, 0.0};
   s.output.frame_interval = 2.0 * kRestDuration;  // frames are not looked at
-  if (soil == Soil::elastic) {
-    s.material.cohesion_peak = s.material.cohesion_residual = 1e9;  // Pa: never yields
-    s.artificial_viscosity.alpha = s.artificial_viscosity.beta = 0.0;
-  }
+  if (soil == Soil::elastic) make_elastic_and_inviscid(s);
   return s;
 }
 
