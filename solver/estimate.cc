@@ -35,9 +35,8 @@ Estimate estimate(const Scenario& s) {
   const double spacing = s.discretization.particle_spacing;
   Estimate e;
   e.soil_particles = count_soil_particles(polygon, spacing);
-  const BoundingBox box = bounding_box(polygon);
-  e.boundary_particles = std::lround(std::floor((box.max.x() - box.min.x()) / spacing)) *
-                         s.discretization.boundary_layers;
+  // The base lies under every lattice column (domain.h), one rule with build_particles.
+  e.boundary_particles = polygon_lattice(polygon, spacing).columns * s.discretization.boundary_layers;
   const double gravity_dt = stable_time_step(s, 0.0, false);
   e.time_step = stable_time_step(s, 0.0, true);
   e.gravity_steps = std::lround(std::ceil(s.gravity_loading.duration / gravity_dt));

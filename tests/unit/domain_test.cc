@@ -184,3 +184,21 @@ TEST(DomainMessage, NamesTheWall) {
 
 }  // namespace
 }  // namespace slopesph
+
+namespace slopesph {
+namespace {
+
+// The cost estimate counts what build_particles builds: the base under every lattice column,
+// including the last one when the width is not a multiple of dp (40 deg at 2 m: 107.67 m).
+TEST(Domain, EstimateCountsTheParticlesItWillBuild) {
+  Scenario s;
+  s.geometry.slope.face_angle = degrees_to_radians(40.0);
+  s.discretization.particle_spacing = 2.0;
+  const Particles p = build_particles(s);
+  const Estimate e = estimate(s);
+  EXPECT_EQ(e.soil_particles, static_cast<long>(p.soil));
+  EXPECT_EQ(e.boundary_particles, static_cast<long>(p.real - p.soil));
+}
+
+}  // namespace
+}  // namespace slopesph
