@@ -12,25 +12,27 @@
 
 namespace slopesph {
 
-// The run diverged: a NaN/Inf or runaway kinetic energy. Carries where and when.
-class NumericalInstability : public std::runtime_error {
+// A run that cannot go on, with where and when: the step, the time and the particle concerned.
+class SimulationFailure : public std::runtime_error {
  public:
-  NumericalInstability(const std::string& what, long at_step, double at_time, long at_particle)
+  SimulationFailure(const std::string& what, long at_step, double at_time, long at_particle)
       : std::runtime_error(what), step(at_step), time(at_time), particle(at_particle) {}
   long step;
   double time;    // s since the start of the run
   long particle;  // index, -1 when not one particle
 };
 
-// A soil particle left the model: below the rigid base or beyond a side wall, where no boundary
-// holds it any more (solver/domain_guard.h). Carries where and when.
-class ParticleLeftDomain : public std::runtime_error {
+// The run diverged: a NaN/Inf or runaway kinetic energy.
+class NumericalInstability : public SimulationFailure {
  public:
-  ParticleLeftDomain(const std::string& what, long at_step, double at_time, long at_particle)
-      : std::runtime_error(what), step(at_step), time(at_time), particle(at_particle) {}
-  long step;
-  double time;    // s since the start of the run
-  long particle;  // index of the lowest-numbered soil particle outside
+  using SimulationFailure::SimulationFailure;
+};
+
+// A soil particle left the model: below the rigid base or beyond a side wall, where no boundary
+// holds it any more (solver/domain_guard.h); `particle` is the lowest-numbered one outside.
+class ParticleLeftDomain : public SimulationFailure {
+ public:
+  using SimulationFailure::SimulationFailure;
 };
 
 // The CancelToken was set; thrown out of run() within one step.
