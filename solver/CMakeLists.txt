@@ -1,5 +1,5 @@
 # The SPH library: Eigen and OpenMP only (no JSON, HTTP, SQLite or HDF5 here).
-# The pair loops use GCC's vector extension (__builtin_shuffle, solver/half_pairs.h).
+# The pair loops use GCC's vector extension (__builtin_shuffle, solver/internal/half_pairs.h).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   message(FATAL_ERROR "the solver needs g++ (GCC vector extensions); found ${CMAKE_CXX_COMPILER_ID}")
 endif()
@@ -39,10 +39,12 @@ target_compile_definitions(slopesph_solver PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
 # maths the compiler may evaluate both sides of a select, which lets the kernel loop vectorise.
 # Neither changes a result.
 target_compile_options(slopesph_solver PRIVATE -fno-math-errno -fno-trapping-math)
-# The eight-lane helpers (solver/lanes.h) pass vectors by value; GCC warns that a build without
-# AVX-512 passes them differently. They are internal to the library, whose sources all share one
-# -march, so no call crosses the two conventions (headers that tests include avoid by-value
-# vectors, see HalfPairSums::total).
+# The eight-lane helpers (solver/internal/lanes.h) pass vectors by value; GCC warns that a build
+# without AVX-512 passes them differently. They are internal to the library, whose sources all
+# share one -march, so no call crosses the two conventions: solver/internal/ holds the SIMD
+# helpers and the pair loops' scratch, which only the library's sources and the white-box tests
+# of those loops include (tests/unit/internal_headers_test.py checks it); the public headers keep
+# them behind an opaque PairScratch.
 target_compile_options(slopesph_solver PRIVATE -Wno-psabi)
 
 # The solver's instruction set. "native" (the default) tunes it to the machine that builds it, as

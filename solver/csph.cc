@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/csph_terms.h"
+#include "solver/internal/csph_terms.h"
+#include "solver/internal/pair_scratch.h"
 
 namespace slopesph {
 
@@ -33,12 +34,13 @@ void pack_gradient_states(const Particles& p, std::vector<GradientState>& state)
 // With d = state_j - state_i = (dx, dy, dvx, dvy, ...) and g_ij = -F (dx, dy), the seven terms
 // are -F (dx dx, dx dy, dy dy, dvx dx, dvx dy, dvy dx, dvy dy): two lane shuffles of d and two
 // vector products, then one vector add per end (lane 7 pairs the zero padding with itself).
-void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  const GradientState* st = c.gradient_state.data();
+void gradient_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& c,
+                         PairScratch& scratch) {
+  const GradientState* st = scratch.gradient_state.data();
   const double* factor = c.gradient_factor.data();
   const LaneIndex rows = {0, 0, 1, 2, 2, 3, 3, 7}, columns = {0, 1, 1, 0, 1, 0, 1, 7};
   for_each_half_pair(
-      list, p.soil, c.block, c.sums, c.gradient_balance,
+      list, p.soil, c.block, scratch.sums, scratch.gradient_balance,
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
         const Lanes d = st[j].lanes - st[i].lanes;
         const Lanes terms = __builtin_shuffle(d, rows) * __builtin_shuffle(d, columns) * -factor[k];
@@ -49,21 +51,22 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 }  // namespace
 
-void prepare_gradient_sums(const Particles& p, const PairCache& c, int threads) {
-  c.gradient_balance.adapt(threads);
-  c.gradient_state.resize(p.size());
-  c.sums.resize(p.soil);
+void prepare_gradient_sums(const Particles& p, PairScratch& scratch, int threads) {
+  scratch.gradient_balance.adapt(threads);
+  scratch.gradient_state.resize(p.size());
+  scratch.sums.resize(p.soil);
 }
 
-void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, const PairCache& c) {
-  pack_gradient_states(p, c.gradient_state);
-  gradient_half_pairs(p, list, c);
+void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, const PairCache& c,
+                              PairScratch& scratch) {
+  pack_gradient_states(p, scratch.gradient_state);
+  gradient_half_pairs(p, list, c, scratch);
 }
 
-CsphCorrection corrected_gradient(const PairCache& c, std::size_t i, double density,
+CsphCorrection corrected_gradient(const PairScratch& scratch, std::size_t i, double density,
                                   Eigen::Matrix2d& gradient) {
   PairSum t;
-  c.sums.total(i, t);
+  scratch.sums.total(i, t);
   const double per_density = 1.0 / density;  // as the stress update: one product per sum
   Eigen::Matrix2d moment, raw;
   moment << t.v[0] * per_density, t.v[1] * per_density, t.v[1] * per_density, t.v[2] * per_density;
@@ -80,23 +83,30 @@ GradientCorrection gradient_correction(const CsphCorrection& c, double density) 
 }
 
 long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& c,
-                                std::vector<Eigen::Matrix2d>& gradients, int threads) {
+                                PairScratch& scratch, std::vector<Eigen::Matrix2d>& gradients,
+                                int threads) {
   gradients.resize(p.soil);
-  prepare_gradient_sums(p, c, threads);
+  prepare_gradient_sums(p, scratch, threads);
   const auto soil = static_cast<long>(p.soil);
   long fallbacks = 0;
 #pragma omp parallel num_threads(threads)
   {
-    accumulate_gradient_sums(p, list, c);
+    accumulate_gradient_sums(p, list, c, scratch);
 #pragma omp for schedule(static) reduction(+ : fallbacks)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const CsphCorrection correction = corrected_gradient(c, i, p.density[i], gradients[i]);
+      const CsphCorrection correction = corrected_gradient(scratch, i, p.density[i], gradients[i]);
       p.correction[i] = gradient_correction(correction, p.density[i]);
       fallbacks += correction.fallback ? 1 : 0;
     }
   }
   return fallbacks;
+}
+
+long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& c,
+                                std::vector<Eigen::Matrix2d>& gradients, int threads) {
+  PairScratch scratch;
+  return compute_velocity_gradients(p, list, c, scratch, gradients, threads);
 }
 
 }  // namespace slopesph

@@ -31,20 +31,23 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 // L_i = dv/dx at every soil particle, and its GradientCorrection in p.correction; returns the
 // number of CSPH fallbacks. One loop over pairs accumulates M and the raw gradient of both ends
 // (the pair factor (x_j - x_i) (x) g_ij is the same for i and j, weighted by m_j and m_i), with
-// the blocks of half_pairs.h, so the result does not depend on the thread count. Fills
-// cache.gradient_state.
+// the blocks of half_pairs.h, so the result does not depend on the thread count.
+long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& cache,
+                                PairScratch& scratch, std::vector<Eigen::Matrix2d>& gradients,
+                                int threads);
+// The same with working memory of its own (tests, one-off callers).
 long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& cache,
                                 std::vector<Eigen::Matrix2d>& gradients, int threads);
 
 // The two halves of compute_velocity_gradients, for a caller that fuses the per-particle work
-// after it into the same parallel region. Call inside the region, with cache.gradient_state and
-// cache.sums sized (prepare_gradient_sums); corrected_gradient(i) is valid after
-// accumulate_gradient_sums returned on every thread (its orphaned loop ends with a barrier);
-// `density` is rho_i, the normalisation of M_i.
-void prepare_gradient_sums(const Particles& p, const PairCache& cache, int threads);
+// after it into the same parallel region. Call prepare_gradient_sums outside the region and
+// accumulate_gradient_sums inside; corrected_gradient(i) is valid after accumulate_gradient_sums
+// returned on every thread (its orphaned loop ends with a barrier); `density` is rho_i, the
+// normalisation of M_i.
+void prepare_gradient_sums(const Particles& p, PairScratch& scratch, int threads);
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list,
-                              const PairCache& cache);
-CsphCorrection corrected_gradient(const PairCache& cache, std::size_t i, double density,
+                              const PairCache& cache, PairScratch& scratch);
+CsphCorrection corrected_gradient(const PairScratch& scratch, std::size_t i, double density,
                                   Eigen::Matrix2d& gradient);
 // C_i = M_i^-1 / rho_i of a correction (particles.h).
 GradientCorrection gradient_correction(const CsphCorrection& correction, double density);

@@ -5,8 +5,9 @@
 
 #include "solver/csph.h"
 #include "solver/elasticity.h"
-#include "solver/pair_terms.h"
-#include "solver/stress_terms.h"
+#include "solver/internal/pair_scratch.h"
+#include "solver/internal/pair_terms.h"
+#include "solver/internal/stress_terms.h"
 
 namespace slopesph {
 
@@ -92,46 +93,60 @@ Stress artificial_stress(const Stress& s, double density, double coefficient) {
   return artificial_stress_of(s, mohr_circle<double>(s), density, coefficient);
 }
 
-MomentumAccelerations momentum_accelerations(const PairCache& cache, std::size_t i,
+void PairScratchDeleter::operator()(PairScratch* scratch) const { delete scratch; }
+
+PairScratchPtr make_pair_scratch() { return PairScratchPtr(new PairScratch); }
+
+MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
                                              bool artificial_stress) {
   PairSum t;
-  cache.sums.total(i, t);
+  scratch.sums.total(i, t);
   // Lanes 4-5 repeat lanes 0-1 when the artificial stress is off (momentum_pairs.cc).
   const Vec2 artificial = artificial_stress ? Vec2(t.v[4], t.v[5]) : Vec2::Zero();
   return {Vec2(t.v[0], t.v[1]), Vec2(t.v[2], t.v[3]), artificial};
 }
 
-void size_momentum_columns(const Particles& p, const PairCache& cache) {
-  MomentumColumns& c = cache.momentum;
+void size_momentum_columns(const Particles& p, MomentumColumns& c) {
   for (auto* column : {&c.density, &c.sxx, &c.sxy, &c.syx, &c.syy}) column->resize(p.size());
   c.tensile.resize(p.size());
 }
 
-void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads) {
-  cache.momentum_balance.adapt(threads);
-  size_momentum_columns(p, cache);
-  cache.sums.resize(p.soil);
+void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads) {
+  scratch.momentum_balance.adapt(threads);
+  scratch.sums.resize(p.soil);
+}
+
+void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
+                                  const PairCache& cache, const MomentumParameters& m,
+                                  PairScratch& scratch, MomentumColumns& columns,
+                                  std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
+                                  int threads) {
+  internal.resize(p.soil);
+  viscous.resize(p.soil);
+  size_momentum_columns(p, columns);
+  prepare_momentum_sums(p, scratch, threads);
+  const auto soil = static_cast<long>(p.soil);
+#pragma omp parallel num_threads(threads)
+  {
+    pack_momentum_columns(p, columns, 0);
+    accumulate_momentum_sums(p, list, cache, columns, m, scratch);
+#pragma omp for schedule(static)
+    for (long q = 0; q < soil; ++q) {
+      const auto i = static_cast<std::size_t>(q);
+      const MomentumAccelerations a = momentum_accelerations(scratch, i, m.artificial_stress);
+      internal[i] = a.internal();
+      viscous[i] = a.viscous;
+    }
+  }
 }
 
 void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
                                   const PairCache& cache, const MomentumParameters& m,
                                   std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
                                   int threads) {
-  internal.resize(p.soil);
-  viscous.resize(p.soil);
-  prepare_momentum_sums(p, cache, threads);
-  const auto soil = static_cast<long>(p.soil);
-#pragma omp parallel num_threads(threads)
-  {
-    accumulate_momentum_sums(p, list, cache, m);
-#pragma omp for schedule(static)
-    for (long q = 0; q < soil; ++q) {
-      const auto i = static_cast<std::size_t>(q);
-      const MomentumAccelerations a = momentum_accelerations(cache, i, m.artificial_stress);
-      internal[i] = a.internal();
-      viscous[i] = a.viscous;
-    }
-  }
+  PairScratch scratch;
+  MomentumColumns columns;
+  compute_stress_accelerations(p, list, cache, m, scratch, columns, internal, viscous, threads);
 }
 
 }  // namespace slopesph

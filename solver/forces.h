@@ -19,24 +19,28 @@
 // on the thread count, bitwise.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "solver/half_pairs.h"
 #include "solver/kernel.h"
+#include "solver/load_balance.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
 
 namespace slopesph {
 
-// What the CSPH loop reads of a particle, packed into one cache line: a pair then loads one line
-// of its partner instead of one from each of three arrays (~10 % of that loop,
-// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), mass m (kg/m), then three zeros.
-struct GradientState {
-  Lanes lanes;
+// The working memory of the pair loops (solver/internal/pair_scratch.h): what a loop refills on
+// every call, kept by the caller only so that its allocations are reused. Opaque here: it holds
+// the loops' vector lanes.
+struct PairScratch;
+struct PairScratchDeleter {
+  void operator()(PairScratch* scratch) const;
 };
-constexpr int kMassLane = 4;
+using PairScratchPtr = std::unique_ptr<PairScratch, PairScratchDeleter>;
+PairScratchPtr make_pair_scratch();
 
 // What the momentum loop reads of a particle besides its mass, position and velocity, one array
 // per quantity: a run of consecutive particles is then one vector load (momentum_pairs.cc).
@@ -49,16 +53,11 @@ struct MomentumColumns {
 // Per listed entry k = (i, j) of a receiver i (soil particle; the pair loops read the entries
 // k >= upper[i], each pair once from its lower index): the gradient factor F_ij,
 // grad_i W(x_i - x_j) = F_ij (x_i - x_j), for the CSPH loop (the momentum loop evaluates the
-// kernel where it needs it). Entries of other queries are not filled. The mutable members are
-// scratch the pair loops refill on every call and keep only to reuse their memory.
+// kernel where it needs it). Entries of other queries are not filled.
 struct PairCache {
   std::vector<double> gradient_factor;  // dW/dr / r, 1/m^4
   std::size_t block = 1;  // receivers per block of the half-pair loops (pair_index_span)
-  mutable std::vector<GradientState> gradient_state;  // CSPH loop, all particles
-  mutable MomentumColumns momentum;                   // momentum loop, all particles
-  mutable HalfPairSums sums;                          // both loops, one after the other
-  LoadBalance kernel_balance;                         // the split of compute_pair_cache's flat loop
-  mutable LoadBalance gradient_balance, momentum_balance;
+  LoadBalance kernel_balance;  // the split of compute_pair_cache's flat loop
 };
 
 // Fills the cache for the current positions (and `block` for the list).
@@ -82,14 +81,21 @@ MomentumParameters momentum_parameters(const Scenario& scenario);
 // R_i of Gray et al. (2001): -epsilon sigma_a / rho^2 for each tensile principal stress.
 Stress artificial_stress(const Stress& stress, double density, double coefficient);
 
-// The halves of compute_stress_accelerations, for a caller that fuses the per-particle work after
-// it into the same parallel region (see csph.h): prepare outside the region; accumulate inside;
-// then momentum_accelerations(cache, i, ...) gives particle i's parts.
-// `packed`: the particles [0, packed) whose columns (cache.momentum) the stress update already
-// wrote for the current stresses (update_stresses); the rest are packed here.
-void prepare_momentum_sums(const Particles& p, const PairCache& cache, int threads);
+// The momentum loop in parts, for a caller that fuses the per-particle work after it into the
+// same parallel region (see csph.h). The columns are a stage's product, passed on explicitly: the
+// stress update writes the soil's (update_stresses, from values still in registers) and the
+// boundary stage the rest, after the base stress and the ghosts (pack_momentum_columns with
+// `from` = p.soil); a caller without a stress update packs them all (`from` = 0).
+// Outside the region: size_momentum_columns and prepare_momentum_sums. Inside it:
+// pack_momentum_columns (an orphaned loop over [from, real) and the ghosts, each ghost from its
+// source's columns), then accumulate_momentum_sums; then momentum_accelerations(scratch, i, ...)
+// gives particle i's parts.
+void size_momentum_columns(const Particles& p, MomentumColumns& columns);
+void pack_momentum_columns(const Particles& p, MomentumColumns& columns, std::size_t from);
+void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                              const MomentumParameters& parameters, std::size_t packed = 0);
+                              const MomentumColumns& columns, const MomentumParameters& parameters,
+                              PairScratch& scratch);
 
 // Soil particle i's accelerations after accumulate_momentum_sums, m/s^2: from the stresses (seed
 // eq. 7), the artificial viscosity and the artificial stress (zero when it is off).
@@ -97,13 +103,17 @@ struct MomentumAccelerations {
   Vec2 stress, viscous, artificial;
   Vec2 internal() const { return stress + artificial; }  // what the stresses and R exert
 };
-MomentumAccelerations momentum_accelerations(const PairCache& cache, std::size_t i,
+MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
                                              bool artificial_stress);
 
-// Sizes cache.momentum's columns to the particles (prepare_momentum_sums does it too).
-void size_momentum_columns(const Particles& p, const PairCache& cache);
-
-// Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations.
+// Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations,
+// packing every column from the particles' current state.
+void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
+                                  const PairCache& cache, const MomentumParameters& parameters,
+                                  PairScratch& scratch, MomentumColumns& columns,
+                                  std::vector<Vec2>& internal, std::vector<Vec2>& viscous,
+                                  int threads);
+// The same with working memory of its own (tests, one-off callers).
 void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
                                   const PairCache& cache, const MomentumParameters& parameters,
                                   std::vector<Vec2>& internal, std::vector<Vec2>& viscous,

@@ -8,6 +8,7 @@
 #include "solver/csph.h"
 #include "solver/elasticity.h"
 #include "solver/forces.h"
+#include "solver/internal/pair_scratch.h"
 #include "solver/kinematics.h"
 
 namespace slopesph {
@@ -68,12 +69,13 @@ class ElasticOperator {
     for (std::size_t i = 0; i < p_.soil; ++i) p_.velocity[i] = u[i];  // u in the velocity slot
     for (std::size_t b = p_.soil; b < p_.real; ++b) p_.velocity[b].setZero();
     update_ghosts(p_);
-    compute_velocity_gradients(p_, list_, cache_, gradient_, threads_);
+    compute_velocity_gradients(p_, list_, cache_, scratch_, gradient_, threads_);
     for (std::size_t i = 0; i < p_.soil; ++i)
       p_.stress[i] = hooke_increment(elastic_, strain_increment(gradient_[i], 1.0));
     assign_base_stress(p_, list_, kernel_, Vec2::Zero(), lateral_, threads_);
     update_ghosts(p_);
-    compute_stress_accelerations(p_, list_, cache_, momentum_, ku, viscous_, threads_);
+    compute_stress_accelerations(p_, list_, cache_, momentum_, scratch_, columns_, ku, viscous_,
+                                 threads_);
     for (std::size_t i = 0; i < p_.soil; ++i)
       if (p_.side_fixed[i]) ku[i].x() = 0.0;  // rollers
   }
@@ -91,6 +93,8 @@ class ElasticOperator {
   MomentumParameters momentum_;
   std::vector<Eigen::Matrix2d> gradient_;
   std::vector<Vec2> viscous_;
+  PairScratch scratch_;
+  MomentumColumns columns_;
 };
 
 double squared_norm(const std::vector<Vec2>& v) {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "solver/stress_terms.h"
+#include "solver/internal/stress_terms.h"
 
 namespace slopesph {
 

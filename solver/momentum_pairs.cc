@@ -10,46 +10,14 @@
 #include <type_traits>
 
 #include "solver/forces.h"
-#include "solver/lanes.h"
-#include "solver/pair_terms.h"
-#include "solver/stress_terms.h"
+#include "solver/internal/lanes.h"
+#include "solver/internal/pair_scratch.h"
+#include "solver/internal/pair_terms.h"
+#include "solver/internal/stress_terms.h"
 
 namespace slopesph {
 
 namespace {
-
-// Called inside a parallel region, after the arrays were sized: the particles [from, real) from
-// their own stress, correction and density, then each ghost from its source's columns (a mirror
-// across a wall, x -> -x, turns S into Q S Q with Q = diag(-1, 1): S_xy and S_yx change sign).
-// The tensile flag: whether R_j is not zero (R is zero unless a principal stress is tensile).
-void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
-  const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
-#pragma omp for schedule(static)
-  for (long q = first; q < real; ++q) {
-    const auto j = static_cast<std::size_t>(q);
-    const GradientCorrection& k = p.correction[j];
-    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
-    c.density[j] = p.density[j];
-    c.sxx[j] = s.xx;
-    c.sxy[j] = s.xy;
-    c.syx[j] = s.yx;
-    c.syy[j] = s.yy;
-    c.tensile[j] = is_tensile(p.artificial_stress[j]) != 0;
-  }
-  const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
-  const auto ghosts = static_cast<long>(p.ghost_source.size());
-#pragma omp for schedule(static)
-  for (long g = 0; g < ghosts; ++g) {
-    const std::size_t j = p.real + static_cast<std::size_t>(g);
-    const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
-    c.density[j] = c.density[source];
-    c.sxx[j] = c.sxx[source];
-    c.sxy[j] = shear_sign * c.sxy[source];
-    c.syx[j] = shear_sign * c.syx[source];
-    c.syy[j] = c.syy[source];
-    c.tensile[j] = c.tensile[source];
-  }
-}
 
 // What a pair reads: the packed columns, positions and velocities (x, y interleaved), masses, R.
 struct MomentumInputs {
@@ -61,17 +29,17 @@ struct MomentumInputs {
   double per_kernel_at_spacing;  // m^2
   MomentumParameters parameters;
 
-  MomentumInputs(const Particles& p, const PairCache& c, const MomentumParameters& m)
+  MomentumInputs(const Particles& p, const MomentumColumns& c, const MomentumParameters& m)
       : x(p.position.data()->data()),
         u(p.velocity.data()->data()),
         mass(p.mass.data()),
-        density(c.momentum.density.data()),
-        sxx(c.momentum.sxx.data()),
-        sxy(c.momentum.sxy.data()),
-        syx(c.momentum.syx.data()),
-        syy(c.momentum.syy.data()),
+        density(c.density.data()),
+        sxx(c.sxx.data()),
+        sxy(c.sxy.data()),
+        syx(c.syx.data()),
+        syy(c.syy.data()),
         r(p.artificial_stress.data()),
-        tensile(c.momentum.tensile.data()),
+        tensile(c.tensile.data()),
         spline(CubicSplineKernel(m.smoothing_length)),
         viscosity(m),
         per_kernel_at_spacing(1.0 / m.kernel_at_spacing),
@@ -274,12 +242,13 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
 
 template <bool kArtificial, bool kFourth>
 void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                         const MomentumParameters& m) {
-  const MomentumInputs in(p, cache, m);
+                         const MomentumColumns& columns, const MomentumParameters& m,
+                         PairScratch& scratch) {
+  const MomentumInputs in(p, columns, m);
   const std::uint32_t* indices = list.indices.data();
   const std::uint32_t* upper = list.upper.data();
   for_each_receiver_half_pairs(
-      list, p.soil, cache.block, cache.sums, cache.momentum_balance,
+      list, p.soil, cache.block, scratch.sums, scratch.momentum_balance,
       [&](std::size_t i, std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
           PairSum& own) {
         receiver_pairs<kArtificial, kFourth>(in, indices, i, begin, end, partners, own);
@@ -291,15 +260,48 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 }  // namespace
 
+// Called inside a parallel region, after the columns were sized: the particles [from, real) from
+// their own stress, correction and density, then each ghost from its source's columns (a mirror
+// across a wall, x -> -x, turns S into Q S Q with Q = diag(-1, 1): S_xy and S_yx change sign).
+// The tensile flag: whether R_j is not zero (R is zero unless a principal stress is tensile).
+void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
+  const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
+#pragma omp for schedule(static)
+  for (long q = first; q < real; ++q) {
+    const auto j = static_cast<std::size_t>(q);
+    const GradientCorrection& k = p.correction[j];
+    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
+    c.density[j] = p.density[j];
+    c.sxx[j] = s.xx;
+    c.sxy[j] = s.xy;
+    c.syx[j] = s.yx;
+    c.syy[j] = s.yy;
+    c.tensile[j] = is_tensile(p.artificial_stress[j]) != 0;
+  }
+  const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
+  const auto ghosts = static_cast<long>(p.ghost_source.size());
+#pragma omp for schedule(static)
+  for (long g = 0; g < ghosts; ++g) {
+    const std::size_t j = p.real + static_cast<std::size_t>(g);
+    const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
+    c.density[j] = c.density[source];
+    c.sxx[j] = c.sxx[source];
+    c.sxy[j] = shear_sign * c.sxy[source];
+    c.syx[j] = shear_sign * c.syx[source];
+    c.syy[j] = c.syy[source];
+    c.tensile[j] = c.tensile[source];
+  }
+}
+
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                              const MomentumParameters& m, std::size_t packed) {
-  pack_momentum_columns(p, cache.momentum, packed);
+                              const MomentumColumns& columns, const MomentumParameters& m,
+                              PairScratch& scratch) {
   if (!m.artificial_stress)
-    momentum_half_pairs<false, false>(p, list, cache, m);
+    momentum_half_pairs<false, false>(p, list, cache, columns, m, scratch);
   else if (m.artificial_exponent == 4.0)
-    momentum_half_pairs<true, true>(p, list, cache, m);
+    momentum_half_pairs<true, true>(p, list, cache, columns, m, scratch);
   else
-    momentum_half_pairs<true, false>(p, list, cache, m);
+    momentum_half_pairs<true, false>(p, list, cache, columns, m, scratch);
 }
 
 }  // namespace slopesph

@@ -1,6 +1,6 @@
 #include "solver/neighbour_search.h"
 
-#include "solver/half_pairs.h"
+#include "solver/internal/half_pairs.h"
 
 #include <algorithm>
 #include <cmath>

@@ -83,9 +83,11 @@ class SimulationImpl {
   void apply_boundaries(double dt, const Forcing& forcing);
   double drift(double dt);
   void refresh_neighbours(double moved2);
+  // The velocity gradient and the stress update; writes the soil's momentum columns.
   void update_stress(double dt);
-  // soil_packed: update_stress wrote the soil's momentum columns for the current stresses.
-  void compute_forces(double dt, const Forcing& forcing, bool soil_packed);
+  // The boundary stage, the rest of the momentum columns and the accelerations; the soil's
+  // columns are update_stress's (or evaluate's) for the current stresses.
+  void compute_forces(double dt, const Forcing& forcing);
   // Throws NumericalInstability naming `step` (1-based) and `time` when any soil particle is
   // faster than Vp or not finite.
   void check_stability(long step, double time) const;
@@ -103,6 +105,8 @@ class SimulationImpl {
   Particles p_;
   NeighbourList list_;
   PairCache cache_;
+  PairScratchPtr scratch_;             // the pair loops' working memory
+  MomentumColumns columns_;            // the stress stage's product for the momentum loop
   LoadBalance stress_balance_;         // the split of the per-particle stress update
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
   std::vector<double> plastic_work_;   // J/m per particle, cumulative

@@ -37,7 +37,8 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       material_(make_material(scenario.material)),
       walls_(domain_.walls),
       skin_(0.2 * kernel_.h()),
-      p_(build_particles(scenario)) {
+      p_(build_particles(scenario)),
+      scratch_(make_pair_scratch()) {
   momentum_ = momentum_parameters(scenario);
   plastic_work_.assign(p_.soil, 0.0);
   for (auto* part : {&parts_.artificial, &parts_.viscous, &parts_.damping})
@@ -134,15 +135,15 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 // Velocity gradient (CSPH) and, in the same parallel region, each particle's stress update:
 // continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
 void SimulationImpl::update_stress(double dt) {
-  prepare_gradient_sums(p_, cache_, threads_);
-  size_momentum_columns(p_, cache_);
+  prepare_gradient_sums(p_, *scratch_, threads_);
+  size_momentum_columns(p_, columns_);
   const StressModel model{elastic_, material_, scenario_.artificial_stress.coefficient};
   const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
   long fallbacks = 0;
   stress_balance_.adapt(threads_);
 #pragma omp parallel num_threads(threads_)
   {
-    accumulate_gradient_sums(p_, list_, cache_);
+    accumulate_gradient_sums(p_, list_, cache_, *scratch_);
     // Plastic returns cost several times an elastic update and cluster in the slope: the split
     // follows the measured times, in whole groups (each particle's update is independent of the
     // split).
@@ -150,7 +151,7 @@ void SimulationImpl::update_stress(double dt) {
     const auto [first_group, end_group] = stress_balance_.my_range(groups);
     const std::size_t begin = first_group * kStressGroup;
     const std::size_t end = std::min(end_group * kStressGroup, p_.soil);
-    const long mine = update_stresses(p_, cache_, model, dt, begin, end, plastic_work_);
+    const long mine = update_stresses(p_, *scratch_, columns_, model, dt, begin, end, plastic_work_);
     stress_balance_.record(omp_get_wtime() - start);
 #pragma omp atomic
     fallbacks += mine;
@@ -174,21 +175,22 @@ void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
 
 // The boundary stage, then the momentum sums and, in the same parallel region, each particle's
 // acceleration with damping (seed eqs. 8-11 or 19, damping.h) and the side walls held.
-void SimulationImpl::compute_forces(double dt, const Forcing& f, bool soil_packed) {
+void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   apply_boundaries(dt, f);
   const RayleighDamping& rd = scenario_.damping;
   double max_speed2 = 0.0;  // the largest squared speed, as in kick()
   bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
   parts_.body = f.body;
-  prepare_momentum_sums(p_, cache_, threads_);
+  prepare_momentum_sums(p_, *scratch_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
-    accumulate_momentum_sums(p_, list_, cache_, momentum_, soil_packed ? p_.soil : 0);
+    pack_momentum_columns(p_, columns_, p_.soil);  // base and ghosts, after the boundary stage
+    accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_);
 #pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const MomentumAccelerations a = momentum_accelerations(cache_, i, momentum_.artificial_stress);
+      const MomentumAccelerations a = momentum_accelerations(*scratch_, i, momentum_.artificial_stress);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = loading_damping(f.loading_damping, dt, v);
       if (f.rayleigh)
@@ -232,7 +234,11 @@ void SimulationImpl::check_stability(long step, double time) const {
 
 void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
-  compute_forces(dt, forcing, false);
+  // No stress update precedes the first evaluation: the soil's columns from its current state.
+  size_momentum_columns(p_, columns_);
+#pragma omp parallel num_threads(threads_)
+  pack_momentum_columns(p_, columns_, 0);
+  compute_forces(dt, forcing);
 }
 
 void SimulationImpl::step(double dt, const Forcing& forcing) {
@@ -242,7 +248,7 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   refresh_neighbours(drift(dt));
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
   update_stress(dt);
-  compute_forces(dt, forcing, true);
+  compute_forces(dt, forcing);
   time_ += dt;
   ++steps_;
   check_stability(steps_, time_);

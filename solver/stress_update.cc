@@ -7,9 +7,10 @@
 #include <cstring>
 #include <type_traits>
 
-#include "solver/csph_terms.h"
+#include "solver/internal/csph_terms.h"
+#include "solver/internal/pair_scratch.h"
 #include "solver/kinematics.h"
-#include "solver/stress_terms.h"
+#include "solver/internal/stress_terms.h"
 
 namespace slopesph {
 
@@ -148,7 +149,7 @@ struct GradientSums {
 };
 
 template <typename T>
-GradientSums<T> gradient_sums(const PairCache& c, std::size_t i) {
+GradientSums<T> gradient_sums(const PairScratch& c, std::size_t i) {
   if constexpr (kScalar<T>) {
     PairSum t;
     c.sums.total(i, t);
@@ -213,11 +214,12 @@ MaskOf<T> failed_mask(const std::vector<std::uint8_t>& failed, std::size_t i) {
 
 // Particles i .. i + width - 1; returns their CSPH fallbacks.
 template <typename T>
-long update_group(Particles& p, const PairCache& cache, const StressModel& m, double dt,
+long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
+                  const StressModel& m, double dt,
                   std::size_t i, std::vector<double>& plastic_work) {
   const T old_density = load_column<T>(p.density, i);
   const T per_old_density = 1.0 / old_density;
-  const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(cache, i), per_old_density);
+  const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(scratch, i), per_old_density);
   // C = M^-1 / rho with the rho that normalised M: L_i = sum_j m_j (v_j - v_i) (x) C_i g_ij.
   const CsphInverse<T> correction = {L.inverse.xx * per_old_density,
                                      L.inverse.xy * per_old_density,
@@ -263,7 +265,7 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
   const StressT<T> artificial =
       artificial_stress_of(stress, final_circle, density, m.artificial_coefficient);
   scatter_stress<T>(p.artificial_stress, i, artificial);
-  write_momentum_columns<T>(cache.momentum, i, stress, artificial, density, correction);
+  write_momentum_columns<T>(columns, i, stress, artificial, density, correction);
   long fallbacks = 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.inverse.fallback, l) ? 1 : 0;
   return fallbacks;
@@ -271,13 +273,14 @@ long update_group(Particles& p, const PairCache& cache, const StressModel& m, do
 
 }  // namespace
 
-long update_stresses(Particles& p, const PairCache& cache, const StressModel& model, double dt,
+long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
+                     const StressModel& model, double dt,
                      std::size_t begin, std::size_t end, std::vector<double>& plastic_work) {
   long fallbacks = 0;
   std::size_t i = begin;
   for (; i + kStressGroup <= end; i += kStressGroup)
-    fallbacks += update_group<Lanes>(p, cache, model, dt, i, plastic_work);
-  for (; i < end; ++i) fallbacks += update_group<double>(p, cache, model, dt, i, plastic_work);
+    fallbacks += update_group<Lanes>(p, scratch, columns, model, dt, i, plastic_work);
+  for (; i < end; ++i) fallbacks += update_group<double>(p, scratch, columns, model, dt, i, plastic_work);
   return fallbacks;
 }
 

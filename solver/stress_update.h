@@ -29,10 +29,12 @@ constexpr std::size_t kStressGroup = 8;
 
 // Updates density, stress, failure flag, plastic strain, plastic work (J/m, added to plastic_work)
 // and artificial stress of the soil particles [begin, end) over a step dt, from the gradient sums
-// in cache.sums (accumulate_gradient_sums), and writes their momentum columns (cache.momentum,
-// sized by size_momentum_columns); begin a multiple of kStressGroup. Returns how many of them had a
-// near-singular CSPH moment matrix (fallbacks).
-long update_stresses(Particles& p, const PairCache& cache, const StressModel& model, double dt,
+// in the scratch (accumulate_gradient_sums), and writes their momentum columns (sized by
+// size_momentum_columns), the stress stage's product for the momentum loop (forces.h); begin a
+// multiple of kStressGroup. Returns how many of them had a near-singular CSPH moment matrix
+// (fallbacks).
+long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
+                     const StressModel& model, double dt,
                      std::size_t begin, std::size_t end, std::vector<double>& plastic_work);
 
 }  // namespace slopesph

@@ -43,6 +43,8 @@ PhaseTimes probe_phases(const SimulationImpl& sim, int threads, int repeat) {
   const MomentumParameters m = momentum_parameters(sim.scenario());
   const double radius = kernel.support_radius() + 0.2 * kernel.h();  // support + Verlet skin
   PairCache cache;
+  const PairScratchPtr scratch = make_pair_scratch();  // reused, as the solver's step does
+  MomentumColumns columns;
   std::vector<Eigen::Matrix2d> gradients;
   std::vector<Vec2> internal, viscous;
   compute_pair_cache(p, list, kernel, cache, threads);
@@ -52,9 +54,10 @@ PhaseTimes probe_phases(const SimulationImpl& sim, int threads, int repeat) {
   });
   t.pair_kernel = median_ms(repeat, [&] { compute_pair_cache(p, list, kernel, cache, threads); });
   t.velocity_gradient =
-      median_ms(repeat, [&] { compute_velocity_gradients(p, list, cache, gradients, threads); });
-  t.momentum = median_ms(
-      repeat, [&] { compute_stress_accelerations(p, list, cache, m, internal, viscous, threads); });
+      median_ms(repeat, [&] { compute_velocity_gradients(p, list, cache, *scratch, gradients, threads); });
+  t.momentum = median_ms(repeat, [&] {
+    compute_stress_accelerations(p, list, cache, m, *scratch, columns, internal, viscous, threads);
+  });
   return t;
 }
 

@@ -23,3 +23,8 @@ slopesph_add_gtest(verification_tension_softening verification tension_softening
                    LIBS slopesph_solver)
 slopesph_add_gtest(verification_mohr_coulomb verification mohr_coulomb_test.cc
                    LIBS slopesph_solver)
+
+add_test(NAME unit_internal_headers
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/internal_headers_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(unit_internal_headers PROPERTIES LABELS unit TIMEOUT 60)

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/forces.h"
-#include "solver/half_pairs.h"
+#include "solver/internal/half_pairs.h"
 #include "tests/unit/particle_block.h"
 
 namespace slopesph {

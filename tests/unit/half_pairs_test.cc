@@ -1,4 +1,4 @@
-// The deterministic half-pair driver (solver/half_pairs.h): each pair visited once adds to both
+// The deterministic half-pair driver (solver/internal/half_pairs.h): each pair visited once adds to both
 // ends; the sums equal a plain loop over the full list, and are bitwise the same for any thread
 // count and any split of the work between threads.
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/forces.h"
-#include "solver/half_pairs.h"
+#include "solver/internal/half_pairs.h"
 #include "solver/kernel.h"
 
 namespace slopesph {

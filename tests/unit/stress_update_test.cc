@@ -13,6 +13,7 @@
 
 #include "solver/csph.h"
 #include "solver/forces.h"
+#include "solver/internal/pair_scratch.h"
 #include "solver/kinematics.h"
 #include "solver/stress_update.h"
 
@@ -33,7 +34,8 @@ const MohrCoulomb kSoftening(kElastic, {1e4, 35.0 * kDegree}, {0.0, 25.0 * kDegr
 
 struct State {
   Particles p;
-  PairCache cache;
+  PairScratch scratch;
+  MomentumColumns columns;
   std::vector<double> plastic_work;
 };
 
@@ -48,8 +50,8 @@ State random_state() {
   p.soil = p.real = kParticles;
   resize_particles(p, kParticles);
   s.plastic_work.resize(kParticles);
-  s.cache.sums.resize(kParticles);
-  size_momentum_columns(p, s.cache);
+  s.scratch.sums.resize(kParticles);
+  size_momentum_columns(p, s.columns);
   for (std::size_t i = 0; i < kParticles; ++i) {
     p.density[i] = 2000.0 + 50.0 * u(rng);
     p.mass[i] = 0.25 * p.density[i];
@@ -62,7 +64,7 @@ State random_state() {
     const bool failed = u(rng) < -0.4;
     p.failed[i] = failed && !tensile ? 1 : 0;
     s.plastic_work[i] = 10.0 * (1.0 + u(rng));
-    double* sums = reinterpret_cast<double*>(&s.cache.sums.line[i]);
+    double* sums = reinterpret_cast<double*>(&s.scratch.sums.line[i]);
     const double m = i == kFallback ? 1e-3 : 1.0;
     sums[0] = m * (1.0 + 0.1 * u(rng));
     sums[1] = m * 0.05 * u(rng);
@@ -84,7 +86,7 @@ Reference reference_update(State& s, const MohrCoulomb& material) {
   Particles& p = s.p;
   for (std::size_t i = 0; i < kParticles; ++i) {
     Eigen::Matrix2d L;
-    const CsphCorrection correction = corrected_gradient(s.cache, i, p.density[i], L);
+    const CsphCorrection correction = corrected_gradient(s.scratch, i, p.density[i], L);
     p.correction[i] = gradient_correction(correction, p.density[i]);
     r.fallbacks += correction.fallback ? 1 : 0;
     p.density[i] *= std::max(0.5, 1.0 - L.trace() * kDt);
@@ -121,7 +123,7 @@ void expect_eight_at_a_time_as_one_at_a_time(const StressModel& model) {
   EXPECT_LT(r.yielded, static_cast<long>(kParticles) - 10);
 
   const long fallbacks =
-      update_stresses(actual.p, actual.cache, model, kDt, 0, kParticles, actual.plastic_work);
+      update_stresses(actual.p, actual.scratch, actual.columns, model, kDt, 0, kParticles, actual.plastic_work);
   EXPECT_EQ(fallbacks, r.fallbacks);
   // The same formulas in another association (M^-1 as products with 1/det; fused multiply-adds
   // where the compiler contracts differently for vectors): a few ulps of 1e5 Pa (1.5e-11 Pa each),
@@ -147,7 +149,7 @@ void expect_eight_at_a_time_as_one_at_a_time(const StressModel& model) {
 
   // The corrections (C = M^-1 / rho_old, 1e-13 relative: the inverse's association) and the
   // momentum columns: rho, S = sigma C / rho and the tensile flag of what was just written.
-  const MomentumColumns& c = actual.cache.momentum;
+  const MomentumColumns& c = actual.columns;
   long tensile = 0;
   for (std::size_t i = 0; i < kParticles; ++i) {
     const GradientCorrection &C = actual.p.correction[i], &C_expected = expected.p.correction[i];
@@ -185,9 +187,9 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGivesWithCutOffAndSoftening) {
 // result of one call over all particles.
 TEST(StressUpdate, SplitAtGroupBoundariesChangesNoBit) {
   State whole = random_state(), parts = random_state();
-  update_stresses(whole.p, whole.cache, kModel, kDt, 0, kParticles, whole.plastic_work);
-  update_stresses(parts.p, parts.cache, kModel, kDt, 0, 2 * kStressGroup, parts.plastic_work);
-  update_stresses(parts.p, parts.cache, kModel, kDt, 2 * kStressGroup, kParticles,
+  update_stresses(whole.p, whole.scratch, whole.columns, kModel, kDt, 0, kParticles, whole.plastic_work);
+  update_stresses(parts.p, parts.scratch, parts.columns, kModel, kDt, 0, 2 * kStressGroup, parts.plastic_work);
+  update_stresses(parts.p, parts.scratch, parts.columns, kModel, kDt, 2 * kStressGroup, kParticles,
                   parts.plastic_work);
   const auto bytes = kParticles * sizeof(Stress);
   EXPECT_EQ(std::memcmp(whole.p.stress.data(), parts.p.stress.data(), bytes), 0);

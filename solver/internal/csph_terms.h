@@ -3,7 +3,7 @@
 #pragma once
 
 #include "solver/csph.h"
-#include "solver/lanes.h"
+#include "solver/internal/lanes.h"
 
 namespace slopesph {
 

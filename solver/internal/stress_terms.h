@@ -5,7 +5,7 @@
 // (lanes.h).
 #pragma once
 
-#include "solver/lanes.h"
+#include "solver/internal/lanes.h"
 #include "solver/mohr_coulomb.h"
 #include "solver/stress.h"
 

@@ -9,7 +9,7 @@
 
 #include "solver/forces.h"
 #include "solver/kernel.h"
-#include "solver/lanes.h"
+#include "solver/internal/lanes.h"
 
 namespace slopesph {
 

@@ -12,7 +12,7 @@
 #include <immintrin.h>
 #endif
 
-#include "solver/half_pairs.h"
+#include "solver/internal/half_pairs.h"
 
 namespace slopesph {
 
