@@ -34,6 +34,11 @@ ProgressReading ProgressMeter::update(const Progress& progress, double wall_time
     start_time_ = progress.time;
     start_step_ = progress.step;
   }
+  if (progress.stage != stage_) stage_reports_.clear();
+  stage_ = progress.stage;
+  stage_reports_.push_back({wall_time, progress.time});
+  while (stage_reports_.size() > 2 && wall_time - stage_reports_[1].wall >= kRateWindow)
+    stage_reports_.pop_front();
   ProgressReading r;
   r.stage = progress.stage;
   r.fraction = std::clamp(progress.fraction(), 0.0, 1.0);
@@ -44,12 +49,19 @@ ProgressReading ProgressMeter::update(const Progress& progress, double wall_time
   const double elapsed = wall_time - start_wall_;
   if (elapsed < kMinimumElapsed) return r;
   r.steps_per_second = static_cast<double>(progress.step - start_step_) / elapsed;
-  // Simulated seconds per wall second so far: the time step barely changes within a run.
-  const double simulated_rate = (progress.time - start_time_) / elapsed;
+  double simulated_rate = recent_rate(wall_time, progress.time);
+  if (!(simulated_rate > 0.0)) simulated_rate = (progress.time - start_time_) / elapsed;
   if (simulated_rate > 0.0 && progress.stage != Stage::done) {
     r.eta = std::max(0.0, progress.total_time - progress.time) / simulated_rate;
   }
   return r;
+}
+
+double ProgressMeter::recent_rate(double wall_time, double time) const {
+  if (stage_reports_.size() < 2) return 0.0;
+  const Report& oldest = stage_reports_.front();
+  const double wall = wall_time - oldest.wall;
+  return wall >= kMinimumElapsed ? (time - oldest.time) / wall : 0.0;
 }
 
 std::string format_duration(double seconds) {

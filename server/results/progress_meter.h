@@ -2,6 +2,7 @@
 // text: a bar for a terminal, a plain line for logs. Shared by `slopesph run` and the service.
 #pragma once
 
+#include <deque>
 #include <string>
 
 #include "solver/observer.h"
@@ -18,16 +19,31 @@ struct ProgressReading {
   double eta = -1.0;              // s of wall time to go; < 0 while unknown
 };
 
+// The time to go is the simulated time left over the rate of the current stage in the last
+// kRateWindow seconds of wall time: the rate is not constant within a run. Gravity loading steps
+// at the CFL limit and shaking with stiffness damping at a shorter one, which shrinks further as
+// the soil's deformation raises the operator's highest frequency (the seed case at 0.5 m: the
+// rate of the run so far predicted less than half the time its shaking took). Until the stage
+// has two reports, the rate of the whole run so far stands in.
 class ProgressMeter {
  public:
+  static constexpr double kRateWindow = 30.0;  // s of wall time
+
   // `wall_time` is seconds on any steady clock; readings use differences only.
   ProgressReading update(const Progress& progress, double wall_time);
 
  private:
+  struct Report {
+    double wall, time;
+  };
+  double recent_rate(double wall_time, double time) const;  // simulated s per wall s, or 0
+
   bool started_ = false;
   double start_wall_ = 0.0;
   double start_time_ = 0.0;  // s simulated at the first report
   long start_step_ = 0;
+  Stage stage_ = Stage::gravity;
+  std::deque<Report> stage_reports_;  // this stage's, the last kRateWindow s of them
 };
 
 // "45s", "3m05s", "2h07m"; "--" for a negative (unknown) duration.

@@ -14,7 +14,7 @@ add_library(slopesph_service_store
 target_include_directories(slopesph_service_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_service_store
   PUBLIC slopesph_solver nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads
-  PRIVATE slopesph_warnings)
+  PRIVATE slopesph_progress slopesph_warnings)
 
 # The OpenAPI document is kept as JSON and embedded at build time.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json OPENAPI_TEXT)

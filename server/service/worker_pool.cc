@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "server/results/progress_meter.h"
 #include "solver/simulation.h"
 
 namespace slopesph::service {
@@ -168,8 +169,11 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
   auto last_rate_time = Clock::now();
   long last_step = 0;
   std::string last_stage;
+  results::ProgressMeter meter;  // the time to go, as `slopesph run` shows it
   const ProgressSink on_progress = [&](const Progress& progress) {
     const auto now = Clock::now();
+    const results::ProgressReading reading =
+        meter.update(progress, seconds_between(running.started, now));
     if (const double dt = seconds_between(last_rate_time, now); dt > 0.0) {
       running.steps_per_second = static_cast<double>(progress.step - last_step) / dt;
     }
@@ -182,10 +186,7 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
       return;  // throttled: at most one write a second per job, and one per stage change
     }
     JobProgress record{stage, progress.time, progress.total_time, progress.step, std::nullopt};
-    const double fraction = progress.fraction();
-    if (fraction > 1e-3) {
-      record.eta_s = seconds_between(running.started, now) * (1.0 - fraction) / fraction;
-    }
+    if (reading.eta >= 0.0) record.eta_s = reading.eta;
     store_.record_progress(job.id, record);
     last_write = now;
     last_stage = stage;

@@ -37,6 +37,21 @@ TEST(ProgressMeter, StepRateAndEtaFollowTheWallClock) {
   EXPECT_EQ(r.stage, Stage::shaking);
 }
 
+// The time step of a run shrinks as it goes (stiffness damping and a deforming soil): the time to
+// go follows the stage's recent rate, not the run's average.
+TEST(ProgressMeter, EtaFollowsTheRecentRateOfTheStage) {
+  ProgressMeter meter;
+  meter.update(at(Stage::gravity, 0.0, 0), 0.0);
+  meter.update(at(Stage::gravity, 2.0, 100), 10.0);  // loading: 0.2 simulated s per wall s
+  for (int k = 0; k <= 30; ++k)  // shaking at 0.05 simulated s per wall s, to 9.5 s at 160 s
+    meter.update(at(Stage::shaking, 2.0 + 0.25 * k, 200 + k), 10.0 + 5.0 * k);
+  ProgressReading r;
+  for (int k = 1; k <= 6; ++k)  // then at 0.01, to 9.8 s at 190 s
+    r = meter.update(at(Stage::shaking, 9.5 + 0.05 * k, 240 + k), 160.0 + 5.0 * k);
+  // The last 30 s ran at 0.01: the 0.2 s left take 20 s (the run's mean rate would say 3.9 s).
+  EXPECT_NEAR(r.eta, 20.0, 1e-9);
+}
+
 TEST(ProgressMeter, DoneHasNothingLeft) {
   ProgressMeter meter;
   meter.update(at(Stage::gravity, 0.0, 0), 0.0);
