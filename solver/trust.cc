@@ -83,7 +83,9 @@ std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
   if (scenario.geometry.type != Geometry::Type::slope) widen = "extend the model on that side";
   return "the slip surface " + where +
          ": the domain, not the soil, may set the failure mechanism and its displacements; " +
-         widen + " and run again";
+         widen + " and run again; where the band reaches the wall at any width, the ground " +
+         "beside the slope fails too (in the free field) and the figures depend on where the " +
+         "wall is (docs/validation.md, walls and the mechanism)";
 }
 
 }  // namespace
