@@ -1,9 +1,12 @@
 // Cost estimate of a scenario without building its state: particle counts from the lattice
 // (or from the area when the lattice would be huge), steps from the stable time step. Without
-// particles the damped step limit takes the lattice bound 2 Vp / dp (damping.h), so with
-// stiffness-proportional damping the steps (and the wall time) are an upper bound: a run
-// measures its own operator's highest frequency and may take longer steps (the seed case:
-// 247,780 steps against the estimate's 430,376).
+// particles the damped step limit takes the lattice bound 2 Vp / dp (damping.h). It is neither
+// bound on a run: with stiffness-proportional damping the run measures its own operator's
+// highest frequency, which starts below the lattice bound (0.56 to 0.75 of it on the seed slope)
+// and, with the energy-conjugate operator, grows past it as a failing slope deforms (to 1.8
+// times at 0.5 and 1 m): the seed case took 929,891 steps against the estimate's 430,376, and
+// 243,635 before the conjugate operator (docs/validation.md, seed Figure 7). A slope that stands
+// takes fewer steps than the estimate; one that fails, up to about 2.2 times more.
 #include <cmath>
 
 #include "solver/damping.h"
