@@ -1,6 +1,7 @@
 # The JSON contract: the only place where JSON becomes physics input (style.md point 5).
 add_library(slopesph_api
   document_file.cc
+  json_text.cc
   field_spec.cc
   key_suggestion.cc
   document_walker.cc

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "api/json_text.h"
+
 namespace slopesph::api {
 
 DocumentFile read_document_file(const std::string& path) {
@@ -26,15 +28,12 @@ DocumentFile read_document_file(const std::string& path) {
     file.error = "cannot read '" + path + "': " + std::strerror(errno);
     return file;
   }
-  try {
-    file.document = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& error) {
-    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
-    std::string detail = error.what();
-    const std::size_t start = detail.find("] ");
-    if (start != std::string::npos) detail = detail.substr(start + 2);
-    file.error = "'" + path + "' is not JSON: " + detail;
+  ParsedText parsed = parse_json_text(text.str());
+  if (!parsed.document) {
+    file.error = "'" + path + "' is not JSON: " + parsed.error;
     file.document = nullptr;
+  } else {
+    file.document = std::move(*parsed.document);
   }
   return file;
 }

@@ -6,6 +6,7 @@
 #include <regex>
 #include <string>
 
+#include "api/json_text.h"
 #include "api/key_suggestion.h"
 
 namespace slopesph::api {
@@ -25,7 +26,7 @@ std::string shown(const json& value) {
   if (value.is_object()) return "an object";
   if (value.is_null()) return "null";
   std::string text = value.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  if (text.size() > 40) text = utf8_prefix(text, 37) + "...";
   return std::string(value.type_name()) + " " + text;
 }
 

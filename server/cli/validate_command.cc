@@ -89,7 +89,9 @@ int validate_command(const Arguments& args) {
   }
   const api::ParsedScenario parsed = api::parse_scenario(file.document, options.limits);
   if (!parsed.errors.empty()) {
-    std::cout << nlohmann::json{{"errors", api::errors_to_json(parsed.errors)}}.dump(2) << '\n';
+    std::cout << nlohmann::json{{"errors", api::errors_to_json(parsed.errors)}}.dump(
+                     2, ' ', false, nlohmann::json::error_handler_t::replace)
+              << '\n';
     return kInvalid;
   }
   const nlohmann::json& report =

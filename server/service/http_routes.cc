@@ -1,5 +1,6 @@
 #include "server/service/http_routes.h"
 
+#include "server/service/problem.h"
 #include "server/service/service_context.h"
 
 #include <httplib.h>
@@ -33,7 +34,7 @@ std::vector<Route> all_routes(ServiceContext& context) {
 void send_json(httplib::Response& response, int status, const nlohmann::json& document,
                const std::string& content_type) {
   response.status = status;
-  response.set_content(document.dump(2) + "\n", content_type);
+  response.set_content(reply_text(document), content_type);
 }
 
 std::optional<std::string> request_owner(const ServiceContext& context,

@@ -1,12 +1,16 @@
 #include "server/service/http_server.h"
 
+#include "api/json_text.h"
 #include "server/service/problem.h"
 #include "server/service/service_context.h"
 
 #include <httplib.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 namespace slopesph::service {
 namespace {
@@ -37,6 +41,40 @@ constexpr int kSheddingThreads = 4;
 
 bool is_health_path(const std::string& path) {
   return path == "/livez" || path == "/readyz" || path == "/metrics";
+}
+
+// A header's value lower-cased, without parameters (";charset=utf-8") and surrounding blanks.
+std::string header_token(const httplib::Request& request, const char* name) {
+  std::string value = request.get_header_value(name);
+  value = value.substr(0, value.find(';'));
+  const auto blank = [](unsigned char c) { return std::isspace(c) != 0; };
+  value.erase(value.begin(), std::find_if_not(value.begin(), value.end(), blank));
+  value.erase(std::find_if_not(value.rbegin(), value.rend(), blank).base(), value.end());
+  std::transform(value.begin(), value.end(), value.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return value;
+}
+
+// Every body this service reads is a JSON document, sent as it is or gzip- or deflate-encoded
+// (the library inflates those): anything else is refused before its body is read.
+std::optional<Problem> unsupported_body(const httplib::Request& request) {
+  const std::string type = header_token(request, "Content-Type");
+  const bool json = type == "application/json" ||
+                    (type.starts_with("application/") && type.ends_with("+json"));
+  const auto refusal = [](const std::string& detail) {
+    return Problem{415, problem_type("unsupported-media-type"), "Unsupported media type", detail};
+  };
+  if (!json) {
+    return refusal("the body must be a JSON document sent with Content-Type: application/json" +
+                   (type.empty() ? std::string(" (the request has none)")
+                                 : ", not " + api::utf8_prefix(type, 80)));
+  }
+  const std::string encoding = header_token(request, "Content-Encoding");
+  if (!encoding.empty() && encoding != "identity" && encoding != "gzip" && encoding != "deflate") {
+    return refusal("Content-Encoding " + api::utf8_prefix(encoding, 80) +
+                   " is not supported: send the body as it is, gzip or deflate");
+  }
+  return std::nullopt;
 }
 
 // The body was not (fully) read: the connection cannot carry another request.
@@ -127,6 +165,9 @@ void HttpServer::install_guards() {
           return refuse({401, problem_type("unauthorized"), "Unauthorized",
                          "this resource needs an 'Authorization: Bearer TOKEN' header with a valid "
                          "token"});
+        }
+        if (request.method == "POST") {
+          if (const std::optional<Problem> problem = unsupported_body(request)) return refuse(*problem);
         }
         const std::string length = request.get_header_value("Content-Length");
         if (!length.empty() &&

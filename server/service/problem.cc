@@ -16,10 +16,14 @@ nlohmann::json problem_json(const Problem& problem, const std::string& instance)
   return document;
 }
 
+std::string reply_text(const nlohmann::json& document) {
+  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 void send_problem(httplib::Response& response, const Problem& problem,
                   const std::string& instance) {
   response.status = problem.status;
-  response.set_content(problem_json(problem, instance).dump(2) + "\n", "application/problem+json");
+  response.set_content(reply_text(problem_json(problem, instance)), "application/problem+json");
 }
 
 Problem problem_for_status(int status) {

@@ -31,6 +31,9 @@ struct Problem {
 };
 
 nlohmann::json problem_json(const Problem& problem, const std::string& instance);
+// The text of every JSON reply: indented, and with any ill-formed UTF-8 that reached a string
+// (a quoted request byte, say) replaced by U+FFFD instead of a serialisation error.
+std::string reply_text(const nlohmann::json& document);
 // Sets status, Content-Type and body of `response`.
 void send_problem(httplib::Response& response, const Problem& problem, const std::string& instance);
 

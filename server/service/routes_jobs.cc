@@ -1,4 +1,5 @@
 // Submitting, listing, watching and dismissing jobs; the dry-run validation.
+#include "api/json_text.h"
 #include "api/scenario_json.h"  // before httplib.h: it brings in Eigen
 #include "server/service/http_routes.h"
 #include "server/service/problem.h"
@@ -45,15 +46,14 @@ std::string percent_encode(const std::string& text) {
 // Parses the body as JSON, or answers 400 and returns nullopt.
 std::optional<nlohmann::json> parse_body(const httplib::Request& request,
                                          httplib::Response& response, const std::string& body) {
-  try {
-    return nlohmann::json::parse(body);
-  } catch (const nlohmann::json::parse_error& error) {
+  api::ParsedText parsed = api::parse_json_text(body);
+  if (!parsed.document) {
     send_problem(response,
                  {400, problem_type("malformed-json"), "Malformed JSON",
-                  "the body is not JSON: " + std::string(error.what())},
+                  "the body is not JSON: " + parsed.error},
                  request.path);
-    return std::nullopt;
   }
+  return std::move(parsed.document);
 }
 
 nlohmann::json field_errors_json(const std::vector<api::FieldError>& errors) {

@@ -63,12 +63,14 @@ class Server:
         if self.owns_data:
             shutil.rmtree(self.data_dir, ignore_errors=True)
 
-    def request(self, method, path, body=None, headers=None, raw=False):
+    def request(self, method, path, body=None, headers=None, raw=False, content_type="application/json"):
+        """A body is sent as `content_type` (None: no Content-Type header) unless `headers` names one."""
         connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
         headers = dict(headers or {})
         if body is not None and not raw and not isinstance(body, (bytes, str)):
             body = json.dumps(body)
-            headers.setdefault("Content-Type", "application/json")
+        if body is not None and content_type is not None:
+            headers.setdefault("Content-Type", content_type)
         connection.request(method, path, body=body, headers=headers)
         reply = connection.getresponse()
         result = Response(reply.status, {k.lower(): v for k, v in reply.getheaders()}, reply.read())
@@ -79,7 +81,8 @@ class Server:
         """POST with Transfer-Encoding: chunked, written by hand."""
         connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
         connection.putrequest("POST", path)
-        for name, value in dict(headers or {}, **{"Transfer-Encoding": "chunked"}).items():
+        fixed = {"Content-Type": "application/json", **(headers or {}), "Transfer-Encoding": "chunked"}
+        for name, value in fixed.items():
             connection.putheader(name, value)
         connection.endheaders()
         try:

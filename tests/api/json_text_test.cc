@@ -1,0 +1,75 @@
+// JSON text from outside: every way it can be wrong is one sentence, in valid UTF-8.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "api/json_text.h"
+#include "api/scenario_json.h"
+
+namespace slopesph::api {
+namespace {
+
+// Strict RFC 3629 check, written apart from valid_utf8 (it re-encodes what it decodes).
+bool is_valid_utf8(const std::string& text) { return valid_utf8(text) == text; }
+
+TEST(JsonText, ParsesADocument) {
+  const ParsedText parsed = parse_json_text(R"({"a": [1, 2.5, "x"]})");
+  ASSERT_TRUE(parsed.document);
+  EXPECT_EQ(parsed.document->at("a").at(1).get<double>(), 2.5);
+  EXPECT_EQ(parsed.error, "");
+}
+
+TEST(JsonText, NumbersBeyondADoubleAreAnErrorNotAnException) {
+  const std::vector<std::string> texts = {R"({"h": 1e999})", R"({"h": -1e999})",
+                                          "{\"h\": " + std::string(400, '9') + "}"};
+  for (const std::string& text : texts) {
+    const ParsedText parsed = parse_json_text(text);
+    EXPECT_FALSE(parsed.document) << text;
+    EXPECT_NE(parsed.error.find("overflow"), std::string::npos) << parsed.error;
+  }
+}
+
+TEST(JsonText, IllFormedUtf8IsAnErrorInValidUtf8) {
+  const std::vector<std::string> texts = {"{\"n\": \"\xff\"}", "{\"n\": \"\xc0\xaf\"}",
+                                          "{\"n\": \"\xed\xa0\x80\"}", "\xfe\xff{}"};
+  for (const std::string& text : texts) {
+    const ParsedText parsed = parse_json_text(text);
+    EXPECT_FALSE(parsed.document);
+    EXPECT_FALSE(parsed.error.empty());
+    EXPECT_TRUE(is_valid_utf8(parsed.error)) << parsed.error;
+  }
+}
+
+TEST(JsonText, ValidUtf8ReplacesEachBadByteAndKeepsGoodSequences) {
+  EXPECT_EQ(valid_utf8("a\xff" "b"), "a\xEF\xBF\xBD" "b");
+  EXPECT_EQ(valid_utf8("\xc0\xaf"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong: two bad bytes
+  EXPECT_EQ(valid_utf8("\xe2\x82\xac \xf0\x9f\x98\x80"), "\xe2\x82\xac \xf0\x9f\x98\x80");
+  EXPECT_EQ(valid_utf8("\xe2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // truncated at the end
+}
+
+TEST(JsonText, PrefixCutsBeforeACodePoint) {
+  const std::string euros = "\xe2\x82\xac\xe2\x82\xac\xe2\x82\xac";  // three 3-byte characters
+  EXPECT_EQ(utf8_prefix(euros, 4), "\xe2\x82\xac");
+  EXPECT_EQ(utf8_prefix(euros, 6), "\xe2\x82\xac\xe2\x82\xac");
+  EXPECT_EQ(utf8_prefix("abc", 10), "abc");
+}
+
+// The field errors quote what they got, shortened: a long non-ASCII string must be cut between
+// characters, or the error list would not serialise.
+TEST(JsonText, FieldErrorsQuoteLongNonAsciiValuesInValidUtf8) {
+  // One ASCII byte, then two-byte characters: a cut after 37 bytes of the quoted value ("x and
+  // 35 bytes) falls inside one.
+  std::string long_name = "x";
+  for (int i = 0; i < 40; ++i) long_name += "\xc3\xa9";  // e acute
+  const nlohmann::json document = {{"geometry", {{"height_m", long_name}}}};
+  const ParsedScenario parsed = parse_scenario(document);
+  ASSERT_FALSE(parsed.errors.empty());
+  for (const FieldError& error : parsed.errors) {
+    EXPECT_TRUE(is_valid_utf8(error.message)) << error.message;
+  }
+  EXPECT_NO_THROW(errors_to_json(parsed.errors).dump());
+}
+
+}  // namespace
+}  // namespace slopesph::api

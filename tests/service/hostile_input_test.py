@@ -1,0 +1,90 @@
+"""Hostile request bodies and headers over loopback: every one is the client's mistake, so every
+answer is a 4xx problem document in valid UTF-8 JSON, never a 5xx, and the server stays alive.
+Runs against fake_serve (the serving code of `slopesph serve` with a stand-in solver) or the real
+server."""
+import json
+import sys
+import unittest
+
+import service_client
+
+COMMAND = []
+QUICK = {"steps": 20, "step_ms": 5}
+
+
+class Hostile(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.server = service_client.Server(COMMAND).start()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.close()
+
+    def assertRefused(self, response, status):
+        """A problem document with `status`, decodable as UTF-8 JSON; the server still answers."""
+        self.assertEqual(response.status, status, response.body[:300])
+        self.assertEqual(response.header("Content-Type"), "application/problem+json")
+        problem = json.loads(response.body.decode("utf-8"))  # strict: raises on ill-formed UTF-8
+        self.assertEqual(problem["status"], status)
+        self.assertEqual(self.server.request("GET", "/livez").status, 200)
+        return problem
+
+    def post(self, body, **options):
+        return self.server.request("POST", "/jobs", body, **options)
+
+    def test_numbers_beyond_a_double_are_400(self):
+        for text in ('{"steps": 1e999}', '{"steps": -1e999}', '{"steps": ' + "9" * 400 + "}",
+                     '{"geometry": {"type": "slope", "height_m": 1e999}}'):
+            with self.subTest(body=text[:40]):
+                problem = self.assertRefused(self.post(text), 400)
+                self.assertIn("overflow", problem["detail"])
+
+    def test_ill_formed_utf8_is_400(self):
+        bodies = {
+            "lone continuation byte": b'{"name": "\xff"}',
+            "overlong slash": b'{"name": "\xc0\xaf"}',
+            "surrogate half": b'{"name": "\xed\xa0\x80"}',
+            "utf-16 with a byte-order mark": '{"steps": 20}'.encode("utf-16"),
+            "byte-order mark mid-body": b'{"steps": \xef\xbb\xbf20}',
+            "truncated sequence at the end": b'{"name": "\xe2\x82',
+        }
+        for what, body in bodies.items():
+            with self.subTest(what):
+                self.assertRefused(self.post(body), 400)
+
+    def test_a_body_that_is_not_json_is_415_before_it_is_read(self):
+        multipart = (b"--XyZ\r\nContent-Disposition: form-data; name=\"scenario\"\r\n\r\n"
+                     + json.dumps(QUICK).encode() + b"\r\n--XyZ--\r\n")
+        cases = {
+            "multipart form": (multipart, "multipart/form-data; boundary=XyZ"),
+            "plain text": (json.dumps(QUICK), "text/plain"),
+            "form encoded": ("steps=20", "application/x-www-form-urlencoded"),
+            "no content type": (json.dumps(QUICK), None),
+        }
+        for what, (body, content_type) in cases.items():
+            with self.subTest(what):
+                problem = self.assertRefused(self.post(body, content_type=content_type), 415)
+                self.assertIn("application/json", problem["detail"])
+        for route in ("/validate", "/processes/slope-sph/execution"):
+            with self.subTest(route):
+                self.assertRefused(self.server.request("POST", route, "{}", content_type="text/plain"), 415)
+
+    def test_an_unknown_content_encoding_is_415(self):
+        problem = self.assertRefused(self.post(json.dumps(QUICK), headers={"Content-Encoding": "x-foo"}), 415)
+        self.assertIn("x-foo", problem["detail"])
+
+    def test_json_with_parameters_and_suffixes_is_accepted(self):
+        for content_type in ("application/json; charset=utf-8", "Application/JSON", "application/scenario+json"):
+            with self.subTest(content_type):
+                response = self.post(json.dumps(QUICK), content_type=content_type)
+                self.assertEqual(response.status, 201, response.body)
+
+    def test_a_refusal_quoting_hostile_header_bytes_is_still_utf8(self):
+        response = self.post(json.dumps(QUICK), content_type="text/\xff\xfe")
+        self.assertRefused(response, 415)
+
+
+if __name__ == "__main__":
+    COMMAND[:] = service_client.command_from_argv(sys.argv)
+    unittest.main(argv=sys.argv[:1])
