@@ -3,6 +3,7 @@
 #include "api/json_text.h"
 #include "server/service/problem.h"
 #include "server/service/service_context.h"
+#include "server/service/sqlite_db.h"
 
 #include <httplib.h>
 
@@ -189,10 +190,20 @@ void HttpServer::install_guards() {
 
   // Never the exception's text to the client (the library would put it in a header).
   server_->set_exception_handler(
-      [](const httplib::Request& request, httplib::Response& response, std::exception_ptr error) {
+      [this](const httplib::Request& request, httplib::Response& response,
+             std::exception_ptr error) {
         std::string what = "unknown exception";
         try {
           std::rethrow_exception(error);
+        } catch (const DatabaseBusy& busy) {
+          // Another process holds the store's lock: nothing is wrong with the request.
+          std::fprintf(stderr, "slopesph serve: %s %s: store busy: %s\n", request.method.c_str(),
+                       request.path.c_str(), busy.what());
+          response.set_header("Retry-After", std::to_string(context_.config.retry_after_s));
+          return send_problem(response,
+                              {503, problem_type("store-busy"), "Store busy",
+                               "the job store is locked by another process; retry later"},
+                              request.path);
         } catch (const std::exception& caught) {
           what = caught.what();
         } catch (...) {

@@ -60,6 +60,9 @@ struct JobRecord {
   int attempt = 1;
   std::optional<Failure> failure;
   std::vector<Warning> warnings;  // the finished run's (its summary.json's); empty before
+  // Why part of the stored row could not be decoded (its tags or warnings are not the JSON the
+  // store writes: an edited or damaged file); "" when it could. Such a job is shown, not run.
+  std::string unreadable;
 };
 
 // Warnings as summary.json lists them, [{"code": ..., "message": ...}]: the store keeps them in

@@ -76,6 +76,20 @@ std::string sql_status_list(const std::vector<JobStatus>& statuses) {
   return "(" + list + ")";
 }
 
+// A column the store wrote as JSON, decoded by `decode`; when that fails (an edited or damaged
+// row), an empty value and a note in job.unreadable instead of an exception.
+template <typename Value, typename Decode>
+Value decode_column(const Statement& row, int column, const char* name, Decode decode,
+                    JobRecord& job) {
+  try {
+    return decode(nlohmann::json::parse(row.text(column)));
+  } catch (const nlohmann::json::exception& error) {
+    job.unreadable += std::string(job.unreadable.empty() ? "" : "; ") + "its " + name +
+                      " are not the JSON the store writes (" + error.what() + ")";
+    return Value{};
+  }
+}
+
 JobRecord read_record(const Statement& row) {
   JobRecord job;
   job.sequence = row.integer(0);
@@ -84,7 +98,9 @@ JobRecord read_record(const Statement& row) {
   job.status = parse_status(row.text(3)).value_or(JobStatus::failed);
   job.message = row.text(4);
   job.scenario_json = row.text(5);
-  job.tags = nlohmann::json::parse(row.text(6)).get<std::map<std::string, std::string>>();
+  using Tags = std::map<std::string, std::string>;
+  job.tags = decode_column<Tags>(
+      row, 6, "tags", [](const nlohmann::json& j) { return j.get<Tags>(); }, job);
   job.created = row.text(7);
   job.started = row.text(8);
   job.finished = row.text(9);
@@ -99,7 +115,8 @@ JobRecord read_record(const Statement& row) {
     job.failure =
         Failure{parse_reason(row.text(17)).value_or(FailureReason::internal), row.text(18)};
   }
-  job.warnings = warnings_from_json(nlohmann::json::parse(row.text(19)));
+  job.warnings = decode_column<std::vector<Warning>>(
+      row, 19, "warnings", [](const nlohmann::json& j) { return warnings_from_json(j); }, job);
   return job;
 }
 
@@ -204,11 +221,20 @@ std::optional<JobRecord> JobStore::claim_next() {
                   "updated = ?1 WHERE sequence = (SELECT sequence FROM jobs WHERE status IN ") +
       sql_status_list(allowed_sources(JobStatus::running)) +
       " ORDER BY sequence LIMIT 1) RETURNING " + kColumns);
-  claim.bind(1, rfc3339_now());
-  if (!claim.step()) return std::nullopt;
-  JobRecord record = read_record(claim);
-  claim.run();
-  return record;
+  for (;;) {
+    claim.bind(1, rfc3339_now());
+    if (!claim.step()) return std::nullopt;
+    JobRecord record = read_record(claim);
+    claim.run();
+    if (record.unreadable.empty()) return record;
+    // Not runnable as stored: it fails with the reason instead of stopping every worker.
+    apply(record.id, {.to = JobStatus::failed,
+                      .message = "failed: internal",
+                      .stamp_finished = true,
+                      .failure = Failure{FailureReason::internal,
+                                         "the stored job is unreadable: " + record.unreadable}});
+    claim.reset();
+  }
 }
 
 void JobStore::record_progress(const std::string& id, const JobProgress& progress) {

@@ -10,7 +10,10 @@ namespace {
 constexpr int kBusyTimeoutMs = 10'000;
 
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw std::runtime_error("sqlite: " + what + ": " + sqlite3_errmsg(db));
+  const std::string message = "sqlite: " + what + ": " + sqlite3_errmsg(db);
+  const int primary = sqlite3_errcode(db) & 0xff;
+  if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) throw DatabaseBusy(message);
+  throw std::runtime_error(message);
 }
 
 }  // namespace
@@ -63,6 +66,8 @@ void Statement::run() {
   }
 }
 
+void Statement::reset() { sqlite3_reset(statement_); }
+
 bool Statement::is_null(int column) const {
   return sqlite3_column_type(statement_, column) == SQLITE_NULL;
 }
@@ -96,10 +101,13 @@ Database::~Database() { sqlite3_close(db_); }
 
 void Database::execute(const std::string& sql) {
   char* error = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error ? error : "unknown error";
+  const int code = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error);
+  if (code != SQLITE_OK) {
+    const std::string message = "sqlite: " + std::string(error ? error : "unknown error");
     sqlite3_free(error);
-    throw std::runtime_error("sqlite: " + message);
+    const int primary = code & 0xff;
+    if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) throw DatabaseBusy(message);
+    throw std::runtime_error(message);
   }
 }
 

@@ -5,12 +5,20 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 struct sqlite3;
 struct sqlite3_stmt;
 
 namespace slopesph::service {
+
+// Another connection (another process, or an operator's `sqlite3` shell) held the lock for longer
+// than the busy timeout: the store is there but cannot be written now; retry later.
+class DatabaseBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class Statement {
  public:
@@ -30,6 +38,8 @@ class Statement {
   bool step();
   // Runs a statement that returns no rows.
   void run();
+  // Makes the statement ready to step again from the start (its bindings are kept).
+  void reset();
 
   bool is_null(int column) const;
   std::int64_t integer(int column) const;

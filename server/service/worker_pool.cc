@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -32,6 +33,12 @@ std::string format_seconds(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%g s", seconds);
   return text;
+}
+
+constexpr double kFirstBackoffS = 0.5, kLongestBackoffS = 30.0;
+
+double next_backoff(double backoff_s) {
+  return backoff_s <= 0.0 ? kFirstBackoffS : std::min(2.0 * backoff_s, kLongestBackoffS);
 }
 
 // A job with warnings has succeeded; its message says there is more to read.
@@ -129,10 +136,22 @@ void WorkerPool::work() {
     std::shared_ptr<RunningJob> running;
     {
       std::unique_lock lock(mutex_);
-      // The timed wait is a safety net only; submissions wake a worker at once.
-      if (idle) wake_.wait_for(lock, std::chrono::milliseconds(500), [&] { return stopping_; });
+      // The timed wait is a safety net only; submissions wake a worker at once. After a store
+      // error the wait is the back-off.
+      const double wait_s = claim_backoff_s_ > 0.0 ? claim_backoff_s_ : 0.5;
+      if (idle) wake_.wait_for(lock, std::chrono::duration<double>(wait_s), [&] { return stopping_; });
       if (stopping_) return;
-      auto claimed = store_.claim_next();
+      std::optional<JobRecord> claimed;
+      try {
+        claimed = store_.claim_next();
+        claim_backoff_s_ = 0.0;
+      } catch (const std::exception& error) {
+        claim_backoff_s_ = next_backoff(claim_backoff_s_);
+        std::fprintf(stderr, "slopesph serve: store: claiming the next job failed (%s); retrying in %g s\n",
+                     error.what(), claim_backoff_s_);
+        idle = true;
+        continue;
+      }
       idle = !claimed;
       if (idle) continue;
       job = std::move(*claimed);
@@ -187,7 +206,12 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     }
     JobProgress record{stage, progress.time, progress.total_time, progress.step, std::nullopt};
     if (reading.eta >= 0.0) record.eta_s = reading.eta;
-    store_.record_progress(job.id, record);
+    try {
+      store_.record_progress(job.id, record);
+    } catch (const std::exception& error) {  // progress is best effort: the run goes on
+      std::fprintf(stderr, "slopesph serve: job %s: store: progress not recorded (%s)\n",
+                   job.id.c_str(), error.what());
+    }
     last_write = now;
     last_stage = stage;
   };
@@ -205,7 +229,7 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     if (running.stop_reason.load() != StopReason::none) {
       settle_stopped(job, running.stop_reason.load(), failure.what());
     } else {
-      store_.mark_failed(job.id, {failure.reason, failure.what()});
+      until_stored(job, "the failure", [&] { store_.mark_failed(job.id, {failure.reason, failure.what()}); });
     }
   } catch (const std::exception& error) {
     if (running.stop_reason.load() != StopReason::none) {
@@ -213,7 +237,9 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     } else {
       std::fprintf(stderr, "slopesph serve: job %s: internal error: %s\n", job.id.c_str(),
                    error.what());
-      store_.mark_failed(job.id, {FailureReason::internal, error.what()});
+      until_stored(job, "the failure", [&] {
+        store_.mark_failed(job.id, {FailureReason::internal, error.what()});
+      });
     }
   }
   std::filesystem::remove_all(partial, ignored);
@@ -225,7 +251,11 @@ void WorkerPool::publish(const std::filesystem::path& partial, const JobRecord& 
   std::filesystem::remove_all(final_directory);
   std::filesystem::rename(partial, final_directory);
   fsync_directory(options_.results_root);
-  if (!store_.mark_successful(job.id, finished_message(warnings.size()), warnings)) {
+  bool current = true;
+  const bool stored = until_stored(job, "the success", [&] {
+    current = store_.mark_successful(job.id, finished_message(warnings.size()), warnings);
+  });
+  if (stored && !current) {
     // Dismissed while the last files were written: nobody may download them any more.
     std::error_code ignored;
     std::filesystem::remove_all(final_directory, ignored);
@@ -238,16 +268,43 @@ void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
     case StopReason::dismissed:
       return;  // the store already says dismissed
     case StopReason::shutdown:
-      store_.requeue_after_shutdown(job.id);
+      // The pool is stopping: one try; what is left `running` start-up recovery requeues.
+      try {
+        store_.requeue_after_shutdown(job.id);
+      } catch (const std::exception& error) {
+        std::fprintf(stderr, "slopesph serve: job %s: store: not requeued (%s)\n", job.id.c_str(),
+                     error.what());
+      }
       return;
     case StopReason::timeout:
-      store_.mark_failed(job.id,
-                         {FailureReason::timeout, "the run exceeded the wall-time limit of " +
-                                                      format_seconds(options_.job_timeout_s)});
+      until_stored(job, "the timeout", [&] {
+        store_.mark_failed(job.id,
+                           {FailureReason::timeout, "the run exceeded the wall-time limit of " +
+                                                        format_seconds(options_.job_timeout_s)});
+      });
       return;
     case StopReason::none:
-      store_.mark_failed(job.id, {FailureReason::cancelled, detail});
+      until_stored(job, "the cancellation",
+                   [&] { store_.mark_failed(job.id, {FailureReason::cancelled, detail}); });
       return;
+  }
+}
+
+bool WorkerPool::until_stored(const JobRecord& job, const char* what,
+                              const std::function<void()>& write) {
+  double backoff_s = 0.0;
+  for (;;) {
+    try {
+      write();
+      return true;
+    } catch (const std::exception& error) {
+      backoff_s = next_backoff(backoff_s);
+      std::fprintf(stderr, "slopesph serve: job %s: store: %s not recorded (%s); retrying in %g s\n",
+                   job.id.c_str(), what, error.what(), backoff_s);
+    }
+    std::unique_lock lock(mutex_);
+    if (wake_.wait_for(lock, std::chrono::duration<double>(backoff_s), [&] { return stopping_; }))
+      return false;
   }
 }
 
