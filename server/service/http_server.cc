@@ -95,6 +95,10 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
   const auto threads = static_cast<std::size_t>(options_.threads + kSheddingThreads);
   auto open = counters_->open_connections;
   server_->new_task_queue = [threads, open] { return new CountingThreadPool(threads, open); };
+  // Without it every answer after the first on a keep-alive connection waited ~40 ms (Nagle
+  // against the client's delayed ACK): 44 ms per poll against 1.3 ms on a new connection. The
+  // accepted sockets inherit it from the listening one (Linux; measured, docs/service.md).
+  server_->set_tcp_nodelay(true);
   server_->set_read_timeout(options_.read_timeout_s, 0);
   server_->set_write_timeout(options_.read_timeout_s, 0);
   server_->set_keep_alive_timeout(options_.keep_alive_timeout_s);
