@@ -67,9 +67,23 @@ std::string size_message(const spec::Size& size, std::size_t got, const char* wh
 
 bool fits(const spec::Size& size, std::size_t n) { return size.min <= n && n <= size.max; }
 
+// Errors listed per document: a 5 MB record of bad numbers would otherwise give a million
+// errors, a 126 MB answer and 1.5 GB of memory to build it. Those past the cap are counted, and
+// one last entry says how many were left out.
+constexpr std::size_t kMaxListedErrors = 100;
+
 class Walker {
  public:
   explicit Walker(std::vector<FieldError>& errors) : errors_(errors) {}
+  ~Walker() {
+    if (unlisted_ > 0) {
+      errors_.push_back({"", "and " + std::to_string(unlisted_) + " more problems of the same " +
+                                 "kinds (only the first " + std::to_string(kMaxListedErrors) +
+                                 " are listed)"});
+    }
+  }
+  Walker(const Walker&) = delete;
+  Walker& operator=(const Walker&) = delete;
 
   json object(const ObjectSpec& spec, const json& value, const std::string& pointer,
               const std::string& skip_key = "", const std::string& form_label = "") {
@@ -87,17 +101,22 @@ class Walker {
 
  private:
   void error(const std::string& pointer, std::string message) {
-    errors_.push_back({pointer, std::move(message)});
+    ++found_;
+    if (errors_.size() < kMaxListedErrors) {
+      errors_.push_back({pointer, std::move(message)});
+    } else {
+      ++unlisted_;
+    }
   }
 
   std::optional<json> field(const Field& f, const json* value, const std::string& pointer) {
     if (!value) return absent(f, pointer);
-    const std::size_t errors_before = errors_.size();
+    const std::size_t errors_before = found_;
     std::optional<json> result = present(f, *value, pointer);
     // A nested object keeps its good values: its walk already put defaults in place of bad ones.
     const bool nested = f.kind == Kind::object || f.kind == Kind::variant;
     if (result && nested) return result;
-    if (errors_.size() != errors_before) return fallback(f, pointer);
+    if (found_ != errors_before) return fallback(f, pointer);
     return result;
   }
 
@@ -284,6 +303,8 @@ class Walker {
   }
 
   std::vector<FieldError>& errors_;
+  std::size_t found_ = 0;     // every error found, listed or not
+  std::size_t unlisted_ = 0;  // found past kMaxListedErrors
 };
 
 }  // namespace

@@ -71,5 +71,22 @@ TEST(JsonText, FieldErrorsQuoteLongNonAsciiValuesInValidUtf8) {
   EXPECT_NO_THROW(errors_to_json(parsed.errors).dump());
 }
 
+// A record of a million bad values must not become a million errors: the first 100 are listed
+// and one last entry counts the rest.
+TEST(JsonText, ErrorListIsCappedWithACountOfTheRest) {
+  nlohmann::json values = nlohmann::json::array();
+  for (int i = 0; i < 1000; ++i) values.push_back("x");
+  const nlohmann::json document = {
+      {"ground_motion",
+       {{"type", "record"}, {"time_step_s", 0.01}, {"acceleration_gal", values}}}};
+  const ParsedScenario parsed = parse_scenario(document);
+  ASSERT_EQ(parsed.errors.size(), 101u);
+  EXPECT_EQ(parsed.errors[0].pointer, "/ground_motion/acceleration_gal/0");
+  EXPECT_EQ(parsed.errors[99].pointer, "/ground_motion/acceleration_gal/99");
+  EXPECT_EQ(parsed.errors[100].pointer, "");
+  EXPECT_NE(parsed.errors[100].message.find("and 900 more problems"), std::string::npos)
+      << parsed.errors[100].message;
+}
+
 }  // namespace
 }  // namespace slopesph::api
