@@ -65,7 +65,7 @@ std::vector<Route> health_routes(ServiceContext& context) {
                        "start-up recovery of interrupted jobs is still running"},
                       request.path);
        }},
-      {"GET", "/metrics", false,
+      {"GET", "/metrics", !c->config.public_metrics,
        [c](const httplib::Request&, httplib::Response& response, const std::string&) {
          response.set_content(render_metrics(*c), "text/plain; version=0.0.4; charset=utf-8");
        }},

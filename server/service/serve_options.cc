@@ -9,10 +9,12 @@ const char* const kServeUsage =
     "usage: slopesph serve [--listen HOST:PORT] [--data DIR] [--workers N] [--threads-per-job T]\n"
     "                      [--max-queued Q] [--token-file F] [--insecure] [--job-timeout-s S]\n"
     "                      [--max-attempts A] [--http-threads H] [--max-request-bytes B]\n"
+    "                      [--public-metrics]\n"
     "  Serves OGC API - Processes jobs over HTTP. Defaults: 127.0.0.1:8080, ./data, 1 worker,\n"
     "  1 thread per job, 100 queued jobs, no tokens, 3600 s per run, 3 attempts.\n"
     "  PORT 0 picks a free port; the address is printed as 'listening on http://HOST:PORT'.\n"
-    "  A non-loopback HOST needs --token-file (or --insecure).\n";
+    "  A non-loopback HOST needs --token-file (or --insecure). With --token-file, /metrics\n"
+    "  (every tenant's job counts) needs a token too, unless --public-metrics.\n";
 
 namespace {
 
@@ -53,6 +55,10 @@ ServeOptions parse_serve_options(const cli::Arguments& args) {
     const std::string& option = args[i];
     if (option == "--help" || option == "-h") {
       options.help = true;
+      continue;
+    }
+    if (option == "--public-metrics") {
+      options.public_metrics = true;
       continue;
     }
     if (option == "--insecure") {

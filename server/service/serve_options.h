@@ -19,6 +19,7 @@ struct ServeOptions {
   int max_queued = 100;
   std::optional<std::filesystem::path> token_file;
   bool insecure = false;        // allow a non-loopback address without tokens
+  bool public_metrics = false;  // /metrics without a token even with --token-file
   double job_timeout_s = 3600;  // wall-time limit of one run; 0: none
   int max_attempts = 3;         // runs interrupted by a crash before a job fails
   int http_threads = 16;

@@ -29,6 +29,9 @@ struct ServiceConfig {
   int max_queued = 100;
   std::size_t max_request_bytes = 8u << 20;  // the largest scenario document accepted, bytes
   int retry_after_s = 10;                    // advice sent with 503 when the queue is full
+  // /metrics without a token even with --token-file (a scraper that cannot send one): it shows
+  // every tenant's job counts, so it needs a token unless this is set.
+  bool public_metrics = false;
   api::Limits limits;
 };
 
