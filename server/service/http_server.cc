@@ -161,8 +161,7 @@ void HttpServer::install_guards() {
         if (allowed.empty()) return refuse(problem_for_status(404));
         if (route == nullptr) {
           response.set_header("Allow", allowed);
-          return refuse({405, problem_type("method-not-allowed"), "Method not allowed",
-                         request.method + " is not allowed here; allowed: " + allowed});
+          return refuse(method_not_allowed(request.method, allowed));
         }
         if (route->route.needs_token && context_.tokens.enabled() &&
             !context_.tokens.owner_of(request.get_header_value("Authorization"))) {

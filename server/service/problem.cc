@@ -56,4 +56,13 @@ Problem problem_for_status(int status) {
   return {status, problem_type("client-error"), "Client error", "the request was not accepted"};
 }
 
+Problem no_such_job(const std::string& id) {
+  return {404, kNoSuchJob, "No such job", "there is no job " + id};
+}
+
+Problem method_not_allowed(const std::string& method, const std::string& allowed) {
+  return {405, problem_type("method-not-allowed"), "Method not allowed",
+          method + " is not allowed here; allowed: " + allowed};
+}
+
 }  // namespace slopesph::service

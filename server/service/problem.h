@@ -40,4 +40,8 @@ void send_problem(httplib::Response& response, const Problem& problem, const std
 // The default problem for a status code the library set without a body (400, 404, 413, 416...).
 Problem problem_for_status(int status);
 
+// Problems more than one route sends, built in one place.
+Problem no_such_job(const std::string& id);
+Problem method_not_allowed(const std::string& method, const std::string& allowed);
+
 }  // namespace slopesph::service

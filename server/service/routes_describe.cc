@@ -3,6 +3,7 @@
 #include "api/scenario_json.h"  // before httplib.h: it brings in Eigen (see README)
 #include "server/service/http_routes.h"
 #include "server/service/problem.h"
+#include "server/service/result_files.h"
 #include "server/service/service_context.h"
 #include "server/service/status_document.h"
 
@@ -86,10 +87,9 @@ nlohmann::json process_description(const nlohmann::json& schema) {
     return nlohmann::json{{"title", title},
                           {"schema", {{"type", "string"}, {"contentMediaType", media_type}}}};
   };
-  description["outputs"] = {
-      {"result.h5", file_output("particle frames, monitors, energies", "application/x-hdf5")},
-      {"result.xdmf", file_output("XDMF index of result.h5 for ParaView", "application/xml")},
-      {"summary.json", file_output("engineering summary", "application/json")}};
+  description["outputs"] = nlohmann::json::object();
+  for (const ResultFile& file : kResultFiles)
+    description["outputs"][file.name] = file_output(file.title, file.media_type);
   description["scenario_schema"] = schema;
   description["links"].push_back(link("/processes/slope-sph/execution",
                                       std::string(kOgcRel) + "execute", "application/json",

@@ -56,13 +56,6 @@ std::optional<nlohmann::json> parse_body(const httplib::Request& request,
   return std::move(parsed.document);
 }
 
-nlohmann::json field_errors_json(const std::vector<api::FieldError>& errors) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& error : errors)
-    list.push_back({{"pointer", error.pointer}, {"message", error.message}});
-  return list;
-}
-
 void send_invalid(const httplib::Request& request, httplib::Response& response,
                   std::vector<api::FieldError> errors, const std::string& pointer_prefix) {
   for (auto& error : errors) error.pointer = pointer_prefix + error.pointer;
@@ -71,7 +64,7 @@ void send_invalid(const httplib::Request& request, httplib::Response& response,
                 problem_type("invalid-scenario"),
                 "Invalid scenario",
                 std::to_string(errors.size()) + " problem(s) in the scenario; see errors",
-                {{"errors", field_errors_json(errors)}}},
+                {{"errors", api::errors_to_json(errors)}}},
                request.path);
 }
 
@@ -185,7 +178,7 @@ std::optional<JobRecord> find_job(ServiceContext& context, const httplib::Reques
   const std::string id = request.matches[1];
   auto job = context.store.find(id, request_owner(context, request));
   if (!job) {
-    send_problem(response, {404, kNoSuchJob, "No such job", "there is no job " + id}, request.path);
+    send_problem(response, no_such_job(id), request.path);
   }
   return job;
 }

@@ -3,6 +3,7 @@
 #include "server/service/byte_range.h"
 #include "server/service/http_routes.h"
 #include "server/service/problem.h"
+#include "server/service/result_files.h"
 #include "server/service/service_context.h"
 #include "server/service/status_document.h"
 
@@ -17,32 +18,13 @@
 namespace slopesph::service {
 namespace {
 
-struct ResultFile {
-  const char* name;
-  const char* media_type;
-  const char* title;
-};
-
-constexpr ResultFile kResultFiles[] = {
-    {"result.h5", "application/x-hdf5", "particle frames, monitors, energies (HDF5)"},
-    {"result.xdmf", "application/xml", "XDMF index of result.h5, opens in ParaView"},
-    {"summary.json", "application/json", "engineering summary"},
-};
-
-const ResultFile* find_result_file(const std::string& name) {
-  for (const ResultFile& file : kResultFiles) {
-    if (name == file.name) return &file;
-  }
-  return nullptr;
-}
-
 // A successful job visible to this request, or a 404 problem.
 std::optional<JobRecord> finished_job(ServiceContext& context, const httplib::Request& request,
                                       httplib::Response& response) {
   const std::string id = request.matches[1];
   const auto job = context.store.find(id, request_owner(context, request));
   if (!job) {
-    send_problem(response, {404, kNoSuchJob, "No such job", "there is no job " + id}, request.path);
+    send_problem(response, no_such_job(id), request.path);
   } else if (job->status != JobStatus::successful) {
     send_problem(response,
                  {404, kResultNotReady, "Result not ready",

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "server/service/http_routes.h"
+#include "server/service/result_files.h"
 #include "server/service/service_context.h"
 #include "tests/service/fake_service.h"
 
@@ -46,6 +47,17 @@ TEST(OpenApi, RoutesThatNeedATokenDeclareBearerSecurity) {
     EXPECT_EQ(operation.contains("security"), route.needs_token)
         << route.method << " " << route.path;
   }
+}
+
+// The download route's file parameter lists exactly the files a job publishes.
+TEST(OpenApi, ResultFileEnumIsThePublishedList) {
+  const nlohmann::json& parameters =
+      openapi_document().at("paths").at("/jobs/{jobID}/results/{file}").at("get").at("parameters");
+  std::vector<std::string> documented, published;
+  for (const auto& parameter : parameters)
+    if (parameter.at("name") == "file") documented = parameter.at("schema").at("enum");
+  for (const ResultFile& file : kResultFiles) published.emplace_back(file.name);
+  EXPECT_EQ(documented, published);
 }
 
 }  // namespace
