@@ -7,3 +7,7 @@ add_subdirectory(service)   # serve: HTTP, SQLite store, workers
 add_executable(slopesph main.cc)
 target_include_directories(slopesph PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph PRIVATE slopesph_cli slopesph_bench slopesph_service slopesph_warnings)
+# --version: the project's version and the commit of the compiled code (slopesph_version.h).
+target_include_directories(slopesph PRIVATE ${SLOPESPH_GENERATED_DIR})
+target_compile_definitions(slopesph PRIVATE SLOPESPH_VERSION="${PROJECT_VERSION}")
+add_dependencies(slopesph slopesph_version)

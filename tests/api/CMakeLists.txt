@@ -20,3 +20,6 @@ add_test(NAME api_kobe_example
                  ${PROJECT_SOURCE_DIR}/../shared/data/ground-motions/JMA_Kobe1995_KobeMarineObs_NS_EW_UD_gal_dt0.02.csv)
 set_tests_properties(api_kobe_example PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
 slopesph_add_gtest(api_json_text unit json_text_test.cc LIBS slopesph_api)
+add_test(NAME cli_top_level COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_top_level_test.py
+                                    $<TARGET_FILE:slopesph>)
+set_tests_properties(cli_top_level PROPERTIES LABELS unit TIMEOUT 60)
