@@ -3,7 +3,9 @@ answer is a 4xx problem document in valid UTF-8 JSON, never a 5xx, and the serve
 Runs against fake_serve (the serving code of `slopesph serve` with a stand-in solver) or the real
 server."""
 import json
+import socket
 import sys
+import time
 import unittest
 
 import service_client
@@ -79,6 +81,26 @@ class Hostile(unittest.TestCase):
             with self.subTest(content_type):
                 response = self.post(json.dumps(QUICK), content_type=content_type)
                 self.assertEqual(response.status, 201, response.body)
+
+    def test_an_unread_body_after_a_refusal_is_not_answered_as_a_request(self):
+        """Request smuggling: a refused POST whose body is itself a request must get one answer."""
+        inner = b"GET /jobs?limit=1 HTTP/1.1\r\nHost: x\r\n\r\n"
+        for path, content_type in (("/nope", "application/json"), ("/jobs", "text/plain")):
+            with self.subTest(path=path), socket.create_connection(("127.0.0.1", self.server.port)) as s:
+                s.sendall(("POST %s HTTP/1.1\r\nHost: x\r\nContent-Type: %s\r\nContent-Length: %d\r\n\r\n"
+                           % (path, content_type, len(inner))).encode() + inner)
+                s.settimeout(1.0)
+                received, deadline = b"", time.monotonic() + 3.0
+                while time.monotonic() < deadline:
+                    try:
+                        chunk = s.recv(65536)
+                    except socket.timeout:
+                        continue
+                    if not chunk:
+                        break
+                    received += chunk
+                self.assertEqual(received.count(b"HTTP/1.1 "), 1, received[:500])
+                self.assertNotIn(b'"jobs"', received)
 
     def test_a_refusal_quoting_hostile_header_bytes_is_still_utf8(self):
         response = self.post(json.dumps(QUICK), content_type="text/\xff\xfe")
