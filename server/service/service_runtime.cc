@@ -5,6 +5,7 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
@@ -46,6 +47,30 @@ ServiceConfig service_config(const ServeOptions& options) {
   return config;
 }
 
+// The HTTP server's thread, stopped and joined however run_service is left: an exception from
+// start-up recovery (the store locked by another process, say) would otherwise destroy a joinable
+// thread, which ends the process with std::terminate instead of an error message.
+class ServingThread {
+ public:
+  explicit ServingThread(HttpServer& http) : http_(http), thread_([&http] { http.serve(); }) {}
+  ~ServingThread() { stop(); }
+  ServingThread(const ServingThread&) = delete;
+  ServingThread& operator=(const ServingThread&) = delete;
+  void stop() {
+    if (!thread_.joinable()) return;
+    // stop() before the thread is listening would be lost and join would wait for ever; the
+    // listen starts at once after bind, so this wait is short (bounded in case it failed).
+    for (int i = 0; i < 1000 && !http_.is_running(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    http_.stop();
+    thread_.join();
+  }
+
+ private:
+  HttpServer& http_;
+  std::thread thread_;
+};
+
 }  // namespace
 
 int run_service(const ServeOptions& options, ScenarioContract contract, JobRunner runner) {
@@ -67,7 +92,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   if (port < 0)
     throw std::runtime_error("cannot listen on " + options.host + ":" +
                              std::to_string(options.port));
-  std::thread http_thread([&http] { http.serve(); });
+  ServingThread serving(http);
   std::printf("listening on http://%s:%d\n", options.host.c_str(), port);
   std::fflush(stdout);
 
@@ -84,8 +109,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   std::fprintf(stderr, "slopesph serve: %s: stopping\n",
                received == SIGTERM ? "SIGTERM" : "SIGINT");
   context.ready = false;
-  http.stop();  // no new requests
-  http_thread.join();
+  serving.stop();  // no new requests
   pool.stop();  // running solvers stop; their jobs wait in the queue for the next start
   return 0;
 }

@@ -7,7 +7,10 @@
 namespace slopesph::service {
 namespace {
 
-constexpr int kBusyTimeoutMs = 10'000;
+// Long enough for a WAL checkpoint or another writer's short transaction; short because the store
+// serialises its calls: while one waits, every other request that needs the store waits behind
+// it, so a lock held by another process turns into 503s within a few seconds rather than 10.
+constexpr int kBusyTimeoutMs = 3'000;
 
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
   const std::string message = "sqlite: " + what + ": " + sqlite3_errmsg(db);

@@ -85,7 +85,13 @@ void WorkerPool::stop() {
   threads_.clear();
 }
 
-void WorkerPool::notify_submitted() { wake_.notify_one(); }
+void WorkerPool::notify_submitted() {
+  {
+    std::lock_guard lock(mutex_);
+    work_queued_ = true;
+  }
+  wake_.notify_one();
+}
 
 void WorkerPool::request_stop(RunningJob& running, StopReason reason) {
   StopReason expected = StopReason::none;
@@ -139,8 +145,12 @@ void WorkerPool::work() {
       // The timed wait is a safety net only; submissions wake a worker at once. After a store
       // error the wait is the back-off.
       const double wait_s = claim_backoff_s_ > 0.0 ? claim_backoff_s_ : 0.5;
-      if (idle) wake_.wait_for(lock, std::chrono::duration<double>(wait_s), [&] { return stopping_; });
+      if (idle) {
+        wake_.wait_for(lock, std::chrono::duration<double>(wait_s),
+                       [&] { return stopping_ || work_queued_; });
+      }
       if (stopping_) return;
+      work_queued_ = false;
       std::optional<JobRecord> claimed;
       try {
         claimed = store_.claim_next();

@@ -85,6 +85,7 @@ class WorkerPool {
   std::condition_variable finished_;  // a running job ended
   std::condition_variable watchdog_;  // stopping, for the deadline watchdog
   bool stopping_ = false;
+  bool work_queued_ = false;  // a submission since a worker last looked: ends an idle wait
   double claim_backoff_s_ = 0.0;  // after a failed claim, until the next attempt (0: none)
   std::map<std::string, std::shared_ptr<RunningJob>> running_;
   std::vector<std::thread> threads_;

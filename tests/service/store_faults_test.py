@@ -1,5 +1,5 @@
 """The job store under faults, over loopback against fake_serve: another process holding SQLite's
-write lock past the busy timeout (10 s), and a stored row whose JSON was damaged. The server must
+write lock past the busy timeout (3 s), and a stored row whose JSON was damaged. The server must
 stay up, answer 503 with Retry-After while it cannot write, keep its workers, and fail an
 unreadable job with a reason instead of crash-looping."""
 import json
@@ -7,8 +7,6 @@ import os
 import signal
 import sqlite3
 import sys
-import threading
-import time
 import unittest
 
 import service_client
@@ -16,7 +14,6 @@ import service_client
 COMMAND = []
 QUICK = {"steps": 20, "step_ms": 5}
 LONG = {"steps": 100000, "step_ms": 5}
-BUSY_TIMEOUT_S = 10.0  # server/service/sqlite_db.cc
 
 
 def database(server):
@@ -27,28 +24,19 @@ class LockedStore(unittest.TestCase):
     def test_a_held_write_lock_is_503_and_the_workers_survive_it(self):
         server = service_client.Server(COMMAND, extra=["--workers", "1"]).start()
         try:
-            holder = sqlite3.connect(database(server), isolation_level=None, timeout=30,
-                                     check_same_thread=False)
+            holder = sqlite3.connect(database(server), isolation_level=None, timeout=30)
             holder.execute("BEGIN IMMEDIATE")  # the operator's `sqlite3 jobs.sqlite3` shell
-            released = threading.Event()
-
-            def release_later():
-                time.sleep(BUSY_TIMEOUT_S + 3.0)
-                holder.execute("ROLLBACK")
-                released.set()
-
-            threading.Thread(target=release_later, daemon=True).start()
-            try:
+            try:  # held until the answer came: the server must give up, not wait for the lock
                 refused = server.request("POST", "/jobs", QUICK)
-                self.assertFalse(released.is_set(), "the lock went before the server gave up")
                 self.assertEqual(refused.status, 503, refused.body)
                 self.assertEqual(refused.header("Content-Type"), "application/problem+json")
                 self.assertTrue(refused.header("Retry-After"))
                 self.assertEqual(json.loads(refused.body)["type"], "/problems/store-busy")
-                self.assertEqual(server.request("GET", "/livez").status, 200)  # reads still work
+                self.assertEqual(server.request("GET", "/livez").status, 200)
                 self.assertIsNone(server.process.poll(), "the server died while the store was locked")
             finally:
-                released.wait(timeout=60)
+                holder.execute("ROLLBACK")
+                holder.close()
             # After the lock: submissions work, and a worker (which failed its claims meanwhile)
             # runs them.
             response = server.request("POST", "/jobs", QUICK)
