@@ -77,9 +77,11 @@ class Walker {
   explicit Walker(std::vector<FieldError>& errors) : errors_(errors) {}
   ~Walker() {
     if (unlisted_ > 0) {
-      errors_.push_back({"", "and " + std::to_string(unlisted_) + " more problems of the same " +
-                                 "kinds (only the first " + std::to_string(kMaxListedErrors) +
-                                 " are listed)"});
+      errors_.push_back({"",
+                         "and " + std::to_string(unlisted_) + " more problems of the same " +
+                             "kinds (only the first " + std::to_string(kMaxListedErrors) +
+                             " are listed)",
+                         unlisted_});
     }
   }
   Walker(const Walker&) = delete;

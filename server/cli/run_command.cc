@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/json_text.h"
 #include "api/scenario_json.h"
 #include "server/commands.h"
 #include "server/option_values.h"
@@ -117,38 +118,15 @@ std::string read_file(const fs::path& path) {
   return text.str();
 }
 
-// nlohmann's messages start with "[json.exception.parse_error.101] " and quote the bytes last
-// read, which in a binary file are not text: users get the rest, with such bytes as \xNN.
-std::string parse_error_text(const std::string& what) {
-  const std::size_t end = what.find("] ");
-  const bool tagged = what.rfind("[json.exception", 0) == 0 && end != std::string::npos;
-  std::string text;
-  for (const char c : tagged ? what.substr(end + 2) : what) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f) {
-      text += c;
-    } else {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      text += escaped;
-    }
-  }
-  return text;
-}
-
 api::ParsedScenario load_scenario(const fs::path& path) {
   const std::string text = read_file(path);
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw Failure{path.string() + " is not JSON: " + parse_error_text(error.what())};
-  }
-  api::ParsedScenario parsed = api::parse_scenario(document);
+  api::ParsedText document = api::parse_json_text(text);
+  if (!document.document) throw Failure{path.string() + " is not JSON: " + document.error};
+  api::ParsedScenario parsed = api::parse_scenario(*document.document);
   if (parsed.errors.empty() && parsed.scenario) return parsed;
-  std::string message = path.string() + " is not a valid scenario (" +
-                        std::to_string(parsed.errors.size()) +
-                        (parsed.errors.size() == 1 ? " error): " : " errors): ");
+  const std::size_t problems = api::problem_count(parsed.errors);
+  std::string message = path.string() + " is not a valid scenario (" + std::to_string(problems) +
+                        (problems == 1 ? " error): " : " errors): ");
   for (std::size_t i = 0; i < parsed.errors.size(); ++i) {
     const api::FieldError& e = parsed.errors[i];
     message += (i > 0 ? "; " : "") + (e.pointer.empty() ? "/" : e.pointer) + ": " + e.message;

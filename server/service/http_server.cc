@@ -70,7 +70,9 @@ std::optional<Problem> unsupported_body(const httplib::Request& request) {
                    (type.empty() ? std::string(" (the request has none)")
                                  : ", not " + api::utf8_prefix(type, 80)));
   }
-  const std::string encoding = header_token(request, "Content-Encoding");
+  // Exactly as the library compares it (it inflates "gzip" and "deflate", not "GZIP"), so what
+  // passes here is what it decodes.
+  const std::string encoding = request.get_header_value("Content-Encoding");
   if (!encoding.empty() && encoding != "identity" && encoding != "gzip" && encoding != "deflate") {
     return refusal("Content-Encoding " + api::utf8_prefix(encoding, 80) +
                    " is not supported: send the body as it is, gzip or deflate");

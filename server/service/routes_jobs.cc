@@ -63,7 +63,7 @@ void send_invalid(const httplib::Request& request, httplib::Response& response,
                {422,
                 problem_type("invalid-scenario"),
                 "Invalid scenario",
-                std::to_string(errors.size()) + " problem(s) in the scenario; see errors",
+                std::to_string(api::problem_count(errors)) + " problem(s) in the scenario; see errors",
                 {{"errors", api::errors_to_json(errors)}}},
                request.path);
 }

@@ -5,6 +5,7 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -52,23 +53,29 @@ ServiceConfig service_config(const ServeOptions& options) {
 // thread, which ends the process with std::terminate instead of an error message.
 class ServingThread {
  public:
-  explicit ServingThread(HttpServer& http) : http_(http), thread_([&http] { http.serve(); }) {}
+  explicit ServingThread(HttpServer& http)
+      : http_(http), thread_([this] {
+          http_.serve();
+          returned_ = true;
+        }) {}
   ~ServingThread() { stop(); }
   ServingThread(const ServingThread&) = delete;
   ServingThread& operator=(const ServingThread&) = delete;
   void stop() {
     if (!thread_.joinable()) return;
-    // stop() before the thread is listening would be lost and join would wait for ever; the
-    // listen starts at once after bind, so this wait is short (bounded in case it failed).
-    for (int i = 0; i < 1000 && !http_.is_running(); ++i)
+    // A stop() before the thread listens is lost (the library ignores it): repeat it until
+    // serve() has returned, then join.
+    while (!returned_) {
+      http_.stop();
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    http_.stop();
+    }
     thread_.join();
   }
 
  private:
   HttpServer& http_;
-  std::thread thread_;
+  std::atomic<bool> returned_{false};  // serve() is over
+  std::thread thread_;                 // last: it starts in the constructor and reads the above
 };
 
 }  // namespace

@@ -36,6 +36,7 @@ std::string format_seconds(double seconds) {
 }
 
 constexpr double kFirstBackoffS = 0.5, kLongestBackoffS = 30.0;
+constexpr int kOtherStoreErrorAttempts = 5;  // tries of a store write that failed but not busy
 
 double next_backoff(double backoff_s) {
   return backoff_s <= 0.0 ? kFirstBackoffS : std::min(2.0 * backoff_s, kLongestBackoffS);
@@ -81,6 +82,7 @@ void WorkerPool::stop() {
   }
   wake_.notify_all();
   watchdog_.notify_all();
+  retry_.notify_all();
   for (auto& thread : threads_) thread.join();
   threads_.clear();
 }
@@ -90,7 +92,7 @@ void WorkerPool::notify_submitted() {
     std::lock_guard lock(mutex_);
     work_queued_ = true;
   }
-  wake_.notify_one();
+  wake_.notify_all();
 }
 
 void WorkerPool::request_stop(RunningJob& running, StopReason reason) {
@@ -137,6 +139,7 @@ PoolStatistics WorkerPool::statistics() const {
 
 void WorkerPool::work() {
   bool idle = false;
+  double claim_backoff_s = 0.0;  // this worker's, after a failed claim (0: none)
   for (;;) {
     JobRecord job;
     std::shared_ptr<RunningJob> running;
@@ -144,25 +147,28 @@ void WorkerPool::work() {
       std::unique_lock lock(mutex_);
       // The timed wait is a safety net only; submissions wake a worker at once. After a store
       // error the wait is the back-off.
-      const double wait_s = claim_backoff_s_ > 0.0 ? claim_backoff_s_ : 0.5;
+      const double wait_s = claim_backoff_s > 0.0 ? claim_backoff_s : 0.5;
       if (idle) {
         wake_.wait_for(lock, std::chrono::duration<double>(wait_s),
                        [&] { return stopping_ || work_queued_; });
       }
       if (stopping_) return;
-      work_queued_ = false;
       std::optional<JobRecord> claimed;
       try {
         claimed = store_.claim_next();
-        claim_backoff_s_ = 0.0;
+        claim_backoff_s = 0.0;
       } catch (const std::exception& error) {
-        claim_backoff_s_ = next_backoff(claim_backoff_s_);
-        std::fprintf(stderr, "slopesph serve: store: claiming the next job failed (%s); retrying in %g s\n",
-                     error.what(), claim_backoff_s_);
+        claim_backoff_s = next_backoff(claim_backoff_s);
+        std::fprintf(stderr,
+                     "slopesph serve: store: claiming the next job failed (%s); retrying in %g s\n",
+                     error.what(), claim_backoff_s);
         idle = true;
         continue;
       }
       idle = !claimed;
+      // The queue is empty only when a claim finds nothing: a submission that another worker
+      // woke for keeps the flag until then.
+      if (idle) work_queued_ = false;
       if (idle) continue;
       job = std::move(*claimed);
       running = std::make_shared<RunningJob>();
@@ -303,17 +309,28 @@ void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
 bool WorkerPool::until_stored(const JobRecord& job, const char* what,
                               const std::function<void()>& write) {
   double backoff_s = 0.0;
-  for (;;) {
+  for (int attempt = 1;; ++attempt) {
+    bool busy = false;
     try {
       write();
       return true;
+    } catch (const DatabaseBusy& error) {
+      busy = true;
+      backoff_s = next_backoff(backoff_s);
+      std::fprintf(stderr, "slopesph serve: job %s: store busy: %s not recorded (%s); retrying in %g s\n",
+                   job.id.c_str(), what, error.what(), backoff_s);
     } catch (const std::exception& error) {
       backoff_s = next_backoff(backoff_s);
-      std::fprintf(stderr, "slopesph serve: job %s: store: %s not recorded (%s); retrying in %g s\n",
-                   job.id.c_str(), what, error.what(), backoff_s);
+      std::fprintf(stderr, "slopesph serve: job %s: store: %s not recorded (%s); %s\n",
+                   job.id.c_str(), what, error.what(),
+                   attempt < kOtherStoreErrorAttempts ? "retrying" : "giving up");
     }
+    // Busy is another process's lock and goes away; any other error (a read-only or corrupt
+    // file, say) gets a few tries, then the job is left `running` for start-up recovery rather
+    // than holding this worker for ever.
+    if (!busy && attempt >= kOtherStoreErrorAttempts) return false;
     std::unique_lock lock(mutex_);
-    if (wake_.wait_for(lock, std::chrono::duration<double>(backoff_s), [&] { return stopping_; }))
+    if (retry_.wait_for(lock, std::chrono::duration<double>(backoff_s), [&] { return stopping_; }))
       return false;
   }
 }

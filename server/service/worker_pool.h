@@ -69,10 +69,11 @@ class WorkerPool {
   void publish(const std::filesystem::path& partial, const JobRecord& job,
                const std::vector<Warning>& warnings);
   void settle_stopped(const JobRecord& job, StopReason reason, const std::string& detail);
-  // Runs a store write until it succeeds: an error (another process holding the lock past the
-  // busy timeout, a full disk) is logged and retried with back-off, 0.5 s doubling to 30 s.
-  // Returns false, the write not done, when the pool stops first: the job is then still
-  // `running` in the store, and the next start-up's recovery takes it back.
+  // Runs a store write until it succeeds: the store busy (another process holding the lock past
+  // the busy timeout) is logged and retried with back-off, 0.5 s doubling to 30 s, any other
+  // error five times. Returns false, the write not done, when the pool stops first or the error
+  // persists: the job is then still `running` in the store, and the next start-up's recovery
+  // takes it back.
   bool until_stored(const JobRecord& job, const char* what, const std::function<void()>& write);
   static void request_stop(RunningJob& running, StopReason reason);
 
@@ -84,9 +85,9 @@ class WorkerPool {
   std::condition_variable wake_;      // work queued, or stopping
   std::condition_variable finished_;  // a running job ended
   std::condition_variable watchdog_;  // stopping, for the deadline watchdog
+  std::condition_variable retry_;     // stopping, for a store write waiting to be retried
   bool stopping_ = false;
   bool work_queued_ = false;  // a submission since a worker last looked: ends an idle wait
-  double claim_backoff_s_ = 0.0;  // after a failed claim, until the next attempt (0: none)
   std::map<std::string, std::shared_ptr<RunningJob>> running_;
   std::vector<std::thread> threads_;
   std::atomic<std::int64_t> steps_total_{0};

@@ -10,8 +10,16 @@
 namespace slopesph::api {
 namespace {
 
-// Strict RFC 3629 check, written apart from valid_utf8 (it re-encodes what it decodes).
-bool is_valid_utf8(const std::string& text) { return valid_utf8(text) == text; }
+// Strict UTF-8 check independent of valid_utf8: nlohmann's serialiser refuses ill-formed bytes
+// in a string (type_error.316) unless told to replace them.
+bool is_valid_utf8(const std::string& text) {
+  try {
+    static_cast<void>(nlohmann::json(text).dump());
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
 
 TEST(JsonText, ParsesADocument) {
   const ParsedText parsed = parse_json_text(R"({"a": [1, 2.5, "x"]})");

@@ -265,6 +265,19 @@ class Auth(ServerTest):
         self.assertProblem(self.server.request("GET", "/jobs", headers={"Authorization": "Bearer nope"}), 401)
         self.assertEqual(self.server.request("GET", "/processes").status, 200)  # descriptions are public
 
+    def test_a_token_sees_only_its_own_jobs(self):
+        job_id = self.submit(QUICK, self.as_user("alice"))
+        self.server.wait_for_status(job_id, ["successful"], self.as_user("alice"))
+        for method, path in [("GET", "/jobs/" + job_id), ("GET", "/jobs/%s/results" % job_id),
+                             ("GET", "/jobs/%s/results/summary.json" % job_id),
+                             ("DELETE", "/jobs/" + job_id)]:
+            self.assertProblem(self.server.request(method, path, headers=self.as_user("bob")), 404)
+        bobs = self.server.request("GET", "/jobs", headers=self.as_user("bob")).json()["jobs"]
+        self.assertNotIn(job_id, [job["jobID"] for job in bobs])
+        alices = self.server.request("GET", "/jobs", headers=self.as_user("alice")).json()["jobs"]
+        self.assertIn(job_id, [job["jobID"] for job in alices])
+        self.assertEqual(self.server.job(job_id, self.as_user("alice"))["status"], "successful")
+
     def test_metrics_need_a_token_and_health_does_not(self):
         self.assertProblem(self.server.request("GET", "/metrics"), 401)  # every tenant's job counts
         metrics = self.server.request("GET", "/metrics", headers=self.as_user("bob"))
