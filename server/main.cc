@@ -1,5 +1,8 @@
 // slopesph: thin dispatcher over the subcommands in server/commands.h.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -22,6 +25,19 @@ void print_usage(std::FILE* to) {
       to);
 }
 
+// OpenMP threads that spin at a barrier waste their time slice when another process wants the
+// core: on the 2-core machine, with one other busy process, a 30k-particle step took 10.1 ms
+// spinning against 4.4 ms sleeping (2.3x), while alone sleeping costs 10 % (2.16 against
+// 1.95 ms; server/bench/compare_binaries.py, docs/performance.md). A job service shares its
+// machine with its own HTTP threads and other jobs, so every command but the benchmark sleeps at
+// barriers unless OMP_WAIT_POLICY says otherwise. libgomp reads the variable once, when it is
+// loaded, so the default is set by running this program again with it.
+void prefer_passive_openmp_wait(const std::string& command, char** argv) {
+  if (command == "bench" || std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  execv("/proc/self/exe", argv);  // returns only if it failed: then go on as we are
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,6 +46,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string command = argv[1];
+  prefer_passive_openmp_wait(command, argv);
   const slopesph::cli::Arguments args(argv + 2, argv + argc);
   try {
     if (command == "run") return slopesph::cli::run_command(args);
