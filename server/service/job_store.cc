@@ -222,17 +222,24 @@ std::optional<JobRecord> JobStore::claim_next() {
       sql_status_list(allowed_sources(JobStatus::running)) +
       " ORDER BY sequence LIMIT 1) RETURNING " + kColumns);
   for (;;) {
+    // The claim and, for a row that cannot be run, its failure commit together: a store error
+    // between them cannot leave the job `running` with no worker.
+    WriteTransaction transaction(db_);
     claim.bind(1, rfc3339_now());
     if (!claim.step()) return std::nullopt;
     JobRecord record = read_record(claim);
     claim.run();
-    if (record.unreadable.empty()) return record;
+    if (record.unreadable.empty()) {
+      transaction.commit();
+      return record;
+    }
     // Not runnable as stored: it fails with the reason instead of stopping every worker.
     apply(record.id, {.to = JobStatus::failed,
                       .message = "failed: internal",
                       .stamp_finished = true,
                       .failure = Failure{FailureReason::internal,
                                          "the stored job is unreadable: " + record.unreadable}});
+    transaction.commit();
     claim.reset();
   }
 }
