@@ -28,6 +28,7 @@
 #include "server/option_values.h"
 #include "server/results/progress_meter.h"
 #include "server/results/run_job.h"
+#include "server/usable_cores.h"
 #include "solver/simulation.h"
 
 namespace slopesph::cli {
@@ -43,7 +44,7 @@ constexpr int kExitInterrupted = 130;  // the shell's code for SIGINT
 constexpr const char* kUsage =
     "usage: slopesph run SCENARIO.json --out DIR [--threads T]\n"
     "  Runs the scenario and writes DIR/result.h5, DIR/result.xdmf and DIR/summary.json.\n"
-    "  --threads T  solver threads (default: the number of cores)\n";
+    "  --threads T  solver threads (default: the cores this process may use, its CPU affinity)\n";
 
 // A failure the user must fix: its one-line message, and whether the usage text helps.
 struct Failure {
@@ -74,7 +75,7 @@ int parse_threads(const std::string& text) {
 // Accepts "--out DIR" and "--out=DIR" (same for --threads); exactly one scenario file.
 RunArguments parse_arguments(const Arguments& args) {
   RunArguments parsed;
-  parsed.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  parsed.threads = usable_cores();
   std::optional<fs::path> scenario, out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i], value;
@@ -206,10 +207,11 @@ class InterruptGuard {
 };
 
 // The headline numbers, read back from summary.json (the file the user will keep).
-void print_finished(const results::JobFiles& files) {
+void print_finished(const results::JobFiles& files, int threads) {
   std::ifstream in(files.summary);
   const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  std::printf("wrote %s, %s, %s\n", files.hdf5.c_str(), files.xdmf.c_str(), files.summary.c_str());
+  std::printf("wrote %s, %s, %s (%d solver thread%s)\n", files.hdf5.c_str(), files.xdmf.c_str(),
+              files.summary.c_str(), threads, threads == 1 ? "" : "s");
   if (summary.is_object() && summary.contains("crest_displacement_m")) {
     std::printf("crest displacement %s m, max displacement %s m, failed particles %s\n",
                 summary.at("crest_displacement_m").dump().c_str(),
@@ -239,7 +241,7 @@ int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
     const results::JobResult result =
         results::run_job(*parsed.scenario, parsed.normalized.dump(), args.out, options, cancel);
     display.end_bar();
-    print_finished(result.files);
+    print_finished(result.files, args.threads);
     print_warnings(result.summary.warnings);
     return 0;
   } catch (const NumericalInstability& error) {

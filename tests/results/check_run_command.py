@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """`slopesph run` as a user meets it when something is wrong: every bad input is one line on
 stderr and exit code 2, never a crash and never a result folder; Ctrl-C (SIGINT) during a run
-exits 130 and leaves no result files.
+exits 130 and leaves no result files. Without --threads a run uses the cores its CPU affinity
+allows (taskset, a container's cpuset), not every core of the machine.
 
 usage: check_run_command.py SLOPESPH SCENARIO.json WORKDIR
 SCENARIO.json is a valid scenario; WORKDIR is emptied and used for the bad inputs and outputs.
@@ -95,12 +96,28 @@ def check_interrupt(slopesph, scenario, work):
     check(left == [], f"interrupted run left {left}")
 
 
+def check_default_threads(slopesph, scenario, work):
+    cores = len(os.sched_getaffinity(0))
+    cases = {"as started": ([], cores)}
+    if shutil.which("taskset"):
+        cases["taskset -c to one core"] = (["taskset", "-c", str(min(os.sched_getaffinity(0)))], 1)
+    for name, (prefix, expected) in cases.items():
+        out = os.path.join(work, "threads")
+        shutil.rmtree(out, ignore_errors=True)
+        done = subprocess.run(prefix + [slopesph, "run", scenario, "--out", out], capture_output=True,
+                              text=True, errors="replace", timeout=120)
+        wanted = "(%d solver thread%s)" % (expected, "" if expected == 1 else "s")
+        check(done.returncode == 0, f"{name}: exit {done.returncode}: {done.stderr[-300:]}")
+        check(wanted in done.stdout, f"{name}: expected '{wanted}' in: {done.stdout[-300:]}")
+
+
 def main():
     slopesph, scenario, work = sys.argv[1:4]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     check_bad_files(slopesph, scenario, work)
     check_interrupt(slopesph, scenario, work)
+    check_default_threads(slopesph, scenario, work)
     for failure in failures:
         print("FAIL:", failure)
     print(f"slopesph run: {len(failures)} failures")
