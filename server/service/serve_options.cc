@@ -11,7 +11,8 @@ const char* const kServeUsage =
     "                      [--max-attempts A] [--http-threads H] [--max-request-bytes B]\n"
     "                      [--public-metrics]\n"
     "  Serves OGC API - Processes jobs over HTTP. Defaults: 127.0.0.1:8080, ./data, 1 worker,\n"
-    "  1 thread per job, 100 queued jobs, no tokens, 3600 s per run, 3 attempts.\n"
+    "  1 thread per job, 100 queued jobs, no tokens, 3600 s per run, 3 attempts, 256 HTTP\n"
+    "  threads (one per open connection).\n"
     "  PORT 0 picks a free port; the address is printed as 'listening on http://HOST:PORT'.\n"
     "  A non-loopback HOST needs --token-file (or --insecure). With --token-file, /metrics\n"
     "  (every tenant's job counts) needs a token too, unless --public-metrics.\n";

@@ -22,7 +22,11 @@ struct ServeOptions {
   bool public_metrics = false;  // /metrics without a token even with --token-file
   double job_timeout_s = 3600;  // wall-time limit of one run; 0: none
   int max_attempts = 3;         // runs interrupted by a crash before a job fails
-  int http_threads = 16;
+  // Each keep-alive connection holds one for its life (cpp-httplib 0.11.4), and a screening
+  // campaign's pollers are hundreds of connections: with 16, 200 pollers got 99 % 503 `busy`,
+  // with 256 none (docs/service.md). Idle ones sleep in the read, and the keep-alive timeout
+  // bounds how long.
+  int http_threads = 256;
   std::size_t max_request_bytes = 8u << 20;
   bool help = false;
 };
