@@ -10,19 +10,10 @@ import unittest
 
 import service_client
 
-COMMAND = []
 QUICK = {"steps": 20, "step_ms": 5}
 
 
-class Hostile(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = service_client.Server(COMMAND).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.close()
-
+class Hostile(service_client.ServerCase):
     def assertRefused(self, response, status):
         """A problem document with `status`, decodable as UTF-8 JSON; the server still answers."""
         self.assertEqual(response.status, status, response.body[:300])
@@ -108,5 +99,5 @@ class Hostile(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    COMMAND[:] = service_client.command_from_argv(sys.argv)
+    service_client.ServerCase.command = service_client.command_from_argv(sys.argv)
     unittest.main(argv=sys.argv[:1])

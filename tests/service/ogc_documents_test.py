@@ -5,19 +5,10 @@ import unittest
 import ogc_schemas
 import service_client
 
-COMMAND = []
 SCENARIO = {}  # a scenario the server under test accepts and finishes quickly
 
 
-class OgcDocuments(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = service_client.Server(COMMAND).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.close()
-
+class OgcDocuments(service_client.ServerCase):
     def get(self, path, status=200):
         response = self.server.request("GET", path)
         self.assertEqual(response.status, status, response.body)
@@ -86,8 +77,8 @@ class OgcDocuments(unittest.TestCase):
 
 
 def main(argv, scenario):
-    global COMMAND, SCENARIO
-    COMMAND, SCENARIO = service_client.command_from_argv(argv), scenario
+    global SCENARIO
+    service_client.ServerCase.command, SCENARIO = service_client.command_from_argv(argv), scenario
     unittest.main(module="ogc_documents_test", argv=argv[:1], verbosity=2)
 
 

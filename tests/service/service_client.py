@@ -8,6 +8,7 @@ import signal
 import subprocess
 import tempfile
 import time
+import unittest
 import urllib.parse
 
 
@@ -116,6 +117,21 @@ class Server:
         self.wait_until(lambda: self.job(job_id, headers)["status"] in statuses,
                         "job %s to be %s" % (job_id, statuses))
         return self.job(job_id, headers)
+
+
+class ServerCase(unittest.TestCase):
+    """Test cases sharing one server per class, started from `command` (the script's main sets
+    ServerCase.command from its arguments) with the class's `extra` arguments."""
+    command = []
+    extra = ()
+
+    @classmethod
+    def setUpClass(cls):
+        cls.server = Server(cls.command, extra=cls.extra).start()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.close()
 
 
 def gzipped(data):
