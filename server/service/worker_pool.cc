@@ -147,10 +147,12 @@ void WorkerPool::work() {
       std::unique_lock lock(mutex_);
       // The timed wait is a safety net only; submissions wake a worker at once. After a store
       // error the wait is the back-off.
-      const double wait_s = claim_backoff_s > 0.0 ? claim_backoff_s : 0.5;
+      // After a failed claim the back-off runs out whatever is submitted meanwhile: each claim
+      // holds the store for its busy timeout, and every request waits behind it.
+      const bool backing_off = claim_backoff_s > 0.0;
       if (idle) {
-        wake_.wait_for(lock, std::chrono::duration<double>(wait_s),
-                       [&] { return stopping_ || work_queued_; });
+        wake_.wait_for(lock, std::chrono::duration<double>(backing_off ? claim_backoff_s : 0.5),
+                       [&] { return stopping_ || (work_queued_ && !backing_off); });
       }
       if (stopping_) return;
       std::optional<JobRecord> claimed;
@@ -168,8 +170,10 @@ void WorkerPool::work() {
       idle = !claimed;
       // The queue is empty only when a claim finds nothing: a submission that another worker
       // woke for keeps the flag until then.
-      if (idle) work_queued_ = false;
-      if (idle) continue;
+      if (idle) {
+        work_queued_ = false;
+        continue;
+      }
       job = std::move(*claimed);
       running = std::make_shared<RunningJob>();
       running_[job.id] = running;
