@@ -22,6 +22,8 @@ configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_docume
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS openapi.json)
 
 add_library(slopesph_service_http
+  connection_stream.cc
+  guarded_server.cc
   http_routes.cc
   http_server.cc
   problem.cc

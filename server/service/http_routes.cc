@@ -44,6 +44,13 @@ std::optional<std::string> request_owner(const ServiceContext& context,
   return context.tokens.owner_of(request.get_header_value("Authorization")).value_or("");
 }
 
+JobRecord visible_job(ServiceContext& context, const httplib::Request& request,
+                      const std::string& id) {
+  std::optional<JobRecord> job = context.store.find(id, request_owner(context, request));
+  if (!job) throw ProblemError(no_such_job(id));
+  return std::move(*job);
+}
+
 void RequestCounter::count(int status) {
   std::lock_guard lock(mutex_);
   ++by_status_[status];

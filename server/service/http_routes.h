@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/service/job.h"
+
 namespace httplib {
 struct Request;
 struct Response;
@@ -19,9 +21,16 @@ namespace slopesph::service {
 
 struct ServiceContext;
 
-// `body` is the request body, already read within the size limit (empty for GET and DELETE).
+// What the server hands a route besides the request, from its one route match: the body, already
+// read within the size limit (empty for GET and DELETE), and the path's {name} segments in the
+// template's order.
+struct RouteInput {
+  std::string body;
+  std::vector<std::string> path;
+};
+
 using RouteHandler =
-    std::function<void(const httplib::Request&, httplib::Response&, const std::string& body)>;
+    std::function<void(const httplib::Request&, httplib::Response&, const RouteInput&)>;
 
 struct Route {
   std::string method;  // GET (HEAD too), POST or DELETE
@@ -45,6 +54,9 @@ void send_json(httplib::Response& response, int status, const nlohmann::json& do
 // The owner whose jobs this request may see; nullopt: every job (authentication off).
 std::optional<std::string> request_owner(const ServiceContext& context,
                                          const httplib::Request& request);
+// The job `id` if this request may see it; a 404 problem (ProblemError) if not.
+JobRecord visible_job(ServiceContext& context, const httplib::Request& request,
+                      const std::string& id);
 // The OpenAPI 3.0 document (server/service/openapi.json, embedded at build time).
 const nlohmann::json& openapi_document();
 

@@ -7,11 +7,16 @@
 
 #include <httplib.h>
 
+#include "server/service/guarded_server.h"  // httplib, after Eigen (glibc's _res)
+
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <optional>
+#include <stdexcept>
+#include <utility>
 
 namespace slopesph::service {
 namespace {
@@ -60,8 +65,8 @@ std::string header_token(const httplib::Request& request, const char* name) {
 // (the library inflates those): anything else is refused before its body is read.
 std::optional<Problem> unsupported_body(const httplib::Request& request) {
   const std::string type = header_token(request, "Content-Type");
-  const bool json = type == "application/json" ||
-                    (type.starts_with("application/") && type.ends_with("+json"));
+  const bool json =
+      type == "application/json" || (type.starts_with("application/") && type.ends_with("+json"));
   const auto refusal = [](const std::string& detail) {
     return Problem{415, problem_type("unsupported-media-type"), "Unsupported media type", detail};
   };
@@ -81,7 +86,35 @@ std::optional<Problem> unsupported_body(const httplib::Request& request) {
 }
 
 // The body was not (fully) read: the connection cannot carry another request.
-void close_after(httplib::Response& response) { response.set_header("Connection", "close"); }
+void close_after(httplib::Response& response) {
+  response.set_header("Connection", "close");
+  GuardedServer::close_after_this_response();
+}
+
+// The POST request this thread is serving (each request is served on one thread from its first
+// byte to its answer, guarded_server.h): the route the pre-routing handler matched, whose body
+// the library's one POST handler then reads, and whether that body has been read, so that a
+// refusal before it closes the connection.
+struct PendingPost {
+  const Route* route = nullptr;
+  RouteInput input;
+  bool body_read = false;
+};
+thread_local PendingPost pending_post;
+
+std::unique_ptr<httplib::Server> make_server(ServiceContext& context, const HttpOptions& options,
+                                             std::shared_ptr<std::atomic<int>> open) {
+  const StreamLimits limits{.max_header_bytes = options.max_header_bytes,
+                            .read_timeout = std::chrono::seconds(options.read_timeout_s),
+                            .write_timeout = std::chrono::seconds(options.read_timeout_s)};
+  ConnectionHooks hooks{
+      .give_way = [open, threads = options.threads] { return *open > threads; },
+      .refused = [&context](int status) { context.requests.count(status); },
+      .refusal_body =
+          [](int status) { return reply_text(problem_json(problem_for_status(status), "")); },
+  };
+  return std::make_unique<GuardedServer>(limits, std::move(hooks));
+}
 
 }  // namespace
 
@@ -93,7 +126,7 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
     : context_(context),
       options_(options),
       counters_(std::make_shared<Counters>()),
-      server_(std::make_unique<httplib::Server>()) {
+      server_(make_server(context, options, counters_->open_connections)) {
   const auto threads = static_cast<std::size_t>(options_.threads + kSheddingThreads);
   auto open = counters_->open_connections;
   server_->new_task_queue = [threads, open] { return new CountingThreadPool(threads, open); };
@@ -111,7 +144,7 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
     routes_.push_back({std::move(route), std::move(pattern)});
   }
   install_guards();
-  install_routes();
+  install_post_reader();
 }
 
 HttpServer::~HttpServer() = default;
@@ -125,62 +158,73 @@ bool HttpServer::serve() { return server_->listen_after_bind(); }
 void HttpServer::stop() { server_->stop(); }
 bool HttpServer::is_running() const { return server_->is_running(); }
 
-const HttpServer::CompiledRoute* HttpServer::match(const std::string& method,
-                                                   const std::string& path,
-                                                   std::string& allowed) const {
-  const std::string wanted = method == "HEAD" ? "GET" : method;
-  const CompiledRoute* found = nullptr;
+const Route& HttpServer::match(const httplib::Request& request, RouteInput& input) const {
+  const std::string wanted = request.method == "HEAD" ? "GET" : request.method;
+  const Route* found = nullptr;
+  std::string allowed;
   for (const CompiledRoute& compiled : routes_) {
-    if (!std::regex_match(path, compiled.pattern)) continue;
+    std::smatch segments;
+    if (!std::regex_match(request.path, segments, compiled.pattern)) continue;
     allowed += allowed.empty() ? "" : ", ";
     allowed += compiled.route.method == "GET" ? "GET, HEAD" : compiled.route.method;
-    if (compiled.route.method == wanted) found = &compiled;
+    if (compiled.route.method != wanted) continue;
+    found = &compiled.route;
+    for (std::size_t i = 1; i < segments.size(); ++i) input.path.push_back(segments[i].str());
   }
-  return found;
+  if (allowed.empty()) throw ProblemError(problem_for_status(404));
+  if (found == nullptr) {
+    Problem refusal = method_not_allowed(request.method, allowed);
+    refusal.headers.emplace_back("Allow", allowed);
+    throw ProblemError(std::move(refusal));
+  }
+  return *found;
 }
 
+void HttpServer::admit(const httplib::Request& request, const Route& route) const {
+  if (*counters_->open_connections > options_.threads && !is_health_path(request.path)) {
+    throw ProblemError({503,
+                        problem_type("busy"),
+                        "Server busy",
+                        "every connection thread is taken; retry in a moment",
+                        nlohmann::json::object(),
+                        {{"Retry-After", "1"}, {"Connection", "close"}}});
+  }
+  if (route.needs_token && context_.tokens.enabled() &&
+      !context_.tokens.owner_of(request.get_header_value("Authorization"))) {
+    throw ProblemError({401,
+                        problem_type("unauthorized"),
+                        "Unauthorized",
+                        "this resource needs an 'Authorization: Bearer TOKEN' header with a valid "
+                        "token",
+                        nlohmann::json::object(),
+                        {{"WWW-Authenticate", "Bearer realm=\"slopesph\""}}});
+  }
+  if (request.method != "POST") return;
+  if (const std::optional<Problem> problem = unsupported_body(request))
+    throw ProblemError(*problem);
+  const std::string length = request.get_header_value("Content-Length");
+  if (!length.empty() &&
+      std::strtoull(length.c_str(), nullptr, 10) > context_.config.max_request_bytes) {
+    throw ProblemError(problem_for_status(413));
+  }
+}
+
+// Every request is routed here, once: refusals (thrown, and sent by the exception handler below),
+// then GET and DELETE answered at once; a POST goes on to the library's one POST handler
+// (install_post_reader), which reads its body.
 void HttpServer::install_guards() {
   server_->set_pre_routing_handler(
       [this](const httplib::Request& request, httplib::Response& response) {
-        using Result = httplib::Server::HandlerResponse;
-        // Downloads validate ranges themselves (byte_range.h); left here, the library would apply
-        // them a second time to every response, error bodies included, with a bogus Content-Range.
-        // The Request object is not const inside the library, so this cast is well defined.
-        const_cast<httplib::Request&>(request).ranges.clear();
-        const auto refuse = [&](const Problem& problem) {
-          if (request.method == "POST") close_after(response);
-          send_problem(response, problem, request.path);
-          return Result::Handled;
-        };
-        if (*counters_->open_connections > options_.threads && !is_health_path(request.path)) {
-          response.set_header("Retry-After", "1");
-          close_after(response);
-          return refuse({503, problem_type("busy"), "Server busy",
-                         "every connection thread is taken; retry in a moment"});
-        }
-        std::string allowed;
-        const CompiledRoute* route = match(request.method, request.path, allowed);
-        if (allowed.empty()) return refuse(problem_for_status(404));
-        if (route == nullptr) {
-          response.set_header("Allow", allowed);
-          return refuse(method_not_allowed(request.method, allowed));
-        }
-        if (route->route.needs_token && context_.tokens.enabled() &&
-            !context_.tokens.owner_of(request.get_header_value("Authorization"))) {
-          response.set_header("WWW-Authenticate", "Bearer realm=\"slopesph\"");
-          return refuse({401, problem_type("unauthorized"), "Unauthorized",
-                         "this resource needs an 'Authorization: Bearer TOKEN' header with a valid "
-                         "token"});
-        }
+        pending_post = PendingPost{};
+        RouteInput input;
+        const Route& route = match(request, input);
+        admit(request, route);
         if (request.method == "POST") {
-          if (const std::optional<Problem> problem = unsupported_body(request)) return refuse(*problem);
+          pending_post = PendingPost{&route, std::move(input), false};
+          return httplib::Server::HandlerResponse::Unhandled;
         }
-        const std::string length = request.get_header_value("Content-Length");
-        if (!length.empty() &&
-            std::strtoull(length.c_str(), nullptr, 10) > context_.config.max_request_bytes) {
-          return refuse(problem_for_status(413));
-        }
-        return Result::Unhandled;
+        route.handler(request, response, input);
+        return httplib::Server::HandlerResponse::Handled;
       });
 
   // Bodies for statuses the library sets itself (400 on a malformed request, 413, 416, ...).
@@ -194,79 +238,66 @@ void HttpServer::install_guards() {
       }));
 
   // Never the exception's text to the client (the library would put it in a header).
-  server_->set_exception_handler(
-      [this](const httplib::Request& request, httplib::Response& response,
-             std::exception_ptr error) {
-        std::string what = "unknown exception";
-        try {
-          std::rethrow_exception(error);
-        } catch (const DatabaseBusy& busy) {
-          // Another process holds the store's lock: nothing is wrong with the request.
-          std::fprintf(stderr, "slopesph serve: %s %s: store busy: %s\n", request.method.c_str(),
-                       request.path.c_str(), busy.what());
-          response.set_header("Retry-After", std::to_string(context_.config.retry_after_s));
-          return send_problem(response,
-                              {503, problem_type("store-busy"), "Store busy",
-                               "the job store is locked by another process; retry later"},
-                              request.path);
-        } catch (const std::exception& caught) {
-          what = caught.what();
-        } catch (...) {
-        }
-        std::fprintf(stderr, "slopesph serve: %s %s: internal error: %s\n", request.method.c_str(),
-                     request.path.c_str(), what.c_str());
-        send_problem(response, problem_for_status(500), request.path);
-      });
+  server_->set_exception_handler([this](const httplib::Request& request,
+                                        httplib::Response& response, std::exception_ptr error) {
+    // A refused POST whose body was not read: what follows on the connection is not a request.
+    if (request.method == "POST" && !pending_post.body_read) close_after(response);
+    std::string what = "unknown exception";
+    try {
+      std::rethrow_exception(error);
+    } catch (const ProblemError& refusal) {
+      if (refusal.problem().status >= 500) {
+        std::fprintf(stderr, "slopesph serve: %s %s: %s\n", request.method.c_str(),
+                     request.path.c_str(), refusal.problem().detail.c_str());
+      }
+      send_problem(response, refusal.problem(), request.path);
+      if (response.get_header_value("Connection") == "close") close_after(response);
+      return;
+    } catch (const DatabaseBusy& busy) {
+      // Another process holds the store's lock: nothing is wrong with the request.
+      std::fprintf(stderr, "slopesph serve: %s %s: store busy: %s\n", request.method.c_str(),
+                   request.path.c_str(), busy.what());
+      response.set_header("Retry-After", std::to_string(context_.config.retry_after_s));
+      return send_problem(response,
+                          {503, problem_type("store-busy"), "Store busy",
+                           "the job store is locked by another process; retry later"},
+                          request.path);
+    } catch (const std::exception& caught) {
+      what = caught.what();
+    } catch (...) {
+    }
+    std::fprintf(stderr, "slopesph serve: %s %s: internal error: %s\n", request.method.c_str(),
+                 request.path.c_str(), what.c_str());
+    send_problem(response, problem_for_status(500), request.path);
+  });
 
   server_->set_logger([this](const httplib::Request&, const httplib::Response& response) {
     context_.requests.count(response.status);
   });
 }
 
-void HttpServer::install_routes() {
+void HttpServer::install_post_reader() {
   const std::size_t limit = context_.config.max_request_bytes;
-  for (const CompiledRoute& compiled : routes_) {
-    const Route& route = compiled.route;
-    const std::string pattern = path_regex(route.path);
-    const RouteHandler handler = route.handler;
-    if (route.method == "GET") {
-      server_->Get(pattern,
-                   [handler](const httplib::Request& request, httplib::Response& response) {
-                     handler(request, response, "");
-                   });
-    } else if (route.method == "DELETE") {
-      server_->Delete(pattern,
-                      [handler](const httplib::Request& request, httplib::Response& response) {
-                        handler(request, response, "");
-                      });
-    } else {
-      // Read through a bounded receiver: the library's payload limit holds for Content-Length
-      // only, not for chunked bodies nor for what a gzip body inflates to.
-      server_->Post(
-          pattern, [handler, limit](const httplib::Request& request, httplib::Response& response,
-                                    const httplib::ContentReader& read) {
-            std::string body;
-            bool too_large = false;
-            const bool complete = read([&](const char* data, std::size_t size) {
-              too_large = body.size() + size > limit;
-              if (!too_large) body.append(data, size);
-              return !too_large;
-            });
-            if (too_large) {
-              close_after(response);
-              return send_problem(response, problem_for_status(413), request.path);
-            }
-            if (!complete) {
-              close_after(response);
-              return send_problem(response,
-                                  {400, problem_type("unreadable-body"), "Unreadable body",
-                                   "the request body could not be read or decoded"},
-                                  request.path);
-            }
-            handler(request, response, body);
-          });
+  // Read through a bounded receiver: the library's payload limit holds for Content-Length only,
+  // not for chunked bodies nor for what a gzip body inflates to.
+  server_->Post(".*", [limit](const httplib::Request& request, httplib::Response& response,
+                              const httplib::ContentReader& read) {
+    if (pending_post.route == nullptr) throw std::logic_error("POST not matched before its body");
+    std::string& body = pending_post.input.body;
+    bool too_large = false;
+    const bool complete = read([&](const char* data, std::size_t size) {
+      too_large = body.size() + size > limit;
+      if (!too_large) body.append(data, size);
+      return !too_large;
+    });
+    if (too_large) throw ProblemError(problem_for_status(413));
+    if (!complete) {
+      throw ProblemError({400, problem_type("unreadable-body"), "Unreadable body",
+                          "the request body could not be read or decoded"});
     }
-  }
+    pending_post.body_read = true;
+    pending_post.route->handler(request, response, pending_post.input);
+  });
 }
 
 }  // namespace slopesph::service

@@ -1,9 +1,11 @@
-// The HTTP front of the service: cpp-httplib with our own limits in front of the routes. The
-// pre-routing handler decides 404/405/401/413/503 before any body is read; POST bodies are read
-// through a bounded reader (chunked and gzip bodies included, which the library does not bound).
+// The HTTP front of the service: cpp-httplib with our own connection loop (guarded_server.h) and
+// limits in front of the routes. The pre-routing handler matches each request to its route once
+// and decides 404/405/401/413/415/503 before any body is read; POST bodies are read through a
+// bounded reader (chunked and gzip bodies included, which the library does not bound).
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <memory>
 #include <regex>
 #include <string>
@@ -13,7 +15,8 @@
 
 namespace httplib {
 class Server;
-}
+struct Request;
+}  // namespace httplib
 
 namespace slopesph::service {
 
@@ -22,6 +25,7 @@ struct HttpOptions {
   int read_timeout_s = 10;  // a client that stops sending mid-request is dropped
   int keep_alive_timeout_s = 2;
   int keep_alive_max_requests = 100;
+  std::size_t max_header_bytes = 32 * 1024;  // request line and headers: more is 431
 };
 
 class HttpServer {
@@ -45,10 +49,13 @@ class HttpServer {
   };
   struct Counters;
 
-  void install_routes();
+  void install_post_reader();
   void install_guards();
-  const CompiledRoute* match(const std::string& method, const std::string& path,
-                             std::string& allowed) const;
+  // The route for the request, its path segments added to `input`; a 404 or 405 problem
+  // (ProblemError) if there is none.
+  const Route& match(const httplib::Request& request, RouteInput& input) const;
+  // A 503, 401, 415 or 413 problem if the request may not go on to its route.
+  void admit(const httplib::Request& request, const Route& route) const;
 
   ServiceContext& context_;
   HttpOptions options_;

@@ -1,5 +1,7 @@
 #include "server/service/problem.h"
 
+#include "server/service/status_document.h"
+
 #include <httplib.h>
 
 namespace slopesph::service {
@@ -23,6 +25,7 @@ std::string reply_text(const nlohmann::json& document) {
 void send_problem(httplib::Response& response, const Problem& problem,
                   const std::string& instance) {
   response.status = problem.status;
+  for (const auto& [name, value] : problem.headers) response.set_header(name, value);
   response.set_content(reply_text(problem_json(problem, instance)), "application/problem+json");
 }
 
@@ -35,6 +38,9 @@ Problem problem_for_status(int status) {
     case 405:
       return {405, problem_type("method-not-allowed"), "Method not allowed",
               "this resource does not support this method"};
+    case 408:
+      return {408, problem_type("request-timeout"), "Request timeout",
+              "the request's headers did not arrive in time"};
     case 413:
       return {413, problem_type("payload-too-large"), "Payload too large",
               "the request body exceeds the server's limit"};
@@ -44,6 +50,9 @@ Problem problem_for_status(int status) {
     case 416:
       return {416, problem_type("range-not-satisfiable"), "Range not satisfiable",
               "the Range header cannot be satisfied"};
+    case 431:
+      return {431, problem_type("headers-too-large"), "Request header fields too large",
+              "the request line and headers exceed the server's limit"};
     case 503:
       return {503, problem_type("unavailable"), "Service unavailable", "try again later"};
     default:
@@ -58,6 +67,10 @@ Problem problem_for_status(int status) {
 
 Problem no_such_job(const std::string& id) {
   return {404, kNoSuchJob, "No such job", "there is no job " + id};
+}
+
+Problem no_such_process() {
+  return {404, kNoSuchProcess, "No such process", std::string("the only process is ") + kProcessId};
 }
 
 Problem method_not_allowed(const std::string& method, const std::string& allowed) {

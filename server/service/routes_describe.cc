@@ -102,7 +102,7 @@ nlohmann::json process_description(const nlohmann::json& schema) {
 RouteHandler send_fixed(nlohmann::json (*make)(), const char* content_type = "application/json") {
   return
       [make, content_type](const httplib::Request&, httplib::Response& response,
-                           const std::string&) { send_json(response, 200, make(), content_type); };
+                           const RouteInput&) { send_json(response, 200, make(), content_type); };
 }
 
 }  // namespace
@@ -113,30 +113,24 @@ std::vector<Route> description_routes(ServiceContext& context) {
   routes.push_back({"GET", "/", false, send_fixed(landing_page)});
   routes.push_back({"GET", "/conformance", false, send_fixed(conformance)});
   routes.push_back({"GET", "/api", false,
-                    [](const httplib::Request&, httplib::Response& response, const std::string&) {
+                    [](const httplib::Request&, httplib::Response& response, const RouteInput&) {
                       send_json(response, 200, openapi_document(),
                                 "application/vnd.oai.openapi+json;version=3.0");
                     }});
   routes.push_back({"GET", "/processes", false,
-                    [](const httplib::Request&, httplib::Response& response, const std::string&) {
+                    [](const httplib::Request&, httplib::Response& response, const RouteInput&) {
                       send_json(response, 200,
                                 {{"processes", {process_summary()}},
                                  {"links", {link("/processes", "self", "application/json")}}});
                     }});
   routes.push_back(
       {"GET", "/processes/{processID}", false,
-       [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
-         if (request.matches[1] != kProcessId) {
-           send_problem(response,
-                        {404, kNoSuchProcess, "No such process",
-                         "the only process is " + std::string(kProcessId)},
-                        request.path);
-           return;
-         }
+       [c](const httplib::Request&, httplib::Response& response, const RouteInput& input) {
+         if (input.path[0] != kProcessId) throw ProblemError(no_such_process());
          send_json(response, 200, process_description(c->contract.schema()));
        }});
   routes.push_back({"GET", kScenarioSchemaPath, false,
-                    [c](const httplib::Request&, httplib::Response& response, const std::string&) {
+                    [c](const httplib::Request&, httplib::Response& response, const RouteInput&) {
                       send_json(response, 200, c->contract.schema(), "application/schema+json");
                     }});
   return routes;

@@ -53,20 +53,23 @@ std::vector<Route> health_routes(ServiceContext& context) {
   ServiceContext* c = &context;
   return {
       {"GET", "/livez", false,
-       [](const httplib::Request&, httplib::Response& response, const std::string&) {
+       [](const httplib::Request&, httplib::Response& response, const RouteInput&) {
          send_json(response, 200, {{"status", "alive"}});
        }},
       {"GET", "/readyz", false,
-       [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
-         if (c->ready) return send_json(response, 200, {{"status", "ready"}});
-         response.set_header("Retry-After", "1");
-         send_problem(response,
-                      {503, problem_type("not-ready"), "Not ready",
-                       "start-up recovery of interrupted jobs is still running"},
-                      request.path);
+       [c](const httplib::Request&, httplib::Response& response, const RouteInput&) {
+         if (!c->ready) {
+           throw ProblemError({503,
+                               problem_type("not-ready"),
+                               "Not ready",
+                               "start-up recovery of interrupted jobs is still running",
+                               nlohmann::json::object(),
+                               {{"Retry-After", "1"}}});
+         }
+         send_json(response, 200, {{"status", "ready"}});
        }},
       {"GET", "/metrics", !c->config.public_metrics,
-       [c](const httplib::Request&, httplib::Response& response, const std::string&) {
+       [c](const httplib::Request&, httplib::Response& response, const RouteInput&) {
          response.set_content(render_metrics(*c), "text/plain; version=0.0.4; charset=utf-8");
        }},
   };

@@ -18,33 +18,25 @@
 namespace slopesph::service {
 namespace {
 
-// A successful job visible to this request, or a 404 problem.
-std::optional<JobRecord> finished_job(ServiceContext& context, const httplib::Request& request,
-                                      httplib::Response& response) {
-  const std::string id = request.matches[1];
-  const auto job = context.store.find(id, request_owner(context, request));
-  if (!job) {
-    send_problem(response, no_such_job(id), request.path);
-  } else if (job->status != JobStatus::successful) {
-    send_problem(response,
-                 {404, kResultNotReady, "Result not ready",
-                  "job " + id + " is " + status_name(job->status) +
-                      "; results exist once it is "
-                      "successful"},
-                 request.path);
-    return std::nullopt;
+// A successful job visible to this request; a 404 problem if it is not visible or not finished.
+JobRecord finished_job(ServiceContext& context, const httplib::Request& request,
+                       const std::string& id) {
+  JobRecord job = visible_job(context, request, id);
+  if (job.status != JobStatus::successful) {
+    throw ProblemError(
+        {404, kResultNotReady, "Result not ready",
+         "job " + id + " is " + status_name(job.status) + "; results exist once it is successful"});
   }
   return job;
 }
 
 void send_results_document(ServiceContext& context, const httplib::Request& request,
-                           httplib::Response& response) {
-  const auto job = finished_job(context, request, response);
-  if (!job) return;
+                           httplib::Response& response, const RouteInput& input) {
+  const JobRecord job = finished_job(context, request, input.path[0]);
   nlohmann::json document = nlohmann::json::object();
   for (const ResultFile& file : kResultFiles) {
-    document[file.name] = link("/jobs/" + job->id + "/results/" + file.name, "enclosure",
-                               file.media_type, file.title);
+    document[file.name] =
+        link("/jobs/" + job.id + "/results/" + file.name, "enclosure", file.media_type, file.title);
   }
   send_json(response, 200, document);
 }
@@ -74,22 +66,18 @@ void send_file_bytes(httplib::Response& response, const std::filesystem::path& p
       });
 }
 
-void download(ServiceContext& context, const httplib::Request& request,
-              httplib::Response& response) {
-  const auto job = finished_job(context, request, response);
-  if (!job) return;
-  const ResultFile* file = find_result_file(request.matches[2]);
-  const std::filesystem::path path = context.pool.job_directory(job->id) / request.matches[2].str();
+void download(ServiceContext& context, const httplib::Request& request, httplib::Response& response,
+              const RouteInput& input) {
+  const JobRecord job = finished_job(context, request, input.path[0]);
+  const ResultFile* file = find_result_file(input.path[1]);
+  const std::filesystem::path path = context.pool.job_directory(job.id) / input.path[1];
   struct stat info {};
   if (file == nullptr || ::stat(path.c_str(), &info) != 0) {
-    send_problem(response,
-                 {404, problem_type("no-such-file"), "No such result file",
-                  "the results are result.h5, result.xdmf and summary.json"},
-                 request.path);
-    return;
+    throw ProblemError({404, problem_type("no-such-file"), "No such result file",
+                        "the results are result.h5, result.xdmf and summary.json"});
   }
   const auto size = static_cast<std::uint64_t>(info.st_size);
-  const std::string tag = entity_tag(job->id, info);
+  const std::string tag = entity_tag(job.id, info);
   response.set_header("ETag", tag);
   response.set_header("Accept-Ranges", "bytes");
   if (request.get_header_value("If-None-Match") == tag) {
@@ -102,12 +90,12 @@ void download(ServiceContext& context, const httplib::Request& request,
   const ByteRange range =
       parse_byte_range(range_applies ? request.get_header_value("Range") : "", size);
   if (range.kind == ByteRange::Kind::unsatisfiable) {
-    response.set_header("Content-Range", "bytes */" + std::to_string(size));
-    send_problem(response,
-                 {416, problem_type("range-not-satisfiable"), "Range not satisfiable",
-                  "the file has " + std::to_string(size) + " bytes"},
-                 request.path);
-    return;
+    throw ProblemError({416,
+                        problem_type("range-not-satisfiable"),
+                        "Range not satisfiable",
+                        "the file has " + std::to_string(size) + " bytes",
+                        nlohmann::json::object(),
+                        {{"Content-Range", "bytes */" + std::to_string(size)}}});
   }
   if (range.kind == ByteRange::Kind::partial) {
     response.status = 206;
@@ -131,12 +119,12 @@ std::vector<Route> result_routes(ServiceContext& context) {
   ServiceContext* c = &context;
   return {
       {"GET", "/jobs/{jobID}/results", true,
-       [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
-         send_results_document(*c, request, response);
+       [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
+         send_results_document(*c, request, response, input);
        }},
       {"GET", "/jobs/{jobID}/results/{file}", true,
-       [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
-         download(*c, request, response);
+       [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
+         download(*c, request, response, input);
        }},
   };
 }

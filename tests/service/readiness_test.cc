@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/service/http_routes.h"
+#include "server/service/problem.h"
 #include "server/service/service_context.h"
 #include "tests/service/fake_service.h"
 
@@ -21,7 +22,11 @@ httplib::Response answer(ServiceContext& context, const std::string& path) {
     request.method = "GET";
     request.path = path;
     httplib::Response response;
-    route.handler(request, response, "");
+    try {
+      route.handler(request, response, {});
+    } catch (const ProblemError& refusal) {  // as the server's exception handler sends it
+      send_problem(response, refusal.problem(), path);
+    }
     return response;
   }
   ADD_FAILURE() << "no route GET " << path;

@@ -1,0 +1,148 @@
+"""Hostile and unusual connections over loopback (guarded_server.h): a header flood, clients that
+send their headers slowly, a client that half-closes after its request, pipelined requests, and
+idle keep-alive connections that must not starve new ones. Each case asserts the answer and that
+the server still answers others. Runs against fake_serve or the real server."""
+import http.client
+import re
+import socket
+import sys
+import threading
+import time
+import unittest
+
+import service_client
+
+GET_LIVEZ = b"GET /livez HTTP/1.1\r\nHost: x\r\n\r\n"
+
+
+def read_all(sock, limit_s=5.0):
+    """Everything the server sends until it closes the connection or `limit_s` passes."""
+    sock.settimeout(0.5)
+    received, deadline = b"", time.monotonic() + limit_s
+    while time.monotonic() < deadline:
+        try:
+            chunk = sock.recv(65536)
+        except socket.timeout:
+            continue
+        except ConnectionResetError:
+            break
+        if not chunk:
+            break
+        received += chunk
+    return received
+
+
+def resident_kib(pid):
+    with open("/proc/%d/status" % pid) as status:
+        for line in status:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise AssertionError("no VmRSS for %d" % pid)
+
+
+class Connections(service_client.ServerCase):
+    def assertAlive(self):
+        self.assertEqual(self.server.request("GET", "/livez").status, 200)
+
+    def test_a_header_flood_is_431_and_costs_no_memory(self):
+        before = resident_kib(self.server.process.pid)
+        for size_mb in (1, 50):
+            with self.subTest(size_mb=size_mb), socket.create_connection(("127.0.0.1", self.server.port)) as s:
+                line = b"X-Padding: " + b"a" * 80 + b"\r\n"
+                s.sendall(b"GET /jobs HTTP/1.1\r\nHost: x\r\n")
+                try:
+                    for _ in range(size_mb * (1 << 20) // len(line)):
+                        s.sendall(line)
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # the server answered and stopped reading, as it should
+                answer = read_all(s, 3.0)
+                if answer:  # lost to a reset when the client was still sending; the server's log says
+                    self.assertTrue(answer.startswith(b"HTTP/1.1 431 "), answer[:200])
+                    self.assertIn(b"application/problem+json", answer)
+        # A flood that stops just past the limit always gets its 431.
+        with socket.create_connection(("127.0.0.1", self.server.port)) as s:
+            s.sendall(b"GET /jobs HTTP/1.1\r\nHost: x\r\n" + b"X-Padding: " + b"a" * 40 * 1024 + b"\r\n")
+            self.assertTrue(read_all(s).startswith(b"HTTP/1.1 431 "))
+        self.assertAlive()
+        # 50 MB of headers went through; the limit is 32 KiB, so the process may grow by buffers only.
+        self.assertLess(resident_kib(self.server.process.pid) - before, 20 * 1024)
+
+    def test_slow_headers_do_not_delay_other_clients_and_end_in_408(self):
+        slow, stop = [], threading.Event()
+        for _ in range(20):
+            s = socket.create_connection(("127.0.0.1", self.server.port))
+            s.sendall(b"GET /jobs HTTP/1.1\r\n")
+            slow.append(s)
+
+        def trickle():  # one header line a second, as a slow-loris client does
+            for i in range(30):
+                if stop.wait(1.0):
+                    return
+                for s in slow:
+                    try:
+                        s.sendall(b"X-Slow-%d: 1\r\n" % i)
+                    except OSError:
+                        pass
+        sender = threading.Thread(target=trickle)
+        sender.start()
+        try:
+            latencies = []
+            for path in ["/livez", "/jobs"] * 25:
+                started = time.monotonic()
+                self.assertEqual(self.server.request("GET", path).status, 200)
+                latencies.append(time.monotonic() - started)
+            # Behaviour, not a benchmark: a thread held by a slow client would show as seconds.
+            self.assertLess(max(latencies), 1.0, latencies)
+            # The whole header block must arrive within the read timeout (10 s): then 408.
+            answers = [read_all(s, 15.0) for s in slow]
+            for answer in answers:
+                self.assertTrue(answer.startswith(b"HTTP/1.1 408 "), answer[:200])
+        finally:
+            stop.set()
+            sender.join()
+            for s in slow:
+                s.close()
+        self.assertAlive()
+
+    def test_a_half_closed_client_gets_its_answer(self):
+        for attempt in range(20):
+            with self.subTest(attempt=attempt), socket.create_connection(("127.0.0.1", self.server.port)) as s:
+                s.sendall(GET_LIVEZ)
+                s.shutdown(socket.SHUT_WR)  # done sending; HTTP allows it, the answer must still come
+                self.assertTrue(read_all(s).startswith(b"HTTP/1.1 200 "))
+
+    def test_pipelined_requests_are_all_answered_in_order(self):
+        with socket.create_connection(("127.0.0.1", self.server.port)) as s:
+            s.sendall(GET_LIVEZ + b"GET /nope HTTP/1.1\r\nHost: x\r\n\r\n" +
+                      b"GET /livez HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+            answer = read_all(s)
+        statuses = re.findall(rb"HTTP/1\.1 (\d{3}) ", answer)
+        self.assertEqual(statuses, [b"200", b"404", b"200"], answer[:600])
+
+
+
+class FewThreads(service_client.ServerCase):
+    extra = ("--http-threads", "4")
+
+    def test_idle_keep_alive_connections_give_way_to_new_ones(self):
+        # More idle keep-alive connections than HTTP threads: a new client is still answered,
+        # because an idle connection gives its thread up when another waits for one.
+        idle = []
+        for _ in range(8):
+            c = http.client.HTTPConnection("127.0.0.1", self.server.port, timeout=5)
+            c.request("GET", "/livez")
+            c.getresponse().read()
+            idle.append(c)
+        try:
+            deadline = time.monotonic() + 5
+            while self.server.request("GET", "/jobs").status != 200:
+                self.assertLess(time.monotonic(), deadline, "a new client was refused for 5 s")
+                time.sleep(0.1)
+        finally:
+            for c in idle:
+                c.close()
+
+
+if __name__ == "__main__":
+    service_client.ServerCase.command = service_client.command_from_argv(sys.argv)
+    unittest.main(argv=sys.argv[:1])
