@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 add_library(slopesph_service_store
   auth.cc
   byte_range.cc
+  event_log.cc
   job.cc
   job_store.cc
   sqlite_db.cc

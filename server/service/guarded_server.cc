@@ -9,6 +9,7 @@ namespace slopesph::service {
 namespace {
 
 thread_local bool close_requested = false;
+thread_local std::chrono::steady_clock::time_point started;
 
 // Request ranges are read by the download routes themselves (byte_range.h): left in the parsed
 // request, the library would apply them a second time to every response, error bodies included,
@@ -21,6 +22,8 @@ GuardedServer::GuardedServer(const StreamLimits& limits, ConnectionHooks hooks)
     : limits_(limits), hooks_(std::move(hooks)) {}
 
 void GuardedServer::close_after_this_response() { close_requested = true; }
+
+std::chrono::steady_clock::time_point GuardedServer::request_started() { return started; }
 
 GuardedServer::Ending GuardedServer::serve_requests(ConnectionStream& stream) {
   const std::chrono::milliseconds idle_timeout(keep_alive_timeout_sec_ * 1000);
@@ -44,6 +47,7 @@ GuardedServer::Ending GuardedServer::serve_requests(ConnectionStream& stream) {
         return Ending::done;
     }
     close_requested = false;
+    started = std::chrono::steady_clock::now();
     bool connection_closed = false;
     const bool last = served + 1 == keep_alive_max_count_;
     if (!process_request(stream, last, connection_closed, forget_ranges)) return Ending::failed;

@@ -7,6 +7,7 @@
 
 #include <httplib.h>
 
+#include <chrono>
 #include <functional>
 
 #include "server/service/connection_stream.h"
@@ -26,6 +27,8 @@ class GuardedServer : public httplib::Server {
   // Ends the connection that the calling thread serves after its current response: the request's
   // body was not (fully) read, so what follows on the connection is not a request.
   static void close_after_this_response();
+  // When the request the calling thread serves began (its header block complete).
+  static std::chrono::steady_clock::time_point request_started();
 
  private:
   // done: nothing left to read; unread_bytes: a refusal left the client sending (close gently);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -83,6 +84,17 @@ std::optional<Problem> unsupported_body(const httplib::Request& request) {
                    " is not supported: send the body as it is, gzip or deflate");
   }
   return std::nullopt;
+}
+
+// The job a request concerns, for its log line: the id in a /jobs/{id} path, or the Location of
+// a job just created; empty for the rest.
+std::string job_of(const httplib::Request& request, const httplib::Response& response) {
+  static const std::string prefix = "/jobs/";
+  const std::string& path =
+      request.path.starts_with(prefix) ? request.path : response.get_header_value("Location");
+  if (!path.starts_with(prefix)) return "";
+  const std::string rest = path.substr(prefix.size());
+  return api::utf8_prefix(rest.substr(0, rest.find('/')), 64);
 }
 
 // The body was not (fully) read: the connection cannot carry another request.
@@ -242,38 +254,55 @@ void HttpServer::install_guards() {
                                         httplib::Response& response, std::exception_ptr error) {
     // A refused POST whose body was not read: what follows on the connection is not a request.
     if (request.method == "POST" && !pending_post.body_read) close_after(response);
-    std::string what = "unknown exception";
-    try {
-      std::rethrow_exception(error);
-    } catch (const ProblemError& refusal) {
-      if (refusal.problem().status >= 500) {
-        std::fprintf(stderr, "slopesph serve: %s %s: %s\n", request.method.c_str(),
-                     request.path.c_str(), refusal.problem().detail.c_str());
-      }
-      send_problem(response, refusal.problem(), request.path);
-      if (response.get_header_value("Connection") == "close") close_after(response);
-      return;
-    } catch (const DatabaseBusy& busy) {
-      // Another process holds the store's lock: nothing is wrong with the request.
-      std::fprintf(stderr, "slopesph serve: %s %s: store busy: %s\n", request.method.c_str(),
-                   request.path.c_str(), busy.what());
-      response.set_header("Retry-After", std::to_string(context_.config.retry_after_s));
-      return send_problem(response,
-                          {503, problem_type("store-busy"), "Store busy",
-                           "the job store is locked by another process; retry later"},
-                          request.path);
-    } catch (const std::exception& caught) {
-      what = caught.what();
-    } catch (...) {
-    }
-    std::fprintf(stderr, "slopesph serve: %s %s: internal error: %s\n", request.method.c_str(),
-                 request.path.c_str(), what.c_str());
-    send_problem(response, problem_for_status(500), request.path);
+    send_problem(response, problem_for(error, request), request.path);
+    if (response.get_header_value("Connection") == "close") close_after(response);
   });
 
-  server_->set_logger([this](const httplib::Request&, const httplib::Response& response) {
+  server_->set_logger([this](const httplib::Request& request, const httplib::Response& response) {
     context_.requests.count(response.status);
+    log_request(request, response);
   });
+}
+
+Problem HttpServer::problem_for(std::exception_ptr error, const httplib::Request& request) const {
+  const auto log = [&](const char* event, const char* what) {
+    context_.log.service(event, {{"method", request.method},
+                                 {"path", api::utf8_prefix(request.path, 200)},
+                                 {"detail", what}});
+  };
+  try {
+    std::rethrow_exception(error);
+  } catch (const ProblemError& refusal) {
+    return refusal.problem();
+  } catch (const DatabaseBusy& busy) {
+    // Another process holds the store's lock: nothing is wrong with the request.
+    log("store busy", busy.what());
+    return {503,
+            problem_type("store-busy"),
+            "Store busy",
+            "the job store is locked by another process; retry later",
+            nlohmann::json::object(),
+            {{"Retry-After", std::to_string(context_.config.retry_after_s)}}};
+  } catch (const std::exception& caught) {
+    log("internal error", caught.what());
+  } catch (...) {
+    log("internal error", "unknown exception");
+  }
+  return problem_for_status(500);
+}
+
+void HttpServer::log_request(const httplib::Request& request,
+                             const httplib::Response& response) const {
+  const double elapsed_ms = std::chrono::duration<double, std::milli>(
+                                std::chrono::steady_clock::now() - GuardedServer::request_started())
+                                .count();
+  nlohmann::ordered_json fields = {{"method", request.method},
+                                   {"path", api::utf8_prefix(request.path, 200)},
+                                   {"status", response.status},
+                                   {"duration_ms", std::round(elapsed_ms * 1000.0) / 1000.0},
+                                   {"remote", request.remote_addr}};
+  if (const std::string job = job_of(request, response); !job.empty()) fields["job"] = job;
+  context_.log.service("request", fields);
 }
 
 void HttpServer::install_post_reader() {

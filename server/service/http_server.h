@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <cstddef>
 #include <memory>
 #include <regex>
@@ -12,10 +13,12 @@
 #include <vector>
 
 #include "server/service/http_routes.h"
+#include "server/service/problem.h"
 
 namespace httplib {
 class Server;
 struct Request;
+struct Response;
 }  // namespace httplib
 
 namespace slopesph::service {
@@ -50,6 +53,9 @@ class HttpServer {
   struct Counters;
 
   void install_post_reader();
+  // The problem document for an error a route or a guard threw (every error goes through here).
+  Problem problem_for(std::exception_ptr error, const httplib::Request& request) const;
+  void log_request(const httplib::Request& request, const httplib::Response& response) const;
   void install_guards();
   // The route for the request, its path segments added to `input`; a 404 or 405 problem
   // (ProblemError) if there is none.

@@ -82,6 +82,8 @@ void submit(ServiceContext& context, const httplib::Request& request, httplib::R
          nlohmann::json::object(),
          {{"Retry-After", std::to_string(context.config.retry_after_s)}}});
   }
+  context.log.job(record->id, "accepted",
+                  {{"total_simulated_s", job.total_time_s}, {"tags", parsed.tags}});
   context.pool.notify_submitted();
   response.set_header("Location", "/jobs/" + record->id);
   // Every execution is asynchronous; say so when the client asked (OGC Prefer: respond-async).
@@ -193,6 +195,7 @@ std::vector<Route> job_routes(ServiceContext& context) {
       {"DELETE", "/jobs/{jobID}", true,
        [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
          const JobRecord job = visible_job(*c, request, input.path[0]);
+         c->log.job(job.id, "dismiss requested", {{"status_before", status_name(job.status)}});
          c->pool.dismiss(job.id);
          send_json(response, 200, status_document(*c->store.find(job.id, std::nullopt)));
        }});

@@ -18,6 +18,8 @@
 namespace slopesph::service {
 namespace {
 
+constexpr const char* kJobLogMediaType = "application/x-ndjson";
+
 // A successful job visible to this request; a 404 problem if it is not visible or not finished.
 JobRecord finished_job(ServiceContext& context, const httplib::Request& request,
                        const std::string& id) {
@@ -113,6 +115,20 @@ void download(ServiceContext& context, const httplib::Request& request, httplib:
   send_file_bytes(response, path, 0, size, file->media_type);
 }
 
+// The job's own lines of the service log (event_log.h), JSON lines, oldest first; empty before
+// its first line is written.
+void send_job_log(ServiceContext& context, const httplib::Request& request,
+                  httplib::Response& response, const RouteInput& input) {
+  const JobRecord job = visible_job(context, request, input.path[0]);
+  const std::filesystem::path path = context.log.job_log_path(job.id);
+  struct stat info {};
+  response.status = 200;
+  if (::stat(path.c_str(), &info) != 0 || info.st_size == 0) {
+    return response.set_content("", kJobLogMediaType);
+  }
+  send_file_bytes(response, path, 0, static_cast<std::uint64_t>(info.st_size), kJobLogMediaType);
+}
+
 }  // namespace
 
 std::vector<Route> result_routes(ServiceContext& context) {
@@ -125,6 +141,10 @@ std::vector<Route> result_routes(ServiceContext& context) {
       {"GET", "/jobs/{jobID}/results/{file}", true,
        [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
          download(*c, request, response, input);
+       }},
+      {"GET", "/jobs/{jobID}/log", true,
+       [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
+         send_job_log(*c, request, response, input);
        }},
   };
 }

@@ -11,6 +11,7 @@
 
 #include "api/scenario_json.h"
 #include "server/service/auth.h"
+#include "server/service/event_log.h"
 #include "server/service/job_store.h"
 #include "server/service/worker_pool.h"
 
@@ -51,6 +52,7 @@ struct ServiceContext {
   ScenarioContract contract;
   JobStore& store;
   WorkerPool& pool;
+  EventLog& log;
   TokenTable tokens;
   RequestCounter requests;
   int workers = 1;

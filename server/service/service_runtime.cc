@@ -85,12 +85,14 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   const sigset_t stop_signals = block_stop_signals();  // before any thread starts
   std::filesystem::create_directories(options.data_dir);
   JobStore store(options.data_dir / "jobs.sqlite3");
+  EventLog events(options.data_dir / "logs");
   WorkerPool pool(store, std::move(runner), pool_options(options));
   ServiceContext context{
       .config = service_config(options),
       .contract = std::move(contract),
       .store = store,
       .pool = pool,
+      .log = events,
       .tokens = options.token_file ? TokenTable::load(*options.token_file) : TokenTable{},
       .requests = {},
       .workers = options.workers};
@@ -105,16 +107,14 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
 
   const auto recovered = store.recover_interrupted(options.max_attempts);
   if (recovered.requeued + recovered.failed > 0) {
-    std::fprintf(stderr, "slopesph serve: %d interrupted job(s) queued again, %d failed\n",
-                 recovered.requeued, recovered.failed);
+    events.service("recovered", {{"requeued", recovered.requeued}, {"failed", recovered.failed}});
   }
   pool.start();
   context.ready = true;
 
   int received = 0;
   sigwait(&stop_signals, &received);
-  std::fprintf(stderr, "slopesph serve: %s: stopping\n",
-               received == SIGTERM ? "SIGTERM" : "SIGINT");
+  events.service("stopping", {{"signal", received == SIGTERM ? "SIGTERM" : "SIGINT"}});
   context.ready = false;
   serving.stop();  // no new requests
   pool.stop();  // running solvers stop; their jobs wait in the queue for the next start

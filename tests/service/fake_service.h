@@ -17,10 +17,12 @@ struct FakeService {
       : directory(scratch_directory(kind)),
         store(directory / "jobs.sqlite3"),
         pool(store, fake_runner(log), {.results_root = directory / "jobs"}),
+        events(directory / "logs", stderr),
         context{.config = {},
                 .contract = fake_contract(),
                 .store = store,
                 .pool = pool,
+                .log = events,
                 .tokens = {},
                 .requests = {}} {}
   ~FakeService() { std::filesystem::remove_all(directory); }
@@ -29,6 +31,7 @@ struct FakeService {
   JobStore store;
   FakeRunLog log;  // declared before the pool, whose runner counts into it
   WorkerPool pool;
+  EventLog events;
   ServiceContext context;
 };
 

@@ -72,6 +72,28 @@ class Jobs(ServerTest):
         self.assertEqual(quiet["message"], "finished")
         self.assertNotIn("warnings", quiet)
 
+    def test_each_job_has_its_log_and_each_request_a_log_line(self):
+        job_id = self.submit(QUICK)
+        self.server.wait_for_status(job_id, ["successful"])
+        response = self.server.request("GET", "/jobs/%s/log" % job_id)
+        self.assertEqual(response.status, 200, response.body)
+        self.assertEqual(response.header("Content-Type"), "application/x-ndjson")
+        lines = [json.loads(line) for line in response.body.decode().splitlines()]
+        self.assertEqual({line["job"] for line in lines}, {job_id})
+        events = [line["event"] for line in lines]
+        self.assertEqual(events[0], "accepted")
+        for line in lines:
+            self.assertRegex(line["time"], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z$")
+        self.assertProblem(self.server.request("GET", "/jobs/nope/log"), 404)
+        # The server's stderr: one JSON object per line, the job's id on the lines that concern it.
+        logged = [json.loads(line) for line in self.server.log_text().splitlines()]
+        requests = [line for line in logged if line["event"] == "request"]
+        submitted = [line for line in requests if line["method"] == "POST" and line.get("job") == job_id]
+        self.assertEqual(len(submitted), 1, requests[-5:])
+        self.assertEqual(submitted[0]["status"], 201)
+        self.assertGreaterEqual(submitted[0]["duration_ms"], 0)
+        self.assertIn("accepted", [line["event"] for line in logged if line.get("job") == job_id])
+
     def test_progress_comes_from_the_run(self):
         job_id = self.submit(LONG)
         self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "a reported step")

@@ -35,14 +35,17 @@ class Server:
         self.extra = list(extra)
         self.process = None
         self.port = None
+        self.log = None
 
     def start(self):
         args = self.command + ["--listen", "127.0.0.1:0", "--data", self.data_dir] + self.extra
-        self.process = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # The log goes to a file: a pipe nobody reads would fill and block the server's writes.
+        self.log = tempfile.TemporaryFile(mode="w+", prefix="slopesph-serve-log-")
+        self.process = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=self.log, text=True)
         line = self.process.stdout.readline()
         if not line.startswith("listening on http://"):
             self.process.wait(timeout=10)
-            raise RuntimeError("server did not start: %r %s" % (line, self.process.stderr.read()))
+            raise RuntimeError("server did not start: %r %s" % (line, self.log_text()))
         self.port = int(line.strip().rsplit(":", 1)[1])
         self.wait_until(lambda: self.request("GET", "/readyz").status == 200, "ready")
         return self
@@ -54,9 +57,13 @@ class Server:
         self.process.send_signal(sig)
         code = self.process.wait(timeout=30)
         self.process.stdout.close()
-        self.process.stderr.close()
         self.process = None
         return code
+
+    def log_text(self):
+        """Everything the server wrote to stderr so far (its structured log, one JSON per line)."""
+        self.log.seek(0)
+        return self.log.read()
 
     def close(self):
         if self.process is not None:

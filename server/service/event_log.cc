@@ -1,0 +1,71 @@
+#include "server/service/event_log.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+
+namespace slopesph::service {
+
+std::string utc_timestamp_ms() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  const auto millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  const std::size_t length = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
+  std::snprintf(text + length, sizeof text - length, ".%03dZ", static_cast<int>(millis));
+  return text;
+}
+
+EventLog::EventLog(std::filesystem::path job_logs, std::FILE* stream)
+    : job_logs_(std::move(job_logs)), stream_(stream) {
+  std::filesystem::create_directories(job_logs_);
+}
+
+std::string EventLog::line(const std::string& event, const std::string& job_id,
+                           const nlohmann::ordered_json& fields) {
+  nlohmann::ordered_json entry = {{"time", utc_timestamp_ms()}, {"event", event}};
+  if (!job_id.empty()) entry["job"] = job_id;
+  if (fields.is_object()) {
+    for (const auto& [name, value] : fields.items()) entry[name] = value;
+  }
+  // Request paths and error texts may carry a client's ill-formed UTF-8: replaced, not thrown.
+  return entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
+void EventLog::write_stream(const std::string& text) {
+  std::lock_guard lock(stream_mutex_);
+  std::fwrite(text.data(), 1, text.size(), stream_);
+  std::fflush(stream_);
+}
+
+void EventLog::service(const std::string& event, const nlohmann::ordered_json& fields) {
+  write_stream(line(event, "", fields));
+}
+
+void EventLog::job(const std::string& job_id, const std::string& event,
+                   const nlohmann::ordered_json& fields) {
+  const std::string text = line(event, job_id, fields);
+  write_stream(text);
+  // O_APPEND: each line lands whole at the end even when a worker and a request write at once.
+  const int file =
+      ::open(job_log_path(job_id).c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (file < 0) return;  // a log line lost must not fail the job
+  [[maybe_unused]] const ssize_t written = ::write(file, text.data(), text.size());
+  ::close(file);
+}
+
+std::filesystem::path EventLog::job_log_path(const std::string& job_id) const {
+  return job_logs_ / (job_id + ".jsonl");
+}
+
+void EventLog::remove_job_log(const std::string& job_id) const {
+  std::error_code ignored;
+  std::filesystem::remove(job_log_path(job_id), ignored);
+}
+
+}  // namespace slopesph::service
