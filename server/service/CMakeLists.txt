@@ -1,6 +1,7 @@
 # The job service (`slopesph serve`), in three layers so that each can be tested alone:
 find_package(Threads REQUIRED)
-#   slopesph_service_store  SQLite job store, job model, workers, auth, byte ranges (no HTTP routes)
+#   slopesph_service_store  SQLite job store, result files, job model, workers, auth, byte ranges
+#                           (no HTTP routes)
 #   slopesph_service_http   routes, problem documents, the HTTP server (the scenario contract injected)
 #   slopesph_service        the serve command, binding the real contract (api/) and runner (results/)
 add_library(slopesph_service_store
@@ -8,6 +9,7 @@ add_library(slopesph_service_store
   byte_range.cc
   job.cc
   job_store.cc
+  result_store.cc
   sqlite_db.cc
   worker_pool.cc
 )

@@ -79,7 +79,7 @@ void download(ServiceContext& context, const httplib::Request& request,
   const auto job = finished_job(context, request, response);
   if (!job) return;
   const ResultFile* file = find_result_file(request.matches[2]);
-  const std::filesystem::path path = context.pool.job_directory(job->id) / request.matches[2].str();
+  const std::filesystem::path path = context.results.file(job->id, request.matches[2].str());
   struct stat info {};
   if (file == nullptr || ::stat(path.c_str(), &info) != 0) {
     send_problem(response,

@@ -1,4 +1,5 @@
-// What the HTTP routes share: configuration, the job store, the workers, tokens and counters.
+// What the HTTP routes share: configuration, the job and result stores, the workers, tokens and
+// counters.
 #pragma once
 
 #include <atomic>
@@ -12,6 +13,7 @@
 #include "api/scenario_json.h"
 #include "server/service/auth.h"
 #include "server/service/job_store.h"
+#include "server/service/result_store.h"
 #include "server/service/worker_pool.h"
 
 namespace slopesph::service {
@@ -50,6 +52,7 @@ struct ServiceContext {
   ServiceConfig config;
   ScenarioContract contract;
   JobStore& store;
+  ResultStore& results;
   WorkerPool& pool;
   TokenTable tokens;
   RequestCounter requests;

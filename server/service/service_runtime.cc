@@ -35,7 +35,6 @@ PoolOptions pool_options(const ServeOptions& options) {
   return {.workers = options.workers,
           .threads_per_job = options.threads_per_job,
           .job_timeout_s = options.job_timeout_s,
-          .results_root = options.data_dir / "jobs",
           .progress_write_interval_s = 1.0};
 }
 
@@ -46,6 +45,14 @@ ServiceConfig service_config(const ServeOptions& options) {
   config.max_request_bytes = options.max_request_bytes;
   config.public_metrics = options.public_metrics;
   return config;
+}
+
+// After start-up recovery, before the workers: only a successful job keeps files.
+void sweep_results(const ResultStore& results, const JobStore& store) {
+  results.sweep([&store](const std::string& id) {
+    const auto job = store.find(id, std::nullopt);
+    return job && job->status == JobStatus::successful;
+  });
 }
 
 // The HTTP server's thread, stopped and joined however run_service is left: an exception from
@@ -85,11 +92,13 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   const sigset_t stop_signals = block_stop_signals();  // before any thread starts
   std::filesystem::create_directories(options.data_dir);
   JobStore store(options.data_dir / "jobs.sqlite3");
-  WorkerPool pool(store, std::move(runner), pool_options(options));
+  ResultStore results(options.data_dir / "jobs");
+  WorkerPool pool(store, results, std::move(runner), pool_options(options));
   ServiceContext context{
       .config = service_config(options),
       .contract = std::move(contract),
       .store = store,
+      .results = results,
       .pool = pool,
       .tokens = options.token_file ? TokenTable::load(*options.token_file) : TokenTable{},
       .requests = {},
@@ -108,6 +117,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
     std::fprintf(stderr, "slopesph serve: %d interrupted job(s) queued again, %d failed\n",
                  recovered.requeued, recovered.failed);
   }
+  sweep_results(results, store);
   pool.start();
   context.ready = true;
 

@@ -1,8 +1,5 @@
 #include "server/service/worker_pool.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,16 +15,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
-
-// The rename of a result directory must reach the disk before the job is marked successful.
-void fsync_directory(const std::filesystem::path& directory) {
-  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
-const char* const kPartialSuffix = ".partial";
 
 std::string format_seconds(double seconds) {
   char text[32];
@@ -57,17 +44,12 @@ struct WorkerPool::RunningJob {
   std::atomic<double> steps_per_second{0.0};
 };
 
-WorkerPool::WorkerPool(JobStore& store, JobRunner runner, PoolOptions options)
-    : store_(store), runner_(std::move(runner)), options_(std::move(options)) {}
+WorkerPool::WorkerPool(JobStore& store, ResultStore& results, JobRunner runner, PoolOptions options)
+    : store_(store), results_(results), runner_(std::move(runner)), options_(std::move(options)) {}
 
 WorkerPool::~WorkerPool() { stop(); }
 
 void WorkerPool::start() {
-  std::filesystem::create_directories(options_.results_root);
-  // Partial results of runs that a crash interrupted: their jobs are queued again.
-  for (const auto& entry : std::filesystem::directory_iterator(options_.results_root)) {
-    if (entry.path().extension() == kPartialSuffix) std::filesystem::remove_all(entry.path());
-  }
   std::lock_guard lock(mutex_);
   for (int i = 0; i < options_.workers; ++i) threads_.emplace_back([this] { work(); });
   if (options_.job_timeout_s > 0.0) threads_.emplace_back([this] { watch_deadlines(); });
@@ -90,7 +72,7 @@ void WorkerPool::stop() {
 void WorkerPool::notify_submitted() {
   {
     std::lock_guard lock(mutex_);
-    work_queued_ = true;
+    ++submissions_;
   }
   wake_.notify_all();
 }
@@ -101,28 +83,25 @@ void WorkerPool::request_stop(RunningJob& running, StopReason reason) {
   running.token.cancel();
 }
 
-std::filesystem::path WorkerPool::job_directory(const std::string& id) const {
-  return options_.results_root / id;
-}
-
-std::optional<JobStatus> WorkerPool::dismiss(const std::string& id, double wait_s) {
-  std::unique_lock lock(mutex_);
-  // Under the pool's lock, so a worker cannot claim the job between the store's update and the
-  // cancellation below.
+std::optional<JobStatus> WorkerPool::dismiss(const std::string& id) {
+  // The store first, outside the pool's lock. No status leaves `dismissed` (allowed_sources), so
+  // whatever a worker does meanwhile cannot undo it:
+  // - a worker claiming afterwards does not get the job: it is no longer accepted;
+  // - a worker that claimed it but had not yet put it in running_ (so nothing is stopped below)
+  //   reads the store again once it has (still_running) and does not run it;
+  // - a run ending meanwhile cannot mark it successful, and publish() removes the files it has
+  //   just published.
   const auto before = store_.dismiss(id, "dismissed by DELETE /jobs/" + id);
   if (!before) return before;
-  if (const auto found = running_.find(id); found != running_.end()) {
-    request_stop(*found->second, StopReason::dismissed);
-    finished_.wait_for(lock, std::chrono::duration<double>(wait_s),
-                       [&] { return running_.count(id) == 0; });
+  {
+    std::lock_guard lock(mutex_);
+    if (const auto found = running_.find(id); found != running_.end()) {
+      request_stop(*found->second, StopReason::dismissed);
+    }
   }
-  // A job that had finished: its files go now. Its worker may still have been on its way out
-  // (the store says successful as soon as the files are published), hence not `else`. A job
-  // that was still running removes its own files when it sees the dismissal (publish).
-  if (*before == JobStatus::successful || *before == JobStatus::failed) {
-    std::error_code ignored;
-    std::filesystem::remove_all(job_directory(id), ignored);
-  }
+  // Finished before the dismissal: its worker (if still on its way out) no longer looks at the
+  // files. A run that was going removes its own once its solver has stopped (execute, publish).
+  if (*before == JobStatus::successful || *before == JobStatus::failed) results_.remove(id);
   return before;
 }
 
@@ -140,50 +119,68 @@ PoolStatistics WorkerPool::statistics() const {
 void WorkerPool::work() {
   bool idle = false;
   double claim_backoff_s = 0.0;  // this worker's, after a failed claim (0: none)
-  for (;;) {
-    JobRecord job;
-    std::shared_ptr<RunningJob> running;
-    {
-      std::unique_lock lock(mutex_);
-      // The timed wait is a safety net only; submissions wake a worker at once. After a store
-      // error the wait is the back-off.
-      // After a failed claim the back-off runs out whatever is submitted meanwhile: each claim
-      // holds the store for its busy timeout, and every request waits behind it.
-      const bool backing_off = claim_backoff_s > 0.0;
-      if (idle) {
-        wake_.wait_for(lock, std::chrono::duration<double>(backing_off ? claim_backoff_s : 0.5),
-                       [&] { return stopping_ || (work_queued_ && !backing_off); });
-      }
-      if (stopping_) return;
-      std::optional<JobRecord> claimed;
-      try {
-        claimed = store_.claim_next();
-        claim_backoff_s = 0.0;
-      } catch (const std::exception& error) {
-        claim_backoff_s = next_backoff(claim_backoff_s);
-        std::fprintf(stderr,
-                     "slopesph serve: store: claiming the next job failed (%s); retrying in %g s\n",
-                     error.what(), claim_backoff_s);
-        idle = true;
-        continue;
-      }
-      idle = !claimed;
-      // The queue is empty only when a claim finds nothing: a submission that another worker
-      // woke for keeps the flag until then.
-      if (idle) {
-        work_queued_ = false;
-        continue;
-      }
-      job = std::move(*claimed);
-      running = std::make_shared<RunningJob>();
-      running_[job.id] = running;
+  std::uint64_t submissions_seen = 0;
+  while (wait_to_claim(idle, claim_backoff_s, submissions_seen)) {
+    std::optional<JobRecord> claimed;
+    try {
+      claimed = store_.claim_next();
+      claim_backoff_s = 0.0;
+    } catch (const std::exception& error) {
+      claim_backoff_s = next_backoff(claim_backoff_s);
+      std::fprintf(stderr,
+                   "slopesph serve: store: claiming the next job failed (%s); retrying in %g s\n",
+                   error.what(), claim_backoff_s);
+      idle = true;
+      continue;
     }
-    execute(job, *running);
-    {
-      std::lock_guard lock(mutex_);
-      running_.erase(job.id);
-    }
-    finished_.notify_all();
+    idle = !claimed;
+    if (claimed) run(*claimed);
+  }
+}
+
+bool WorkerPool::wait_to_claim(bool idle, double claim_backoff_s, std::uint64_t& submissions_seen) {
+  std::unique_lock lock(mutex_);
+  // The timed wait is a safety net only; submissions wake a worker at once. After a failed claim
+  // the back-off runs out whatever is submitted meanwhile: each claim holds the store for its
+  // busy timeout, and every request waits behind it.
+  if (idle) {
+    const bool backing_off = claim_backoff_s > 0.0;
+    wake_.wait_for(lock, std::chrono::duration<double>(backing_off ? claim_backoff_s : 0.5),
+                   [&] { return stopping_ || (!backing_off && submissions_ != submissions_seen); });
+  }
+  // Noted before the claim: a submission the claim misses ends the next idle wait at once.
+  submissions_seen = submissions_;
+  return !stopping_;
+}
+
+void WorkerPool::run(const JobRecord& job) {
+  const auto running = std::make_shared<RunningJob>();
+  bool stopping = false;
+  {
+    std::lock_guard lock(mutex_);
+    stopping = stopping_;
+    if (!stopping) running_[job.id] = running;
+  }
+  // Claimed while stop() stopped the runs it could see: back to the queue like them.
+  if (stopping) return settle_stopped(job, StopReason::shutdown, "");
+  if (still_running(job)) execute(job, *running);
+  {
+    std::lock_guard lock(mutex_);
+    running_.erase(job.id);
+  }
+}
+
+// A DELETE between the claim and the job's entry in running_ found no solver to stop; one made
+// from now on finds it. On a store error the run goes ahead: for a dismissed job its final
+// writes fail and publish() removes its files.
+bool WorkerPool::still_running(const JobRecord& job) {
+  try {
+    const auto now = store_.find(job.id, std::nullopt);
+    return now && now->status == JobStatus::running;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "slopesph serve: job %s: store: status not read before the run (%s)\n",
+                 job.id.c_str(), error.what());
+    return true;
   }
 }
 
@@ -201,9 +198,6 @@ void WorkerPool::watch_deadlines() {
 }
 
 void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
-  const std::filesystem::path partial = options_.results_root / (job.id + kPartialSuffix);
-  RunRequest request{job.id, job.scenario_json, partial, options_.threads_per_job};
-
   auto last_write = Clock::time_point{};
   auto last_rate_time = Clock::now();
   long last_step = 0;
@@ -236,12 +230,11 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     last_stage = stage;
   };
 
-  std::error_code ignored;
-  std::filesystem::remove_all(partial, ignored);
-  std::filesystem::create_directories(partial);
   try {
+    const RunRequest request{job.id, job.scenario_json, results_.fresh_partial(job.id),
+                             options_.threads_per_job};
     const std::vector<Warning> warnings = runner_(request, on_progress, running.token);
-    publish(partial, job, warnings);
+    publish(job, warnings);
     return;
   } catch (const Cancelled&) {
     settle_stopped(job, running.stop_reason.load(), "the solver stopped on a cancellation");
@@ -249,7 +242,9 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     if (running.stop_reason.load() != StopReason::none) {
       settle_stopped(job, running.stop_reason.load(), failure.what());
     } else {
-      until_stored(job, "the failure", [&] { store_.mark_failed(job.id, {failure.reason, failure.what()}); });
+      until_stored(job, "the failure", [&] {
+        store_.mark_failed(job.id, {failure.reason, failure.what()});
+      });
     }
   } catch (const std::exception& error) {
     if (running.stop_reason.load() != StopReason::none) {
@@ -262,31 +257,25 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
       });
     }
   }
-  std::filesystem::remove_all(partial, ignored);
+  results_.remove(job.id);
 }
 
-void WorkerPool::publish(const std::filesystem::path& partial, const JobRecord& job,
-                         const std::vector<Warning>& warnings) {
-  const std::filesystem::path final_directory = job_directory(job.id);
-  std::filesystem::remove_all(final_directory);
-  std::filesystem::rename(partial, final_directory);
-  fsync_directory(options_.results_root);
+void WorkerPool::publish(const JobRecord& job, const std::vector<Warning>& warnings) {
+  results_.publish(job.id);
   bool current = true;
   const bool stored = until_stored(job, "the success", [&] {
     current = store_.mark_successful(job.id, finished_message(warnings.size()), warnings);
   });
-  if (stored && !current) {
-    // Dismissed while the last files were written: nobody may download them any more.
-    std::error_code ignored;
-    std::filesystem::remove_all(final_directory, ignored);
-  }
+  // Dismissed while the last files were written (DELETE saw the job running and left its files
+  // to this worker): nobody may download them any more.
+  if (stored && !current) results_.remove(job.id);
 }
 
 void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
                                 const std::string& detail) {
   switch (reason) {
     case StopReason::dismissed:
-      return;  // the store already says dismissed
+      return;  // the store already says dismissed; execute() removes the files
     case StopReason::shutdown:
       // The pool is stopping: one try; what is left `running` start-up recovery requeues.
       try {
@@ -304,8 +293,9 @@ void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
       });
       return;
     case StopReason::none:
-      until_stored(job, "the cancellation",
-                   [&] { store_.mark_failed(job.id, {FailureReason::cancelled, detail}); });
+      until_stored(job, "the cancellation", [&] {
+        store_.mark_failed(job.id, {FailureReason::cancelled, detail});
+      });
       return;
   }
 }
@@ -321,7 +311,8 @@ bool WorkerPool::until_stored(const JobRecord& job, const char* what,
     } catch (const DatabaseBusy& error) {
       busy = true;
       backoff_s = next_backoff(backoff_s);
-      std::fprintf(stderr, "slopesph serve: job %s: store busy: %s not recorded (%s); retrying in %g s\n",
+      std::fprintf(stderr,
+                   "slopesph serve: job %s: store busy: %s not recorded (%s); retrying in %g s\n",
                    job.id.c_str(), what, error.what(), backoff_s);
     } catch (const std::exception& error) {
       backoff_s = next_backoff(backoff_s);

@@ -1,13 +1,14 @@
 // N worker threads, separate from the HTTP threads, each running one job at a time with T solver
 // threads. The queue itself is the job store (accepted jobs, oldest first), so a queued job
 // survives any crash. A watchdog enforces the per-job wall-time limit; DELETE and shutdown stop a
-// running solver through its CancelToken.
+// running solver through its CancelToken. The pool's mutex guards its own state only: no store
+// call (SQLite, which may wait seconds for another process's lock) is made while it is held.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -17,17 +18,15 @@
 #include <vector>
 
 #include "server/service/job_runner.h"
-#include <functional>
-
 #include "server/service/job_store.h"
+#include "server/service/result_store.h"
 
 namespace slopesph::service {
 
 struct PoolOptions {
   int workers = 1;
   int threads_per_job = 1;
-  double job_timeout_s = 0.0;          // 0: no limit
-  std::filesystem::path results_root;  // DATA/jobs
+  double job_timeout_s = 0.0;  // 0: no limit
   double progress_write_interval_s = 1.0;
 };
 
@@ -39,24 +38,24 @@ struct PoolStatistics {
 
 class WorkerPool {
  public:
-  WorkerPool(JobStore& store, JobRunner runner, PoolOptions options);
+  WorkerPool(JobStore& store, ResultStore& results, JobRunner runner, PoolOptions options);
   ~WorkerPool();  // stops
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  // Removes stale partial results and starts the workers (after start-up recovery).
+  // Starts the workers (after start-up recovery and the result store's sweep).
   void start();
   // Stops the running solvers (their jobs go back to the queue) and joins every thread.
   void stop();
   // Wakes an idle worker: a job was queued.
   void notify_submitted();
 
-  // Dismisses a job: dequeued, or its solver stopped (waits up to `wait_s` for it to stop), or
-  // its files deleted. Returns the status before, nullopt for an unknown job.
-  std::optional<JobStatus> dismiss(const std::string& id, double wait_s = 5.0);
+  // Dismisses a job at once: the store says dismissed before this returns. A queued job is
+  // dequeued, a finished one's files are deleted; a running solver is asked to stop, and its
+  // worker removes the files once it has (no waiting here). Returns the status before, nullopt
+  // for an unknown job.
+  std::optional<JobStatus> dismiss(const std::string& id);
 
-  // Where a finished job's files live.
-  std::filesystem::path job_directory(const std::string& id) const;
   PoolStatistics statistics() const;
 
  private:
@@ -64,10 +63,14 @@ class WorkerPool {
   struct RunningJob;
 
   void work();
+  // Waits, when `idle`, for a submission newer than `submissions_seen` (or the back-off, or the
+  // safety-net interval), then notes the submissions so far. False when the pool is stopping.
+  bool wait_to_claim(bool idle, double claim_backoff_s, std::uint64_t& submissions_seen);
+  void run(const JobRecord& job);
+  bool still_running(const JobRecord& job);
   void watch_deadlines();
   void execute(const JobRecord& job, RunningJob& running);
-  void publish(const std::filesystem::path& partial, const JobRecord& job,
-               const std::vector<Warning>& warnings);
+  void publish(const JobRecord& job, const std::vector<Warning>& warnings);
   void settle_stopped(const JobRecord& job, StopReason reason, const std::string& detail);
   // Runs a store write until it succeeds: the store busy (another process holding the lock past
   // the busy timeout) is logged and retried with back-off, 0.5 s doubling to 30 s, any other
@@ -78,16 +81,16 @@ class WorkerPool {
   static void request_stop(RunningJob& running, StopReason reason);
 
   JobStore& store_;
+  ResultStore& results_;
   JobRunner runner_;
   PoolOptions options_;
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;      // work queued, or stopping
-  std::condition_variable finished_;  // a running job ended
   std::condition_variable watchdog_;  // stopping, for the deadline watchdog
   std::condition_variable retry_;     // stopping, for a store write waiting to be retried
   bool stopping_ = false;
-  bool work_queued_ = false;  // a submission since a worker last looked: ends an idle wait
+  std::uint64_t submissions_ = 0;  // counted, so that an idle worker sees one made mid-claim
   std::map<std::string, std::shared_ptr<RunningJob>> running_;
   std::vector<std::thread> threads_;
   std::atomic<std::int64_t> steps_total_{0};

@@ -16,10 +16,12 @@ struct FakeService {
   explicit FakeService(const std::string& kind)
       : directory(scratch_directory(kind)),
         store(directory / "jobs.sqlite3"),
-        pool(store, fake_runner(log), {.results_root = directory / "jobs"}),
+        results(directory / "jobs"),
+        pool(store, results, fake_runner(log), {}),
         context{.config = {},
                 .contract = fake_contract(),
                 .store = store,
+                .results = results,
                 .pool = pool,
                 .tokens = {},
                 .requests = {}} {}
@@ -27,6 +29,7 @@ struct FakeService {
 
   std::filesystem::path directory;
   JobStore store;
+  ResultStore results;
   FakeRunLog log;  // declared before the pool, whose runner counts into it
   WorkerPool pool;
   ServiceContext context;

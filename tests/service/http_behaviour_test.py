@@ -7,6 +7,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import service_client
@@ -15,6 +16,7 @@ COMMAND = []
 QUICK = {"steps": 20, "step_ms": 5}        # finishes in ~0.1 s
 LONG = {"steps": 100000, "step_ms": 5}     # runs until stopped
 RESTARTABLE = {"steps": 100, "step_ms": 10}  # ~1 s: long enough to interrupt, short to finish
+SLOW_TO_STOP = {"steps": 100, "step_ms": 2000}  # sees a cancellation up to 2 s late
 WARNINGS = [{"code": "energy_balance", "message": "the energy account closes to 2 %"},
             {"code": "csph_fallbacks", "message": "3 particle-steps used the plain gradient"}]
 WARNED = dict(QUICK, warnings=WARNINGS)  # the fake run reports these as its warnings
@@ -92,9 +94,17 @@ class Jobs(ServerTest):
         self.assertEqual(response.status, 200)
         self.assertEqual(response.json()["status"], "dismissed")
         self.assertEqual(response.json()["failure"]["reason"], "cancelled")
-        # DELETE answers once the solver has stopped: no worker is busy any more.
-        self.assertIn("slopesph_workers_busy 0\n", self.server.request("GET", "/metrics").body.decode())
+        service_client.assert_stopped_after_dismissal(self, self.server, job_id)
         self.assertEqual(self.server.request("DELETE", "/jobs/" + job_id).status, 200)  # idempotent
+
+    def test_delete_answers_before_the_solver_stops(self):
+        job_id = self.submit(SLOW_TO_STOP)
+        self.server.wait_for_status(job_id, ["running"])
+        started = time.monotonic()
+        response = self.server.request("DELETE", "/jobs/" + job_id)
+        self.assertLess(time.monotonic() - started, 1.0)  # a behaviour, not a benchmark
+        self.assertEqual(response.json()["status"], "dismissed")
+        service_client.assert_stopped_after_dismissal(self, self.server, job_id)
 
     def test_download_with_etag_and_ranges(self):
         job_id = self.submit(QUICK)
@@ -353,6 +363,23 @@ class Lifecycle(unittest.TestCase):
             self.assertEqual(after["warnings"], WARNINGS)
             self.assertEqual(after["message"], "finished with 2 warnings")
             self.assertEqual(after["finished"], before["finished"])
+
+    def test_kill_9_between_a_dismissal_and_the_solver_stopping_leaves_it_dismissed(self):
+        server = service_client.Server(COMMAND).start()
+        with server_closing(server):
+            kept = server.request("POST", "/jobs", QUICK).json()["jobID"]
+            server.wait_for_status(kept, ["successful"])
+            job_id = server.request("POST", "/jobs", SLOW_TO_STOP).json()["jobID"]
+            server.wait_until(lambda: server.result_files(job_id), "the run to start writing")
+            server.request("DELETE", "/jobs/" + job_id)
+            self.assertEqual(server.result_files(job_id), [job_id + ".partial"])  # still running
+            self.assertEqual(server.stop(signal.SIGKILL), -signal.SIGKILL)
+            # As if the run had also published its files before the kill.
+            os.mkdir(os.path.join(server.data_dir, "jobs", job_id))
+            server.start()
+            self.assertEqual(server.job(job_id)["status"], "dismissed")
+            self.assertEqual(server.result_files(job_id), [])
+            self.assertEqual(server.result_files(kept), [kept])
 
     def test_attempt_limit_fails_an_interrupted_job(self):
         server, job_id, _ = self.restart_after(signal.SIGKILL, ("--max-attempts", "1"))

@@ -73,7 +73,10 @@ class OgcDocuments(service_client.ServerCase):
         dismissed = self.server.request("DELETE", "/jobs/" + created["jobID"])
         self.assertEqual(dismissed.status, 200)
         ogc_schemas.validate(dismissed.json(), "statusInfo.yaml")
-        self.assertIn(dismissed.json()["status"], ("dismissed", "successful"))
+        self.assertEqual(dismissed.json()["status"], "dismissed")
+        # The answer came before the solver stopped: the status once it has.
+        service_client.assert_stopped_after_dismissal(self, self.server, created["jobID"])
+        ogc_schemas.validate(self.get("/jobs/" + created["jobID"]), "statusInfo.yaml")
 
 
 def main(argv, scenario):

@@ -118,6 +118,18 @@ class Server:
                         "job %s to be %s" % (job_id, statuses))
         return self.job(job_id, headers)
 
+    def metric(self, name):
+        """An unlabelled value from /metrics."""
+        for line in self.request("GET", "/metrics").body.decode().splitlines():
+            if line.startswith(name + " "):
+                return float(line.split()[1])
+        raise AssertionError("/metrics has no " + name)
+
+    def result_files(self, job_id):
+        """What the data directory holds for the job: its published and partial directories."""
+        jobs = os.path.join(self.data_dir, "jobs")
+        return sorted(name for name in os.listdir(jobs) if name.split(".")[0] == job_id)
+
 
 class ServerCase(unittest.TestCase):
     """Test cases sharing one server per class, started from `command` (the script's main sets
@@ -132,6 +144,19 @@ class ServerCase(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         cls.server.close()
+
+
+def assert_stopped_after_dismissal(case, server, job_id):
+    """DELETE answers before the solver has stopped. Waits until no solver runs and none is queued,
+    then checks that no more steps are taken, the job stays dismissed and none of its files are left."""
+    server.wait_until(lambda: server.metric("slopesph_workers_busy") == 0
+                      and server.metric("slopesph_queue_depth") == 0, "the solvers to stop")
+    steps = server.metric("slopesph_solver_steps_total")
+    time.sleep(0.3)
+    case.assertEqual(server.metric("slopesph_solver_steps_total"), steps)
+    case.assertEqual(server.job(job_id)["status"], "dismissed")
+    case.assertEqual(server.request("GET", "/jobs/%s/results" % job_id).status, 404)
+    case.assertEqual(server.result_files(job_id), [])
 
 
 def gzipped(data):

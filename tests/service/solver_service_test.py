@@ -83,8 +83,7 @@ class SolverService(unittest.TestCase):
         self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "the run to start")
         stopped = self.server.request("DELETE", "/jobs/" + job_id)
         self.assertEqual(stopped.json()["status"], "dismissed")
-        metrics = self.server.request("GET", "/metrics").body.decode()
-        self.assertIn("slopesph_workers_busy 0\n", metrics)
+        service_client.assert_stopped_after_dismissal(self, self.server, job_id)
 
     def test_invalid_scenario_is_422_with_pointers(self):
         bad = scenario("tiny-2m")

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "tests/service/fake_contract.h"
 #include "tests/service/service_test_support.h"
 
@@ -16,6 +19,7 @@ class WorkerPoolTest : public ::testing::Test {
   void SetUp() override {
     directory_ = testing::scratch_directory("pool");
     store_ = std::make_unique<JobStore>(directory_ / "jobs.sqlite3");
+    results_ = std::make_unique<ResultStore>(directory_ / "jobs");
   }
   void TearDown() override {
     pool_.reset();
@@ -23,11 +27,10 @@ class WorkerPoolTest : public ::testing::Test {
     std::filesystem::remove_all(directory_);
   }
   void start_pool(double timeout_s = 0.0, int workers = 1) {
-    pool_ = std::make_unique<WorkerPool>(*store_, testing::fake_runner(log_),
+    pool_ = std::make_unique<WorkerPool>(*store_, *results_, testing::fake_runner(log_),
                                          PoolOptions{.workers = workers,
                                                      .threads_per_job = 1,
                                                      .job_timeout_s = timeout_s,
-                                                     .results_root = directory_ / "jobs",
                                                      .progress_write_interval_s = 0.0});
     pool_->start();
   }
@@ -36,10 +39,16 @@ class WorkerPoolTest : public ::testing::Test {
     if (pool_) pool_->notify_submitted();
   }
   JobStatus status(const std::string& id) const { return store_->find(id, std::nullopt)->status; }
+  bool has_files(const std::string& id) const {
+    return std::filesystem::exists(results_->file(id, "summary.json")) ||
+           std::filesystem::exists(directory_ / "jobs" / (id + ".partial"));
+  }
+  bool solver_stopped() const { return pool_->statistics().running == 0; }
 
   std::filesystem::path directory_;
   testing::FakeRunLog log_;
   std::unique_ptr<JobStore> store_;
+  std::unique_ptr<ResultStore> results_;
   std::unique_ptr<WorkerPool> pool_;
 };
 
@@ -48,7 +57,7 @@ TEST_F(WorkerPoolTest, RunPublishesFilesThenMarksSuccessful) {
   submit("a", R"({"steps": 5, "step_ms": 1})");
   ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::successful; }));
   for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
-    EXPECT_TRUE(std::filesystem::exists(pool_->job_directory("a") / name)) << name;
+    EXPECT_TRUE(std::filesystem::exists(results_->file("a", name))) << name;
   }
   EXPECT_FALSE(std::filesystem::exists(directory_ / "jobs" / "a.partial"));
   const auto job = store_->find("a", std::nullopt);
@@ -92,19 +101,19 @@ TEST_F(WorkerPoolTest, ProgressIsWhatTheRunReported) {
   EXPECT_EQ(job->progress.stage, "gravity");
   EXPECT_DOUBLE_EQ(job->progress.simulated_time_s,
                    25.0 * static_cast<double>(job->progress.step) / 100000.0);
-  pool_->dismiss("a", 5.0);
+  pool_->dismiss("a");
 }
 
 TEST_F(WorkerPoolTest, DismissStopsTheRunningSolver) {
   start_pool();
   submit("a", R"({"steps": 100000, "step_ms": 5})");
   ASSERT_TRUE(eventually([&] { return log_.steps > 3; }));
-  EXPECT_EQ(pool_->dismiss("a", 1.0), JobStatus::running);
-  // dismiss() returned: the run has ended (it waits for that, up to 1 s).
-  EXPECT_EQ(pool_->statistics().running, 0);
+  EXPECT_EQ(pool_->dismiss("a"), JobStatus::running);
+  EXPECT_EQ(status("a"), JobStatus::dismissed);  // at once; the solver stops after
+  ASSERT_TRUE(eventually([&] { return solver_stopped(); }));
   const long steps_after = log_.steps;
   EXPECT_EQ(status("a"), JobStatus::dismissed);
-  EXPECT_FALSE(std::filesystem::exists(pool_->job_directory("a")));
+  EXPECT_FALSE(has_files("a"));
   submit("b", R"({"steps": 2, "step_ms": 1})");  // the worker is free again
   ASSERT_TRUE(eventually([&] { return status("b") == JobStatus::successful; }));
   EXPECT_EQ(log_.steps, steps_after + 2);
@@ -116,9 +125,41 @@ TEST_F(WorkerPoolTest, DismissDequeuesAWaitingJob) {
   submit("waiting", R"({"steps": 1, "step_ms": 1})");
   ASSERT_TRUE(eventually([&] { return status("long") == JobStatus::running; }));
   EXPECT_EQ(pool_->dismiss("waiting"), JobStatus::accepted);
-  pool_->dismiss("long", 1.0);
+  pool_->dismiss("long");
+  ASSERT_TRUE(eventually([&] { return solver_stopped(); }));
+  submit("after", R"({"steps": 1, "step_ms": 1})");  // the worker skips "waiting" to reach it
+  ASSERT_TRUE(eventually([&] { return status("after") == JobStatus::successful; }));
   EXPECT_EQ(status("waiting"), JobStatus::dismissed);
-  EXPECT_EQ(log_.runs_started, 1);
+  EXPECT_EQ(log_.runs_started, 2);
+}
+
+// A solver slow to reach its next cancellation check (a 2 s step here) does not hold DELETE.
+TEST_F(WorkerPoolTest, DismissDoesNotWaitForTheSolverToStop) {
+  start_pool();
+  submit("a", R"({"steps": 100, "step_ms": 2000})");
+  ASSERT_TRUE(eventually([&] { return log_.runs_started == 1; }));
+  const auto before = std::chrono::steady_clock::now();
+  EXPECT_EQ(pool_->dismiss("a"), JobStatus::running);
+  EXPECT_LT(std::chrono::steady_clock::now() - before, std::chrono::milliseconds(500));
+  EXPECT_EQ(status("a"), JobStatus::dismissed);
+  ASSERT_TRUE(eventually([&] { return solver_stopped(); }));
+  EXPECT_EQ(status("a"), JobStatus::dismissed);
+  EXPECT_FALSE(has_files("a"));
+  EXPECT_EQ(log_.steps, 1);  // the step under way when it was dismissed, no more
+}
+
+// Dismissed after the run's last look at its cancel token: the run publishes its files, but the
+// job may not become successful, and the files go.
+TEST_F(WorkerPoolTest, ARunFinishingAsItIsDismissedEndsDismissedWithoutFiles) {
+  start_pool();
+  submit("a", R"({"steps": 1, "step_ms": 1000})");
+  ASSERT_TRUE(eventually([&] { return log_.runs_started == 1; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into its only step
+  EXPECT_EQ(pool_->dismiss("a"), JobStatus::running);
+  ASSERT_TRUE(eventually([&] { return solver_stopped(); }));
+  EXPECT_EQ(log_.steps, 1);  // the run did finish
+  EXPECT_EQ(status("a"), JobStatus::dismissed);
+  EXPECT_FALSE(has_files("a"));
 }
 
 TEST_F(WorkerPoolTest, DismissOfAFinishedJobDeletesItsFiles) {
@@ -126,7 +167,7 @@ TEST_F(WorkerPoolTest, DismissOfAFinishedJobDeletesItsFiles) {
   submit("a", R"({"steps": 1, "step_ms": 1})");
   ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::successful; }));
   EXPECT_EQ(pool_->dismiss("a"), JobStatus::successful);
-  EXPECT_FALSE(std::filesystem::exists(pool_->job_directory("a")));
+  EXPECT_FALSE(has_files("a"));
   EXPECT_EQ(pool_->dismiss("a"), JobStatus::dismissed);  // idempotent
 }
 
@@ -145,7 +186,7 @@ TEST_F(WorkerPoolTest, ClassifiedFailureIsRecordedWithItsReason) {
   ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::failed; }));
   const auto job = store_->find("a", std::nullopt);
   EXPECT_EQ(job->failure->reason, FailureReason::numerical_instability);
-  EXPECT_FALSE(std::filesystem::exists(pool_->job_directory("a")));
+  EXPECT_FALSE(has_files("a"));
 }
 
 TEST_F(WorkerPoolTest, ShutdownPutsTheRunningJobBackInTheQueue) {
@@ -163,8 +204,8 @@ TEST_F(WorkerPoolTest, SeveralWorkersRunJobsAtOnce) {
   submit("a", R"({"steps": 100000, "step_ms": 5})");
   submit("b", R"({"steps": 100000, "step_ms": 5})");
   ASSERT_TRUE(eventually([&] { return pool_->statistics().running == 2; }));
-  pool_->dismiss("a", 1.0);
-  pool_->dismiss("b", 1.0);
+  pool_->dismiss("a");
+  pool_->dismiss("b");
 }
 
 }  // namespace
