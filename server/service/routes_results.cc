@@ -72,7 +72,7 @@ void download(ServiceContext& context, const httplib::Request& request, httplib:
               const RouteInput& input) {
   const JobRecord job = finished_job(context, request, input.path[0]);
   const ResultFile* file = find_result_file(input.path[1]);
-  const std::filesystem::path path = context.pool.job_directory(job.id) / input.path[1];
+  const std::filesystem::path path = context.results.file(job.id, input.path[1]);
   struct stat info {};
   if (file == nullptr || ::stat(path.c_str(), &info) != 0) {
     throw ProblemError({404, problem_type("no-such-file"), "No such result file",

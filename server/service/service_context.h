@@ -1,4 +1,5 @@
-// What the HTTP routes share: configuration, the job store, the workers, tokens and counters.
+// What the HTTP routes share: configuration, the job and result stores, the workers, tokens and
+// counters.
 #pragma once
 
 #include <atomic>
@@ -13,6 +14,7 @@
 #include "server/service/auth.h"
 #include "server/service/event_log.h"
 #include "server/service/job_store.h"
+#include "server/service/result_store.h"
 #include "server/service/worker_pool.h"
 
 namespace slopesph::service {
@@ -51,6 +53,7 @@ struct ServiceContext {
   ServiceConfig config;
   ScenarioContract contract;
   JobStore& store;
+  ResultStore& results;
   WorkerPool& pool;
   EventLog& log;
   TokenTable tokens;

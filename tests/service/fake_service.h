@@ -16,11 +16,13 @@ struct FakeService {
   explicit FakeService(const std::string& kind)
       : directory(scratch_directory(kind)),
         store(directory / "jobs.sqlite3"),
-        pool(store, fake_runner(log), {.results_root = directory / "jobs"}),
+        results(directory / "jobs"),
+        pool(store, results, fake_runner(log), {}),
         events(directory / "logs", stderr),
         context{.config = {},
                 .contract = fake_contract(),
                 .store = store,
+                .results = results,
                 .pool = pool,
                 .log = events,
                 .tokens = {},
@@ -29,6 +31,7 @@ struct FakeService {
 
   std::filesystem::path directory;
   JobStore store;
+  ResultStore results;
   FakeRunLog log;  // declared before the pool, whose runner counts into it
   WorkerPool pool;
   EventLog events;
