@@ -24,6 +24,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS openapi.json)
 add_library(slopesph_service_http
   http_routes.cc
   http_server.cc
+  openapi_served.cc
   problem.cc
   routes_describe.cc
   routes_health.cc

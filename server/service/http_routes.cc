@@ -6,6 +6,13 @@
 #include <httplib.h>
 
 namespace slopesph::service {
+namespace {
+
+constexpr std::size_t kMaxHostLength = 255;  // a DNS name's limit, with room for a port
+// A host name, IPv4 or [IPv6] address, then an optional port.
+const char* const kHostAndPort = R"((?:[A-Za-z0-9.-]+|\[[0-9A-Fa-f:.]+\])(?::[0-9]{1,5})?)";
+
+}  // namespace
 
 std::string path_regex(const std::string& path_template) {
   std::string pattern;
@@ -35,6 +42,17 @@ void send_json(httplib::Response& response, int status, const nlohmann::json& do
                const std::string& content_type) {
   response.status = status;
   response.set_content(reply_text(document), content_type);
+}
+
+std::string link_base(const httplib::Request& request) {
+  // The client chooses its Host header: only a host name, IPv4 or [IPv6] address and port may
+  // go into the links it gets back, never a path, quote, blank or user@.
+  static const std::regex host_and_port(kHostAndPort);
+  const std::string host = request.get_header_value("Host");
+  if (host.empty() || host.size() > kMaxHostLength || !std::regex_match(host, host_and_port)) {
+    return "";
+  }
+  return "http://" + host;
 }
 
 std::optional<std::string> request_owner(const ServiceContext& context,

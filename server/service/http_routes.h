@@ -42,6 +42,9 @@ std::vector<Route> all_routes(ServiceContext& context);
 // Helpers shared by the route files.
 void send_json(httplib::Response& response, int status, const nlohmann::json& document,
                const std::string& content_type = "application/json");
+// What links start with: "http://" and the request's Host header when that is a plain
+// host[:port]; otherwise "", and the links stay relative to the URL the client asked for.
+std::string link_base(const httplib::Request& request);
 // The owner whose jobs this request may see; nullopt: every job (authentication off).
 std::optional<std::string> request_owner(const ServiceContext& context,
                                          const httplib::Request& request);

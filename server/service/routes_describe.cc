@@ -2,6 +2,7 @@
 // inputs (the scenario document of api/, with its JSON Schema).
 #include "api/scenario_json.h"  // before httplib.h: it brings in Eigen (see README)
 #include "server/service/http_routes.h"
+#include "server/service/openapi_served.h"
 #include "server/service/problem.h"
 #include "server/service/result_files.h"
 #include "server/service/service_context.h"
@@ -18,20 +19,22 @@ const char* const kOgcRel = "http://www.opengis.net/def/rel/ogc/1.0/";
 const char* const kOgcConf = "http://www.opengis.net/spec/ogcapi-processes-1/1.0/conf/";
 const char* const kScenarioSchemaPath = "/schemas/scenario.json";
 
-nlohmann::json landing_page() {
+// Every href starts with `base` (link_base()), so that a client can follow it as it is.
+nlohmann::json landing_page(const std::string& base) {
   return {
       {"title", "SlopeSPH"},
       {"description",
        "Earthquake-induced slope failure simulated with SPH (2D plane strain), as OGC API - "
        "Processes jobs"},
       {"links",
-       {link("/", "self", "application/json", "this document"),
-        link("/api", "service-desc", "application/vnd.oai.openapi+json;version=3.0",
+       {link(base + "/", "self", "application/json", "this document"),
+        link(base + "/api", "service-desc", "application/vnd.oai.openapi+json;version=3.0",
              "the API definition"),
-        link("/conformance", std::string(kOgcRel) + "conformance", "application/json",
+        link(base + "/conformance", std::string(kOgcRel) + "conformance", "application/json",
              "conformance classes"),
-        link("/processes", std::string(kOgcRel) + "processes", "application/json", "the processes"),
-        link("/jobs", std::string(kOgcRel) + "job-list", "application/json", "the jobs")}}};
+        link(base + "/processes", std::string(kOgcRel) + "processes", "application/json",
+             "the processes"),
+        link(base + "/jobs", std::string(kOgcRel) + "job-list", "application/json", "the jobs")}}};
 }
 
 nlohmann::json conformance() {
@@ -42,7 +45,7 @@ nlohmann::json conformance() {
   return {{"conformsTo", classes}};
 }
 
-nlohmann::json process_summary() {
+nlohmann::json process_summary(const std::string& base) {
   return {{"id", kProcessId},
           {"version", SLOPESPH_VERSION},
           {"title", "Earthquake-induced slope failure (SPH)"},
@@ -51,26 +54,27 @@ nlohmann::json process_summary() {
            "XDMF) and an engineering summary (JSON)."},
           {"jobControlOptions", {"async-execute", "dismiss"}},
           {"outputTransmission", {"reference"}},
-          {"links", {link("/processes/slope-sph", "self", "application/json", "the description")}}};
+          {"links",
+           {link(base + "/processes/slope-sph", "self", "application/json", "the description")}}};
 }
 
 // One OGC input per top-level key of the scenario document, each pointing into its JSON Schema
 // (draft 2020-12 is not an OpenAPI 3.0 schema object, so it is referenced, not inlined).
-nlohmann::json process_inputs(const nlohmann::json& schema) {
+nlohmann::json process_inputs(const nlohmann::json& schema, const std::string& base) {
+  const std::string schema_url = base + kScenarioSchemaPath;
   nlohmann::json inputs = nlohmann::json::object();
   const auto properties = schema.find("properties");
   if (properties == schema.end() || !properties->is_object()) {
-    inputs["scenario"] = {{"title", "scenario"}, {"schema", {{"$ref", kScenarioSchemaPath}}}};
+    inputs["scenario"] = {{"title", "scenario"}, {"schema", {{"$ref", schema_url}}}};
     return inputs;
   }
   const nlohmann::json required = schema.value("required", nlohmann::json::array());
   for (const auto& [key, property] : properties->items()) {
     const bool is_required = std::find(required.begin(), required.end(), key) != required.end();
-    nlohmann::json input = {
-        {"title", key},
-        {"minOccurs", is_required ? 1 : 0},
-        {"maxOccurs", 1},
-        {"schema", {{"$ref", std::string(kScenarioSchemaPath) + "#/properties/" + key}}}};
+    nlohmann::json input = {{"title", key},
+                            {"minOccurs", is_required ? 1 : 0},
+                            {"maxOccurs", 1},
+                            {"schema", {{"$ref", schema_url + "#/properties/" + key}}}};
     if (property.is_object() && property.contains("description") &&
         property["description"].is_string()) {
       input["description"] = property["description"];
@@ -80,9 +84,9 @@ nlohmann::json process_inputs(const nlohmann::json& schema) {
   return inputs;
 }
 
-nlohmann::json process_description(const nlohmann::json& schema) {
-  nlohmann::json description = process_summary();
-  description["inputs"] = process_inputs(schema);
+nlohmann::json process_description(const nlohmann::json& schema, const std::string& base) {
+  nlohmann::json description = process_summary(base);
+  description["inputs"] = process_inputs(schema, base);
   const auto file_output = [](const char* title, const char* media_type) {
     return nlohmann::json{{"title", title},
                           {"schema", {{"type", "string"}, {"contentMediaType", media_type}}}};
@@ -91,18 +95,23 @@ nlohmann::json process_description(const nlohmann::json& schema) {
   for (const ResultFile& file : kResultFiles)
     description["outputs"][file.name] = file_output(file.title, file.media_type);
   description["scenario_schema"] = schema;
-  description["links"].push_back(link("/processes/slope-sph/execution",
+  description["links"].push_back(link(base + "/processes/slope-sph/execution",
                                       std::string(kOgcRel) + "execute", "application/json",
                                       "execute: POST {\"inputs\": <scenario>}"));
-  description["links"].push_back(
-      link(kScenarioSchemaPath, "describedby", "application/schema+json", "scenario schema"));
+  description["links"].push_back(link(base + kScenarioSchemaPath, "describedby",
+                                      "application/schema+json", "scenario schema"));
   return description;
 }
 
-RouteHandler send_fixed(nlohmann::json (*make)(), const char* content_type = "application/json") {
-  return
-      [make, content_type](const httplib::Request&, httplib::Response& response,
-                           const std::string&) { send_json(response, 200, make(), content_type); };
+nlohmann::json process_list(const std::string& base) {
+  return {{"processes", {process_summary(base)}},
+          {"links", {link(base + "/processes", "self", "application/json")}}};
+}
+
+RouteHandler send_linked(nlohmann::json (*make)(const std::string& base)) {
+  return [make](const httplib::Request& request, httplib::Response& response, const std::string&) {
+    send_json(response, 200, make(link_base(request)));
+  };
 }
 
 }  // namespace
@@ -110,19 +119,17 @@ RouteHandler send_fixed(nlohmann::json (*make)(), const char* content_type = "ap
 std::vector<Route> description_routes(ServiceContext& context) {
   ServiceContext* c = &context;
   std::vector<Route> routes;
-  routes.push_back({"GET", "/", false, send_fixed(landing_page)});
-  routes.push_back({"GET", "/conformance", false, send_fixed(conformance)});
-  routes.push_back({"GET", "/api", false,
+  routes.push_back({"GET", "/", false, send_linked(landing_page)});
+  routes.push_back({"GET", "/conformance", false,
                     [](const httplib::Request&, httplib::Response& response, const std::string&) {
-                      send_json(response, 200, openapi_document(),
+                      send_json(response, 200, conformance());
+                    }});
+  routes.push_back({"GET", "/api", false,
+                    [c](const httplib::Request&, httplib::Response& response, const std::string&) {
+                      send_json(response, 200, served_openapi_document(*c),
                                 "application/vnd.oai.openapi+json;version=3.0");
                     }});
-  routes.push_back({"GET", "/processes", false,
-                    [](const httplib::Request&, httplib::Response& response, const std::string&) {
-                      send_json(response, 200,
-                                {{"processes", {process_summary()}},
-                                 {"links", {link("/processes", "self", "application/json")}}});
-                    }});
+  routes.push_back({"GET", "/processes", false, send_linked(process_list)});
   routes.push_back(
       {"GET", "/processes/{processID}", false,
        [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
@@ -133,7 +140,7 @@ std::vector<Route> description_routes(ServiceContext& context) {
                         request.path);
            return;
          }
-         send_json(response, 200, process_description(c->contract.schema()));
+         send_json(response, 200, process_description(c->contract.schema(), link_base(request)));
        }});
   routes.push_back({"GET", kScenarioSchemaPath, false,
                     [c](const httplib::Request&, httplib::Response& response, const std::string&) {

@@ -92,7 +92,7 @@ void submit(ServiceContext& context, const httplib::Request& request, httplib::R
   if (request.get_header_value("Prefer").find("respond-async") != std::string::npos) {
     response.set_header("Preference-Applied", "respond-async");
   }
-  send_json(response, 201, status_document(*record));
+  send_json(response, 201, status_document(*record, link_base(request)));
 }
 
 void submit_execute_request(ServiceContext& context, const httplib::Request& request,
@@ -169,7 +169,7 @@ void list_jobs(ServiceContext& context, const httplib::Request& request,
   if (query.before_sequence) self += "&cursor=" + std::to_string(*query.before_sequence);
   const std::string next =
       page.next_cursor ? base + "&cursor=" + std::to_string(*page.next_cursor) : "";
-  send_json(response, 200, job_list_document(page, self, next));
+  send_json(response, 200, job_list_document(page, link_base(request), self, next));
 }
 
 // The job named in the path, if this request may see it; otherwise answers 404.
@@ -219,7 +219,7 @@ std::vector<Route> job_routes(ServiceContext& context) {
       {"GET", "/jobs/{jobID}", true,
        [c](const httplib::Request& request, httplib::Response& response, const std::string&) {
          if (const auto job = find_job(*c, request, response)) {
-           send_json(response, 200, status_document(*job));
+           send_json(response, 200, status_document(*job, link_base(request)));
          }
        }});
   routes.push_back(
@@ -228,7 +228,8 @@ std::vector<Route> job_routes(ServiceContext& context) {
          const auto job = find_job(*c, request, response);
          if (!job) return;
          c->pool.dismiss(job->id);
-         send_json(response, 200, status_document(*c->store.find(job->id, std::nullopt)));
+         send_json(response, 200,
+                   status_document(*c->store.find(job->id, std::nullopt), link_base(request)));
        }});
   routes.push_back({"POST", "/validate", false,
                     [c](const httplib::Request& request, httplib::Response& response,

@@ -41,10 +41,10 @@ void send_results_document(ServiceContext& context, const httplib::Request& requ
                            httplib::Response& response) {
   const auto job = finished_job(context, request, response);
   if (!job) return;
+  const std::string results = link_base(request) + "/jobs/" + job->id + "/results/";
   nlohmann::json document = nlohmann::json::object();
   for (const ResultFile& file : kResultFiles) {
-    document[file.name] = link("/jobs/" + job->id + "/results/" + file.name, "enclosure",
-                               file.media_type, file.title);
+    document[file.name] = link(results + file.name, "enclosure", file.media_type, file.title);
   }
   send_json(response, 200, document);
 }

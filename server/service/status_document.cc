@@ -20,8 +20,8 @@ int progress_percent(const JobRecord& job) {
   return std::clamp(static_cast<int>(std::floor(percent)), 0, 99);
 }
 
-nlohmann::json status_document(const JobRecord& job) {
-  const std::string self = "/jobs/" + job.id;
+nlohmann::json status_document(const JobRecord& job, const std::string& link_base) {
+  const std::string self = link_base + "/jobs/" + job.id;
   nlohmann::json document = {
       {"jobID", job.id},
       {"id", job.id},
@@ -51,7 +51,7 @@ nlohmann::json status_document(const JobRecord& job) {
   if (!job.warnings.empty()) document["warnings"] = warnings_to_json(job.warnings);
   nlohmann::json links = nlohmann::json::array();
   links.push_back(link(self, "self", "application/json", "this job's status"));
-  links.push_back(link("/jobs", "up", "application/json", "every job"));
+  links.push_back(link(link_base + "/jobs", "up", "application/json", "every job"));
   if (job.status == JobStatus::successful) {
     links.push_back(link(self + "/results", "http://www.opengis.net/def/rel/ogc/1.0/results",
                          "application/json", "the job's result files"));
@@ -60,13 +60,15 @@ nlohmann::json status_document(const JobRecord& job) {
   return document;
 }
 
-nlohmann::json job_list_document(const JobPage& page, const std::string& self_href,
-                                 const std::string& next_href) {
+nlohmann::json job_list_document(const JobPage& page, const std::string& link_base,
+                                 const std::string& self_path, const std::string& next_path) {
   nlohmann::json jobs = nlohmann::json::array();
-  for (const JobRecord& job : page.jobs) jobs.push_back(status_document(job));
+  for (const JobRecord& job : page.jobs) jobs.push_back(status_document(job, link_base));
   nlohmann::json links = nlohmann::json::array();
-  links.push_back(link(self_href, "self", "application/json", "this page"));
-  if (!next_href.empty()) links.push_back(link(next_href, "next", "application/json", "next page"));
+  links.push_back(link(link_base + self_path, "self", "application/json", "this page"));
+  if (!next_path.empty()) {
+    links.push_back(link(link_base + next_path, "next", "application/json", "next page"));
+  }
   return {{"jobs", jobs}, {"links", links}};
 }
 

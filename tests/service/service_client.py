@@ -64,15 +64,30 @@ class Server:
         if self.owns_data:
             shutil.rmtree(self.data_dir, ignore_errors=True)
 
+    @property
+    def url(self):
+        return "http://127.0.0.1:%d" % self.port
+
+    def target(self, href):
+        """The request target of `href`: a path as it is, or the path and query of a link, which
+        names this server absolutely."""
+        parts = urllib.parse.urlsplit(href)
+        if not parts.scheme:
+            return href
+        if parts.scheme + "://" + parts.netloc != self.url:
+            raise AssertionError("a link to another server: " + href)
+        return urllib.parse.urlunsplit(("", "", parts.path, parts.query, ""))
+
     def request(self, method, path, body=None, headers=None, raw=False, content_type="application/json"):
-        """A body is sent as `content_type` (None: no Content-Type header) unless `headers` names one."""
+        """`path` may be a link's href. A body is sent as `content_type` (None: no Content-Type
+        header) unless `headers` names one."""
         connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
         headers = dict(headers or {})
         if body is not None and not raw and not isinstance(body, (bytes, str)):
             body = json.dumps(body)
         if body is not None and content_type is not None:
             headers.setdefault("Content-Type", content_type)
-        connection.request(method, path, body=body, headers=headers)
+        connection.request(method, self.target(path), body=body, headers=headers)
         reply = connection.getresponse()
         result = Response(reply.status, {k.lower(): v for k, v in reply.getheaders()}, reply.read())
         connection.close()

@@ -25,7 +25,7 @@ const std::vector<Warning> kTwoWarnings = {
     {"csph_fallbacks", "3 particle-steps used the plain gradient (det M \u2248 0)"}};
 
 TEST(StatusDocument, ASuccessfulJobCarriesItsWarnings) {
-  const nlohmann::json document = status_document(finished_job(kTwoWarnings));
+  const nlohmann::json document = status_document(finished_job(kTwoWarnings), "");
   EXPECT_EQ(document.at("status"), "successful");
   EXPECT_EQ(document.at("message"), "finished with 2 warnings");
   EXPECT_EQ(document.at("progress"), 100);
@@ -35,14 +35,28 @@ TEST(StatusDocument, ASuccessfulJobCarriesItsWarnings) {
        "message": "3 particle-steps used the plain gradient (det M \u2248 0)"}])json");
   EXPECT_EQ(document.at("warnings"), expected);
   // The job list shows each job as its status document.
-  const nlohmann::json list = job_list_document({{finished_job(kTwoWarnings)}, {}}, "/jobs", "");
+  const nlohmann::json list =
+      job_list_document({{finished_job(kTwoWarnings)}, {}}, "", "/jobs", "");
   EXPECT_EQ(list.at("jobs").at(0).at("warnings"), expected);
 }
 
 TEST(StatusDocument, NoWarningsNoKey) {
   JobRecord job = finished_job({});
   job.message = "finished";
-  EXPECT_FALSE(status_document(job).contains("warnings"));
+  EXPECT_FALSE(status_document(job, "").contains("warnings"));
+}
+
+// A client follows each href as it is (owslib does), in the job list too.
+TEST(StatusDocument, EveryLinkStartsWithTheLinkBase) {
+  const std::string base = "http://example.org:8080";
+  const nlohmann::json list =
+      job_list_document({{finished_job({})}, {}}, base, "/jobs?limit=1", "/jobs?cursor=2");
+  nlohmann::json links = list.at("links");
+  for (const auto& link : list.at("jobs").at(0).at("links")) links.push_back(link);
+  EXPECT_EQ(links.size(), 5u);  // self and next; the job's self, up and results
+  for (const auto& link : links) {
+    EXPECT_TRUE(link.at("href").get<std::string>().starts_with(base + "/jobs")) << link;
+  }
 }
 
 TEST(StatusDocument, EveryKeyIsDeclaredInTheOpenApiSchema) {
@@ -52,7 +66,7 @@ TEST(StatusDocument, EveryKeyIsDeclaredInTheOpenApiSchema) {
   failed.status = JobStatus::failed;
   failed.failure = Failure{FailureReason::timeout, "too long"};
   for (const JobRecord& job : {finished_job(kTwoWarnings), failed}) {
-    const nlohmann::json document = status_document(job);
+    const nlohmann::json document = status_document(job, "");
     for (const auto& [key, value] : document.items()) {
       EXPECT_TRUE(properties.contains(key)) << key << " is not in openapi.json's statusInfo";
     }
