@@ -29,6 +29,7 @@ add_library(slopesph_service_http
   guarded_server.cc
   http_routes.cc
   http_server.cc
+  openapi_served.cc
   problem.cc
   routes_describe.cc
   routes_health.cc

@@ -90,7 +90,7 @@ void submit(ServiceContext& context, const httplib::Request& request, httplib::R
   if (request.get_header_value("Prefer").find("respond-async") != std::string::npos) {
     response.set_header("Preference-Applied", "respond-async");
   }
-  send_json(response, 201, status_document(*record));
+  send_json(response, 201, status_document(*record, link_base(request)));
 }
 
 void submit_execute_request(ServiceContext& context, const httplib::Request& request,
@@ -155,7 +155,7 @@ void list_jobs(ServiceContext& context, const httplib::Request& request,
   if (query.before_sequence) self += "&cursor=" + std::to_string(*query.before_sequence);
   const std::string next =
       page.next_cursor ? base + "&cursor=" + std::to_string(*page.next_cursor) : "";
-  send_json(response, 200, job_list_document(page, self, next));
+  send_json(response, 200, job_list_document(page, link_base(request), self, next));
 }
 
 void validate(ServiceContext& context, httplib::Response& response, const std::string& body) {
@@ -189,7 +189,8 @@ std::vector<Route> job_routes(ServiceContext& context) {
   routes.push_back(
       {"GET", "/jobs/{jobID}", true,
        [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
-         send_json(response, 200, status_document(visible_job(*c, request, input.path[0])));
+         send_json(response, 200,
+                   status_document(visible_job(*c, request, input.path[0]), link_base(request)));
        }});
   routes.push_back(
       {"DELETE", "/jobs/{jobID}", true,
@@ -197,7 +198,8 @@ std::vector<Route> job_routes(ServiceContext& context) {
          const JobRecord job = visible_job(*c, request, input.path[0]);
          c->log.job(job.id, "dismiss requested", {{"status_before", status_name(job.status)}});
          c->pool.dismiss(job.id);
-         send_json(response, 200, status_document(*c->store.find(job.id, std::nullopt)));
+         send_json(response, 200,
+                   status_document(*c->store.find(job.id, std::nullopt), link_base(request)));
        }});
   routes.push_back({"POST", "/validate", false,
                     [c](const httplib::Request&, httplib::Response& response,

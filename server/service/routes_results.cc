@@ -35,10 +35,10 @@ JobRecord finished_job(ServiceContext& context, const httplib::Request& request,
 void send_results_document(ServiceContext& context, const httplib::Request& request,
                            httplib::Response& response, const RouteInput& input) {
   const JobRecord job = finished_job(context, request, input.path[0]);
+  const std::string results = link_base(request) + "/jobs/" + job.id + "/results/";
   nlohmann::json document = nlohmann::json::object();
   for (const ResultFile& file : kResultFiles) {
-    document[file.name] =
-        link("/jobs/" + job.id + "/results/" + file.name, "enclosure", file.media_type, file.title);
+    document[file.name] = link(results + file.name, "enclosure", file.media_type, file.title);
   }
   send_json(response, 200, document);
 }
