@@ -94,7 +94,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   JobStore store(options.data_dir / "jobs.sqlite3");
   EventLog events(options.data_dir / "logs");
   ResultStore results(options.data_dir / "jobs");
-  WorkerPool pool(store, results, std::move(runner), pool_options(options));
+  WorkerPool pool(store, results, events, std::move(runner), pool_options(options));
   ServiceContext context{
       .config = service_config(options),
       .contract = std::move(contract),

@@ -44,8 +44,13 @@ struct WorkerPool::RunningJob {
   std::atomic<double> steps_per_second{0.0};
 };
 
-WorkerPool::WorkerPool(JobStore& store, ResultStore& results, JobRunner runner, PoolOptions options)
-    : store_(store), results_(results), runner_(std::move(runner)), options_(std::move(options)) {}
+WorkerPool::WorkerPool(JobStore& store, ResultStore& results, EventLog& log, JobRunner runner,
+                       PoolOptions options)
+    : store_(store),
+      results_(results),
+      log_(log),
+      runner_(std::move(runner)),
+      options_(std::move(options)) {}
 
 WorkerPool::~WorkerPool() { stop(); }
 
@@ -127,9 +132,9 @@ void WorkerPool::work() {
       claim_backoff_s = 0.0;
     } catch (const std::exception& error) {
       claim_backoff_s = next_backoff(claim_backoff_s);
-      std::fprintf(stderr,
-                   "slopesph serve: store: claiming the next job failed (%s); retrying in %g s\n",
-                   error.what(), claim_backoff_s);
+      log_.service("store error", {{"while", "claiming the next job"},
+                                   {"detail", error.what()},
+                                   {"retry_in_s", claim_backoff_s}});
       idle = true;
       continue;
     }
@@ -178,8 +183,8 @@ bool WorkerPool::still_running(const JobRecord& job) {
     const auto now = store_.find(job.id, std::nullopt);
     return now && now->status == JobStatus::running;
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "slopesph serve: job %s: store: status not read before the run (%s)\n",
-                 job.id.c_str(), error.what());
+    log_.job(job.id, "store error",
+             {{"while", "reading the status before the run"}, {"detail", error.what()}});
     return true;
   }
 }
@@ -223,18 +228,19 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     try {
       store_.record_progress(job.id, record);
     } catch (const std::exception& error) {  // progress is best effort: the run goes on
-      std::fprintf(stderr, "slopesph serve: job %s: store: progress not recorded (%s)\n",
-                   job.id.c_str(), error.what());
+      log_.job(job.id, "store error", {{"while", "recording progress"}, {"detail", error.what()}});
     }
     last_write = now;
     last_stage = stage;
   };
 
+  log_.job(job.id, "started",
+           {{"attempt", job.attempt}, {"solver_threads", options_.threads_per_job}});
   try {
     const RunRequest request{job.id, job.scenario_json, results_.fresh_partial(job.id),
                              options_.threads_per_job};
     const std::vector<Warning> warnings = runner_(request, on_progress, running.token);
-    publish(job, warnings);
+    publish(job, warnings, seconds_between(running.started, Clock::now()));
     return;
   } catch (const Cancelled&) {
     settle_stopped(job, running.stop_reason.load(), "the solver stopped on a cancellation");
@@ -242,6 +248,8 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     if (running.stop_reason.load() != StopReason::none) {
       settle_stopped(job, running.stop_reason.load(), failure.what());
     } else {
+      log_.job(job.id, "failed",
+               {{"reason", reason_name(failure.reason)}, {"detail", failure.what()}});
       until_stored(job, "the failure", [&] {
         store_.mark_failed(job.id, {failure.reason, failure.what()});
       });
@@ -250,8 +258,7 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     if (running.stop_reason.load() != StopReason::none) {
       settle_stopped(job, running.stop_reason.load(), error.what());
     } else {
-      std::fprintf(stderr, "slopesph serve: job %s: internal error: %s\n", job.id.c_str(),
-                   error.what());
+      log_.job(job.id, "failed", {{"reason", "internal"}, {"detail", error.what()}});
       until_stored(job, "the failure", [&] {
         store_.mark_failed(job.id, {FailureReason::internal, error.what()});
       });
@@ -260,7 +267,8 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
   results_.remove(job.id);
 }
 
-void WorkerPool::publish(const JobRecord& job, const std::vector<Warning>& warnings) {
+void WorkerPool::publish(const JobRecord& job, const std::vector<Warning>& warnings,
+                         double wall_s) {
   results_.publish(job.id);
   bool current = true;
   const bool stored = until_stored(job, "the success", [&] {
@@ -269,23 +277,28 @@ void WorkerPool::publish(const JobRecord& job, const std::vector<Warning>& warni
   // Dismissed while the last files were written (DELETE saw the job running and left its files
   // to this worker): nobody may download them any more.
   if (stored && !current) results_.remove(job.id);
+  if (stored && current) {
+    log_.job(job.id, "successful", {{"wall_s", wall_s}, {"warnings", warnings.size()}});
+  }
 }
 
 void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
                                 const std::string& detail) {
   switch (reason) {
     case StopReason::dismissed:
+      log_.job(job.id, "stopped", {{"reason", "dismissed"}});
       return;  // the store already says dismissed; execute() removes the files
     case StopReason::shutdown:
       // The pool is stopping: one try; what is left `running` start-up recovery requeues.
+      log_.job(job.id, "stopped", {{"reason", "shutdown"}});
       try {
         store_.requeue_after_shutdown(job.id);
       } catch (const std::exception& error) {
-        std::fprintf(stderr, "slopesph serve: job %s: store: not requeued (%s)\n", job.id.c_str(),
-                     error.what());
+        log_.job(job.id, "store error", {{"while", "requeueing"}, {"detail", error.what()}});
       }
       return;
     case StopReason::timeout:
+      log_.job(job.id, "failed", {{"reason", "timeout"}});
       until_stored(job, "the timeout", [&] {
         store_.mark_failed(job.id,
                            {FailureReason::timeout, "the run exceeded the wall-time limit of " +
@@ -293,6 +306,7 @@ void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
       });
       return;
     case StopReason::none:
+      log_.job(job.id, "failed", {{"reason", "cancelled"}, {"detail", detail}});
       until_stored(job, "the cancellation", [&] {
         store_.mark_failed(job.id, {FailureReason::cancelled, detail});
       });
@@ -311,14 +325,16 @@ bool WorkerPool::until_stored(const JobRecord& job, const char* what,
     } catch (const DatabaseBusy& error) {
       busy = true;
       backoff_s = next_backoff(backoff_s);
-      std::fprintf(stderr,
-                   "slopesph serve: job %s: store busy: %s not recorded (%s); retrying in %g s\n",
-                   job.id.c_str(), what, error.what(), backoff_s);
+      log_.job(job.id, "store busy",
+               {{"while", std::string("recording ") + what},
+                {"detail", error.what()},
+                {"retry_in_s", backoff_s}});
     } catch (const std::exception& error) {
       backoff_s = next_backoff(backoff_s);
-      std::fprintf(stderr, "slopesph serve: job %s: store: %s not recorded (%s); %s\n",
-                   job.id.c_str(), what, error.what(),
-                   attempt < kOtherStoreErrorAttempts ? "retrying" : "giving up");
+      log_.job(job.id, "store error",
+               {{"while", std::string("recording ") + what},
+                {"detail", error.what()},
+                {"giving_up", attempt >= kOtherStoreErrorAttempts}});
     }
     // Busy is another process's lock and goes away; any other error (a read-only or corrupt
     // file, say) gets a few tries, then the job is left `running` for start-up recovery rather

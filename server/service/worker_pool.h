@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "server/service/job_runner.h"
+#include "server/service/event_log.h"
 #include "server/service/job_store.h"
 #include "server/service/result_store.h"
 
@@ -38,7 +39,10 @@ struct PoolStatistics {
 
 class WorkerPool {
  public:
-  WorkerPool(JobStore& store, ResultStore& results, JobRunner runner, PoolOptions options);
+  // `log` gets one line per job transition (started, successful, failed, stopped) and per store
+  // error.
+  WorkerPool(JobStore& store, ResultStore& results, EventLog& log, JobRunner runner,
+             PoolOptions options);
   ~WorkerPool();  // stops
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -70,7 +74,7 @@ class WorkerPool {
   bool still_running(const JobRecord& job);
   void watch_deadlines();
   void execute(const JobRecord& job, RunningJob& running);
-  void publish(const JobRecord& job, const std::vector<Warning>& warnings);
+  void publish(const JobRecord& job, const std::vector<Warning>& warnings, double wall_s);
   void settle_stopped(const JobRecord& job, StopReason reason, const std::string& detail);
   // Runs a store write until it succeeds: the store busy (another process holding the lock past
   // the busy timeout) is logged and retried with back-off, 0.5 s doubling to 30 s, any other
@@ -82,6 +86,7 @@ class WorkerPool {
 
   JobStore& store_;
   ResultStore& results_;
+  EventLog& log_;
   JobRunner runner_;
   PoolOptions options_;
 

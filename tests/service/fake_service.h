@@ -17,8 +17,8 @@ struct FakeService {
       : directory(scratch_directory(kind)),
         store(directory / "jobs.sqlite3"),
         results(directory / "jobs"),
-        pool(store, results, fake_runner(log), {}),
         events(directory / "logs", stderr),
+        pool(store, results, events, fake_runner(log), {}),
         context{.config = {},
                 .contract = fake_contract(),
                 .store = store,
@@ -32,9 +32,9 @@ struct FakeService {
   std::filesystem::path directory;
   JobStore store;
   ResultStore results;
-  FakeRunLog log;  // declared before the pool, whose runner counts into it
+  FakeRunLog log;   // declared before the pool, whose runner counts into it
+  EventLog events;  // before the pool, which logs into it
   WorkerPool pool;
-  EventLog events;
   ServiceContext context;
 };
 

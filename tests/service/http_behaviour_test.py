@@ -82,8 +82,9 @@ class Jobs(ServerTest):
         self.assertEqual(response.header("Content-Type"), "application/x-ndjson")
         lines = [json.loads(line) for line in response.body.decode().splitlines()]
         self.assertEqual({line["job"] for line in lines}, {job_id})
-        events = [line["event"] for line in lines]
-        self.assertEqual(events[0], "accepted")
+        self.assertEqual([line["event"] for line in lines], ["accepted", "started", "successful"])
+        self.assertEqual(lines[1]["attempt"], 1)
+        self.assertEqual(lines[2]["warnings"], 0)
         for line in lines:
             self.assertRegex(line["time"], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z$")
         self.assertProblem(self.server.request("GET", "/jobs/nope/log"), 404)

@@ -20,6 +20,7 @@ class WorkerPoolTest : public ::testing::Test {
     directory_ = testing::scratch_directory("pool");
     store_ = std::make_unique<JobStore>(directory_ / "jobs.sqlite3");
     results_ = std::make_unique<ResultStore>(directory_ / "jobs");
+    events_ = std::make_unique<EventLog>(directory_ / "logs");
   }
   void TearDown() override {
     pool_.reset();
@@ -27,7 +28,7 @@ class WorkerPoolTest : public ::testing::Test {
     std::filesystem::remove_all(directory_);
   }
   void start_pool(double timeout_s = 0.0, int workers = 1) {
-    pool_ = std::make_unique<WorkerPool>(*store_, *results_, testing::fake_runner(log_),
+    pool_ = std::make_unique<WorkerPool>(*store_, *results_, *events_, testing::fake_runner(log_),
                                          PoolOptions{.workers = workers,
                                                      .threads_per_job = 1,
                                                      .job_timeout_s = timeout_s,
@@ -49,6 +50,7 @@ class WorkerPoolTest : public ::testing::Test {
   testing::FakeRunLog log_;
   std::unique_ptr<JobStore> store_;
   std::unique_ptr<ResultStore> results_;
+  std::unique_ptr<EventLog> events_;
   std::unique_ptr<WorkerPool> pool_;
 };
 
