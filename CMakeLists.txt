@@ -26,6 +26,14 @@ find_package(SQLite3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Command lines (libcli11-dev, header-only). Its CMake config defines CLI11::CLI11; without one
+# (the header copied in by hand) the header's include path is enough.
+find_package(CLI11 2 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
 
 # The git commit, recorded in results and benchmarks: a header rewritten at every build when the
 # commit (or whether the tracked files differ from it) changed, included by the two users.

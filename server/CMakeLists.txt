@@ -1,4 +1,9 @@
 # Each part of the server has its own folder and CMakeLists; the executable stays thin.
+# What the command-line parsers (CLI11) of slopesph and the test servers share.
+add_library(slopesph_command_line command_line.cc)
+target_include_directories(slopesph_command_line PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slopesph_command_line PUBLIC CLI11::CLI11 PRIVATE slopesph_warnings)
+
 add_subdirectory(results)   # HDF5 + XDMF + summary.json writer, run_job
 add_subdirectory(cli)       # run, validate
 add_subdirectory(bench)     # bench
@@ -6,7 +11,8 @@ add_subdirectory(service)   # serve: HTTP, SQLite store, workers
 
 add_executable(slopesph main.cc)
 target_include_directories(slopesph PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(slopesph PRIVATE slopesph_cli slopesph_bench slopesph_service slopesph_warnings)
+target_link_libraries(slopesph PRIVATE slopesph_command_line slopesph_cli slopesph_bench slopesph_service
+                                       slopesph_warnings)
 # --version: the project's version and the commit of the compiled code (slopesph_version.h).
 target_include_directories(slopesph PRIVATE ${SLOPESPH_GENERATED_DIR})
 target_compile_definitions(slopesph PRIVATE SLOPESPH_VERSION="${PROJECT_VERSION}")

@@ -1,16 +1,24 @@
-// The subcommands of the `slopesph` executable. Each returns the process exit code.
+// The subcommands of the `slopesph` executable.
 #pragma once
 
-#include <string>
-#include <vector>
+#include <functional>
+
+namespace CLI {
+class App;
+}
 
 namespace slopesph::cli {
 
-using Arguments = std::vector<std::string>;
+// A subcommand: its parser, added under the top-level one, and what it does once its command line
+// parsed (returns the process exit code). The parser writes into storage that `run` shares.
+struct Command {
+  CLI::App* parser;
+  std::function<int()> run;
+};
 
-int run_command(const Arguments& args);       // server/cli/run_command.cc
-int validate_command(const Arguments& args);  // server/cli/validate_command.cc
-int bench_command(const Arguments& args);     // server/bench/bench_command.cc
-int serve_command(const Arguments& args);     // server/service/serve_command.cc
+Command add_run_command(CLI::App& slopesph);       // server/cli/run_command.cc
+Command add_validate_command(CLI::App& slopesph);  // server/cli/validate_command.cc
+Command add_bench_command(CLI::App& slopesph);     // server/bench/bench_command.cc
+Command add_serve_command(CLI::App& slopesph);     // server/service/serve_command.cc
 
 }  // namespace slopesph::cli

@@ -1,29 +1,20 @@
-// slopesph: thin dispatcher over the subcommands in server/commands.h.
+// slopesph: one CLI11 parser over the subcommands in server/commands.h.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "server/command_line.h"
 #include "server/commands.h"
 #include "slopesph_version.h"
 
 namespace {
 
-// To stdout when asked for (--help), to stderr after a mistake.
-void print_usage(std::FILE* to) {
-  std::fputs(
-      "usage: slopesph <command> [options]   (slopesph --version: version and commit)\n"
-      "  serve     run the HTTP job service (OGC API - Processes)\n"
-      "  run       run one scenario to result files: slopesph run SCENARIO.json --out DIR\n"
-      "  validate  check a scenario and print its cost estimate: slopesph validate SCENARIO.json\n"
-      "            (--normalized: with defaults filled in; --schema: the JSON Schema)\n"
-      "  bench     benchmark the solver step, one JSON line per run\n"
-      "Run 'slopesph <command> --help' for the options of a command.\n",
-      to);
-}
+using slopesph::cli::Command;
 
 // OpenMP threads that spin at a barrier waste their time slice when another process wants the
 // core: on the 2-core machine, with one other busy process, a 30k-particle step took 10.1 ms
@@ -38,34 +29,65 @@ void prefer_passive_openmp_wait(const std::string& command, char** argv) {
   execv("/proc/self/exe", argv);  // returns only if it failed: then go on as we are
 }
 
+// `slopesph help` and `slopesph version`, the spellings before CLI11, as hidden subcommands.
+void add_spelled_out_flags(CLI::App& slopesph, const std::string& version) {
+  slopesph.add_subcommand("help")->silent()->group("")->parse_complete_callback(
+      [] { throw CLI::CallForHelp(); });
+  slopesph.add_subcommand("version")->silent()->group("")->parse_complete_callback(
+      [version] { throw CLI::CallForVersion(version, 0); });
+}
+
+void describe_program(CLI::App& slopesph) {
+  const std::string version =
+      std::string("slopesph ") + SLOPESPH_VERSION + " (commit " + SLOPESPH_GIT_COMMIT + ")";
+  slopesph.set_version_flag("--version", version, "print the version and commit, and exit");
+  slopesph.set_help_flag("-h,--help", "print this help and exit");
+  slopesph.require_subcommand(1);
+  // As the hand-written parsers did: an option given twice keeps its last value.
+  slopesph.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  slopesph.get_formatter()->label("SUBCOMMAND", "COMMAND");
+  slopesph.group("Commands");  // the heading of the subcommands' list: they inherit the group
+  add_spelled_out_flags(slopesph, version);
+}
+
+// CLI11 says "A subcommand is required" both for `slopesph` alone and for `slopesph frobnicate`.
+CLI::RequiredError missing_command(const CLI::App& slopesph, const std::vector<Command>& commands) {
+  std::string known;
+  for (const Command& command : commands) {
+    known += (known.empty() ? "" : ", ") + command.parser->get_name();
+  }
+  const std::vector<std::string> given = slopesph.remaining();
+  const std::string problem =
+      given.empty() ? "a command is needed" : "'" + given.front() + "' is not a command";
+  return CLI::RequiredError(problem + "; the commands are " + known, CLI::ExitCodes::RequiredError);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    print_usage(stderr);
-    return 2;
-  }
-  const std::string command = argv[1];
-  prefer_passive_openmp_wait(command, argv);
-  const slopesph::cli::Arguments args(argv + 2, argv + argc);
+  if (argc >= 2) prefer_passive_openmp_wait(argv[1], argv);
+  CLI::App slopesph("SlopeSPH: earthquake-induced slope failure with SPH.", "slopesph");
+  describe_program(slopesph);
+  const std::vector<Command> commands = {
+      slopesph::cli::add_serve_command(slopesph), slopesph::cli::add_run_command(slopesph),
+      slopesph::cli::add_validate_command(slopesph), slopesph::cli::add_bench_command(slopesph)};
+  // After the subcommands: each would inherit it as its own footer.
+  slopesph.footer("Run 'slopesph COMMAND --help' for the options of a command.");
   try {
-    if (command == "run") return slopesph::cli::run_command(args);
-    if (command == "validate") return slopesph::cli::validate_command(args);
-    if (command == "bench") return slopesph::cli::bench_command(args);
-    if (command == "serve") return slopesph::cli::serve_command(args);
-    if (command == "--help" || command == "-h" || command == "help") {
-      print_usage(stdout);
-      return 0;
-    }
-    if (command == "--version" || command == "version") {
-      std::printf("slopesph %s (commit %s)\n", SLOPESPH_VERSION, SLOPESPH_GIT_COMMIT);
-      return 0;
-    }
+    slopesph.parse(argc, argv);
+  } catch (const CLI::RequiredError& stop) {
+    if (!slopesph.get_subcommands().empty()) return slopesph::cli::exit_after(slopesph, stop);
+    return slopesph::cli::exit_after(slopesph, missing_command(slopesph, commands));
+  } catch (const CLI::ParseError& stop) {
+    return slopesph::cli::exit_after(slopesph, stop);
+  }
+  // require_subcommand(1): exactly one of them parsed.
+  const Command& chosen = *std::find_if(commands.begin(), commands.end(),
+                                        [](const Command& c) { return c.parser->parsed(); });
+  try {
+    return chosen.run();
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "slopesph %s: %s\n", command.c_str(), error.what());
+    std::fprintf(stderr, "slopesph %s: %s\n", chosen.parser->get_name().c_str(), error.what());
     return 1;
   }
-  std::fprintf(stderr, "slopesph: unknown command '%s'\n", command.c_str());
-  print_usage(stderr);
-  return 2;
 }

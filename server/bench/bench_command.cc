@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -14,8 +15,9 @@
 #include "server/bench/bench_options.h"
 #include "server/bench/machine_info.h"
 #include "server/bench/phase_probe.h"
-#include "solver/reference_forces.h"
+#include "server/command_line.h"
 #include "server/commands.h"
+#include "solver/reference_forces.h"
 #include "solver/forces.h"
 
 namespace slopesph::cli {
@@ -124,14 +126,7 @@ json phase_split(const bench::PhaseTimes& t, double step_ms, double rebuilds_per
             {"other", share(other)}}}};
 }
 
-}  // namespace
-
-int bench_command(const Arguments& args) {
-  bool help = false;
-  const std::optional<bench::BenchOptions> parsed = bench::parse_bench_options(args, help);
-  if (!parsed) return help ? 0 : 2;
-  const bench::BenchOptions& o = *parsed;
-
+int bench_parsed(const bench::BenchOptions& o) {
   const double dp = bench::spacing_for(o.particles, Scenario{});
   SimulationImpl sim(bench::bench_scenario(dp), {o.threads});
   bench::prepare_shaking_state(sim);
@@ -183,6 +178,16 @@ int bench_command(const Arguments& args) {
       {"validation", validation}};
   std::cout << report.dump() << std::endl;
   return validation.at("pass").get<bool>() ? 0 : 1;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& slopesph) {
+  auto options = std::make_shared<bench::BenchOptions>();
+  CLI::App* bench =
+      slopesph.add_subcommand("bench", "benchmark the solver step, one JSON line per run");
+  bench::add_bench_options(*bench, *options);
+  return {bench, [options] { return bench_parsed(*options); }};
 }
 
 }  // namespace slopesph::cli

@@ -1,57 +1,30 @@
 #include "server/bench/bench_options.h"
-#include "server/option_values.h"
 
-#include <cstdio>
-#include <stdexcept>
+#include "server/command_line.h"
 
 namespace slopesph::bench {
 
-namespace {
-
-constexpr const char* kUsage =
-    "usage: slopesph bench [--particles N] [--steps S] [--repeat R] [--threads T]\n"
-    "                      [--precision double]\n"
-    "  Runs the shaking-stage step of the default slope at the spacing giving about N particles\n"
-    "  (default 30000), S steps (20) per repetition, R >= 5 timed repetitions (5) after one\n"
-    "  warm-up, on T threads (2), and prints one JSON line. Exit 0 when validation passes.\n";
-
-}  // namespace
-
-std::optional<BenchOptions> parse_bench_options(const cli::Arguments& args, bool& help) {
-  BenchOptions o;
-  help = false;
-  try {
-    for (std::size_t k = 0; k < args.size(); ++k) {
-      const std::string& name = args[k];
-      if (name == "--help" || name == "-h") {
-        help = true;
-        std::fputs(kUsage, stderr);
-        return std::nullopt;
-      }
-      if (k + 1 >= args.size()) throw std::invalid_argument(name + " needs a value");
-      const std::string& value = args[++k];
-      if (name == "--particles") {
-        o.particles = cli::integer_option(name, value, 100, 20'000'000);
-      } else if (name == "--steps") {
-        o.steps = cli::integer_option(name, value, 1, 1'000'000);
-      } else if (name == "--repeat") {
-        o.repeat = static_cast<int>(cli::integer_option(name, value, 5, 1000));
-      } else if (name == "--threads") {
-        o.threads = static_cast<int>(cli::integer_option(name, value, 1, 256));
-      } else if (name == "--precision") {
-        if (value != "double")
-          throw std::invalid_argument("--precision: only 'double' is implemented, got '" + value +
-                                      "'");
-        o.precision = value;
-      } else {
-        throw std::invalid_argument("unknown option '" + name + "'");
-      }
-    }
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "slopesph bench: %s\n%s", error.what(), kUsage);
-    return std::nullopt;
-  }
-  return o;
+void add_bench_options(CLI::App& bench, BenchOptions& options) {
+  bench
+      .add_option("--particles", options.particles,
+                  "about this many particles: the spacing of the default slope is chosen for it")
+      ->check(CLI::Range(100L, 20'000'000L))
+      ->capture_default_str();
+  bench.add_option("--steps", options.steps, "steps per timed repetition")
+      ->check(CLI::Range(1L, 1'000'000L))
+      ->capture_default_str();
+  bench.add_option("--repeat", options.repeat, "timed repetitions, after one warm-up")
+      ->check(CLI::Range(5, 1000))
+      ->capture_default_str();
+  bench.add_option("--threads", options.threads, "solver threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  bench.add_option("--precision", options.precision, "only double is implemented")
+      ->check(CLI::IsMember({"double"}))
+      ->capture_default_str();
+  bench.footer(
+      "Times the shaking-stage step of the default slope and prints one JSON line. Exit 0 when "
+      "its validation against the reference loop passes.");
 }
 
 }  // namespace slopesph::bench

@@ -1,10 +1,11 @@
 // Command line of `slopesph bench`.
 #pragma once
 
-#include <optional>
 #include <string>
 
-#include "server/commands.h"
+namespace CLI {
+class App;
+}
 
 namespace slopesph::bench {
 
@@ -16,8 +17,7 @@ struct BenchOptions {
   std::string precision = "double";
 };
 
-// Parsed options, or nullopt after printing the reason (or the help text) to stderr.
-// `help` is set when --help was asked for.
-std::optional<BenchOptions> parse_bench_options(const cli::Arguments& args, bool& help);
+// Adds the options of `slopesph bench` to `bench`, which parses them into `options`.
+void add_bench_options(CLI::App& bench, BenchOptions& options);
 
 }  // namespace slopesph::bench

@@ -1,3 +1,3 @@
 add_library(slopesph_cli run_command.cc validate_command.cc)
 target_include_directories(slopesph_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(slopesph_cli PUBLIC slopesph_api slopesph_results PRIVATE slopesph_warnings)
+target_link_libraries(slopesph_cli PUBLIC slopesph_api slopesph_results slopesph_command_line PRIVATE slopesph_warnings)

@@ -13,7 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
+#include <memory>
 #include <sstream>
 #include <new>
 #include <string>
@@ -24,8 +24,8 @@
 
 #include "api/json_text.h"
 #include "api/scenario_json.h"
+#include "server/command_line.h"
 #include "server/commands.h"
-#include "server/option_values.h"
 #include "server/results/progress_meter.h"
 #include "server/results/run_job.h"
 #include "server/usable_cores.h"
@@ -37,75 +37,22 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kExitIo = 1;
-constexpr int kExitUsage = 2;
 constexpr int kExitUnstable = 3;
 constexpr int kExitInterrupted = 130;  // the shell's code for SIGINT
 
-constexpr const char* kUsage =
-    "usage: slopesph run SCENARIO.json --out DIR [--threads T]\n"
-    "  Runs the scenario and writes DIR/result.h5, DIR/result.xdmf and DIR/summary.json.\n"
-    "  --threads T  solver threads (default: the cores this process may use, its CPU affinity)\n";
-
-// A failure the user must fix: its one-line message, and whether the usage text helps.
+// A failure the user must fix, as one line.
 struct Failure {
   std::string message;
-  bool show_usage = false;
 };
-
-Failure usage_error(const std::string& message) { return {message, true}; }
 
 struct RunArguments {
   fs::path scenario;
   fs::path out;
-  int threads = 1;
+  int threads = usable_cores();
 };
 
 void fail_line(const std::string& message) {
   std::fprintf(stderr, "slopesph run: %s\n", message.c_str());
-}
-
-int parse_threads(const std::string& text) {
-  try {
-    return static_cast<int>(integer_option("--threads", text, 1, 1024));
-  } catch (const std::invalid_argument& e) {
-    throw Failure{e.what()};
-  }
-}
-
-// Accepts "--out DIR" and "--out=DIR" (same for --threads); exactly one scenario file.
-RunArguments parse_arguments(const Arguments& args) {
-  RunArguments parsed;
-  parsed.threads = usable_cores();
-  std::optional<fs::path> scenario, out;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string arg = args[i], value;
-    const std::size_t equals = arg.find('=');
-    const bool is_option = arg.rfind("--", 0) == 0;
-    if (is_option && equals != std::string::npos) {
-      value = arg.substr(equals + 1);
-      arg = arg.substr(0, equals);
-    } else if (is_option && (arg == "--out" || arg == "--threads")) {
-      if (i + 1 >= args.size()) throw usage_error(arg + " needs a value");
-      value = args[++i];
-    }
-    if (arg == "--out") {
-      out = value;
-    } else if (arg == "--threads") {
-      parsed.threads = parse_threads(value);
-    } else if (is_option || (arg.size() > 1 && arg[0] == '-')) {
-      throw usage_error("unknown option '" + args[i] + "'");
-    } else if (scenario) {
-      throw usage_error("one scenario file at a time, got '" + scenario->string() + "' and '" +
-                        arg + "'");
-    } else {
-      scenario = arg;
-    }
-  }
-  if (!scenario) throw usage_error("missing SCENARIO.json");
-  if (!out || out->empty()) throw usage_error("missing --out DIR");
-  parsed.scenario = *scenario;
-  parsed.out = *out;
-  return parsed;
 }
 
 std::string read_file(const fs::path& path) {
@@ -273,24 +220,30 @@ int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
   }
 }
 
-}  // namespace
-
-int run_command(const Arguments& args) {
-  for (const std::string& arg : args) {
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-  }
+int run_parsed(const RunArguments& args) {
   try {
-    const RunArguments run_args = parse_arguments(args);
-    const api::ParsedScenario parsed = load_scenario(run_args.scenario);
-    return run_scenario(run_args, parsed);
+    return run_scenario(args, load_scenario(args.scenario));
   } catch (const Failure& failure) {
     fail_line(failure.message);
-    if (failure.show_usage) std::fputs(kUsage, stderr);
     return kExitUsage;
   }
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& slopesph) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* run = slopesph.add_subcommand(
+      "run", "run one scenario to DIR/result.h5, DIR/result.xdmf and DIR/summary.json");
+  // Not CLI::ExistingFile: load_scenario says why a file cannot be read (errno), in one line.
+  run->add_option("SCENARIO.json", args->scenario, "the scenario")->required()->type_name("");
+  run->add_option("--out", args->out, "the folder for the result files")
+      ->required()
+      ->type_name("DIR");
+  run->add_option("--threads", args->threads,
+                  "solver threads (default: the cores this process may use, its CPU affinity)")
+      ->check(CLI::Range(1, 1024));
+  return {run, [args] { return run_parsed(*args); }};
 }
 
 }  // namespace slopesph::cli

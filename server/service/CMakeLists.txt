@@ -36,7 +36,7 @@ add_library(slopesph_service_http
 )
 target_include_directories(slopesph_service_http PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_service_http
-  PUBLIC slopesph_service_store slopesph_api PkgConfig::HTTPLIB
+  PUBLIC slopesph_service_store slopesph_api slopesph_command_line PkgConfig::HTTPLIB
   PRIVATE slopesph_warnings)
 target_compile_definitions(slopesph_service_http PRIVATE SLOPESPH_VERSION="${PROJECT_VERSION}")
 

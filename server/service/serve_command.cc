@@ -5,30 +5,33 @@
 #include "server/service/solver_contract.h"
 
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
+#include "server/command_line.h"
 #include "server/commands.h"
 
 namespace slopesph::cli {
 
-int serve_command(const Arguments& args) {
-  service::ServeOptions options;
-  try {
-    options = service::parse_serve_options(args);
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "slopesph serve: %s\n%s", error.what(), service::kServeUsage);
-    return 2;
-  }
-  if (options.help) {
-    std::fputs(service::kServeUsage, stdout);
-    return 0;
-  }
+namespace {
+
+int serve_parsed(const service::ServeOptions& options) {
   try {
     return service::run_service(options, service::solver_contract(), service::make_solver_runner());
   } catch (const std::invalid_argument& error) {
     std::fprintf(stderr, "slopesph serve: %s\n", error.what());
-    return 2;
+    return kExitUsage;
   }
+}
+
+}  // namespace
+
+Command add_serve_command(CLI::App& slopesph) {
+  auto options = std::make_shared<service::ServeOptions>();
+  CLI::App* serve =
+      slopesph.add_subcommand("serve", "run the HTTP job service (OGC API - Processes)");
+  service::add_serve_options(*serve, *options);
+  return {serve, [options] { return serve_parsed(*options); }};
 }
 
 }  // namespace slopesph::cli

@@ -6,7 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "server/commands.h"
+namespace CLI {
+class App;
+}
 
 namespace slopesph::service {
 
@@ -28,11 +30,10 @@ struct ServeOptions {
   // bounds how long.
   int http_threads = 256;
   std::size_t max_request_bytes = 8u << 20;
-  bool help = false;
 };
 
-// Throws std::invalid_argument naming the option at fault.
-ServeOptions parse_serve_options(const cli::Arguments& args);
-extern const char* const kServeUsage;
+// Adds the options of `slopesph serve` to `serve` (also the test servers' parser), which parses
+// them into `options`.
+void add_serve_options(CLI::App& serve, ServeOptions& options);
 
 }  // namespace slopesph::service

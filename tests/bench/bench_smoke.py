@@ -40,10 +40,11 @@ def main():
     check(one, 1)
     check(two, 2)
     assert one["state_checksum"] == two["state_checksum"], "1 and 2 threads differ bitwise"
-    # A bad option is refused with the usage text, not ignored.
+    # A bad option is refused, naming it and pointing to --help, not ignored.
     refused = subprocess.run([binary, "bench", "--precision", "half"], capture_output=True,
                              text=True, check=False)
-    assert refused.returncode == 2 and "usage" in refused.stderr, refused
+    assert refused.returncode == 2 and "--precision" in refused.stderr, refused
+    assert "slopesph bench --help" in refused.stderr, refused
     print("bench smoke passed")
 
 

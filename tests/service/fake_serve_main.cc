@@ -3,14 +3,22 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "server/command_line.h"
 #include "server/service/serve_options.h"
 #include "server/service/service_runtime.h"
 #include "tests/service/fake_contract.h"
 
 int main(int argc, char** argv) {
   using namespace slopesph::service;
+  CLI::App fake_serve("slopesph serve with a fake solver", "fake_serve");
+  ServeOptions options;
+  add_serve_options(fake_serve, options);
   try {
-    const ServeOptions options = parse_serve_options({argv + 1, argv + argc});
+    fake_serve.parse(argc, argv);
+  } catch (const CLI::ParseError& stop) {
+    return slopesph::cli::exit_after(fake_serve, stop);
+  }
+  try {
     static testing::FakeRunLog log;
     return run_service(options, testing::fake_contract(), testing::fake_runner(log));
   } catch (const std::exception& error) {
