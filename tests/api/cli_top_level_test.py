@@ -28,10 +28,12 @@ def main():
         assert "Usage: slopesph [OPTIONS] COMMAND\n" in done.stdout, (flag, done.stdout)
         assert all("\n  %s " % command in done.stdout for command in COMMANDS), done.stdout
         assert done.stderr == "", (flag, done.stderr)
-    version = run(binary, "--version")
-    assert version.returncode == 0, version
-    assert re.fullmatch(r"slopesph \d+\.\d+(\.\d+)? \(commit [0-9a-f]{7,}(-dirty)?\)\n|"
-                        r"slopesph \d+\.\d+(\.\d+)? \(commit unknown\)\n", version.stdout), version.stdout
+    for flag in ("--version", "version"):
+        version = run(binary, flag)
+        assert version.returncode == 0 and version.stderr == "", (flag, version)
+        assert re.fullmatch(r"slopesph \d+\.\d+(\.\d+)? \(commit [0-9a-f]{7,}(-dirty)?\)\n|"
+                            r"slopesph \d+\.\d+(\.\d+)? \(commit unknown\)\n",
+                            version.stdout), (flag, version.stdout)
     expect_mistake(binary, (), "slopesph: a command is needed")
     expect_mistake(binary, ("frobnicate",), "slopesph: 'frobnicate' is not a command")
     for command in COMMANDS:
