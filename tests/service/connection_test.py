@@ -91,8 +91,9 @@ class Connections(service_client.ServerCase):
                 started = time.monotonic()
                 self.assertEqual(self.server.request("GET", path).status, 200)
                 latencies.append(time.monotonic() - started)
-            # Behaviour, not a benchmark: a thread held by a slow client would show as seconds.
-            self.assertLess(max(latencies), 1.0, latencies)
+            # Behaviour, not a benchmark (server/bench/status_polling.py measures it): a request
+            # queued behind a thread that a slow client holds would wait for its 10 s deadline.
+            self.assertLess(max(latencies), 5.0, latencies)
             # The whole header block must arrive within the read timeout (10 s): then 408.
             answers = [read_all(s, 15.0) for s in slow]
             for answer in answers:
