@@ -57,6 +57,10 @@ GuardedServer::Ending GuardedServer::serve_requests(ConnectionStream& stream) {
   return Ending::done;
 }
 
+void GuardedServer::widen_backlog() {
+  if (svr_sock_ != INVALID_SOCKET) ::listen(svr_sock_, SOMAXCONN);  // Linux: resizes the queue
+}
+
 bool GuardedServer::process_and_close_socket(int socket) {
   ConnectionStream stream(socket, limits_);
   const Ending ending = serve_requests(stream);

@@ -30,6 +30,10 @@ class GuardedServer : public httplib::Server {
   // When the request the calling thread serves began (its header block complete).
   static std::chrono::steady_clock::time_point request_started();
 
+  // After a bind: the library listens with a backlog of 5, so a burst of new connections (200
+  // pollers reconnecting) overflows it and each dropped SYN costs its client a 1 s retransmit.
+  void widen_backlog();
+
  private:
   // done: nothing left to read; unread_bytes: a refusal left the client sending (close gently);
   // failed: a request could not be read or answered.

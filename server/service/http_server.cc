@@ -114,7 +114,7 @@ struct PendingPost {
 };
 thread_local PendingPost pending_post;
 
-std::unique_ptr<httplib::Server> make_server(ServiceContext& context, const HttpOptions& options,
+std::unique_ptr<GuardedServer> make_server(ServiceContext& context, const HttpOptions& options,
                                              std::shared_ptr<std::atomic<int>> open) {
   const StreamLimits limits{.max_header_bytes = options.max_header_bytes,
                             .read_timeout = std::chrono::seconds(options.read_timeout_s),
@@ -162,8 +162,10 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
 HttpServer::~HttpServer() = default;
 
 int HttpServer::bind(const std::string& host, int port) {
-  if (port == 0) return server_->bind_to_any_port(host);
-  return server_->bind_to_port(host, port) ? port : -1;
+  const int bound = port == 0 ? server_->bind_to_any_port(host)
+                              : (server_->bind_to_port(host, port) ? port : -1);
+  if (bound > 0) server_->widen_backlog();
+  return bound;
 }
 
 bool HttpServer::serve() { return server_->listen_after_bind(); }

@@ -16,18 +16,19 @@
 #include "server/service/problem.h"
 
 namespace httplib {
-class Server;
 struct Request;
 struct Response;
 }  // namespace httplib
 
 namespace slopesph::service {
 
+class GuardedServer;
+
 struct HttpOptions {
   int threads = 16;         // connections served at once; each holds a thread while open
   int read_timeout_s = 10;  // a client that stops sending mid-request is dropped
   int keep_alive_timeout_s = 2;
-  int keep_alive_max_requests = 100;
+  int keep_alive_max_requests = 1000;  // as nginx; an idle connection gives way anyway
   std::size_t max_header_bytes = 32 * 1024;  // request line and headers: more is 431
 };
 
@@ -67,7 +68,7 @@ class HttpServer {
   HttpOptions options_;
   std::vector<CompiledRoute> routes_;
   std::shared_ptr<Counters> counters_;
-  std::unique_ptr<httplib::Server> server_;
+  std::unique_ptr<GuardedServer> server_;
 };
 
 }  // namespace slopesph::service
