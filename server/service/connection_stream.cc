@@ -54,15 +54,31 @@ void address_of(const sockaddr_storage& address, std::string& ip, int& port) {
 ConnectionStream::ConnectionStream(int socket, const StreamLimits& limits)
     : socket_(socket), limits_(limits) {}
 
-bool ConnectionStream::header_block_buffered() const {
+std::size_t ConnectionStream::header_block_end() const {
   const std::string_view pending(buffer_.data() + consumed_, buffered());
-  return pending.find("\r\n\r\n") != std::string_view::npos ||
-         pending.find("\n\n") != std::string_view::npos;
+  const std::size_t blank = pending.find("\r\n\r\n");
+  return blank == std::string_view::npos ? blank : blank + 4;
+}
+
+HeaderWait ConnectionStream::check_header_block(std::size_t end) const {
+  if (end > limits_.max_header_bytes) return HeaderWait::too_large;
+  const std::string_view block(buffer_.data() + consumed_, end);
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < block.size(); ++i) {
+    if (block[i] != '\n') continue;
+    if (i == 0 || block[i - 1] != '\r') return HeaderWait::malformed;
+    if (i - line_start > limits_.max_line_bytes) return HeaderWait::too_large;
+    line_start = i + 1;
+  }
+  return HeaderWait::complete;
 }
 
 bool ConnectionStream::fill(milliseconds timeout) {
   if (peer_closed_ || !wait_for(socket_, POLLIN, timeout)) return false;
-  if (consumed_ > 0 && consumed_ == buffer_.size()) buffer_.clear(), consumed_ = 0;
+  // Drop what the library has read, so that a pipelining client's buffer does not grow with
+  // every request it sends ahead.
+  buffer_.erase(0, consumed_);
+  consumed_ = 0;
   std::array<char, 16 * 1024> chunk;
   ssize_t received;
   do {
@@ -89,14 +105,13 @@ HeaderWait ConnectionStream::await_header_block(milliseconds idle_timeout,
   // The deadline holds for the whole block: a client that sends one header line every few
   // seconds cannot keep the thread for longer.
   const Clock::time_point deadline = Clock::now() + limits_.read_timeout;
-  while (!header_block_buffered()) {
+  std::size_t end;
+  while ((end = header_block_end()) == std::string::npos) {
     if (buffered() > limits_.max_header_bytes) return HeaderWait::too_large;
     if (left_until(deadline).count() <= 0) return HeaderWait::too_slow;
     if (!fill(left_until(deadline)) && peer_closed_) return HeaderWait::closed;
   }
-  const std::string_view pending(buffer_.data() + consumed_, buffered());
-  const std::size_t end = std::min(pending.find("\r\n\r\n"), pending.find("\n\n"));
-  return end > limits_.max_header_bytes ? HeaderWait::too_large : HeaderWait::complete;
+  return check_header_block(end);
 }
 
 bool ConnectionStream::is_readable() const {

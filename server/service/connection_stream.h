@@ -19,6 +19,7 @@ namespace slopesph::service {
 
 struct StreamLimits {
   std::size_t max_header_bytes = 32 * 1024;         // request line and headers, as nginx's default
+  std::size_t max_line_bytes = 8 * 1024;            // one line (the library's own limit), as 431
   std::chrono::milliseconds read_timeout{10'000};   // one read of a body; a whole header block
   std::chrono::milliseconds write_timeout{10'000};  // one write
 };
@@ -30,6 +31,7 @@ enum class HeaderWait {
   closed,     // the client closed or the socket failed
   too_large,  // more than max_header_bytes before the blank line: answer 431
   too_slow,   // the block started but did not end within read_timeout: answer 408
+  malformed,  // a line ends in a bare LF: answer 400 (a proxy could read the block otherwise)
 };
 
 class ConnectionStream : public httplib::Stream {
@@ -52,7 +54,9 @@ class ConnectionStream : public httplib::Stream {
 
  private:
   std::size_t buffered() const { return buffer_.size() - consumed_; }
-  bool header_block_buffered() const;
+  // Where the pending header block ends (after its blank line), or npos.
+  std::size_t header_block_end() const;
+  HeaderWait check_header_block(std::size_t end) const;
   // Appends what the socket has (waiting up to `timeout`); false on timeout, close or error.
   bool fill(std::chrono::milliseconds timeout);
 

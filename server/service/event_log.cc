@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cerrno>
 #include <ctime>
 
 namespace slopesph::service {
@@ -22,7 +23,8 @@ std::string utc_timestamp_ms() {
 }
 
 EventLog::EventLog(std::filesystem::path job_logs, std::FILE* stream)
-    : job_logs_(std::move(job_logs)), stream_(stream) {
+    : job_logs_(std::move(job_logs)), stream_fd_(::fileno(stream)) {
+  std::fflush(stream);  // what went through the FILE before comes first
   std::filesystem::create_directories(job_logs_);
 }
 
@@ -38,9 +40,15 @@ std::string EventLog::line(const std::string& event, const std::string& job_id,
 }
 
 void EventLog::write_stream(const std::string& text) {
-  std::lock_guard lock(stream_mutex_);
-  std::fwrite(text.data(), 1, text.size(), stream_);
-  std::fflush(stream_);
+  // One write(2) per line, no lock: on a pipe a write of up to PIPE_BUF (4 KiB) bytes is never
+  // interleaved with another, on a file opened for appending neither, and a longer line (a long
+  // error detail) is rare. A lock here was one more queue for 200 serving threads.
+  for (std::size_t written = 0; written < text.size();) {
+    const ssize_t count = ::write(stream_fd_, text.data() + written, text.size() - written);
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) return;  // a log line lost must not fail the request
+    written += static_cast<std::size_t>(count);
+  }
 }
 
 void EventLog::service(const std::string& event, const nlohmann::ordered_json& fields) {
@@ -61,11 +69,6 @@ void EventLog::job(const std::string& job_id, const std::string& event,
 
 std::filesystem::path EventLog::job_log_path(const std::string& job_id) const {
   return job_logs_ / (job_id + ".jsonl");
-}
-
-void EventLog::remove_job_log(const std::string& job_id) const {
-  std::error_code ignored;
-  std::filesystem::remove(job_log_path(job_id), ignored);
 }
 
 }  // namespace slopesph::service

@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -24,7 +23,6 @@ class EventLog {
            const nlohmann::ordered_json& fields = {});
 
   std::filesystem::path job_log_path(const std::string& job_id) const;
-  void remove_job_log(const std::string& job_id) const;
 
  private:
   static std::string line(const std::string& event, const std::string& job_id,
@@ -32,8 +30,7 @@ class EventLog {
   void write_stream(const std::string& text);
 
   std::filesystem::path job_logs_;
-  std::FILE* stream_;
-  std::mutex stream_mutex_;
+  int stream_fd_;
 };
 
 // UTC now as RFC 3339 with milliseconds, e.g. 2026-12-17T22:50:01.123Z.

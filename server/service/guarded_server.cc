@@ -38,6 +38,10 @@ GuardedServer::Ending GuardedServer::serve_requests(ConnectionStream& stream) {
         hooks_.refused(431);
         write_refusal(stream, 431, "Request Header Fields Too Large", hooks_.refusal_body(431));
         return Ending::unread_bytes;
+      case HeaderWait::malformed:
+        hooks_.refused(400);
+        write_refusal(stream, 400, "Bad Request", hooks_.refusal_body(400));
+        return Ending::unread_bytes;
       case HeaderWait::too_slow:
         hooks_.refused(408);
         write_refusal(stream, 408, "Request Timeout", hooks_.refusal_body(408));
@@ -63,7 +67,11 @@ void GuardedServer::widen_backlog() {
 
 bool GuardedServer::process_and_close_socket(int socket) {
   ConnectionStream stream(socket, limits_);
-  const Ending ending = serve_requests(stream);
+  Ending ending = Ending::failed;
+  try {
+    ending = serve_requests(stream);
+  } catch (...) {  // a hook outside the library's own handlers threw: still close the socket
+  }
   if (ending == Ending::unread_bytes) {
     close_lingering(socket);
   } else {

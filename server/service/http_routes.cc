@@ -70,13 +70,21 @@ JobRecord visible_job(ServiceContext& context, const httplib::Request& request,
 }
 
 void RequestCounter::count(int status) {
-  std::lock_guard lock(mutex_);
-  ++by_status_[status];
+  if (status < kFirstCode || status > kLastCode) {
+    out_of_range_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  by_status_[static_cast<std::size_t>(status - kFirstCode)].fetch_add(1, std::memory_order_relaxed);
 }
 
 std::map<int, long long> RequestCounter::snapshot() const {
-  std::lock_guard lock(mutex_);
-  return by_status_;
+  std::map<int, long long> counts;
+  if (const long long odd = out_of_range_.load(std::memory_order_relaxed); odd > 0) counts[0] = odd;
+  for (std::size_t i = 0; i < by_status_.size(); ++i) {
+    const long long count = by_status_[i].load(std::memory_order_relaxed);
+    if (count > 0) counts[kFirstCode + static_cast<int>(i)] = count;
+  }
+  return counts;
 }
 
 }  // namespace slopesph::service

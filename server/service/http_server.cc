@@ -42,8 +42,9 @@ class CountingThreadPool : public httplib::TaskQueue {
   std::shared_ptr<std::atomic<int>> open_;
 };
 
-// Threads beyond --http-threads that only answer 503: without them, a connection waiting for a
-// thread would wait silently in the library's unbounded queue.
+// Threads beyond --http-threads: while more connections are open than --http-threads, every
+// request but a health check is answered 503 busy; without these spare threads a connection
+// waiting for a thread would wait silently in the library's unbounded queue.
 constexpr int kSheddingThreads = 4;
 
 bool is_health_path(const std::string& path) {
@@ -99,8 +100,17 @@ std::string job_of(const httplib::Request& request, const httplib::Response& res
 
 // The body was not (fully) read: the connection cannot carry another request.
 void close_after(httplib::Response& response) {
-  response.set_header("Connection", "close");
+  if (response.get_header_value("Connection") != "close")
+    response.set_header("Connection", "close");
   GuardedServer::close_after_this_response();
+}
+
+// Whether the request announces a body (RFC 9112 section 6.3): any that is not read leaves the
+// connection carrying bytes that are not a request.
+bool has_body(const httplib::Request& request) {
+  return request.has_header("Transfer-Encoding") ||
+         (request.has_header("Content-Length") &&
+          request.get_header_value("Content-Length") != "0");
 }
 
 // The POST request this thread is serving (each request is served on one thread from its first
@@ -115,7 +125,7 @@ struct PendingPost {
 thread_local PendingPost pending_post;
 
 std::unique_ptr<GuardedServer> make_server(ServiceContext& context, const HttpOptions& options,
-                                             std::shared_ptr<std::atomic<int>> open) {
+                                           std::shared_ptr<std::atomic<int>> open) {
   const StreamLimits limits{.max_header_bytes = options.max_header_bytes,
                             .read_timeout = std::chrono::seconds(options.read_timeout_s),
                             .write_timeout = std::chrono::seconds(options.read_timeout_s)};
@@ -162,8 +172,8 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
 HttpServer::~HttpServer() = default;
 
 int HttpServer::bind(const std::string& host, int port) {
-  const int bound = port == 0 ? server_->bind_to_any_port(host)
-                              : (server_->bind_to_port(host, port) ? port : -1);
+  const int bound =
+      port == 0 ? server_->bind_to_any_port(host) : (server_->bind_to_port(host, port) ? port : -1);
   if (bound > 0) server_->widen_backlog();
   return bound;
 }
@@ -216,6 +226,12 @@ void HttpServer::admit(const httplib::Request& request, const Route& route) cons
   if (request.method != "POST") return;
   if (const std::optional<Problem> problem = unsupported_body(request))
     throw ProblemError(*problem);
+  if (!request.has_header("Content-Length") && !request.has_header("Transfer-Encoding")) {
+    // Without either, the library would read the body until the client closes.
+    throw ProblemError({411, problem_type("length-required"), "Length required",
+                        "a POST needs a Content-Length (or a chunked body)",
+                        nlohmann::json::object(), {{"Connection", "close"}}});
+  }
   const std::string length = request.get_header_value("Content-Length");
   if (!length.empty() &&
       std::strtoull(length.c_str(), nullptr, 10) > context_.config.max_request_bytes) {
@@ -237,16 +253,19 @@ void HttpServer::install_guards() {
           pending_post = PendingPost{&route, std::move(input), false};
           return httplib::Server::HandlerResponse::Unhandled;
         }
+        if (has_body(request)) close_after(response);  // a GET or DELETE body is never read
         route.handler(request, response, input);
         return httplib::Server::HandlerResponse::Handled;
       });
 
-  // Bodies for statuses the library sets itself (400 on a malformed request, 413, 416, ...).
+  // Bodies for statuses the library sets itself (400 on a malformed request, 414, 416): it sets
+  // them before any body is read, so the connection ends with the answer.
   server_->set_error_handler(httplib::Server::HandlerWithResponse(
       [](const httplib::Request& request, httplib::Response& response) {
         if (!response.body.empty() || response.content_length_ > 0) {
           return httplib::Server::HandlerResponse::Unhandled;
         }
+        close_after(response);
         send_problem(response, problem_for_status(response.status), request.path);
         return httplib::Server::HandlerResponse::Handled;
       }));
@@ -254,11 +273,26 @@ void HttpServer::install_guards() {
   // Never the exception's text to the client (the library would put it in a header).
   server_->set_exception_handler([this](const httplib::Request& request,
                                         httplib::Response& response, std::exception_ptr error) {
-    // A refused POST whose body was not read: what follows on the connection is not a request.
-    if (request.method == "POST" && !pending_post.body_read) close_after(response);
+    // A refused request whose body was not read: what follows on the connection is not a request.
+    if (has_body(request) && !pending_post.body_read) close_after(response);
     send_problem(response, problem_for(error, request), request.path);
     if (response.get_header_value("Connection") == "close") close_after(response);
   });
+
+  // Expect: 100-continue: the refusals that need no body are answered before the client sends
+  // it, instead of after a "100 Continue" that started a body nobody will read.
+  server_->set_expect_100_continue_handler(
+      [this](const httplib::Request& request, httplib::Response& response) {
+        try {
+          RouteInput input;
+          admit(request, match(request, input));
+          return 100;
+        } catch (const ProblemError& refusal) {
+          close_after(response);
+          send_problem(response, refusal.problem(), request.path);
+          return refusal.problem().status;
+        }
+      });
 
   server_->set_logger([this](const httplib::Request& request, const httplib::Response& response) {
     context_.requests.count(response.status);

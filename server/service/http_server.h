@@ -28,7 +28,7 @@ struct HttpOptions {
   int threads = 16;         // connections served at once; each holds a thread while open
   int read_timeout_s = 10;  // a client that stops sending mid-request is dropped
   int keep_alive_timeout_s = 2;
-  int keep_alive_max_requests = 1000;  // as nginx; an idle connection gives way anyway
+  int keep_alive_max_requests = 1000;        // as nginx; an idle connection gives way anyway
   std::size_t max_header_bytes = 32 * 1024;  // request line and headers: more is 431
 };
 

@@ -174,12 +174,13 @@ std::optional<JobRecord> JobStore::insert_accepted(const NewJob& job, int max_qu
 
 std::optional<JobRecord> JobStore::find(const std::string& id,
                                         const std::optional<std::string>& owner) const {
+  static const std::string sql =
+      std::string("SELECT ") + kColumns + " FROM jobs WHERE id = ?1 AND (?2 IS NULL OR owner = ?2)";
   std::lock_guard lock(mutex_);
-  auto query = db_.prepare(std::string("SELECT ") + kColumns +
-                           " FROM jobs WHERE id = ?1 AND (?2 IS NULL OR owner = ?2)");
-  query.bind(1, id).bind(2, owner);
-  if (!query.step()) return std::nullopt;
-  return read_record(query);
+  const Database::Reused query = db_.reuse(sql);
+  query->bind(1, id).bind(2, owner);
+  if (!query->step()) return std::nullopt;
+  return read_record(*query);
 }
 
 JobPage JobStore::list(const JobQuery& query) const {

@@ -196,10 +196,12 @@ std::vector<Route> job_routes(ServiceContext& context) {
       {"DELETE", "/jobs/{jobID}", true,
        [c](const httplib::Request& request, httplib::Response& response, const RouteInput& input) {
          const JobRecord job = visible_job(*c, request, input.path[0]);
-         c->log.job(job.id, "dismiss requested", {{"status_before", status_name(job.status)}});
+         if (job.status != JobStatus::dismissed) {  // DELETE is idempotent; its log line too
+           c->log.job(job.id, "dismiss requested", {{"status_before", status_name(job.status)}});
+         }
          c->pool.dismiss(job.id);
-         send_json(response, 200,
-                   status_document(*c->store.find(job.id, std::nullopt), link_base(request)));
+         const JobRecord now = c->store.find(job.id, std::nullopt).value_or(job);
+         send_json(response, 200, status_document(now, link_base(request)));
        }});
   routes.push_back({"POST", "/validate", false,
                     [c](const httplib::Request&, httplib::Response& response,

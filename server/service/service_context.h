@@ -2,6 +2,7 @@
 // counters.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <filesystem>
@@ -38,15 +39,17 @@ struct ServiceConfig {
   api::Limits limits;
 };
 
-// HTTP responses by status code, for /metrics.
+// HTTP responses by status code, for /metrics. One atomic counter per code, so that counting
+// every answer takes no lock that 200 serving threads would queue on.
 class RequestCounter {
  public:
   void count(int status);
-  std::map<int, long long> snapshot() const;
+  std::map<int, long long> snapshot() const;  // the codes counted at least once
 
  private:
-  mutable std::mutex mutex_;
-  std::map<int, long long> by_status_;
+  static constexpr int kFirstCode = 100, kLastCode = 599;
+  std::array<std::atomic<long long>, kLastCode - kFirstCode + 1> by_status_{};
+  std::atomic<long long> out_of_range_{0};  // counted as code 0
 };
 
 struct ServiceContext {

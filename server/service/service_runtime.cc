@@ -127,7 +127,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   events.service("stopping", {{"signal", received == SIGTERM ? "SIGTERM" : "SIGINT"}});
   context.ready = false;
   serving.stop();  // no new requests
-  pool.stop();  // running solvers stop; their jobs wait in the queue for the next start
+  pool.stop();     // running solvers stop; their jobs wait in the queue for the next start
   return 0;
 }
 

@@ -69,7 +69,10 @@ void Statement::run() {
   }
 }
 
-void Statement::reset() { sqlite3_reset(statement_); }
+void Statement::reset() {
+  sqlite3_reset(statement_);
+  sqlite3_clear_bindings(statement_);
+}
 
 bool Statement::is_null(int column) const {
   return sqlite3_column_type(statement_, column) == SQLITE_NULL;
@@ -100,7 +103,16 @@ Database::Database(const std::filesystem::path& path) {
   execute("PRAGMA journal_mode=WAL; PRAGMA foreign_keys=ON; PRAGMA synchronous=FULL;");
 }
 
-Database::~Database() { sqlite3_close(db_); }
+Database::~Database() {
+  reused_.clear();  // finalized before the connection closes (sqlite3_close refuses otherwise)
+  sqlite3_close(db_);
+}
+
+Database::Reused Database::reuse(const std::string& sql) {
+  std::unique_ptr<Statement>& statement = reused_[sql];
+  if (!statement) statement = std::make_unique<Statement>(db_, sql);
+  return Reused(*statement);
+}
 
 void Database::execute(const std::string& sql) {
   char* error = nullptr;

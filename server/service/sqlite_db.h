@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -61,10 +63,28 @@ class Database {
 
   void execute(const std::string& sql);
   Statement prepare(const std::string& sql) { return Statement(db_, sql); }
+
+  // A statement compiled once per connection and reused (for the hot queries: a status poll),
+  // reset when the use ends so that it holds no read snapshot open. One user at a time: the
+  // caller holds the lock that serialises this connection.
+  class Reused {
+   public:
+    explicit Reused(Statement& statement) : statement_(statement) {}
+    ~Reused() { statement_.reset(); }
+    Reused(const Reused&) = delete;
+    Reused& operator=(const Reused&) = delete;
+    Statement* operator->() const { return &statement_; }
+    Statement& operator*() const { return statement_; }
+
+   private:
+    Statement& statement_;
+  };
+  Reused reuse(const std::string& sql);
   int changes() const;
 
  private:
   sqlite3* db_ = nullptr;
+  std::map<std::string, std::unique_ptr<Statement>> reused_;  // before db_ closes: see ~Database
 };
 
 // BEGIN IMMEDIATE takes the write lock up front, so a transaction never fails half-way with

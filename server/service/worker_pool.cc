@@ -248,20 +248,13 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     if (running.stop_reason.load() != StopReason::none) {
       settle_stopped(job, running.stop_reason.load(), failure.what());
     } else {
-      log_.job(job.id, "failed",
-               {{"reason", reason_name(failure.reason)}, {"detail", failure.what()}});
-      until_stored(job, "the failure", [&] {
-        store_.mark_failed(job.id, {failure.reason, failure.what()});
-      });
+      record_failure(job, {failure.reason, failure.what()});
     }
   } catch (const std::exception& error) {
     if (running.stop_reason.load() != StopReason::none) {
       settle_stopped(job, running.stop_reason.load(), error.what());
     } else {
-      log_.job(job.id, "failed", {{"reason", "internal"}, {"detail", error.what()}});
-      until_stored(job, "the failure", [&] {
-        store_.mark_failed(job.id, {FailureReason::internal, error.what()});
-      });
+      record_failure(job, {FailureReason::internal, error.what()});
     }
   }
   results_.remove(job.id);
@@ -298,19 +291,21 @@ void WorkerPool::settle_stopped(const JobRecord& job, StopReason reason,
       }
       return;
     case StopReason::timeout:
-      log_.job(job.id, "failed", {{"reason", "timeout"}});
-      until_stored(job, "the timeout", [&] {
-        store_.mark_failed(job.id,
-                           {FailureReason::timeout, "the run exceeded the wall-time limit of " +
-                                                        format_seconds(options_.job_timeout_s)});
-      });
+      record_failure(job, {FailureReason::timeout, "the run exceeded the wall-time limit of " +
+                                                       format_seconds(options_.job_timeout_s)});
       return;
     case StopReason::none:
-      log_.job(job.id, "failed", {{"reason", "cancelled"}, {"detail", detail}});
-      until_stored(job, "the cancellation", [&] {
-        store_.mark_failed(job.id, {FailureReason::cancelled, detail});
-      });
+      record_failure(job, {FailureReason::cancelled, detail});
       return;
+  }
+}
+
+void WorkerPool::record_failure(const JobRecord& job, const Failure& failure) {
+  // Logged once stored: a failure the store never took leaves the job running, and start-up
+  // recovery queues it again.
+  if (until_stored(job, "the failure", [&] { store_.mark_failed(job.id, failure); })) {
+    log_.job(job.id, "failed",
+             {{"reason", reason_name(failure.reason)}, {"detail", failure.detail}});
   }
 }
 

@@ -81,6 +81,8 @@ class WorkerPool {
   // error five times. Returns false, the write not done, when the pool stops first or the error
   // persists: the job is then still `running` in the store, and the next start-up's recovery
   // takes it back.
+  // Stores the failure (until_stored), then logs it.
+  void record_failure(const JobRecord& job, const Failure& failure);
   bool until_stored(const JobRecord& job, const char* what, const std::function<void()>& write);
   static void request_stop(RunningJob& running, StopReason reason);
 

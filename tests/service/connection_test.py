@@ -122,6 +122,49 @@ class Connections(service_client.ServerCase):
 
 
 
+    def exchange(self, raw, limit_s=3.0):
+        with socket.create_connection(("127.0.0.1", self.server.port)) as s:
+            s.sendall(raw)
+            return read_all(s, limit_s)
+
+    def test_a_body_on_a_request_that_takes_none_is_not_answered_as_a_request(self):
+        inner = b"GET /jobs?limit=1 HTTP/1.1\r\nHost: x\r\n\r\n"
+        for method in (b"DELETE /jobs/nope", b"GET /livez", b"PUT /jobs"):
+            with self.subTest(method=method):
+                answer = self.exchange(method + b" HTTP/1.1\r\nHost: x\r\nContent-Length: %d\r\n\r\n"
+                                       % len(inner) + inner)
+                self.assertEqual(len(re.findall(rb"HTTP/1\.1 \d{3} ", answer)), 1, answer[:400])
+                self.assertNotIn(b'"jobs"', answer)
+
+    def test_a_header_block_with_bare_line_feeds_is_400(self):
+        answer = self.exchange(b"GET /livez HTTP/1.1\r\nHost: x\nX-Other: y\r\n\r\n")
+        self.assertTrue(answer.startswith(b"HTTP/1.1 400 "), answer[:200])
+        self.assertAlive()
+
+    def test_one_header_line_over_8_kib_is_431(self):
+        answer = self.exchange(b"GET /livez HTTP/1.1\r\nHost: x\r\nX-Long: " + b"a" * 9000 + b"\r\n\r\n")
+        self.assertTrue(answer.startswith(b"HTTP/1.1 431 "), answer[:200])
+
+    def test_a_post_without_a_length_is_411_at_once(self):
+        started = time.monotonic()
+        answer = self.exchange(b"POST /validate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\r\n")
+        self.assertTrue(answer.startswith(b"HTTP/1.1 411 "), answer[:200])
+        self.assertLess(time.monotonic() - started, 2.0)  # not after the 10 s read timeout
+
+    def test_expect_100_continue_gets_the_refusal_instead_of_continue(self):
+        with socket.create_connection(("127.0.0.1", self.server.port)) as s:
+            s.sendall(b"POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Type: text/plain\r\n"
+                      b"Content-Length: 5000000\r\nExpect: 100-continue\r\n\r\n")
+            answer = read_all(s, 3.0)
+        self.assertTrue(answer.startswith(b"HTTP/1.1 415 "), answer[:200])
+        self.assertNotIn(b"100 Continue", answer)
+        with socket.create_connection(("127.0.0.1", self.server.port)) as s:
+            s.sendall(b"POST /validate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                      b"Content-Length: 2\r\nExpect: 100-continue\r\n\r\n")
+            self.assertTrue(read_all(s, 1.0).startswith(b"HTTP/1.1 100 Continue"))
+            s.sendall(b"{x")  # not JSON: the route answered, after the body
+            self.assertIn(b"HTTP/1.1 400 ", read_all(s, 2.0))
+
 class FewThreads(service_client.ServerCase):
     extra = ("--http-threads", "4")
 
