@@ -1,5 +1,6 @@
 // The SQLite job store: transitions, queue bound, pagination and filters, crash recovery, schema.
 #include "server/service/job_store.h"
+#include "server/service/sqlite_db.h"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -42,6 +43,25 @@ TEST_F(JobStoreTest, AcceptedJobIsFoundWithItsFields) {
   EXPECT_EQ(found->progress.total_time_s, 25.0);
   EXPECT_FALSE(found->created.empty());
   EXPECT_TRUE(found->started.empty());
+}
+
+// find() reuses one compiled statement (Database::reuse); it must be reset after each use, or it
+// would keep a read snapshot open: another connection's later commit would stay invisible and
+// the WAL could not be checkpointed.
+TEST_F(JobStoreTest, ReusedFindSeesEveryCommitAndHoldsNoSnapshot) {
+  JobStore store(database());
+  ASSERT_TRUE(store.insert_accepted(job("a"), 10));
+  for (int round = 0; round < 3; ++round) {
+    ASSERT_TRUE(store.find("a", std::nullopt));
+    EXPECT_FALSE(store.find("missing", std::nullopt));
+    Database other(database());
+    other.execute("UPDATE jobs SET message = 'round " + std::to_string(round) + "' WHERE id = 'a'");
+    EXPECT_EQ(store.find("a", std::nullopt)->message, "round " + std::to_string(round));
+    // A full checkpoint needs every reader out of the WAL: it fails with SQLITE_BUSY otherwise.
+    auto checkpoint = other.prepare("PRAGMA wal_checkpoint(TRUNCATE)");
+    ASSERT_TRUE(checkpoint.step());
+    EXPECT_EQ(checkpoint.integer(0), 0) << "busy: a statement still holds a read snapshot";
+  }
 }
 
 TEST_F(JobStoreTest, OwnerFilterHidesOtherOwnersJobs) {
