@@ -114,8 +114,14 @@ HeaderWait ConnectionStream::await_header_block(milliseconds idle_timeout,
   return check_header_block(end);
 }
 
+void ConnectionStream::begin_request() { body_deadline_ = Clock::now() + limits_.body_timeout; }
+
+milliseconds ConnectionStream::read_wait() const {
+  return std::max(milliseconds(0), std::min(limits_.read_timeout, left_until(body_deadline_)));
+}
+
 bool ConnectionStream::is_readable() const {
-  return buffered() > 0 || (!peer_closed_ && wait_for(socket_, POLLIN, limits_.read_timeout));
+  return buffered() > 0 || (!peer_closed_ && wait_for(socket_, POLLIN, read_wait()));
 }
 
 bool ConnectionStream::is_writable() const {
@@ -123,7 +129,7 @@ bool ConnectionStream::is_writable() const {
 }
 
 ssize_t ConnectionStream::read(char* data, std::size_t size) {
-  if (buffered() == 0 && !fill(limits_.read_timeout)) return peer_closed_ ? 0 : -1;
+  if (buffered() == 0 && !fill(read_wait())) return peer_closed_ ? 0 : -1;
   const std::size_t count = std::min(size, buffered());
   std::copy_n(buffer_.data() + consumed_, count, data);
   consumed_ += count;

@@ -18,8 +18,11 @@
 namespace slopesph::service {
 
 struct StreamLimits {
-  std::size_t max_header_bytes = 32 * 1024;         // request line and headers, as nginx's default
-  std::size_t max_line_bytes = 8 * 1024;            // one line (the library's own limit), as 431
+  std::size_t max_header_bytes = 32 * 1024;  // request line and headers, as nginx's default
+  std::size_t max_line_bytes = 8 * 1024;     // one line (the library's own limit), as 431
+  // The whole body of one request (8 MiB at 70 KB/s): a client that sends a byte just within
+  // each read timeout cannot hold a thread for longer.
+  std::chrono::milliseconds body_timeout{120'000};
   std::chrono::milliseconds read_timeout{10'000};   // one read of a body; a whole header block
   std::chrono::milliseconds write_timeout{10'000};  // one write
 };
@@ -44,6 +47,11 @@ class ConnectionStream : public httplib::Stream {
   HeaderWait await_header_block(std::chrono::milliseconds idle_timeout,
                                 const std::function<bool()>& give_way);
 
+  // The request whose header block was just read begins: its body's deadline starts.
+  void begin_request();
+  // Bytes received and not read: a pipelined request, or a body nobody read.
+  bool has_unread() const { return buffered() > 0; }
+
   bool is_readable() const override;
   bool is_writable() const override;
   ssize_t read(char* data, std::size_t size) override;
@@ -65,6 +73,10 @@ class ConnectionStream : public httplib::Stream {
   std::string buffer_;        // received, not all read by the library yet
   std::size_t consumed_ = 0;  // bytes of buffer_ already read
   bool peer_closed_ = false;
+  std::chrono::steady_clock::time_point body_deadline_ =
+      std::chrono::steady_clock::time_point::max();
+  // The read timeout, cut short by the body's deadline.
+  std::chrono::milliseconds read_wait() const;
 };
 
 // Writes a complete response with a problem+json body and Connection: close, for the answers the

@@ -50,6 +50,7 @@ GuardedServer::Ending GuardedServer::serve_requests(ConnectionStream& stream) {
       case HeaderWait::closed:
         return Ending::done;
     }
+    stream.begin_request();
     close_requested = false;
     started = std::chrono::steady_clock::now();
     bool connection_closed = false;
@@ -72,7 +73,7 @@ bool GuardedServer::process_and_close_socket(int socket) {
     ending = serve_requests(stream);
   } catch (...) {  // a hook outside the library's own handlers threw: still close the socket
   }
-  if (ending == Ending::unread_bytes) {
+  if (ending == Ending::unread_bytes || stream.has_unread()) {  // an answer a reset would lose
     close_lingering(socket);
   } else {
     ::shutdown(socket, SHUT_RDWR);
