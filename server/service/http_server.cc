@@ -6,6 +6,7 @@
 #include "server/service/sqlite_db.h"
 
 #include <httplib.h>
+#include <malloc.h>
 
 #include "server/service/guarded_server.h"  // httplib, after Eigen (glibc's _res)
 
@@ -104,6 +105,17 @@ void close_after(httplib::Response& response) {
     response.set_header("Connection", "close");
   GuardedServer::close_after_this_response();
 }
+
+// A large body's parsed document (a 5 MB scenario of a million values is ~130 MB of JSON nodes)
+// goes back to the system when the request ends: glibc keeps freed memory in its arenas, and a
+// few such requests on different threads would otherwise leave the process hundreds of MB larger.
+struct TrimAfterLargeBody {
+  std::size_t bytes;
+  ~TrimAfterLargeBody() {
+    if (bytes > kLargeBodyBytes) malloc_trim(0);
+  }
+  static constexpr std::size_t kLargeBodyBytes = 1 << 20;
+};
 
 // Whether the request announces a body (RFC 9112 section 6.3): any that is not read leaves the
 // connection carrying bytes that are not a request.
@@ -228,9 +240,12 @@ void HttpServer::admit(const httplib::Request& request, const Route& route) cons
     throw ProblemError(*problem);
   if (!request.has_header("Content-Length") && !request.has_header("Transfer-Encoding")) {
     // Without either, the library would read the body until the client closes.
-    throw ProblemError({411, problem_type("length-required"), "Length required",
+    throw ProblemError({411,
+                        problem_type("length-required"),
+                        "Length required",
                         "a POST needs a Content-Length (or a chunked body)",
-                        nlohmann::json::object(), {{"Connection", "close"}}});
+                        nlohmann::json::object(),
+                        {{"Connection", "close"}}});
   }
   const std::string length = request.get_header_value("Content-Length");
   if (!length.empty() &&
@@ -361,6 +376,7 @@ void HttpServer::install_post_reader() {
                           "the request body could not be read or decoded"});
     }
     pending_post.body_read = true;
+    const TrimAfterLargeBody trim{body.size()};
     pending_post.route->handler(request, response, pending_post.input);
   });
 }
