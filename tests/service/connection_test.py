@@ -111,6 +111,7 @@ class Connections(service_client.ServerCase):
                 s.sendall(GET_LIVEZ)
                 s.shutdown(socket.SHUT_WR)  # done sending; HTTP allows it, the answer must still come
                 self.assertTrue(read_all(s).startswith(b"HTTP/1.1 200 "))
+        self.assertAlive()
 
     def test_pipelined_requests_are_all_answered_in_order(self):
         with socket.create_connection(("127.0.0.1", self.server.port)) as s:
@@ -119,6 +120,7 @@ class Connections(service_client.ServerCase):
             answer = read_all(s)
         statuses = re.findall(rb"HTTP/1\.1 (\d{3}) ", answer)
         self.assertEqual(statuses, [b"200", b"404", b"200"], answer[:600])
+        self.assertAlive()
 
 
 
