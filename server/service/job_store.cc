@@ -42,6 +42,16 @@ CREATE INDEX jobs_by_owner ON jobs (owner, sequence);
     R"sql(
 ALTER TABLE jobs ADD COLUMN warnings TEXT NOT NULL DEFAULT '[]';
 )sql",
+    // 3: Idempotency-Key of a submission, per owner: the job it created and when.
+    R"sql(
+CREATE TABLE idempotency_keys (
+  owner TEXT NOT NULL,
+  key TEXT NOT NULL,
+  job_id TEXT NOT NULL REFERENCES jobs (id),
+  created TEXT NOT NULL,
+  PRIMARY KEY (owner, key)
+) STRICT;
+)sql",
 };
 static_assert(std::size(kMigrations) == JobStore::kSchemaVersion);
 
@@ -49,6 +59,12 @@ const char* const kColumns =
     "sequence, id, owner, status, message, scenario, tags, created, started, finished, updated, "
     "stage, simulated_time_s, total_time_s, step, eta_s, attempt, failure_reason, failure_detail, "
     "warnings";
+// The same, qualified, for a query that joins another table to jobs.
+const char* const kJoinedColumns =
+    "jobs.sequence, jobs.id, jobs.owner, jobs.status, jobs.message, jobs.scenario, jobs.tags, "
+    "jobs.created, jobs.started, jobs.finished, jobs.updated, jobs.stage, jobs.simulated_time_s, "
+    "jobs.total_time_s, jobs.step, jobs.eta_s, jobs.attempt, jobs.failure_reason, "
+    "jobs.failure_detail, jobs.warnings";
 
 // The state machine of a job, in one place: the statuses a job may enter `to` from.
 std::vector<JobStatus> allowed_sources(JobStatus to) {
@@ -154,6 +170,41 @@ void JobStore::migrate() {
 std::optional<JobRecord> JobStore::insert_accepted(const NewJob& job, int max_queued) {
   std::lock_guard lock(mutex_);
   WriteTransaction transaction(db_);
+  std::optional<JobRecord> record = insert_in(transaction, job, max_queued);
+  if (record) transaction.commit();
+  return record;
+}
+
+Submission JobStore::insert_once(const NewJob& job, const std::string& key, int max_queued) {
+  std::lock_guard lock(mutex_);
+  WriteTransaction transaction(db_);
+  // Keys live 24 h: the cutoff in the stored form (RFC 3339, milliseconds, UTC), which sorts as
+  // it reads.
+  auto earlier = db_.prepare(std::string("SELECT ") + kJoinedColumns +
+                             " FROM idempotency_keys k JOIN jobs ON jobs.id = k.job_id WHERE "
+                             "k.owner = ?1 AND k.key = ?2 AND "
+                             "k.created > strftime('%Y-%m-%dT%H:%M:%fZ', 'now', '-1 day')");
+  earlier.bind(1, job.owner).bind(2, key);
+  if (earlier.step()) {
+    JobRecord original = read_record(earlier);
+    const bool same = original.scenario_json == job.scenario_json;
+    return {same ? Submission::Outcome::replayed : Submission::Outcome::key_reused,
+            std::move(original)};
+  }
+  auto expired = db_.prepare("DELETE FROM idempotency_keys WHERE owner = ?1 AND key = ?2");
+  expired.bind(1, job.owner).bind(2, key);
+  expired.run();
+  std::optional<JobRecord> record = insert_in(transaction, job, max_queued);
+  if (!record) return {Submission::Outcome::queue_full, std::nullopt};
+  auto remember = db_.prepare(
+      "INSERT INTO idempotency_keys (owner, key, job_id, created) VALUES (?1, ?2, ?3, ?4)");
+  remember.bind(1, job.owner).bind(2, key).bind(3, record->id).bind(4, record->created);
+  remember.run();
+  transaction.commit();
+  return {Submission::Outcome::created, std::move(record)};
+}
+
+std::optional<JobRecord> JobStore::insert_in(WriteTransaction&, const NewJob& job, int max_queued) {
   auto queued = db_.prepare("SELECT count(*) FROM jobs WHERE status = 'accepted'");
   queued.step();
   if (queued.integer(0) >= max_queued) return std::nullopt;
@@ -168,7 +219,6 @@ std::optional<JobRecord> JobStore::insert_accepted(const NewJob& job, int max_qu
   insert.step();
   JobRecord record = read_record(insert);
   insert.run();
-  transaction.commit();
   return record;
 }
 

@@ -25,6 +25,18 @@ struct NewJob {
   double total_time_s = 0.0;
 };
 
+// What a submission with an Idempotency-Key came to.
+struct Submission {
+  enum class Outcome {
+    created,     // a new job, the key remembered with it for 24 h
+    replayed,    // the key and the same scenario within 24 h: the original job
+    key_reused,  // the key within 24 h with another scenario: nothing done
+    queue_full,  // a new job, but the queue is full: nothing done
+  };
+  Outcome outcome;
+  std::optional<JobRecord> job;  // created, replayed or the key's job (key_reused)
+};
+
 struct JobQuery {
   std::optional<std::string> owner;  // nullopt: every owner
   std::vector<JobStatus> statuses;   // empty: any
@@ -46,7 +58,7 @@ struct RecoveryReport {
 
 class JobStore {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
 
   // Opens DIR/jobs.sqlite3, creating or migrating the schema. Throws if the file was written by a
   // newer version of the service.
@@ -54,6 +66,10 @@ class JobStore {
 
   // Inserts an accepted job unless `max_queued` jobs already wait; nullopt when the queue is full.
   std::optional<JobRecord> insert_accepted(const NewJob& job, int max_queued);
+  // The same under the client's Idempotency-Key `key` (per owner): in one transaction with the
+  // key's lookup, so two submissions with one key at once make one job. The scenario is compared
+  // in its normalized form, so the same document sent again matches whatever its layout.
+  Submission insert_once(const NewJob& job, const std::string& key, int max_queued);
   std::optional<JobRecord> find(const std::string& id,
                                 const std::optional<std::string>& owner) const;
   JobPage list(const JobQuery& query) const;
@@ -78,6 +94,9 @@ class JobStore {
 
  private:
   struct Transition;
+  // The insert of insert_accepted, inside the caller's transaction (not committed here).
+  std::optional<JobRecord> insert_in(WriteTransaction& transaction, const NewJob& job,
+                                     int max_queued);
   bool apply(const std::string& id, const Transition& transition);
   void migrate();
 

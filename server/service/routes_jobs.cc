@@ -9,6 +9,7 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -64,16 +65,29 @@ nlohmann::json parse_body(const std::string& body) {
        {{"errors", api::errors_to_json(errors)}}});
 }
 
-void submit(ServiceContext& context, const httplib::Request& request, httplib::Response& response,
-            const nlohmann::json& scenario, const std::string& pointer_prefix) {
-  const api::ParsedScenario parsed = context.contract.parse(scenario, context.config.limits);
-  if (!parsed.scenario) throw_invalid(parsed.errors, pointer_prefix);
-  NewJob job{
-      new_job_id(), request_owner(context, request).value_or(""), parsed.normalized.dump(),
-      parsed.tags,
-      parsed.scenario->gravity_loading.duration + shaking_duration(parsed.scenario->ground_motion)};
-  const auto record = context.store.insert_accepted(job, context.config.max_queued);
-  if (!record) {
+// The client's Idempotency-Key: printable ASCII, 1 to 255 characters; a 400 problem otherwise.
+std::optional<std::string> idempotency_key(const httplib::Request& request) {
+  if (!request.has_header("Idempotency-Key")) return std::nullopt;
+  const std::string key = request.get_header_value("Idempotency-Key");
+  const bool printable =
+      std::all_of(key.begin(), key.end(), [](unsigned char c) { return c >= 0x21 && c <= 0x7e; });
+  if (key.empty() || key.size() > 255 || !printable) {
+    throw ProblemError({400, problem_type("invalid-idempotency-key"), "Invalid Idempotency-Key",
+                        "the key must be 1 to 255 printable ASCII characters without blanks"});
+  }
+  return key;
+}
+
+// Stores the job, once per Idempotency-Key when the request has one; the created or replayed
+// submission, or a 503 (queue full) or 422 (the key used for another scenario) problem.
+Submission store_submission(ServiceContext& context, const httplib::Request& request,
+                            const NewJob& job) {
+  const std::optional<std::string> key = idempotency_key(request);
+  Submission submission =
+      key ? context.store.insert_once(job, *key, context.config.max_queued)
+          : Submission{Submission::Outcome::created,
+                       context.store.insert_accepted(job, context.config.max_queued)};
+  if (!submission.job || submission.outcome == Submission::Outcome::queue_full) {
     throw ProblemError(
         {503,
          problem_type("queue-full"),
@@ -82,15 +96,36 @@ void submit(ServiceContext& context, const httplib::Request& request, httplib::R
          nlohmann::json::object(),
          {{"Retry-After", std::to_string(context.config.retry_after_s)}}});
   }
-  context.log.job(record->id, "accepted",
-                  {{"total_simulated_s", job.total_time_s}, {"tags", parsed.tags}});
-  context.pool.notify_submitted();
-  response.set_header("Location", "/jobs/" + record->id);
+  if (submission.outcome == Submission::Outcome::key_reused) {
+    throw ProblemError({422, problem_type("idempotency-key-reused"), "Idempotency-Key reused",
+                        "this Idempotency-Key was used in the last 24 h for job " +
+                            submission.job->id + " with another scenario"});
+  }
+  return submission;
+}
+
+void submit(ServiceContext& context, const httplib::Request& request, httplib::Response& response,
+            const nlohmann::json& scenario, const std::string& pointer_prefix) {
+  const api::ParsedScenario parsed = context.contract.parse(scenario, context.config.limits);
+  if (!parsed.scenario) throw_invalid(parsed.errors, pointer_prefix);
+  NewJob job{
+      new_job_id(), request_owner(context, request).value_or(""), parsed.normalized.dump(),
+      parsed.tags,
+      parsed.scenario->gravity_loading.duration + shaking_duration(parsed.scenario->ground_motion)};
+  const Submission submission = store_submission(context, request, job);
+  const JobRecord& record = *submission.job;
+  if (submission.outcome == Submission::Outcome::created) {
+    context.log.job(record.id, "accepted",
+                    {{"total_simulated_s", job.total_time_s}, {"tags", parsed.tags}});
+    context.pool.notify_submitted();
+  }
+  response.set_header("Location", "/jobs/" + record.id);
   // Every execution is asynchronous; say so when the client asked (OGC Prefer: respond-async).
   if (request.get_header_value("Prefer").find("respond-async") != std::string::npos) {
     response.set_header("Preference-Applied", "respond-async");
   }
-  send_json(response, 201, status_document(*record, link_base(request)));
+  const int status = submission.outcome == Submission::Outcome::replayed ? 200 : 201;
+  send_json(response, status, status_document(record, link_base(request)));
 }
 
 void submit_execute_request(ServiceContext& context, const httplib::Request& request,

@@ -243,21 +243,25 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     publish(job, warnings, seconds_between(running.started, Clock::now()));
     return;
   } catch (const Cancelled&) {
-    settle_stopped(job, running.stop_reason.load(), "the solver stopped on a cancellation");
+    end_unfinished(job, running,
+                   {FailureReason::cancelled, "the solver stopped on a cancellation"});
   } catch (const JobFailure& failure) {
-    if (running.stop_reason.load() != StopReason::none) {
-      settle_stopped(job, running.stop_reason.load(), failure.what());
-    } else {
-      record_failure(job, {failure.reason, failure.what()});
-    }
+    end_unfinished(job, running, {failure.reason, failure.what()});
   } catch (const std::exception& error) {
-    if (running.stop_reason.load() != StopReason::none) {
-      settle_stopped(job, running.stop_reason.load(), error.what());
-    } else {
-      record_failure(job, {FailureReason::internal, error.what()});
-    }
+    end_unfinished(job, running, {FailureReason::internal, error.what()});
   }
+}
+
+void WorkerPool::end_unfinished(const JobRecord& job, const RunningJob& running,
+                                const Failure& failure) {
+  // The files go first: once the store says failed or dismissed, none may be left to download.
   results_.remove(job.id);
+  const StopReason reason = running.stop_reason.load();
+  if (reason != StopReason::none || failure.reason == FailureReason::cancelled) {
+    settle_stopped(job, reason, failure.detail);
+  } else {
+    record_failure(job, failure);
+  }
 }
 
 void WorkerPool::publish(const JobRecord& job, const std::vector<Warning>& warnings,

@@ -81,6 +81,9 @@ class WorkerPool {
   // error five times. Returns false, the write not done, when the pool stops first or the error
   // persists: the job is then still `running` in the store, and the next start-up's recovery
   // takes it back.
+  // A run that ended without results: its files removed, then its end stored (a stop, or the
+  // failure).
+  void end_unfinished(const JobRecord& job, const RunningJob& running, const Failure& failure);
   // Stores the failure (until_stored), then logs it.
   void record_failure(const JobRecord& job, const Failure& failure);
   bool until_stored(const JobRecord& job, const char* what, const std::function<void()>& write);

@@ -97,6 +97,24 @@ class Jobs(ServerTest):
         self.assertGreaterEqual(submitted[0]["duration_ms"], 0)
         self.assertIn("accepted", [line["event"] for line in logged if line.get("job") == job_id])
 
+    def test_an_idempotency_key_replays_the_original_job(self):
+        key = {"Idempotency-Key": "campaign-7/slope-3"}
+        first = self.server.request("POST", "/jobs", QUICK, key)
+        self.assertEqual(first.status, 201, first.body)
+        for route, body in (("/jobs", dict(reversed(list(QUICK.items())))),  # same document, other order
+                            ("/processes/slope-sph/execution", {"inputs": QUICK})):
+            with self.subTest(route=route):
+                again = self.server.request("POST", route, body, key)
+                self.assertEqual(again.status, 200, again.body)
+                self.assertEqual(again.header("Location"), first.header("Location"))
+                self.assertEqual(again.json()["jobID"], first.json()["jobID"])
+        problem = self.assertProblem(self.server.request("POST", "/jobs", dict(QUICK, steps=21), key), 422)
+        self.assertIn(first.json()["jobID"], problem["detail"])
+        for bad in ("with blank", "x" * 256, "caf\u00e9"):
+            with self.subTest(key=bad):
+                self.assertProblem(self.server.request(
+                    "POST", "/jobs", QUICK, {"Idempotency-Key": bad.encode("utf-8").decode("latin-1")}), 400)
+
     def test_progress_comes_from_the_run(self):
         job_id = self.submit(LONG)
         self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "a reported step")
@@ -374,6 +392,18 @@ class Lifecycle(unittest.TestCase):
             done = server.wait_for_status(job_id, ["successful", "failed"])
             self.assertEqual(done["status"], "successful")
             self.assertEqual(done["attempt"], 2)
+
+    def test_an_idempotency_key_survives_a_restart(self):
+        server = service_client.Server(COMMAND).start()
+        with server_closing(server):
+            key = {"Idempotency-Key": "restart-1"}
+            created = server.request("POST", "/jobs", QUICK, key)
+            self.assertEqual(created.status, 201)
+            self.assertEqual(server.stop(signal.SIGTERM), 0)
+            server.start()
+            again = server.request("POST", "/jobs", QUICK, key)
+            self.assertEqual(again.status, 200, again.body)
+            self.assertEqual(again.json()["jobID"], created.json()["jobID"])
 
     def test_warnings_of_a_finished_job_survive_a_restart(self):
         server = service_client.Server(COMMAND).start()

@@ -64,6 +64,37 @@ TEST_F(JobStoreTest, ReusedFindSeesEveryCommitAndHoldsNoSnapshot) {
   }
 }
 
+TEST_F(JobStoreTest, AnIdempotencyKeyMakesOneJobPerScenarioAndOwner) {
+  using Outcome = Submission::Outcome;
+  {
+    JobStore store(database());
+    const Submission first = store.insert_once(job("a"), "key-1", 10);
+    ASSERT_EQ(first.outcome, Outcome::created);
+    const Submission again = store.insert_once(job("b"), "key-1", 10);  // same scenario
+    EXPECT_EQ(again.outcome, Outcome::replayed);
+    EXPECT_EQ(again.job->id, "a");
+    NewJob other = job("c");
+    other.scenario_json = R"({"steps": 2})";
+    const Submission reused = store.insert_once(other, "key-1", 10);
+    EXPECT_EQ(reused.outcome, Outcome::key_reused);
+    EXPECT_EQ(reused.job->id, "a");
+    EXPECT_EQ(store.insert_once(job("d", "bob"), "key-1", 10).outcome, Outcome::created);
+    EXPECT_FALSE(store.find("b", std::nullopt));
+    EXPECT_FALSE(store.find("c", std::nullopt));
+  }
+  JobStore reopened(database());  // the key is in the file: it survives a restart
+  EXPECT_EQ(reopened.insert_once(job("e"), "key-1", 10).job->id, "a");
+  // After 24 h the key is free again: a new job.
+  Database(database())
+      .execute(
+          "UPDATE idempotency_keys SET created = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', '-25 "
+          "hours')");
+  const Submission later = reopened.insert_once(job("f"), "key-1", 10);
+  EXPECT_EQ(later.outcome, Outcome::created);
+  EXPECT_EQ(later.job->id, "f");
+  EXPECT_EQ(reopened.insert_once(job("g"), "key-2", 0).outcome, Outcome::queue_full);
+}
+
 TEST_F(JobStoreTest, OwnerFilterHidesOtherOwnersJobs) {
   JobStore store(database());
   store.insert_accepted(job("a", "alice"), 10);
