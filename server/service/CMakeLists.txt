@@ -28,6 +28,7 @@ add_library(slopesph_service_http
   connection_stream.cc
   guarded_server.cc
   http_routes.cc
+  job_query_params.cc
   http_server.cc
   openapi_served.cc
   problem.cc

@@ -54,6 +54,7 @@ struct JobRecord {
   JobStatus status = JobStatus::accepted;
   std::string message;
   std::string scenario_json;  // the normalized scenario document
+  std::string name;           // the scenario's name, "" when it has none
   std::map<std::string, std::string> tags;
   std::string created, started, finished, updated;  // RFC 3339, "" when not yet
   JobProgress progress;

@@ -3,6 +3,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <stdexcept>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -52,19 +53,23 @@ CREATE TABLE idempotency_keys (
   PRIMARY KEY (owner, key)
 ) STRICT;
 )sql",
+    // 4: the scenario's name, for status documents (the scenario itself can be megabytes).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN name TEXT NOT NULL DEFAULT '';
+)sql",
 };
 static_assert(std::size(kMigrations) == JobStore::kSchemaVersion);
 
 const char* const kColumns =
     "sequence, id, owner, status, message, scenario, tags, created, started, finished, updated, "
     "stage, simulated_time_s, total_time_s, step, eta_s, attempt, failure_reason, failure_detail, "
-    "warnings";
+    "warnings, name";
 // The same, qualified, for a query that joins another table to jobs.
 const char* const kJoinedColumns =
     "jobs.sequence, jobs.id, jobs.owner, jobs.status, jobs.message, jobs.scenario, jobs.tags, "
     "jobs.created, jobs.started, jobs.finished, jobs.updated, jobs.stage, jobs.simulated_time_s, "
     "jobs.total_time_s, jobs.step, jobs.eta_s, jobs.attempt, jobs.failure_reason, "
-    "jobs.failure_detail, jobs.warnings";
+    "jobs.failure_detail, jobs.warnings, jobs.name";
 
 // The state machine of a job, in one place: the statuses a job may enter `to` from.
 std::vector<JobStatus> allowed_sources(JobStatus to) {
@@ -133,7 +138,62 @@ JobRecord read_record(const Statement& row) {
   }
   job.warnings = decode_column<std::vector<Warning>>(
       row, 19, "warnings", [](const nlohmann::json& j) { return warnings_from_json(j); }, job);
+  job.name = row.text(20);
   return job;
+}
+
+// The WHERE clause of a job query (every condition but the page cursor) and its parameters, in
+// the order of their `?`.
+struct JobFilter {
+  std::string where = "1";
+  std::vector<std::variant<std::string, double>> values;
+
+  void add(const std::string& condition) { where += " AND " + condition; }
+  void bind(Statement& statement) const {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      std::visit([&](const auto& value) { statement.bind(static_cast<int>(i) + 1, value); },
+                 values[i]);
+    }
+  }
+};
+
+// A job's duration (OGC): from its start to its end, or to now while it runs; NULL before it
+// starts. The stored times are RFC 3339 UTC, which julianday() reads.
+constexpr const char* kDurationSql =
+    "((julianday(coalesce(nullif(finished, ''), strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))) - "
+    "julianday(nullif(started, ''))) * 86400.0)";
+
+JobFilter job_filter(const JobQuery& query) {
+  JobFilter filter;
+  if (query.no_process_matches) filter.add("0");
+  if (query.owner) {
+    filter.add("owner = ?");
+    filter.values.emplace_back(*query.owner);
+  }
+  if (!query.statuses.empty()) filter.add("status IN " + sql_status_list(query.statuses));
+  for (const auto& [key, value] : query.tags) {
+    filter.add(std::string("EXISTS (SELECT 1 FROM json_each(jobs.tags) WHERE key = ?") +
+               (value ? " AND value = ?)" : ")"));
+    filter.values.emplace_back(key);
+    if (value) filter.values.emplace_back(*value);
+  }
+  if (query.created_from) {
+    filter.add("created >= ?");
+    filter.values.emplace_back(*query.created_from);
+  }
+  if (query.created_to) {
+    filter.add("created <= ?");
+    filter.values.emplace_back(*query.created_to);
+  }
+  if (query.min_duration_s) {
+    filter.add(std::string(kDurationSql) + " >= ?");
+    filter.values.emplace_back(*query.min_duration_s);
+  }
+  if (query.max_duration_s) {
+    filter.add(std::string(kDurationSql) + " <= ?");
+    filter.values.emplace_back(*query.max_duration_s);
+  }
+  return filter;
 }
 
 }  // namespace
@@ -210,12 +270,13 @@ std::optional<JobRecord> JobStore::insert_in(WriteTransaction&, const NewJob& jo
   if (queued.integer(0) >= max_queued) return std::nullopt;
   const std::string now = rfc3339_now();
   auto insert = db_.prepare(std::string("INSERT INTO jobs (id, owner, status, message, scenario, "
-                                        "tags, created, updated, total_time_s) VALUES "
-                                        "(?1, ?2, 'accepted', 'queued', ?3, ?4, ?5, ?5, ?6) "
+                                        "tags, created, updated, total_time_s, name) VALUES "
+                                        "(?1, ?2, 'accepted', 'queued', ?3, ?4, ?5, ?5, ?6, ?7) "
                                         "RETURNING ") +
                             kColumns);
   insert.bind(1, job.id).bind(2, job.owner).bind(3, job.scenario_json);
   insert.bind(4, nlohmann::json(job.tags).dump()).bind(5, now).bind(6, job.total_time_s);
+  insert.bind(7, job.name);
   insert.step();
   JobRecord record = read_record(insert);
   insert.run();
@@ -234,30 +295,20 @@ std::optional<JobRecord> JobStore::find(const std::string& id,
 }
 
 JobPage JobStore::list(const JobQuery& query) const {
-  std::string sql =
-      std::string("SELECT ") + kColumns + " FROM jobs WHERE (?1 IS NULL OR owner = ?1)";
-  if (!query.statuses.empty()) sql += " AND status IN " + sql_status_list(query.statuses);
-  if (query.before_sequence) sql += " AND sequence < ?2";
-  int parameter = 3;
-  for (const auto& tag : query.tags) {
-    sql += " AND EXISTS (SELECT 1 FROM json_each(jobs.tags) WHERE key = ?" +
-           std::to_string(parameter++);
-    if (tag.second) sql += " AND value = ?" + std::to_string(parameter++);
-    sql += ")";
-  }
+  const JobFilter filter = job_filter(query);
+  std::string sql = std::string("SELECT ") + kColumns + " FROM jobs WHERE " + filter.where;
+  if (query.before_sequence) sql += " AND sequence < " + std::to_string(*query.before_sequence);
   sql += " ORDER BY sequence DESC LIMIT " + std::to_string(query.limit + 1);
 
   std::lock_guard lock(mutex_);
   auto statement = db_.prepare(sql);
-  statement.bind(1, query.owner);
-  if (query.before_sequence) statement.bind(2, *query.before_sequence);
-  parameter = 3;
-  for (const auto& tag : query.tags) {
-    statement.bind(parameter++, tag.first);
-    if (tag.second) statement.bind(parameter++, *tag.second);
-  }
+  filter.bind(statement);
   JobPage page;
   while (statement.step()) page.jobs.push_back(read_record(statement));
+  auto count = db_.prepare("SELECT count(*) FROM jobs WHERE " + filter.where);
+  filter.bind(count);
+  count.step();
+  page.matched = count.integer(0);
   if (static_cast<int>(page.jobs.size()) > query.limit) {
     page.jobs.pop_back();
     page.next_cursor = page.jobs.back().sequence;

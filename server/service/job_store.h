@@ -23,6 +23,7 @@ struct NewJob {
   std::string scenario_json;
   std::map<std::string, std::string> tags;
   double total_time_s = 0.0;
+  std::string name;  // the scenario's, "" when it has none
 };
 
 // What a submission with an Idempotency-Key came to.
@@ -42,6 +43,11 @@ struct JobQuery {
   std::vector<JobStatus> statuses;   // empty: any
   std::vector<std::pair<std::string, std::optional<std::string>>>
       tags;  // key[, value], all must hold
+  // Created within [created_from, created_to], RFC 3339 UTC as stored (rfc3339_now's form).
+  std::optional<std::string> created_from, created_to;
+  // Duration from start to end (or to now while running), seconds; a job not started has none.
+  std::optional<double> min_duration_s, max_duration_s;
+  bool no_process_matches = false;  // a processID filter that names no process of ours
   int limit = 50;
   std::optional<std::int64_t> before_sequence;  // the cursor: jobs older than this one
 };
@@ -49,6 +55,7 @@ struct JobQuery {
 struct JobPage {
   std::vector<JobRecord> jobs;  // newest first
   std::optional<std::int64_t> next_cursor;
+  std::int64_t matched = 0;  // every job the filters match, on all pages
 };
 
 struct RecoveryReport {
@@ -58,7 +65,7 @@ struct RecoveryReport {
 
 class JobStore {
  public:
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
 
   // Opens DIR/jobs.sqlite3, creating or migrating the schema. Throws if the file was written by a
   // newer version of the service.

@@ -2,6 +2,7 @@
 #include "api/json_text.h"
 #include "api/scenario_json.h"  // before httplib.h: it brings in Eigen
 #include "server/service/http_routes.h"
+#include "server/service/job_query_params.h"
 #include "server/service/problem.h"
 #include "server/service/service_context.h"
 #include "server/service/status_document.h"
@@ -16,9 +17,6 @@
 namespace slopesph::service {
 namespace {
 
-constexpr int kDefaultPageSize = 50;
-constexpr int kMaxPageSize = 1000;
-
 std::string new_job_id() {
   std::random_device entropy;  // /dev/urandom: ids are not guessable
   std::string id;
@@ -28,20 +26,6 @@ std::string new_job_id() {
     id += chunk;
   }
   return id;
-}
-
-std::string percent_encode(const std::string& text) {
-  std::string encoded;
-  for (const unsigned char c : text) {
-    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == ':') {
-      encoded += static_cast<char>(c);
-    } else {
-      char escape[4];
-      std::snprintf(escape, sizeof escape, "%%%02X", c);
-      encoded += escape;
-    }
-  }
-  return encoded;
 }
 
 // The body as JSON; a 400 problem if it is not.
@@ -109,9 +93,12 @@ void submit(ServiceContext& context, const httplib::Request& request, httplib::R
   const api::ParsedScenario parsed = context.contract.parse(scenario, context.config.limits);
   if (!parsed.scenario) throw_invalid(parsed.errors, pointer_prefix);
   NewJob job{
-      new_job_id(), request_owner(context, request).value_or(""), parsed.normalized.dump(),
+      new_job_id(),
+      request_owner(context, request).value_or(""),
+      parsed.normalized.dump(),
       parsed.tags,
-      parsed.scenario->gravity_loading.duration + shaking_duration(parsed.scenario->ground_motion)};
+      parsed.scenario->gravity_loading.duration + shaking_duration(parsed.scenario->ground_motion),
+      parsed.normalized.value("name", std::string())};
   const Submission submission = store_submission(context, request, job);
   const JobRecord& record = *submission.job;
   if (submission.outcome == Submission::Outcome::created) {
@@ -138,52 +125,13 @@ void submit_execute_request(ServiceContext& context, const httplib::Request& req
   submit(context, request, response, document.at("inputs"), "/inputs");
 }
 
-// Reads GET /jobs query parameters into `query`; a 400 problem if one is invalid.
-void read_job_query(const httplib::Request& request, JobQuery& query, std::string& echo) {
-  const auto reject = [](const std::string& detail) {
-    throw ProblemError({400, problem_type("invalid-parameter"), "Invalid query parameter", detail});
-  };
-  for (const auto& [name, value] : request.params) {
-    if (name == "status") {
-      const auto status = parse_status(value);
-      if (!status) reject("status must be accepted|running|successful|failed|dismissed");
-      query.statuses.push_back(*status);
-    } else if (name == "tag") {
-      const auto colon = value.find(':');
-      if (value.empty() || colon == 0) reject("tag must be KEY or KEY:VALUE");
-      if (colon == std::string::npos) {
-        query.tags.emplace_back(value, std::nullopt);
-      } else {
-        query.tags.emplace_back(value.substr(0, colon), value.substr(colon + 1));
-      }
-    } else if (name == "limit") {
-      char* end = nullptr;
-      const long limit = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || limit < 1 || limit > kMaxPageSize) {
-        reject("limit must be an integer in [1, " + std::to_string(kMaxPageSize) + "]");
-      }
-      query.limit = static_cast<int>(limit);
-      continue;
-    } else if (name == "cursor") {
-      char* end = nullptr;
-      const long long cursor = std::strtoll(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || cursor < 1) reject("cursor is not one we sent");
-      query.before_sequence = cursor;
-      continue;
-    } else {
-      continue;  // unknown parameters (f=json, ...) are ignored, as OGC clients expect
-    }
-    echo += "&" + name + "=" + percent_encode(value);
-  }
-}
-
 void list_jobs(ServiceContext& context, const httplib::Request& request,
                httplib::Response& response) {
   JobQuery query;
   query.limit = kDefaultPageSize;
   query.owner = request_owner(context, request);
   std::string filters;
-  read_job_query(request, query, filters);
+  read_job_query(request.params, query, filters);
   const JobPage page = context.store.list(query);
   const std::string base = "/jobs?limit=" + std::to_string(query.limit) + filters;
   std::string self = base;

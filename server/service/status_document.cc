@@ -40,6 +40,7 @@ nlohmann::json status_document(const JobRecord& job, const std::string& link_bas
       {"attempt", job.attempt},
       {"tags", job.tags},
   };
+  if (!job.name.empty()) document["name"] = job.name;
   if (!job.started.empty()) document["started"] = job.started;
   if (!job.finished.empty()) document["finished"] = job.finished;
   if (job.failure) {
@@ -69,7 +70,10 @@ nlohmann::json job_list_document(const JobPage& page, const std::string& link_ba
   if (!next_path.empty()) {
     links.push_back(link(link_base + next_path, "next", "application/json", "next page"));
   }
-  return {{"jobs", jobs}, {"links", links}};
+  return {{"jobs", jobs},
+          {"numberMatched", page.matched},
+          {"numberReturned", page.jobs.size()},
+          {"links", links}};
 }
 
 }  // namespace slopesph::service

@@ -193,6 +193,37 @@ class Jobs(ServerTest):
         self.assertEqual([job["jobID"] for job in only], [ids[3]])
         self.assertEqual(self.server.request("GET", "/jobs?tag=n:3&status=failed").json()["jobs"], [])
 
+    def test_ogc_filters_counts_and_the_scenario_name(self):
+        tag = "ogc-filters-%d" % os.getpid()
+        named = self.submit(dict(QUICK, name="slope A", tags={"batch": tag}))
+        long_run = self.submit(dict(LONG, tags={"batch": tag}))
+        self.server.wait_for_status(named, ["successful"])
+        self.assertEqual(self.server.job(named)["name"], "slope A")
+        self.server.wait_until(lambda: self.server.job(long_run)["status"] == "running", "running")
+
+        def listed(query):
+            response = self.server.request("GET", "/jobs?tag=batch:%s&%s" % (tag, query))
+            self.assertEqual(response.status, 200, response.body)
+            page = response.json()
+            self.assertEqual(page["numberReturned"], len(page["jobs"]))
+            return page["numberMatched"], {job["jobID"] for job in page["jobs"]}
+
+        self.assertEqual(listed("limit=1")[0], 2)  # numberMatched counts every page
+        self.assertEqual(listed("status=running,successful")[1], {named, long_run})
+        self.assertEqual(listed("processID=slope-sph")[1], {named, long_run})
+        self.assertEqual(listed("processID=other"), (0, set()))
+        self.assertEqual(listed("datetime=2000-01-01T00:00:00Z/..")[1], {named, long_run})
+        self.assertEqual(listed("datetime=../2000-01-01T01:00:00%2B01:00")[1], set())
+        self.assertEqual(listed("f=json")[0], 2)
+        time.sleep(1.2)  # the long run has now run for more than a second, the quick one did not
+        self.assertEqual(listed("minDuration=1")[1], {long_run})
+        self.assertEqual(listed("maxDuration=1")[1], {named})
+        for bad in ("colour=blue", "datetime=yesterday", "datetime=2026-13-01T00:00:00Z",
+                    "minDuration=-1", "status=done", "f=xml"):
+            with self.subTest(query=bad):
+                self.assertProblem(self.server.request("GET", "/jobs?" + bad), 400)
+        self.server.request("DELETE", "/jobs/" + long_run)
+
     def test_validate_is_a_dry_run(self):
         before = self.server.request("GET", "/jobs").json()["jobs"]
         valid = self.server.request("POST", "/validate", QUICK)

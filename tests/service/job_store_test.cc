@@ -24,7 +24,7 @@ class JobStoreTest : public ::testing::Test {
 
   static NewJob job(const std::string& id, const std::string& owner = "",
                     std::map<std::string, std::string> tags = {}) {
-    return {id, owner, R"({"steps": 1})", std::move(tags), 25.0};
+    return {id, owner, R"({"steps": 1})", std::move(tags), 25.0, "job " + id};
   }
 
   std::filesystem::path directory_;
@@ -93,6 +93,44 @@ TEST_F(JobStoreTest, AnIdempotencyKeyMakesOneJobPerScenarioAndOwner) {
   EXPECT_EQ(later.outcome, Outcome::created);
   EXPECT_EQ(later.job->id, "f");
   EXPECT_EQ(reopened.insert_once(job("g"), "key-2", 0).outcome, Outcome::queue_full);
+}
+
+TEST_F(JobStoreTest, FiltersByCreationAndDurationAndCountsEveryMatch) {
+  JobStore store(database());
+  for (const char* id : {"a", "b", "c"}) ASSERT_TRUE(store.insert_accepted(job(id), 10));
+  Database direct(database());
+  direct.execute(R"sql(
+UPDATE jobs SET created = '2026-01-01T00:00:00.000Z', started = '2026-01-01T00:00:01.000Z',
+  finished = '2026-01-01T00:00:11.000Z', status = 'successful' WHERE id = 'a';
+UPDATE jobs SET created = '2026-06-01T00:00:00.000Z', started = '2026-06-01T00:00:00.000Z',
+  finished = '2026-06-01T00:02:00.000Z', status = 'failed' WHERE id = 'b';
+UPDATE jobs SET created = '2026-12-01T00:00:00.000Z' WHERE id = 'c';
+)sql");
+  const auto ids = [&](const JobQuery& query) {
+    std::vector<std::string> found;
+    for (const JobRecord& record : store.list(query).jobs) found.push_back(record.id);
+    return found;
+  };
+  JobQuery query;
+  query.created_from = "2026-03-01T00:00:00.000Z";
+  EXPECT_EQ(ids(query), (std::vector<std::string>{"c", "b"}));
+  query.created_to = "2026-07-01T00:00:00.000Z";
+  EXPECT_EQ(ids(query), (std::vector<std::string>{"b"}));
+  JobQuery durations;
+  durations.min_duration_s = 60.0;  // b ran 120 s, a 10 s, c has not started
+  EXPECT_EQ(ids(durations), (std::vector<std::string>{"b"}));
+  durations.min_duration_s.reset();
+  durations.max_duration_s = 60.0;
+  EXPECT_EQ(ids(durations), (std::vector<std::string>{"a"}));
+  JobQuery page;
+  page.limit = 1;
+  const JobPage first = store.list(page);
+  EXPECT_EQ(first.jobs.size(), 1u);
+  EXPECT_EQ(first.matched, 3);
+  JobQuery none;
+  none.no_process_matches = true;
+  EXPECT_EQ(store.list(none).matched, 0);
+  EXPECT_EQ(store.find("a", std::nullopt)->name, "job a");
 }
 
 TEST_F(JobStoreTest, OwnerFilterHidesOtherOwnersJobs) {
