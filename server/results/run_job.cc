@@ -91,7 +91,8 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
     writer.finish(summary);
     write_xdmf(files.xdmf, files.hdf5.filename().string(), writer.particle_count(),
                writer.frames());
-    write_text_file_atomically(files.summary, summary_to_json(summary));
+    write_text_file_atomically(
+        files.summary, summary_to_json(summary, summary_identity(options.job_id, scenario_json)));
   } catch (...) {
     remove_result_files(files);
     throw;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 
 #include "solver/observer.h"
@@ -32,6 +33,7 @@ struct JobOptions {
   // stage change. Must be cheap and must not throw.
   std::function<void(const Progress&)> on_progress;
   double progress_interval_s = 0.5;
+  std::string job_id;  // the service's job, echoed in summary.json; "" from the command line
 };
 
 // `scenario_json` is the normalized scenario document (api::ParsedScenario::normalized, dumped),
@@ -41,8 +43,19 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
                   const std::filesystem::path& out_dir, const JobOptions& options,
                   const CancelToken& cancel);
 
-// Summary as JSON text: its warnings first, then the same numbers as the /summary attributes in
-// result.h5 (summary_fields.h).
-std::string summary_to_json(const Summary& summary);
+// What summary.json says it is about, after its warnings: so that a pipeline holding only the
+// file knows which job, scenario and code made it.
+struct SummaryIdentity {
+  std::string job_id;         // "" (written as null) from the command line
+  std::string scenario_name;  // the scenario's "name"
+  std::map<std::string, std::string> tags;
+};
+// From the normalized scenario document (its "name" and "tags").
+SummaryIdentity summary_identity(const std::string& job_id, const std::string& scenario_json);
+
+// Summary as JSON text: its warnings first, then the identity, the code and format versions, then
+// the same numbers as the /summary attributes in result.h5 (summary_fields.h) rounded to
+// kSummarySignificantDigits, then the polylines.
+std::string summary_to_json(const Summary& summary, const SummaryIdentity& identity = {});
 
 }  // namespace slopesph::results

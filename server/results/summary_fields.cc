@@ -1,9 +1,11 @@
 #include "server/results/summary_fields.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
+#include "server/results/result_metadata.h"
 #include "server/results/run_job.h"
 
 namespace slopesph::results {
@@ -16,7 +18,42 @@ double round_to(double value, double resolution) {
   return std::round(value * per_unit) / per_unit;
 }
 
+// `value` with `digits` significant digits (NaN and infinities as they are).
+double round_significant(double value, int digits) {
+  if (!std::isfinite(value) || value == 0.0) return value;
+  const int exponent = static_cast<int>(std::floor(std::log10(std::fabs(value))));
+  const double scale = std::pow(10.0, digits - 1 - exponent);
+  return std::round(value * scale) / scale;
+}
+
+nlohmann::ordered_json rounded(const std::variant<double, std::int64_t, bool>& value) {
+  return std::visit(
+      [](const auto& v) -> nlohmann::ordered_json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
+          return round_significant(v, kSummarySignificantDigits);
+        } else {
+          return v;
+        }
+      },
+      value);
+}
+
 }  // namespace
+
+SummaryIdentity summary_identity(const std::string& job_id, const std::string& scenario_json) {
+  SummaryIdentity identity{job_id, "", {}};
+  const nlohmann::json scenario = nlohmann::json::parse(scenario_json, nullptr, false);
+  if (!scenario.is_object()) return identity;
+  if (const auto name = scenario.find("name"); name != scenario.end() && name->is_string()) {
+    identity.scenario_name = name->get<std::string>();
+  }
+  if (const auto tags = scenario.find("tags"); tags != scenario.end() && tags->is_object()) {
+    for (const auto& [key, value] : tags->items()) {
+      if (value.is_string()) identity.tags[key] = value.get<std::string>();
+    }
+  }
+  return identity;
+}
 
 std::vector<SummaryField> summary_fields(const Summary& s) {
   using I = std::int64_t;
@@ -83,7 +120,7 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
   };
 }
 
-std::string summary_to_json(const Summary& summary) {
+std::string summary_to_json(const Summary& summary, const SummaryIdentity& identity) {
   nlohmann::ordered_json warnings = nlohmann::ordered_json::array();
   for (const Warning& warning : summary.warnings) {
     nlohmann::ordered_json& entry = warnings.emplace_back(nlohmann::ordered_json::object());
@@ -92,9 +129,14 @@ std::string summary_to_json(const Summary& summary) {
   // First: a pipeline, or a person, reading the top of the file sees them before any number.
   nlohmann::ordered_json document = nlohmann::ordered_json::object();
   document[kWarningsName] = warnings;
-  for (const SummaryField& field : summary_fields(summary)) {
-    std::visit([&](const auto& value) { document[field.name] = value; }, field.value);
-  }
+  document["job_id"] =
+      identity.job_id.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(identity.job_id);
+  document["scenario_name"] = identity.scenario_name;
+  document["tags"] = identity.tags;
+  document["code_version"] = code_version();
+  document["format_version"] = kFormatVersion;
+  for (const SummaryField& field : summary_fields(summary))
+    document[field.name] = rounded(field.value);
   for (const SummaryPolyline& polyline : kSummaryPolylines) {
     nlohmann::ordered_json& points = document[polyline.json_name] = nlohmann::ordered_json::array();
     for (const Vec2& x : summary.*polyline.member)

@@ -42,5 +42,8 @@ struct SummaryPolyline {
 inline constexpr SummaryPolyline kSummaryPolylines[] = {
     {"slip_surface_m", "slip_surface", &Summary::slip_surface}};
 inline constexpr double kPolylineResolution = 1e-3;  // m: summary.json rounds to the millimetre
+// summary.json's numbers keep this many significant digits (result.h5 keeps them all): more
+// than the method resolves, and no 16-digit floats for a reader to wonder about.
+inline constexpr int kSummarySignificantDigits = 6;
 
 }  // namespace slopesph::results

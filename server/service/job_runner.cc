@@ -19,6 +19,7 @@ JobRunner make_solver_runner() {
     results::JobOptions options;
     options.threads = request.threads;
     options.on_progress = on_progress;
+    options.job_id = request.job_id;
     try {
       return results::run_job(*parsed.scenario, request.scenario_json, request.out_dir, options,
                               cancel)

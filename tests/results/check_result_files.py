@@ -38,6 +38,8 @@ UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "
 ENERGY_SERIES = ("kinetic", "strain", "gravity_work", "base_work", "plastic", "rayleigh",
                  "viscosity", "artificial_stress_work", "boundary_work")
 UNITS.update({name: "J/m" for name in ENERGY_SERIES + ("damped",)})
+# summary.json's keys between its warnings and its numbers (server/results/summary_fields.cc).
+IDENTITY = ["job_id", "scenario_name", "tags", "code_version", "format_version"]
 # summary.json's polylines (server/results/summary_fields.h kSummaryPolylines): key -> dataset of
 # /summary, whose points the key gives rounded to the millimetre.
 POLYLINES = {"slip_surface_m": "slip_surface"}
@@ -127,7 +129,7 @@ def check_xdmf(folder):
 def check_hdf5_as_a_user(folder, grids):
     with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
         metadata = f["metadata"].attrs
-        check(metadata["format_version"] == "1.2", "format_version 1.2")
+        check(metadata["format_version"] == "1.3", "format_version 1.3")
         check(isinstance(json.loads(metadata["scenario"]), dict), "/metadata scenario is JSON")
         datasets = []
         f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
@@ -184,6 +186,11 @@ def check_summary(folder, group):
     warnings = summary.pop("warnings", None)
     check(warnings == stored_warnings(group),
           f"warnings: json {warnings}, hdf5 {stored_warnings(group)}")
+    identity = {key: summary.pop(key, "missing") for key in IDENTITY}
+    check(list(identity) == IDENTITY and "missing" not in identity.values(),
+          f"summary.json says which job, scenario and code made it: {identity}")
+    check(identity["format_version"] == "1.3" and isinstance(identity["tags"], dict),
+          f"summary identity: {identity}")
     for key, dataset in POLYLINES.items():
         points = summary.pop(key, None)
         stored = group[dataset][()] if dataset in group else None
@@ -200,18 +207,21 @@ def check_summary(folder, group):
         if key not in attributes:
             continue  # reported above
         stored = attributes[key]
-        same = (value is None and np.isnan(stored)) or (value is not None and stored == value)
-        check(bool(same), f"summary {key}: json {value}, hdf5 {stored}")
+        # The JSON keeps 6 significant digits (summary_fields.h): half a unit of the 6th.
+        same = (value is None and np.isnan(stored)) or (
+            value is not None and abs(stored - value) <= 5e-6 * abs(stored) + 1e-300)
+        check(bool(same), f"summary {key}: json {value}, hdf5 {stored} (6 significant digits)")
 
 
 def check_balance_error(folder):
     """energy_balance_error is the largest miss over the shaking's samples and its end, over the
     largest energy that moved (solver/trust.h): recomputed from /energy and the final budget."""
-    with open(os.path.join(folder, "summary.json")) as g:
-        summary = json.load(g)
-    work_in, stored, dissipated, error = (summary.get(key) for key in BUDGET[:4])
+    # From /summary, every digit: summary.json's 6 would not resolve a small difference of works.
     with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
         e = {name: f["energy"][name][:] for name in f["energy"]}
+        budget = {key: float(f["summary"].attrs[key]) for key in BUDGET[:4]}
+    work_in, stored, dissipated, error = (budget[key] for key in BUDGET[:4])
+    error = None if np.isnan(error) else error
     if len(e["time_s"]) == 0 or error is None:
         return
     work = (e["gravity_work"] + e["base_work"] + e["artificial_stress_work"] + e["boundary_work"]
@@ -227,7 +237,7 @@ def check_balance_error(folder):
     if scale > 0.0:
         expected = residual / scale
         # The residual is a small difference of large works, here recomputed from the figures as
-        # summary.json and /energy store them: agreement to 0.1 % of itself (measured 4e-5).
+        # /summary and /energy store them: agreement to 0.1 % of itself (measured 4e-5).
         check(math.isclose(error, expected, rel_tol=1e-3, abs_tol=1e-9),
               f"energy_balance_error {error}, the /energy series and the budget say {expected}")
 

@@ -274,7 +274,9 @@ TEST(SummaryJson, ListsTheWarningsFirstThenEveryFieldOfTheTable) {
        {"message", "3 particle-steps fell back to the plain SPH gradient (det M \u2248 0)"}}};
   EXPECT_EQ(document.at("warnings"), expected_warnings);
   const std::vector<SummaryField> fields = summary_fields(summary);
-  EXPECT_EQ(document.size(), fields.size() + 1 + std::size(kSummaryPolylines));
+  const std::vector<std::string> identity = {"job_id", "scenario_name", "tags", "code_version",
+                                             "format_version"};
+  EXPECT_EQ(document.size(), 1 + identity.size() + fields.size() + std::size(kSummaryPolylines));
   EXPECT_EQ(document.at("energy_work_in_j_per_m").get<double>(), 100.0);
   EXPECT_EQ(document.at("energy_stored_j_per_m").get<double>(), 30.0);
   EXPECT_EQ(document.at("energy_dissipated_j_per_m").get<double>(), 68.0);
@@ -284,8 +286,13 @@ TEST(SummaryJson, ListsTheWarningsFirstThenEveryFieldOfTheTable) {
   EXPECT_EQ(document.at("sheared_particles_1pct").get<std::int64_t>(), 40);
   EXPECT_EQ(document.at("sheared_area_10pct_m2").get<double>(), 36.0);
   EXPECT_EQ(document.at("slip_surface_wall_clearance_m").get<double>(), 12.75);
-  // The table's order follows the warnings, then the polylines.
+  // The identity follows the warnings, then the table, then the polylines.
   auto key = std::next(document.begin());
+  for (const std::string& name : identity) {
+    ASSERT_NE(key, document.end());
+    EXPECT_EQ(key.key(), name);
+    ++key;
+  }
   for (const SummaryField& field : fields) {
     ASSERT_NE(key, document.end());
     EXPECT_EQ(key.key(), field.name);
@@ -306,6 +313,34 @@ TEST(SummaryJson, SlipSurfaceIsXYPairsRoundedToTheMillimetre) {
   const auto none = nlohmann::ordered_json::parse(summary_to_json(standing));
   EXPECT_EQ(none.at("slip_surface_m"), nlohmann::ordered_json::array());
   EXPECT_TRUE(none.at("slip_surface_wall_clearance_m").is_null());
+}
+
+TEST(SummaryJson, SaysWhichJobScenarioAndCodeMadeIt) {
+  const SummaryIdentity identity = summary_identity(
+      "0123abcd", R"({"name": "slope 7", "tags": {"site": "A-3", "run": "2"}, "geometry": {}})");
+  const auto document =
+      nlohmann::ordered_json::parse(summary_to_json(testing::synthetic_summary(), identity));
+  EXPECT_EQ(document.at("job_id"), "0123abcd");
+  EXPECT_EQ(document.at("scenario_name"), "slope 7");
+  EXPECT_EQ(document.at("tags"), nlohmann::ordered_json::parse(R"({"run": "2", "site": "A-3"})"));
+  EXPECT_EQ(document.at("format_version"), kFormatVersion);
+  EXPECT_EQ(document.at("code_version"), code_version());
+  // From the command line there is no job: null, not an empty string that looks like an id.
+  const auto cli = nlohmann::ordered_json::parse(summary_to_json(testing::synthetic_summary()));
+  EXPECT_TRUE(cli.at("job_id").is_null());
+}
+
+TEST(SummaryJson, NumbersKeepSixSignificantDigits) {
+  Summary summary = testing::synthetic_summary();
+  summary.crest_displacement = 6.351234567890123;
+  summary.energy.work_in = 177023456.78901;
+  summary.energy.balance_error = 8.91234567e-5;
+  const auto document = nlohmann::ordered_json::parse(summary_to_json(summary));
+  EXPECT_EQ(document.at("crest_displacement_m").get<double>(), 6.35123);
+  EXPECT_EQ(document.at("energy_work_in_j_per_m").get<double>(), 177023000.0);
+  EXPECT_EQ(document.at("energy_balance_error").get<double>(), 8.91235e-5);
+  // The text itself has no long tails: shortest round-trip form of the rounded double.
+  EXPECT_NE(summary_to_json(summary).find("\"crest_displacement_m\": 6.35123,"), std::string::npos);
 }
 
 TEST(SummaryJson, AQuietRunStillStartsWithAnEmptyWarningsList) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <vector>
 
@@ -71,7 +72,13 @@ TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   EXPECT_DOUBLE_EQ(summary.at("simulated_time_s").get<double>(), 0.5);
   // What run_job returns is what the files say.
   EXPECT_EQ(summary.at("steps").get<long>(), result.summary.steps);
-  EXPECT_EQ(summary.at("energy_work_in_j_per_m").get<double>(), result.summary.energy.work_in);
+  // summary.json keeps 6 significant digits (summary_fields.h); result.h5 every one.
+  EXPECT_NEAR(summary.at("energy_work_in_j_per_m").get<double>(), result.summary.energy.work_in,
+              5e-6 * std::abs(result.summary.energy.work_in));
+  EXPECT_EQ(file.double_attribute("/summary", "energy_work_in_j_per_m"),
+            result.summary.energy.work_in);
+  EXPECT_TRUE(summary.at("job_id").is_null());  // run_job without a job id, as the CLI
+  EXPECT_EQ(summary.at("scenario_name"), "tiny-slope");
   EXPECT_EQ(file.double_attribute("/summary", "energy_balance_error"),
             result.summary.energy.balance_error);
   const nlohmann::json& warnings = summary.at("warnings");

@@ -59,6 +59,12 @@ class SolverService(unittest.TestCase):
             summary = self.server.request("GET", links["summary.json"]["href"]).json()
             self.assertIsInstance(summary, dict)
             self.assertEqual(next(iter(summary)), "warnings")
+            # Who made it, for a pipeline that holds only this file.
+            self.assertEqual(summary["job_id"], job_id)
+            self.assertEqual(summary["format_version"], "1.3")
+            self.assertTrue(summary["code_version"])
+            self.assertIsInstance(summary["tags"], dict)
+            self.assertIn("scenario_name", summary)
             # The status carries the run's warnings as summary.json lists them, when there are any.
             status = self.server.job(job_id)
             self.assertEqual(status.get("warnings", []), summary["warnings"])
