@@ -1,14 +1,17 @@
 #include "server/service/guarded_server.h"
 
+#include <malloc.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <utility>
 
 namespace slopesph::service {
 namespace {
 
 thread_local bool close_requested = false;
+thread_local bool trim_requested = false;
 thread_local std::chrono::steady_clock::time_point started;
 
 // Request ranges are read by the download routes themselves (byte_range.h): left in the parsed
@@ -22,6 +25,8 @@ GuardedServer::GuardedServer(const StreamLimits& limits, ConnectionHooks hooks)
     : limits_(limits), hooks_(std::move(hooks)) {}
 
 void GuardedServer::close_after_this_response() { close_requested = true; }
+
+void GuardedServer::trim_after_this_response() { trim_requested = true; }
 
 std::chrono::steady_clock::time_point GuardedServer::request_started() { return started; }
 
@@ -55,7 +60,10 @@ GuardedServer::Ending GuardedServer::serve_requests(ConnectionStream& stream) {
     started = std::chrono::steady_clock::now();
     bool connection_closed = false;
     const bool last = served + 1 == keep_alive_max_count_;
-    if (!process_request(stream, last, connection_closed, forget_ranges)) return Ending::failed;
+    const bool answered = process_request(stream, last, connection_closed, forget_ranges);
+    // The request and its response are gone now (locals of process_request).
+    if (std::exchange(trim_requested, false)) malloc_trim(0);
+    if (!answered) return Ending::failed;
     if (close_requested) return Ending::unread_bytes;
     if (connection_closed) return Ending::done;
   }

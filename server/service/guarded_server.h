@@ -27,6 +27,10 @@ class GuardedServer : public httplib::Server {
   // Ends the connection that the calling thread serves after its current response: the request's
   // body was not (fully) read, so what follows on the connection is not a request.
   static void close_after_this_response();
+  // Gives freed memory back to the system after the current response: glibc keeps it in its
+  // arenas, and a few large requests on different threads would leave the process hundreds of MB
+  // larger for good.
+  static void trim_after_this_response();
   // When the request the calling thread serves began (its header block complete).
   static std::chrono::steady_clock::time_point request_started();
 

@@ -6,7 +6,6 @@
 #include "server/service/sqlite_db.h"
 
 #include <httplib.h>
-#include <malloc.h>
 
 #include "server/service/guarded_server.h"  // httplib, after Eigen (glibc's _res)
 
@@ -106,16 +105,10 @@ void close_after(httplib::Response& response) {
   GuardedServer::close_after_this_response();
 }
 
-// A large body's parsed document (a 5 MB scenario of a million values is ~130 MB of JSON nodes)
-// goes back to the system when the request ends: glibc keeps freed memory in its arenas, and a
-// few such requests on different threads would otherwise leave the process hundreds of MB larger.
-struct TrimAfterLargeBody {
-  std::size_t bytes;
-  ~TrimAfterLargeBody() {
-    if (bytes > kLargeBodyBytes) malloc_trim(0);
-  }
-  static constexpr std::size_t kLargeBodyBytes = 1 << 20;
-};
+// Above this, a body's parsed document (a 5 MB scenario of a million values is ~130 MB of JSON
+// nodes) is given back to the system once its answer is sent (GuardedServer::trim_after_this_
+// response).
+constexpr std::size_t kLargeBodyBytes = 1 << 20;
 
 // Whether the request announces a body (RFC 9112 section 6.3): any that is not read leaves the
 // connection carrying bytes that are not a request.
@@ -376,8 +369,10 @@ void HttpServer::install_post_reader() {
                           "the request body could not be read or decoded"});
     }
     pending_post.body_read = true;
-    const TrimAfterLargeBody trim{body.size()};
-    pending_post.route->handler(request, response, pending_post.input);
+    if (body.size() > kLargeBodyBytes) GuardedServer::trim_after_this_response();
+    // The body leaves the thread-local state, so that it is freed with this request.
+    const RouteInput input = std::exchange(pending_post.input, {});
+    pending_post.route->handler(request, response, input);
   });
 }
 

@@ -94,8 +94,9 @@ class Hostile(service_client.ServerCase):
                 self.assertNotIn(b'"jobs"', received)
 
     def test_a_large_document_gives_its_memory_back(self):
-        """A 5 MB body of a million values parses to ~130 MB of JSON nodes; once answered, the
-        process is back near where it was (the server trims the allocator after a large body)."""
+        """A 5 MB body of a million values parses to ~130 MB of JSON nodes; soon after the
+        answer, the process is back near where it was (the server trims the allocator after a
+        large body)."""
         def resident_kib():
             with open("/proc/%d/status" % self.server.process.pid) as status:
                 return next(int(line.split()[1]) for line in status if line.startswith("VmRSS:"))
@@ -103,7 +104,11 @@ class Hostile(service_client.ServerCase):
         before = resident_kib()
         for _ in range(3):
             self.assertLess(self.server.request("POST", "/validate", body).status, 500)
-        self.assertLess(resident_kib() - before, 64 * 1024)  # KiB; without the trim: +240 MB
+        # The server trims after it has sent the answer, so the client may look first: poll.
+        deadline = time.monotonic() + 3.0
+        while resident_kib() - before >= 64 * 1024 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertLess(resident_kib() - before, 64 * 1024)  # KiB; without the trim: +180 MB
 
     def test_a_refusal_quoting_hostile_header_bytes_is_still_utf8(self):
         response = self.post(json.dumps(QUICK), content_type="text/\xff\xfe")
