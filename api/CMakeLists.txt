@@ -4,6 +4,7 @@ add_library(slopesph_api
   json_text.cc
   field_spec.cc
   key_suggestion.cc
+  landmarks.cc
   document_walker.cc
   schema_writer.cc
   scenario_binder.cc

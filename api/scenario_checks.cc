@@ -133,6 +133,7 @@ void check_monitors(const Scenario& s, const json&, std::vector<FieldError>& err
     const std::string pointer = "/output/monitors/" + std::to_string(i);
     if (!names.insert(m.name).second)
       errors.push_back({pointer + "/name", "repeats the monitor name \"" + m.name + "\""});
+    if (std::isnan(m.position.x())) continue;  // a landmark the geometry lacks: reported
     const bool near = point_in_polygon(m.position, outline) ||
                       distance_to_outline(m.position, outline) <= tolerance;
     if (!near)

@@ -2,7 +2,9 @@
 // output. Defaults: seed section 3 (1.2 Hz sine, 600 gal) and solver/scenario.h.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "api/landmarks.h"
 #include "api/scenario_fields.h"
 #include "solver/damping.h"
 
@@ -166,10 +168,11 @@ const ObjectSpec& artificial_viscosity_spec() {
 
 const ObjectSpec& artificial_stress_spec() {
   static const ObjectSpec spec{
-      .doc = "Monaghan (2000) repulsive term where the stress is tensile. Off by default: it is "
-             "a pair force that no energy defines, so it does work of its own (reported as "
-             "/energy/artificial_stress_work); on an undamped elastic slope it drove a growing "
-             "mode. Tension is bounded by material.tensile_strength_pa instead.",
+      .doc =
+          "Monaghan (2000) repulsive term where the stress is tensile. Off by default: it is "
+          "a pair force that no energy defines, so it does work of its own (reported as "
+          "/energy/artificial_stress_work); on an undamped elastic slope it drove a growing "
+          "mode. Tension is bounded by material.tensile_strength_pa instead.",
       .fields = {
           boolean("enabled", false, "Apply the artificial stress.",
                   [](Scenario& s, bool v) { s.artificial_stress.enabled = v; }),
@@ -195,23 +198,47 @@ namespace {
 
 const ObjectSpec& monitor_spec() {
   static const ObjectSpec spec{
-      .doc = "A point whose nearest soil particle is sampled every sample_interval_s.",
-      .fields = {
-          required(text("name", nullptr, {1, 64}, "^[A-Za-z0-9_-][A-Za-z0-9_.-]*$",
-                        "Unique name, also the HDF5 group /monitors/<name>.")),
-          required(number("x_m", "m", nullptr, {}, "x of the point.")),
-          required(number("y_m", "m", nullptr, {},
-                          "y of the point; inside the soil or within "
-                          "one particle spacing of its outline.")),
-      }};
+      .doc =
+          "A point whose nearest soil particle is sampled every sample_interval_s: given by its "
+          "coordinates (x_m, y_m) or by a landmark of the geometry (plus offset_m), so that one "
+          "monitor list serves slopes of any size.",
+      .fields =
+          {
+              required(text("name", nullptr, {1, 64}, "^[A-Za-z0-9_-][A-Za-z0-9_.-]*$",
+                            "Unique name, also the HDF5 group /monitors/<name>.")),
+              number("x_m", "m", nullptr, {}, "x of the point."),
+              number("y_m", "m", nullptr, {},
+                     "y of the point; inside the soil or within "
+                     "one particle spacing of its outline."),
+              Field{.key = "landmark",
+                    .kind = Kind::string,
+                    .choices = landmark_names(),
+                    .doc =
+                        "A named point of the geometry instead of x_m, y_m: crest (the middle of "
+                        "a slope's crest platform), crest_edge (the top of its face), toe (its "
+                        "foot), mid_face, foundation_below_toe (half way down the foundation "
+                        "under the toe). A polygon has crest and crest_edge only: its highest "
+                        "vertex."},
+              Field{.key = "offset_m",
+                    .kind = Kind::number_list,
+                    .unit = "m",
+                    .size = {2, 2},
+                    .doc = "[dx, dy] added to the landmark (or to x_m, y_m); absent: none."},
+          },
+      .exactly_one_of = {{"x_m", "landmark"}, {"y_m", "landmark"}}};
   return spec;
 }
 
+// A landmark is placed after binding, once the geometry is known (place_landmark_monitors):
+// until then a landmark monitor's position is its offset alone.
 void bind_monitors(Scenario& s, const json& si) {
   s.output.monitors.clear();
-  for (const json& m : si)
+  for (const json& m : si) {
+    const json offset = m.value("offset_m", json::array({0.0, 0.0}));
+    const Vec2 given(m.value("x_m", 0.0), m.value("y_m", 0.0));
     s.output.monitors.push_back({m.at("name").get<std::string>(),
-                                 Vec2(m.at("x_m").get<double>(), m.at("y_m").get<double>())});
+                                 given + Vec2(offset[0].get<double>(), offset[1].get<double>())});
+  }
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // budgets. Each stage is driven by the declarations in scenario_fields*.cc.
 #include "api/scenario_json.h"
 
+#include "api/landmarks.h"
+
 #include <exception>
 
 #include "api/document_walker.h"
@@ -50,6 +52,7 @@ ParsedScenario parse_scenario(const json& document, const Limits& limits) {
     Scenario scenario;
     bind_document(scenario_spec(), parsed.normalized, scenario);
     fill_default_monitors(scenario, parsed.normalized);
+    place_landmark_monitors(scenario, parsed.normalized, parsed.errors);
     check_consistency(scenario, parsed.normalized, parsed.errors);
     parsed.tags = read_tags(parsed.normalized);
     if (parsed.errors.empty()) parsed.estimate = check_budgets(scenario, limits, parsed.errors);

@@ -118,11 +118,15 @@ json object_schema(const ObjectSpec& spec) {
   }
   schema["properties"] = properties;
   if (!required.empty()) schema["required"] = required;
+  json groups = json::array();
   for (const auto& group : spec.exactly_one_of) {
     json choices = json::array();
     for (const std::string& key : group) choices.push_back({{"required", {key}}});
-    schema["oneOf"] = choices;
+    groups.push_back({{"oneOf", choices}});
   }
+  // One group is a oneOf of the object itself; several must all hold at once.
+  if (groups.size() == 1) schema["oneOf"] = groups[0]["oneOf"];
+  if (groups.size() > 1) schema["allOf"] = groups;
   return schema;
 }
 
