@@ -15,10 +15,8 @@ the cores with the server here).
 import json
 import os
 import re
-import socket
 import subprocess
 import sys
-import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tests", "service"))
@@ -46,36 +44,13 @@ def wrk_status(port, job_id):
 
 
 def beside_slow_clients(server):
-    slow = []
-    for _ in range(20):
-        s = socket.create_connection(("127.0.0.1", server.port))
-        s.sendall(b"GET /jobs HTTP/1.1\r\n")
-        slow.append(s)
-    stop = threading.Event()
-
-    def trickle():
-        i = 0
-        while not stop.wait(1.0):
-            i += 1
-            for s in slow:
-                try:
-                    s.sendall(b"X-Slow-%d: 1\r\n" % i)
-                except OSError:
-                    pass
-    sender = threading.Thread(target=trickle)
-    sender.start()
     latencies = []
-    try:
+    with service_client.SlowLoris(server.port):
         for path in ["/livez", "/jobs"] * 200:
             started = time.perf_counter()
             if server.request("GET", path).status != 200:
                 raise SystemExit("GET %s was not 200 beside slow clients" % path)
             latencies.append(1000.0 * (time.perf_counter() - started))
-    finally:
-        stop.set()
-        sender.join()
-        for s in slow:
-            s.close()
     print("beside 20 slow-loris connections: /livez and /jobs p50 %.2f ms, p99 %.2f ms, worst %.2f ms"
           " (%d requests)" % (percentile(latencies, 0.5), percentile(latencies, 0.99), max(latencies),
                               len(latencies)))

@@ -6,7 +6,6 @@ import http.client
 import re
 import socket
 import sys
-import threading
 import time
 import unittest
 
@@ -15,29 +14,8 @@ import service_client
 GET_LIVEZ = b"GET /livez HTTP/1.1\r\nHost: x\r\n\r\n"
 
 
-def read_all(sock, limit_s=5.0):
-    """Everything the server sends until it closes the connection or `limit_s` passes."""
-    sock.settimeout(0.5)
-    received, deadline = b"", time.monotonic() + limit_s
-    while time.monotonic() < deadline:
-        try:
-            chunk = sock.recv(65536)
-        except socket.timeout:
-            continue
-        except ConnectionResetError:
-            break
-        if not chunk:
-            break
-        received += chunk
-    return received
-
-
-def resident_kib(pid):
-    with open("/proc/%d/status" % pid) as status:
-        for line in status:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    raise AssertionError("no VmRSS for %d" % pid)
+read_all = service_client.read_until_closed
+resident_kib = service_client.resident_kib
 
 
 class Connections(service_client.ServerCase):
@@ -68,24 +46,7 @@ class Connections(service_client.ServerCase):
         self.assertLess(resident_kib(self.server.process.pid) - before, 20 * 1024)
 
     def test_slow_headers_do_not_delay_other_clients_and_end_in_408(self):
-        slow, stop = [], threading.Event()
-        for _ in range(20):
-            s = socket.create_connection(("127.0.0.1", self.server.port))
-            s.sendall(b"GET /jobs HTTP/1.1\r\n")
-            slow.append(s)
-
-        def trickle():  # one header line a second, as a slow-loris client does
-            for i in range(30):
-                if stop.wait(1.0):
-                    return
-                for s in slow:
-                    try:
-                        s.sendall(b"X-Slow-%d: 1\r\n" % i)
-                    except OSError:
-                        pass
-        sender = threading.Thread(target=trickle)
-        sender.start()
-        try:
+        with service_client.SlowLoris(self.server.port) as slow:
             latencies = []
             for path in ["/livez", "/jobs"] * 25:
                 started = time.monotonic()
@@ -95,14 +56,8 @@ class Connections(service_client.ServerCase):
             # queued behind a thread that a slow client holds would wait for its 10 s deadline.
             self.assertLess(max(latencies), 5.0, latencies)
             # The whole header block must arrive within the read timeout (10 s): then 408.
-            answers = [read_all(s, 15.0) for s in slow]
-            for answer in answers:
+            for answer in [read_all(s, 15.0) for s in slow.sockets]:
                 self.assertTrue(answer.startswith(b"HTTP/1.1 408 "), answer[:200])
-        finally:
-            stop.set()
-            sender.join()
-            for s in slow:
-                s.close()
         self.assertAlive()
 
     def test_a_half_closed_client_gets_its_answer(self):

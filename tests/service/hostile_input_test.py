@@ -80,16 +80,7 @@ class Hostile(service_client.ServerCase):
             with self.subTest(path=path), socket.create_connection(("127.0.0.1", self.server.port)) as s:
                 s.sendall(("POST %s HTTP/1.1\r\nHost: x\r\nContent-Type: %s\r\nContent-Length: %d\r\n\r\n"
                            % (path, content_type, len(inner))).encode() + inner)
-                s.settimeout(1.0)
-                received, deadline = b"", time.monotonic() + 3.0
-                while time.monotonic() < deadline:
-                    try:
-                        chunk = s.recv(65536)
-                    except socket.timeout:
-                        continue
-                    if not chunk:
-                        break
-                    received += chunk
+                received = service_client.read_until_closed(s, 3.0)
                 self.assertEqual(received.count(b"HTTP/1.1 "), 1, received[:500])
                 self.assertNotIn(b'"jobs"', received)
 
@@ -98,8 +89,7 @@ class Hostile(service_client.ServerCase):
         answer, the process is back near where it was (the server trims the allocator after a
         large body)."""
         def resident_kib():
-            with open("/proc/%d/status" % self.server.process.pid) as status:
-                return next(int(line.split()[1]) for line in status if line.startswith("VmRSS:"))
+            return service_client.resident_kib(self.server.process.pid)
         body = json.dumps({"steps": 20, "values": ["x"] * 1000000})
         before = resident_kib()
         for _ in range(3):

@@ -5,8 +5,10 @@ import json
 import os
 import shutil
 import signal
+import socket
 import subprocess
 import tempfile
+import threading
 import time
 import unittest
 import urllib.parse
@@ -179,6 +181,64 @@ def assert_stopped_after_dismissal(case, server, job_id):
     case.assertEqual(server.job(job_id)["status"], "dismissed")
     case.assertEqual(server.request("GET", "/jobs/%s/results" % job_id).status, 404)
     case.assertEqual(server.result_files(job_id), [])
+
+
+def read_until_closed(sock, limit_s=5.0):
+    """Everything the server sends on `sock` until it closes the connection or `limit_s` passes."""
+    sock.settimeout(0.5)
+    received, deadline = b"", time.monotonic() + limit_s
+    while time.monotonic() < deadline:
+        try:
+            chunk = sock.recv(65536)
+        except socket.timeout:
+            continue
+        except ConnectionResetError:
+            break
+        if not chunk:
+            break
+        received += chunk
+    return received
+
+
+def resident_kib(pid):
+    """The process's resident set, KiB (/proc/PID/status VmRSS)."""
+    with open("/proc/%d/status" % pid) as status:
+        return next(int(line.split()[1]) for line in status if line.startswith("VmRSS:"))
+
+
+class SlowLoris:
+    """`count` connections that send a request line, then one header line a second and never the
+    blank line that ends the block, as a slow-loris client does: `with SlowLoris(port) as slow:`;
+    `slow.sockets` are the connections."""
+
+    def __init__(self, port, count=20):
+        self.sockets = []
+        for _ in range(count):
+            s = socket.create_connection(("127.0.0.1", port))
+            s.sendall(b"GET /jobs HTTP/1.1\r\n")
+            self.sockets.append(s)
+        self._stop = threading.Event()
+        self._sender = threading.Thread(target=self._trickle)
+
+    def _trickle(self):
+        line = 0
+        while not self._stop.wait(1.0):
+            line += 1
+            for s in self.sockets:
+                try:
+                    s.sendall(b"X-Slow-%d: 1\r\n" % line)
+                except OSError:
+                    pass  # the server has answered 408 and closed it
+
+    def __enter__(self):
+        self._sender.start()
+        return self
+
+    def __exit__(self, *exception):
+        self._stop.set()
+        self._sender.join()
+        for s in self.sockets:
+            s.close()
 
 
 def gzipped(data):
