@@ -7,6 +7,7 @@ add_library(slopesph_api
   landmarks.cc
   document_walker.cc
   schema_writer.cc
+  sweep.cc
   scenario_binder.cc
   scenario_fields_model.cc
   scenario_fields_run.cc

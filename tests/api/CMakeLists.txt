@@ -24,3 +24,4 @@ slopesph_add_gtest(api_json_text unit json_text_test.cc LIBS slopesph_api)
 add_test(NAME cli_top_level COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_top_level_test.py
                                     $<TARGET_FILE:slopesph>)
 set_tests_properties(cli_top_level PROPERTIES LABELS unit TIMEOUT 60)
+slopesph_add_gtest(api_sweep unit sweep_test.cc LIBS slopesph_api)
