@@ -39,11 +39,15 @@ add_library(slopesph_service_http
   serve_options.cc
   service_runtime.cc
   status_document.cc
+  submission.cc
+  routes_sweeps.cc
+  sweep_document.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
 )
 target_include_directories(slopesph_service_http PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_service_http
-  PUBLIC slopesph_service_store slopesph_api slopesph_command_line PkgConfig::HTTPLIB
+  PUBLIC slopesph_service_store slopesph_api slopesph_command_line slopesph_sweep_table
+         PkgConfig::HTTPLIB
   PRIVATE slopesph_warnings)
 target_compile_definitions(slopesph_service_http PRIVATE SLOPESPH_VERSION="${PROJECT_VERSION}")
 

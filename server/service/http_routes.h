@@ -44,6 +44,7 @@ std::string path_regex(const std::string& path_template);
 
 std::vector<Route> description_routes(ServiceContext& context);  // /, /conformance, /api, ...
 std::vector<Route> job_routes(ServiceContext& context);          // submit, list, status, dismiss
+std::vector<Route> sweep_routes(ServiceContext& context);        // sweeps and their tables
 std::vector<Route> result_routes(ServiceContext& context);       // result list and downloads
 std::vector<Route> health_routes(ServiceContext& context);       // /livez, /readyz, /metrics
 std::vector<Route> all_routes(ServiceContext& context);

@@ -47,6 +47,13 @@ struct JobProgress {
   std::optional<double> eta_s;  // wall seconds left, once it can be estimated
 };
 
+// A job made by a sweep: which sweep, its place there and the values it was given.
+struct SweepMembership {
+  std::string sweep_id;
+  int index = 0;
+  nlohmann::json varied = nlohmann::json::object();  // {pointer into the scenario: value}
+};
+
 struct JobRecord {
   std::int64_t sequence = 0;  // insertion order, the cursor of GET /jobs
   std::string id;
@@ -61,6 +68,7 @@ struct JobRecord {
   int attempt = 1;
   std::optional<Failure> failure;
   std::vector<Warning> warnings;  // the finished run's (its summary.json's); empty before
+  std::optional<SweepMembership> sweep;  // nullopt for a job submitted alone
   // Why part of the stored row could not be decoded (its tags or warnings are not the JSON the
   // store writes: an edited or damaged file); "" when it could. Such a job is shown, not run.
   std::string unreadable;

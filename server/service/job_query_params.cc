@@ -115,6 +115,9 @@ bool read_filter(const std::string& name, const std::string& value, JobQuery& qu
     query.no_process_matches = query.no_process_matches || !ours;
   } else if (name == "tag") {
     read_tag(value, query);
+  } else if (name == "sweep") {
+    if (value.empty()) reject("sweep must be a sweep's id");
+    query.sweep_id = value;
   } else if (name == "datetime") {
     read_datetime(value, query);
   } else if (name == "minDuration") {
@@ -176,7 +179,7 @@ void read_job_query(const std::multimap<std::string, std::string>& params, JobQu
     } else {
       reject("unknown parameter '" + name.substr(0, 40) +
              "'; the job list takes status, processID, datetime, minDuration, maxDuration, tag, "
-             "limit, cursor and f");
+             "sweep, limit, cursor and f");
     }
   }
 }

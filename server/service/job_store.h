@@ -24,7 +24,9 @@ struct NewJob {
   std::map<std::string, std::string> tags;
   double total_time_s = 0.0;
   std::string name;  // the scenario's, "" when it has none
+  std::optional<SweepMembership> sweep;
 };
+
 
 // What a submission with an Idempotency-Key came to.
 struct Submission {
@@ -38,6 +40,41 @@ struct Submission {
   std::optional<JobRecord> job;  // created, replayed or the key's job (key_reused)
 };
 
+// A sweep as submitted: its members are inserted with it (NewJob::sweep set).
+struct NewSweep {
+  std::string id;
+  std::string owner;
+  std::string name;
+  std::map<std::string, std::string> tags;
+  std::string combine;       // grid | zip
+  nlohmann::json varied;     // [{"pointer": ..., "values": [...]}, ...]
+  std::string request_json;  // the sweep document as sent, canonical: what a replay must match
+};
+
+struct SweepRecord {
+  std::int64_t sequence = 0;
+  std::string id;
+  std::string owner;
+  std::string name;
+  std::map<std::string, std::string> tags;
+  std::string combine;
+  nlohmann::json varied;
+  std::int64_t member_count = 0;
+  std::string created;
+};
+
+// What a sweep submission came to (Submission::Outcome's cases, for the whole sweep).
+struct SweepSubmission {
+  Submission::Outcome outcome;
+  std::optional<SweepRecord> sweep;  // created, replayed or the key's sweep (key_reused)
+  std::int64_t queued = 0;           // jobs waiting when the queue was full
+};
+
+struct SweepPage {
+  std::vector<SweepRecord> sweeps;  // newest first
+  std::int64_t matched = 0;
+};
+
 struct JobQuery {
   std::optional<std::string> owner;  // nullopt: every owner
   std::vector<JobStatus> statuses;   // empty: any
@@ -47,6 +84,7 @@ struct JobQuery {
   std::optional<std::string> created_from, created_to;
   // Duration from start to end (or to now while running), seconds; a job not started has none.
   std::optional<double> min_duration_s, max_duration_s;
+  std::optional<std::string> sweep_id;  // only the members of this sweep
   bool no_process_matches = false;  // a processID filter that names no process of ours
   int limit = 50;
   std::optional<std::int64_t> before_sequence;  // the cursor: jobs older than this one
@@ -65,7 +103,7 @@ struct RecoveryReport {
 
 class JobStore {
  public:
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
 
   // Opens DIR/jobs.sqlite3, creating or migrating the schema. Throws if the file was written by a
   // newer version of the service.
@@ -99,12 +137,26 @@ class JobStore {
 
   std::map<JobStatus, std::int64_t> count_by_status() const;
 
+  // Inserts the sweep and all its members, or nothing: when the queue has no room for every
+  // member, or (with an Idempotency-Key `key`) when the key already stands for a sweep.
+  SweepSubmission insert_sweep(const NewSweep& sweep, const std::vector<NewJob>& members,
+                               const std::optional<std::string>& key, int max_queued);
+  std::optional<SweepRecord> find_sweep(const std::string& id,
+                                        const std::optional<std::string>& owner) const;
+  // Its members in index order, without their scenarios (megabytes each, and not needed).
+  std::vector<JobRecord> sweep_members(const std::string& id) const;
+  SweepPage list_sweeps(const std::optional<std::string>& owner, int limit) const;
+
  private:
   struct Transition;
   // The insert of insert_accepted, inside the caller's transaction (not committed here).
   std::optional<JobRecord> insert_in(WriteTransaction& transaction, const NewJob& job,
                                      int max_queued);
   bool apply(const std::string& id, const Transition& transition);
+  // The sweep the owner's key stands for within 24 h, forgetting an older one; in the caller's
+  // transaction.
+  std::optional<SweepRecord> sweep_for_key(const std::string& owner, const std::string& key,
+                                           std::string& request_json);
   void migrate();
 
   mutable std::mutex mutex_;

@@ -6,61 +6,12 @@
 #include "server/service/problem.h"
 #include "server/service/service_context.h"
 #include "server/service/status_document.h"
-#include "solver/ground_motion.h"
+#include "server/service/submission.h"
 
 #include <httplib.h>
 
-#include <algorithm>
-#include <cstdio>
-#include <random>
-
 namespace slopesph::service {
 namespace {
-
-std::string new_job_id() {
-  std::random_device entropy;  // /dev/urandom: ids are not guessable
-  std::string id;
-  for (int i = 0; i < 4; ++i) {
-    char chunk[9];
-    std::snprintf(chunk, sizeof chunk, "%08x", static_cast<unsigned>(entropy()));
-    id += chunk;
-  }
-  return id;
-}
-
-// The body as JSON; a 400 problem if it is not.
-nlohmann::json parse_body(const std::string& body) {
-  api::ParsedText parsed = api::parse_json_text(body);
-  if (!parsed.document) {
-    throw ProblemError({400, problem_type("malformed-json"), "Malformed JSON",
-                        "the body is not JSON: " + parsed.error});
-  }
-  return std::move(*parsed.document);
-}
-
-[[noreturn]] void throw_invalid(std::vector<api::FieldError> errors,
-                                const std::string& pointer_prefix) {
-  for (auto& error : errors) error.pointer = pointer_prefix + error.pointer;
-  throw ProblemError(
-      {422,
-       problem_type("invalid-scenario"),
-       "Invalid scenario",
-       std::to_string(api::problem_count(errors)) + " problem(s) in the scenario; see errors",
-       {{"errors", api::errors_to_json(errors)}}});
-}
-
-// The client's Idempotency-Key: printable ASCII, 1 to 255 characters; a 400 problem otherwise.
-std::optional<std::string> idempotency_key(const httplib::Request& request) {
-  if (!request.has_header("Idempotency-Key")) return std::nullopt;
-  const std::string key = request.get_header_value("Idempotency-Key");
-  const bool printable =
-      std::all_of(key.begin(), key.end(), [](unsigned char c) { return c >= 0x21 && c <= 0x7e; });
-  if (key.empty() || key.size() > 255 || !printable) {
-    throw ProblemError({400, problem_type("invalid-idempotency-key"), "Invalid Idempotency-Key",
-                        "the key must be 1 to 255 printable ASCII characters without blanks"});
-  }
-  return key;
-}
 
 // Stores the job, once per Idempotency-Key when the request has one; the created or replayed
 // submission, or a 503 (queue full) or 422 (the key used for another scenario) problem.
@@ -72,13 +23,7 @@ Submission store_submission(ServiceContext& context, const httplib::Request& req
           : Submission{Submission::Outcome::created,
                        context.store.insert_accepted(job, context.config.max_queued)};
   if (!submission.job || submission.outcome == Submission::Outcome::queue_full) {
-    throw ProblemError(
-        {503,
-         problem_type("queue-full"),
-         "Queue full",
-         std::to_string(context.config.max_queued) + " jobs are already waiting; retry later",
-         nlohmann::json::object(),
-         {{"Retry-After", std::to_string(context.config.retry_after_s)}}});
+    throw_queue_full(context);
   }
   if (submission.outcome == Submission::Outcome::key_reused) {
     throw ProblemError({422, problem_type("idempotency-key-reused"), "Idempotency-Key reused",
@@ -92,13 +37,7 @@ void submit(ServiceContext& context, const httplib::Request& request, httplib::R
             const nlohmann::json& scenario, const std::string& pointer_prefix) {
   const api::ParsedScenario parsed = context.contract.parse(scenario, context.config.limits);
   if (!parsed.scenario) throw_invalid(parsed.errors, pointer_prefix);
-  NewJob job{
-      new_job_id(),
-      request_owner(context, request).value_or(""),
-      parsed.normalized.dump(),
-      parsed.tags,
-      parsed.scenario->gravity_loading.duration + shaking_duration(parsed.scenario->ground_motion),
-      parsed.normalized.value("name", std::string())};
+  const NewJob job = new_job(context, request, parsed);
   const Submission submission = store_submission(context, request, job);
   const JobRecord& record = *submission.job;
   if (submission.outcome == Submission::Outcome::created) {

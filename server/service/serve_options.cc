@@ -67,6 +67,11 @@ void add_job_options(CLI::App& serve, ServeOptions& options) {
   serve.add_option("--max-queued", options.max_queued, "queued jobs before a submission gets 503")
       ->check(CLI::Range(0, 1'000'000))
       ->capture_default_str();
+  serve
+      .add_option("--max-sweep-members", options.max_sweep_members,
+                  "jobs one sweep may make (POST /sweeps is 422 beyond)")
+      ->check(CLI::Range(1, 100'000))
+      ->capture_default_str();
   serve.add_option("--job-timeout-s", options.job_timeout_s, "wall-time limit of one run; 0: none")
       ->check(cli::kNonNegative)
       ->capture_default_str();

@@ -19,6 +19,7 @@ struct ServeOptions {
   int workers = 1;
   int threads_per_job = 1;
   int max_queued = 100;
+  std::size_t max_sweep_members = 500;
   std::optional<std::filesystem::path> token_file;
   bool insecure = false;        // allow a non-loopback address without tokens
   bool public_metrics = false;  // /metrics without a token even with --token-file

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "api/scenario_json.h"
 #include "server/service/auth.h"
@@ -26,6 +27,8 @@ struct ScenarioContract {
   std::function<api::ParsedScenario(const nlohmann::json&, const api::Limits&)> parse;
   std::function<nlohmann::json(const Estimate&)> estimate_json;
   std::function<const nlohmann::json&()> schema;
+  // The numbers of a member's summary.json, unit-suffixed, in the sweep table's column order.
+  std::function<std::vector<std::string>()> summary_columns;
 };
 
 struct ServiceConfig {
@@ -33,6 +36,7 @@ struct ServiceConfig {
   int max_queued = 100;
   std::size_t max_request_bytes = 8u << 20;  // the largest scenario document accepted, bytes
   int retry_after_s = 10;                    // advice sent with 503 when the queue is full
+  std::size_t max_sweep_members = 500;       // the most jobs one POST /sweeps may make
   // /metrics without a token even with --token-file (a scraper that cannot send one): it shows
   // every tenant's job counts, so it needs a token unless this is set.
   bool public_metrics = false;

@@ -42,6 +42,7 @@ ServiceConfig service_config(const ServeOptions& options) {
   ServiceConfig config;
   config.data_dir = options.data_dir;
   config.max_queued = options.max_queued;
+  config.max_sweep_members = options.max_sweep_members;
   config.max_request_bytes = options.max_request_bytes;
   config.public_metrics = options.public_metrics;
   return config;

@@ -1,12 +1,22 @@
 #include "server/service/solver_contract.h"
 
+#include "server/results/summary_fields.h"
+
 namespace slopesph::service {
 
 ScenarioContract solver_contract() {
   return {.parse = [](const nlohmann::json& document,
                       const api::Limits& limits) { return api::parse_scenario(document, limits); },
           .estimate_json = [](const Estimate& estimate) { return api::estimate_to_json(estimate); },
-          .schema = []() -> const nlohmann::json& { return api::scenario_schema(); }};
+          .schema = []() -> const nlohmann::json& { return api::scenario_schema(); },
+          .summary_columns =
+              [] {
+                std::vector<std::string> names;
+                for (const results::SummaryField& field : results::summary_fields(Summary{})) {
+                  names.push_back(field.name);
+                }
+                return names;
+              }};
 }
 
 }  // namespace slopesph::service

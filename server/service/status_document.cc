@@ -50,9 +50,18 @@ nlohmann::json status_document(const JobRecord& job, const std::string& link_bas
   }
   // Only when there are some: a client that sees the key knows there is something to read.
   if (!job.warnings.empty()) document["warnings"] = warnings_to_json(job.warnings);
+  if (job.sweep) {
+    document["sweep"] = {{"sweepID", job.sweep->sweep_id},
+                         {"member", job.sweep->index},
+                         {"varied", job.sweep->varied}};
+  }
   nlohmann::json links = nlohmann::json::array();
   links.push_back(link(self, "self", "application/json", "this job's status"));
   links.push_back(link(link_base + "/jobs", "up", "application/json", "every job"));
+  if (job.sweep) {
+    links.push_back(link(link_base + "/sweeps/" + job.sweep->sweep_id, "collection",
+                         "application/json", "the sweep this job is a member of"));
+  }
   if (job.status == JobStatus::successful) {
     links.push_back(link(self + "/results", "http://www.opengis.net/def/rel/ogc/1.0/results",
                          "application/json", "the job's result files"));

@@ -17,7 +17,7 @@ slopesph_add_gtest(service_openapi service openapi_routes_test.cc readiness_test
 
 # HTTP on loopback against fake_serve: the serving code of `slopesph serve` with a stand-in solver.
 foreach(script ogc_documents_test http_behaviour_test hostile_input_test connection_test
-               store_faults_test)
+               store_faults_test sweeps_test)
   add_test(NAME service_fake_${script}
            COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py $<TARGET_FILE:fake_serve>)
   set_tests_properties(service_fake_${script} PROPERTIES LABELS service TIMEOUT 180)

@@ -57,7 +57,9 @@ ScenarioContract fake_contract() {
               [](const Estimate& estimate) {
                 return nlohmann::json{{"steps", estimate.gravity_steps}};
               },
-          .schema = fake_schema};
+          .schema = fake_schema,
+          // The fake runner's summary.json is its scenario: these are its numbers.
+          .summary_columns = [] { return std::vector<std::string>{"steps", "step_ms"}; }};
 }
 
 JobRunner fake_runner(FakeRunLog& log) {

@@ -24,7 +24,7 @@ class JobStoreTest : public ::testing::Test {
 
   static NewJob job(const std::string& id, const std::string& owner = "",
                     std::map<std::string, std::string> tags = {}) {
-    return {id, owner, R"({"steps": 1})", std::move(tags), 25.0, "job " + id};
+    return {id, owner, R"({"steps": 1})", std::move(tags), 25.0, "job " + id, std::nullopt};
   }
 
   std::filesystem::path directory_;
@@ -131,6 +131,69 @@ UPDATE jobs SET created = '2026-12-01T00:00:00.000Z' WHERE id = 'c';
   none.no_process_matches = true;
   EXPECT_EQ(store.list(none).matched, 0);
   EXPECT_EQ(store.find("a", std::nullopt)->name, "job a");
+}
+
+TEST_F(JobStoreTest, ASweepIsInsertedWithAllItsMembersOrNotAtAll) {
+  JobStore store(database());
+  ASSERT_TRUE(store.insert_accepted(job("lone"), 10));
+  NewSweep sweep{"s1", "alice", "screen", {{"campaign", "c"}}, "grid",
+                 nlohmann::json::parse(R"([{"pointer": "/a", "values": [1, 2, 3]}])"),
+                 R"({"vary": {"/a": [1, 2, 3]}})"};
+  std::vector<NewJob> members;
+  for (int i = 0; i < 3; ++i) {
+    NewJob member = job("m" + std::to_string(i), "alice");
+    member.sweep = SweepMembership{"s1", i, {{"/a", i + 1}}};
+    members.push_back(member);
+  }
+  // 1 waiting + 3 members > 3: nothing is inserted, and the answer says how many wait.
+  const SweepSubmission full = store.insert_sweep(sweep, members, std::nullopt, 3);
+  EXPECT_EQ(full.outcome, Submission::Outcome::queue_full);
+  EXPECT_EQ(full.queued, 1);
+  EXPECT_FALSE(store.find_sweep("s1", std::nullopt));
+  EXPECT_FALSE(store.find("m0", std::nullopt));
+
+  const SweepSubmission made = store.insert_sweep(sweep, members, std::string("k"), 4);
+  ASSERT_EQ(made.outcome, Submission::Outcome::created);
+  EXPECT_EQ(made.sweep->member_count, 3);
+  EXPECT_EQ(made.sweep->tags.at("campaign"), "c");
+  const std::vector<JobRecord> listed = store.sweep_members("s1");
+  ASSERT_EQ(listed.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(listed[i].id, "m" + std::to_string(i));
+    ASSERT_TRUE(listed[i].sweep);
+    EXPECT_EQ(listed[i].sweep->index, i);
+    EXPECT_EQ(listed[i].sweep->varied["/a"], i + 1);
+    EXPECT_TRUE(listed[i].scenario_json.empty());  // members are listed without their scenario
+  }
+  EXPECT_EQ(store.find("m2", std::nullopt)->sweep->varied["/a"], 3);
+  EXPECT_FALSE(store.find("lone", std::nullopt)->sweep);
+
+  JobQuery query;
+  query.sweep_id = "s1";
+  EXPECT_EQ(store.list(query).matched, 3);
+  EXPECT_FALSE(store.find_sweep("s1", std::string("bob")));  // another owner's
+  EXPECT_EQ(store.list_sweeps(std::string("alice"), 10).matched, 1);
+  EXPECT_EQ(store.list_sweeps(std::string("bob"), 10).matched, 0);
+}
+
+TEST_F(JobStoreTest, ASweepsIdempotencyKeyReplaysTheSameRequestAndRefusesAnother) {
+  JobStore store(database());
+  NewSweep sweep{"s1", "", "", {}, "zip", nlohmann::json::array(), R"({"a": 1})"};
+  NewJob member = job("m0");
+  member.sweep = SweepMembership{"s1", 0, {}};
+  ASSERT_EQ(store.insert_sweep(sweep, {member}, std::string("k"), 10).outcome,
+            Submission::Outcome::created);
+  NewSweep again = sweep;
+  again.id = "s2";
+  NewJob other = job("m1");
+  other.sweep = SweepMembership{"s2", 0, {}};
+  const SweepSubmission replay = store.insert_sweep(again, {other}, std::string("k"), 10);
+  EXPECT_EQ(replay.outcome, Submission::Outcome::replayed);
+  EXPECT_EQ(replay.sweep->id, "s1");
+  again.request_json = R"({"a": 2})";
+  EXPECT_EQ(store.insert_sweep(again, {other}, std::string("k"), 10).outcome,
+            Submission::Outcome::key_reused);
+  EXPECT_FALSE(store.find("m1", std::nullopt));  // neither made a job
 }
 
 TEST_F(JobStoreTest, OwnerFilterHidesOtherOwnersJobs) {

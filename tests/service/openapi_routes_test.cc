@@ -55,6 +55,23 @@ std::set<std::string> references_in(const nlohmann::json& node) {
   return references;
 }
 
+// The references of `node` and, through the components they name, theirs: what a client's
+// validator follows (the sweep request refers to the scenario through its own schema).
+std::set<std::string> references_reached(const nlohmann::json& document, const nlohmann::json& node) {
+  std::set<std::string> reached;
+  const std::set<std::string> direct = references_in(node);
+  std::vector<std::string> pending(direct.begin(), direct.end());
+  while (!pending.empty()) {
+    const std::string reference = pending.back();
+    pending.pop_back();
+    if (!reached.insert(reference).second || !reference.starts_with("#/")) continue;
+    const nlohmann::json::json_pointer target(reference.substr(1));
+    if (!document.contains(target)) continue;
+    for (const std::string& next : references_in(document.at(target))) pending.push_back(next);
+  }
+  return reached;
+}
+
 void enable_tokens(ServiceContext& context, const std::filesystem::path& directory) {
   const auto file = directory / "tokens";
   std::ofstream(file) << "alice 0123456789abcdef\n";
@@ -119,7 +136,8 @@ TEST(OpenApi, RequestBodiesReferToTheContractSchema) {
   const nlohmann::json served = served_openapi_document(context);
   for (const Route& route : all_routes(context)) {
     if (route.method != "POST") continue;
-    EXPECT_TRUE(references_in(operation_of(served, route).at("requestBody")).contains(kScenarioRef))
+    EXPECT_TRUE(references_reached(served, operation_of(served, route).at("requestBody"))
+                    .contains(kScenarioRef))
         << route.path;
   }
   EXPECT_EQ(served.at(nlohmann::json::json_pointer(std::string(kScenarioRef).substr(1))),

@@ -36,7 +36,7 @@ class WorkerPoolTest : public ::testing::Test {
     pool_->start();
   }
   void submit(const std::string& id, const std::string& scenario) {
-    ASSERT_TRUE(store_->insert_accepted({id, "", scenario, {}, 25.0, ""}, 100));
+    ASSERT_TRUE(store_->insert_accepted({id, "", scenario, {}, 25.0, "", std::nullopt}, 100));
     if (pool_) pool_->notify_submitted();
   }
   JobStatus status(const std::string& id) const { return store_->find(id, std::nullopt)->status; }
