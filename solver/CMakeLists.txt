@@ -22,6 +22,7 @@ add_library(slopesph_solver
   particles.cc
   reference_forces.cc
   simulation_run.cc
+  simulation_snapshot.cc
   simulation_step.cc
   stress_update.cc
   summary.cc

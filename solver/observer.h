@@ -48,6 +48,8 @@ struct FrameView {
   const std::vector<std::uint8_t>* failed = nullptr;    // 1: on residual strength
 };
 
+struct RunSnapshot;  // solver/snapshot.h
+
 struct MonitorValue {
   Vec2 displacement;  // m, relative to the base
   Vec2 velocity;      // m/s, relative to the base
@@ -93,6 +95,13 @@ class Observer {
   virtual void on_progress(const Progress& /*progress*/) {}
   virtual void on_frame(const FrameView& /*frame*/) {}
   virtual void on_sample(const Sample& /*sample*/) {}
+  // Asked between two steps, every step (so it must be cheap, a clock reading at most): whether
+  // to take a snapshot now. `stopping`: the run has been cancelled and stops after this call, so
+  // a snapshot now is the last chance to resume it later.
+  virtual bool snapshot_due(bool /*stopping*/) { return false; }
+  // Only after snapshot_due said yes. The snapshot only reads the state: taking one changes no
+  // result.
+  virtual void on_snapshot(const RunSnapshot& /*snapshot*/) {}
 };
 
 // Cooperative cancellation: the solver checks it every step.

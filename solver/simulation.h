@@ -50,6 +50,11 @@ class SimulationImpl;
 class Simulation {
  public:
   Simulation(const Scenario& scenario, const RunOptions& options);
+  // Continues the run that `snapshot` was taken of (Observer::on_snapshot), which must be of
+  // `scenario`: run() then takes bitwise the steps the uninterrupted run takes from there, and
+  // reports from there on (no on_start; the frames and samples before it are the observer's
+  // own to keep). Throws std::invalid_argument for another scenario's particles.
+  Simulation(const Scenario& scenario, const RunOptions& options, const RunSnapshot& snapshot);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -17,6 +17,7 @@
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
 #include "solver/simulation.h"
+#include "solver/snapshot.h"
 #include "solver/trust.h"
 
 namespace slopesph {
@@ -31,12 +32,7 @@ struct Forcing {
   bool elastic_base = false;
 };
 
-// The parts of each soil particle's acceleration at the last force evaluation that the budget
-// needs besides the stress part (Particles::internal_acceleration), m/s^2.
-struct AccelerationParts {
-  std::vector<Vec2> artificial, viscous, damping;
-  Vec2 body = Vec2::Zero();
-};
+struct FrameBuffers;  // simulation_run.cc
 
 class SimulationImpl {
  public:
@@ -48,6 +44,13 @@ class SimulationImpl {
   void evaluate(double dt, const Forcing& forcing);
 
   Summary run(Observer& observer, const CancelToken& cancel);
+
+  // Everything that determines the steps to come (solver/snapshot.h), and the way back: after
+  // restore(), run() continues where the snapshot was taken, without on_start. Throws
+  // std::invalid_argument for a snapshot whose particles are not this scenario's.
+  RunSnapshot snapshot() const;
+  void restore(const RunSnapshot& snapshot);
+  const RunRecord& run_record() const { return run_; }
 
   double stable_step(bool rayleigh_active) const;
   // Measures the highest frequency of the elastic operator on the current particles (warm
@@ -73,11 +76,20 @@ class SimulationImpl {
   double max_speed() const { return max_speed_; }
 
  private:
-  // The stages of run(): gravity loading, then shaking (returns the shaking time simulated).
-  GravityEquilibrium load_gravity(Observer& observer, const CancelToken& cancel,
-                                  Progress& progress);
-  double shake(Observer& observer, const CancelToken& cancel, Progress& progress,
-               long gravity_steps, BalanceTracker& balance);
+  // The stages of run(), each from where run_ stands: gravity loading (`starting`: from its
+  // first force evaluation), the reset and records that begin the shaking, then shaking
+  // (`starting`: from its first force evaluation and sample).
+  void load_gravity(Observer& observer, const CancelToken& cancel, Progress& progress,
+                    bool starting);
+  void begin_shaking();
+  void shake(Observer& observer, const CancelToken& cancel, Progress& progress, bool starting);
+  // The monitor and energy sample and the frame due at shaking time `time`, if any.
+  void observe_shaking(Observer& observer, double time, const std::vector<std::size_t>& monitors,
+                       FrameBuffers& buffers);
+  Summary finish_summary();
+  // Between two steps: a snapshot for the observer when it asks for one (also when the run is
+  // cancelled, so that it can be resumed), then the cancellation.
+  void pause_point(Observer& observer, const CancelToken& cancel);
   double kick(double dt);
   // The base stress and the ghosts: the boundary stage of a force evaluation.
   void apply_boundaries(double dt, const Forcing& forcing);
@@ -123,6 +135,9 @@ class SimulationImpl {
   double time_ = 0.0;                 // s since the start of the run
   double highest_frequency_ = 0.0;    // rad/s, 0 until measured
   std::vector<Vec2> frequency_mode_;  // the mode of the last measurement (warm start)
+
+  RunRecord run_;        // where run()'s stages stand
+  bool resumed_ = false;  // restored from a snapshot: run() continues instead of starting
 };
 
 }  // namespace slopesph

@@ -21,21 +21,23 @@ constexpr int kFirstFrequencyIterations = 300;
 constexpr int kFrequencyIterations = 40;
 constexpr long kFrequencyEverySteps = 2000;
 
-// Soil particle closest to each monitor point at the start of shaking.
-std::vector<std::size_t> monitor_particles(const Particles& p,
+// Soil particle closest to each monitor point at the start of shaking (`start`: soil positions).
+std::vector<std::size_t> monitor_particles(const std::vector<Vec2>& start,
                                            const std::vector<Monitor>& monitors) {
   std::vector<std::size_t> chosen;
   for (const Monitor& m : monitors) {
     std::size_t best = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < p.soil; ++i) {
-      const double d2 = (p.position[i] - m.position).squaredNorm();
+    for (std::size_t i = 0; i < start.size(); ++i) {
+      const double d2 = (start[i] - m.position).squaredNorm();
       if (d2 < best_d2) best_d2 = d2, best = i;
     }
     chosen.push_back(best);
   }
   return chosen;
 }
+
+}  // namespace
 
 // Frame buffers hold real particles only (ghosts are internal).
 struct FrameBuffers {
@@ -55,8 +57,6 @@ struct FrameBuffers {
     return {time, &position, &velocity, &displacement, &stress, &plastic_strain, &failed};
   }
 };
-
-}  // namespace
 
 Energies SimulationImpl::energies() const {
   Energies e;
@@ -87,19 +87,29 @@ void SimulationImpl::reset_after_gravity() {
   boundary_work_ = 0.0;
 }
 
+void SimulationImpl::pause_point(Observer& observer, const CancelToken& cancel) {
+  const bool stopping = cancel.cancelled();
+  if (observer.snapshot_due(stopping)) observer.on_snapshot(snapshot());
+  if (stopping) throw Cancelled();
+}
+
 // Gravity loading (seed eqs. 18-19): ramped gravity, velocity damping (xi / dt) v, no Rayleigh
 // damping, the base's stress extrapolated (geostatic).
-GravityEquilibrium SimulationImpl::load_gravity(Observer& observer, const CancelToken& cancel,
-                                                Progress& progress) {
+void SimulationImpl::load_gravity(Observer& observer, const CancelToken& cancel,
+                                  Progress& progress, bool starting) {
   const GravityLoading& loading = scenario_.gravity_loading;
+  double& t = run_.stage_time;
   progress.stage = Stage::gravity;
   progress.stage_duration = loading.duration;
+  progress.time = progress.stage_time = t;
+  progress.step = steps_;
   observer.on_progress(progress);
-  double t = 0.0;
-  evaluate(stable_step(false),
-           {Vec2(0.0, -ramped_gravity(loading, 0.0)), loading.damping_ratio, false});
+  if (starting) {
+    evaluate(stable_step(false),
+             {Vec2(0.0, -ramped_gravity(loading, 0.0)), loading.damping_ratio, false});
+  }
   while (t < loading.duration) {
-    if (cancel.cancelled()) throw Cancelled();
+    pause_point(observer, cancel);
     const double dt = std::min(stable_step(false), loading.duration - t);
     step(dt, {Vec2(0.0, -ramped_gravity(loading, t + dt)), loading.damping_ratio, false});
     t += dt;
@@ -110,7 +120,12 @@ GravityEquilibrium SimulationImpl::load_gravity(Observer& observer, const Cancel
       observer.on_progress(progress);
     }
   }
-  GravityEquilibrium equilibrium;
+}
+
+// The end of gravity loading as the summary reports it, the reset that keeps stresses only, the
+// first measurement of the highest frequency, and the records the shaking starts from.
+void SimulationImpl::begin_shaking() {
+  GravityEquilibrium& equilibrium = run_.equilibrium;
   equilibrium.kinetic_energy = energies().kinetic;
   const double gravity_work = works_[kGravityWork];
   equilibrium.kinetic_energy_ratio =
@@ -118,53 +133,70 @@ GravityEquilibrium SimulationImpl::load_gravity(Observer& observer, const Cancel
   equilibrium.max_velocity = max_speed_;
   equilibrium.steps = steps_;
   equilibrium.damping_dissipated = -works_[kDampingWork];
-  return equilibrium;
+  reset_after_gravity();
+  measure_highest_frequency(kFirstFrequencyIterations);
+  run_.shaking_start.assign(p_.position.begin(), p_.position.begin() + static_cast<long>(p_.soil));
+  run_.balance = BalanceTracker(energies()).state();
+  run_.stage = Stage::shaking;
+  run_.stage_time = run_.next_sample = run_.next_frame = 0.0;
+}
+
+void SimulationImpl::observe_shaking(Observer& observer, double time,
+                                     const std::vector<std::size_t>& monitors,
+                                     FrameBuffers& buffers) {
+  const double a_g = base_acceleration(scenario_.ground_motion, time);
+  if (time >= run_.next_sample - 1e-12) {
+    Sample sample;
+    sample.time = time;
+    sample.input_acceleration = a_g;
+    sample.energies = energies();
+    BalanceTracker balance(run_.balance);
+    balance.add(sample.energies);
+    run_.balance = balance.state();
+    for (std::size_t m : monitors)
+      sample.monitors.push_back(
+          {p_.displacement[m], p_.velocity[m], p_.acceleration[m] + Vec2(a_g, 0.0)});
+    observer.on_sample(sample);
+    run_.next_sample += scenario_.output.sample_interval;
+  }
+  if (time >= run_.next_frame - 1e-12) {
+    observer.on_frame(buffers.capture(p_, time));
+    run_.next_frame += scenario_.output.frame_interval;
+  }
 }
 
 // Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on, the base's stress
-// advanced from its own strain rate. Returns the shaking time simulated.
-double SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progress& progress,
-                             long gravity_steps, BalanceTracker& balance) {
+// advanced from its own strain rate.
+void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progress& progress,
+                           bool starting) {
   const double shaking = shaking_duration(scenario_.ground_motion);
+  double& ts = run_.stage_time;
   progress.stage = Stage::shaking;
   progress.stage_duration = shaking;
-  const std::vector<std::size_t> monitors = monitor_particles(p_, scenario_.output.monitors);
+  progress.time = scenario_.gravity_loading.duration + ts;
+  progress.stage_time = ts;
+  progress.step = steps_;
+  observer.on_progress(progress);
+  const std::vector<std::size_t> monitors =
+      monitor_particles(run_.shaking_start, scenario_.output.monitors);
   FrameBuffers buffers;
-  double next_frame = 0.0, next_sample = 0.0, ts = 0.0;
   const double g = scenario_.gravity_loading.gravity;
-  auto observe = [&](double time) {
-    const double a_g = base_acceleration(scenario_.ground_motion, time);
-    if (time >= next_sample - 1e-12) {
-      Sample sample;
-      sample.time = time;
-      sample.input_acceleration = a_g;
-      sample.energies = energies();
-      balance.add(sample.energies);
-      for (std::size_t m : monitors)
-        sample.monitors.push_back(
-            {p_.displacement[m], p_.velocity[m], p_.acceleration[m] + Vec2(a_g, 0.0)});
-      observer.on_sample(sample);
-      next_sample += scenario_.output.sample_interval;
-    }
-    if (time >= next_frame - 1e-12) {
-      observer.on_frame(buffers.capture(p_, time));
-      next_frame += scenario_.output.frame_interval;
-    }
-  };
   auto forcing = [&](double time) {
     return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true};
   };
-  evaluate(stable_step(true), forcing(0.0));
-  observe(0.0);
+  if (starting) {
+    evaluate(stable_step(true), forcing(0.0));
+    observe_shaking(observer, 0.0, monitors, buffers);
+  }
   while (ts < shaking) {
-    if (cancel.cancelled()) throw Cancelled();
-    const long shaking_steps = steps_ - gravity_steps;  // done so far
+    pause_point(observer, cancel);
+    const long shaking_steps = steps_ - run_.equilibrium.steps;  // done so far
     if (shaking_steps > 0 && shaking_steps % kFrequencyEverySteps == 0)
       measure_highest_frequency(kFrequencyIterations);
     const double dt = std::min(stable_step(true), shaking - ts);
     step(dt, forcing(ts + dt));
     ts += dt;
-    observe(ts);
+    observe_shaking(observer, ts, monitors, buffers);
     if (steps_ % kProgressEverySteps == 0 || ts >= shaking) {
       progress.time = scenario_.gravity_loading.duration + ts;
       progress.stage_time = ts;
@@ -173,41 +205,49 @@ double SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Prog
       observer.on_progress(progress);
     }
   }
-  if (next_frame - scenario_.output.frame_interval < ts - 1e-9)
+  if (run_.next_frame - scenario_.output.frame_interval < ts - 1e-9)
     observer.on_frame(buffers.capture(p_, ts));
-  return ts;
+}
+
+Summary SimulationImpl::finish_summary() {
+  const Energies at_end = energies();
+  BalanceTracker balance(run_.balance);
+  balance.add(at_end);
+  Summary summary = summarize(p_, scenario_, run_.shaking_start, kernel_.h());
+  summary.gravity = run_.equilibrium;
+  summary.steps = steps_;
+  summary.simulated_time = run_.stage_time;
+  summary.csph_fallbacks = csph_fallbacks_;
+  summary.highest_frequency = highest_frequency_;
+  summary.energy =
+      energy_budget(run_.balance.start, at_end, run_.equilibrium.damping_dissipated);
+  summary.energy.balance_error = balance.error();
+  summary.warnings = trust_warnings(summary, scenario_, p_.soil);
+  return summary;
 }
 
 Summary SimulationImpl::run(Observer& observer, const CancelToken& cancel) {
   Progress progress;
   progress.total_time =
       scenario_.gravity_loading.duration + shaking_duration(scenario_.ground_motion);
-  observer.on_start(particle_table(p_, scenario_));
-  const GravityEquilibrium equilibrium = load_gravity(observer, cancel, progress);
-  reset_after_gravity();
-  measure_highest_frequency(kFirstFrequencyIterations);
-  const std::vector<Vec2> shaking_start(p_.position.begin(),
-                                        p_.position.begin() + static_cast<long>(p_.soil));
-  const Energies at_start = energies();
-  BalanceTracker balance(at_start);
-  const double shaken = shake(observer, cancel, progress, equilibrium.steps, balance);
-  const Energies at_end = energies();
-  balance.add(at_end);
-
-  Summary summary = summarize(p_, scenario_, shaking_start, kernel_.h());
-  summary.gravity = equilibrium;
-  summary.steps = steps_;
-  summary.simulated_time = shaken;
-  summary.csph_fallbacks = csph_fallbacks_;
-  summary.highest_frequency = highest_frequency_;
-  summary.energy = energy_budget(at_start, at_end, equilibrium.damping_dissipated);
-  summary.energy.balance_error = balance.error();
-  summary.warnings = trust_warnings(summary, scenario_, p_.soil);
-  return summary;
+  bool starting = !resumed_;
+  if (starting) observer.on_start(particle_table(p_, scenario_));
+  if (run_.stage == Stage::gravity) {
+    load_gravity(observer, cancel, progress, starting);
+    begin_shaking();
+    starting = true;
+  }
+  shake(observer, cancel, progress, starting);
+  return finish_summary();
 }
 
 Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
     : impl_(std::make_unique<SimulationImpl>(scenario, options)) {}
+Simulation::Simulation(const Scenario& scenario, const RunOptions& options,
+                       const RunSnapshot& snapshot)
+    : Simulation(scenario, options) {
+  impl_->restore(snapshot);
+}
 Simulation::~Simulation() = default;
 Summary Simulation::run(Observer& observer, const CancelToken& cancel) {
   return impl_->run(observer, cancel);

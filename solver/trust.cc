@@ -21,15 +21,17 @@ EnergyBudget energy_budget(const Energies& start, const Energies& now, double lo
 }
 
 void BalanceTracker::add(const Energies& now) {
-  const EnergyBudget b = energy_budget(start_, now, 0.0);
-  largest_residual_ = std::max(largest_residual_, std::abs(b.work_in - b.stored - b.dissipated));
-  largest_scale_ =
-      std::max({largest_scale_, std::abs(b.work_in), std::abs(b.stored) + b.dissipated});
+  const EnergyBudget b = energy_budget(state_.start, now, 0.0);
+  State& s = state_;
+  s.largest_residual = std::max(s.largest_residual, std::abs(b.work_in - b.stored - b.dissipated));
+  s.largest_scale =
+      std::max({s.largest_scale, std::abs(b.work_in), std::abs(b.stored) + b.dissipated});
 }
 
 double BalanceTracker::error() const {
-  const double scale = std::max(largest_scale_, 1e-6 * (start_.kinetic + start_.strain));
-  return scale > 0.0 ? largest_residual_ / scale : 0.0;
+  const Energies& start = state_.start;
+  const double scale = std::max(state_.largest_scale, 1e-6 * (start.kinetic + start.strain));
+  return scale > 0.0 ? state_.largest_residual / scale : 0.0;
 }
 
 namespace {

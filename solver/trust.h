@@ -34,13 +34,19 @@ EnergyBudget energy_budget(const Energies& start, const Energies& now, double lo
 // took, so the final work in is a small difference of large works and would magnify any miss.
 class BalanceTracker {
  public:
-  explicit BalanceTracker(const Energies& start) : start_(start) {}
+  // What the tracker has seen so far (a run's snapshot carries it, solver/snapshot.h).
+  struct State {
+    Energies start;
+    double largest_residual = 0.0, largest_scale = 0.0;  // J/m
+  };
+  explicit BalanceTracker(const Energies& start) { state_.start = start; }
+  explicit BalanceTracker(const State& state) : state_(state) {}
   void add(const Energies& now);
   double error() const;
+  const State& state() const { return state_; }
 
  private:
-  Energies start_;
-  double largest_residual_ = 0.0, largest_scale_ = 0.0;
+  State state_;
 };
 
 // The warnings a finished run's summary calls for (codes: energy_balance, artificial_stress_work,

@@ -1,7 +1,10 @@
-// slopesph run SCENARIO.json --out DIR [--threads T]: one scenario to DIR/result.h5, result.xdmf
-// and summary.json. Exit codes: 0 done, 1 I/O failure or out of memory, 2 bad arguments or a bad
-// scenario file, 3 numerical instability or soil that left the model, 130 interrupted. Every
-// failure is one line on stderr, and so is each warning of a finished run.
+// slopesph run SCENARIO.json --out DIR [--threads T] [--checkpoint-interval-s S]: one scenario to
+// DIR/result.h5, result.xdmf and summary.json, with DIR/checkpoint.h5 written every S s of wall
+// time and on Ctrl-C or SIGTERM; slopesph run --resume DIR continues from that checkpoint (it
+// holds the scenario). Exit codes: 0 done, 1 I/O failure or out of memory, 2 bad arguments, a
+// bad scenario file or nothing to resume, 3 numerical instability or soil that left the model,
+// 75 interrupted with a checkpoint to resume from, 130 interrupted without one. Every failure is
+// one line on stderr, and so is each warning of a finished run.
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -16,6 +19,7 @@
 #include <memory>
 #include <sstream>
 #include <new>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,6 +30,7 @@
 #include "api/scenario_json.h"
 #include "server/command_line.h"
 #include "server/commands.h"
+#include "server/results/checkpoint.h"
 #include "server/results/progress_meter.h"
 #include "server/results/run_job.h"
 #include "server/usable_cores.h"
@@ -38,6 +43,7 @@ namespace fs = std::filesystem;
 
 constexpr int kExitIo = 1;
 constexpr int kExitUnstable = 3;
+constexpr int kExitResumable = 75;     // sysexits' EX_TEMPFAIL: try again (with --resume)
 constexpr int kExitInterrupted = 130;  // the shell's code for SIGINT
 
 // A failure the user must fix, as one line.
@@ -48,7 +54,9 @@ struct Failure {
 struct RunArguments {
   fs::path scenario;
   fs::path out;
+  fs::path resume;  // the folder of the run to continue; then scenario and out are not given
   int threads = usable_cores();
+  double checkpoint_interval_s = 300.0;
 };
 
 void fail_line(const std::string& message) {
@@ -66,8 +74,7 @@ std::string read_file(const fs::path& path) {
   return text.str();
 }
 
-api::ParsedScenario load_scenario(const fs::path& path) {
-  const std::string text = read_file(path);
+api::ParsedScenario parse_scenario_text(const fs::path& path, const std::string& text) {
   api::ParsedText document = api::parse_json_text(text);
   if (!document.document) throw Failure{path.string() + " is not JSON: " + document.error};
   api::ParsedScenario parsed = api::parse_scenario(*document.document);
@@ -80,6 +87,10 @@ api::ParsedScenario load_scenario(const fs::path& path) {
     message += (i > 0 ? "; " : "") + (e.pointer.empty() ? "/" : e.pointer) + ": " + e.message;
   }
   throw Failure{message};
+}
+
+api::ParsedScenario load_scenario(const fs::path& path) {
+  return parse_scenario_text(path, read_file(path));
 }
 
 // Progress on stderr: a bar redrawn in place on a terminal, a line every few seconds otherwise.
@@ -176,17 +187,55 @@ void print_warnings(const std::vector<Warning>& warnings) {
   }
 }
 
-int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
+// "step 1200, t = 0.35 s (shaking)"
+std::string checkpoint_point(const results::CheckpointEvent& event) {
+  char text[96];
+  std::snprintf(text, sizeof text, "step %ld, t = %.6g s (%s)", event.step, event.time,
+                stage_name(event.stage));
+  return text;
+}
+
+// What became of DIR's checkpoint, on stderr; the last one written is kept for the exit message.
+struct CheckpointReport {
+  const fs::path& out;
+  ProgressDisplay& display;
+  std::optional<results::CheckpointEvent> written;
+
+  void operator()(const results::CheckpointEvent& event) {
+    using Kind = results::CheckpointEvent::Kind;
+    if (event.kind == Kind::written) {
+      written = event;
+      return;
+    }
+    display.end_bar();
+    const std::string where = (out / results::kCheckpointName).string();
+    if (event.kind == Kind::resumed) {
+      std::fprintf(stderr, "slopesph run: resuming from %s at %s\n", where.c_str(),
+                   checkpoint_point(event).c_str());
+    } else {
+      std::fprintf(stderr, "slopesph run: warning: not resuming from %s: %s; starting over\n",
+                   where.c_str(), event.detail.c_str());
+    }
+  }
+};
+
+int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed,
+                 const std::string& scenario_json) {
   ProgressDisplay display;
   CancelToken cancel;
   InterruptGuard interrupts(cancel);
+  CheckpointReport checkpoints{args.out, display, std::nullopt};
   results::JobOptions options;
   options.threads = args.threads;
   options.progress_interval_s = display.interval_s();
   options.on_progress = [&display](const Progress& progress) { display.show(progress); };
+  options.checkpoint_interval_s = args.checkpoint_interval_s;
+  options.checkpoint_on_stop = [] { return true; };
+  options.resume = !args.resume.empty();
+  options.on_checkpoint = [&checkpoints](const results::CheckpointEvent& e) { checkpoints(e); };
   try {
     const results::JobResult result =
-        results::run_job(*parsed.scenario, parsed.normalized.dump(), args.out, options, cancel);
+        results::run_job(*parsed.scenario, scenario_json, args.out, options, cancel);
     display.end_bar();
     print_finished(result.files, args.threads);
     print_warnings(result.summary.warnings);
@@ -205,8 +254,14 @@ int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
     return kExitUnstable;
   } catch (const Cancelled&) {
     display.end_bar();
-    fail_line("interrupted; no result files were written");
-    return kExitInterrupted;
+    if (!checkpoints.written) {
+      fail_line("interrupted; no result files were written");
+      return kExitInterrupted;
+    }
+    fail_line("interrupted at " + checkpoint_point(*checkpoints.written) + "; checkpoint in " +
+              (args.out / results::kCheckpointName).string() + ": `slopesph run --resume " +
+              args.out.string() + "` continues the run");
+    return kExitResumable;
   } catch (const std::bad_alloc&) {
     display.end_bar();
     fail_line(
@@ -220,9 +275,34 @@ int run_scenario(const RunArguments& args, const api::ParsedScenario& parsed) {
   }
 }
 
+// --resume DIR: the scenario is the checkpoint's, verbatim, so run_job finds it the same.
+int resume_run(RunArguments args) {
+  args.out = args.resume;
+  const fs::path path = args.resume / results::kCheckpointName;
+  std::error_code error;
+  if (!fs::exists(path, error))
+    throw Failure{"nothing to resume in " + args.resume.string() + ": no " + path.string()};
+  results::CheckpointHeader header;
+  try {
+    header = results::read_checkpoint_header(path);
+  } catch (const std::exception& e) {
+    throw Failure{"cannot resume from " + path.string() + ": " + e.what()};
+  }
+  // Only the code's side can differ here: the scenario is the checkpoint's own.
+  const std::string mismatch = results::checkpoint_mismatch(header, header.scenario_json);
+  if (!mismatch.empty()) {
+    throw Failure{"cannot resume from " + path.string() + ": " + mismatch +
+                  "; `slopesph run SCENARIO.json --out " + args.resume.string() +
+                  "` starts the run over"};
+  }
+  return run_scenario(args, parse_scenario_text(path, header.scenario_json), header.scenario_json);
+}
+
 int run_parsed(const RunArguments& args) {
   try {
-    return run_scenario(args, load_scenario(args.scenario));
+    if (!args.resume.empty()) return resume_run(args);
+    const api::ParsedScenario parsed = load_scenario(args.scenario);
+    return run_scenario(args, parsed, parsed.normalized.dump());
   } catch (const Failure& failure) {
     fail_line(failure.message);
     return kExitUsage;
@@ -236,10 +316,28 @@ Command add_run_command(CLI::App& slopesph) {
   CLI::App* run = slopesph.add_subcommand(
       "run", "run one scenario to DIR/result.h5, DIR/result.xdmf and DIR/summary.json");
   // Not CLI::ExistingFile: load_scenario says why a file cannot be read (errno), in one line.
-  run->add_option("SCENARIO.json", args->scenario, "the scenario")->required()->type_name("");
-  run->add_option("--out", args->out, "the folder for the result files")
-      ->required()
-      ->type_name("DIR");
+  // Required unless --resume: run_parsed says so.
+  CLI::Option* scenario =
+      run->add_option("SCENARIO.json", args->scenario, "the scenario")->type_name("");
+  CLI::Option* out =
+      run->add_option("--out", args->out, "the folder for the result files")->type_name("DIR");
+  run->add_option("--resume", args->resume,
+                  "continue the interrupted run in DIR from DIR/checkpoint.h5 (its scenario)")
+      ->type_name("DIR")
+      ->excludes(scenario)
+      ->excludes(out);
+  run->add_option("--checkpoint-interval-s", args->checkpoint_interval_s,
+                  "wall time between checkpoints (DIR/checkpoint.h5); 0: only on Ctrl-C or "
+                  "SIGTERM")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  // SCENARIO.json and --out are required unless --resume names the run (CLI11 has no "required
+  // unless"): the same message and hint as a required option's.
+  run->parse_complete_callback([args, scenario, out] {
+    if (!args->resume.empty()) return;
+    if (scenario->count() == 0) throw CLI::RequiredError(scenario->get_name());
+    if (out->count() == 0) throw CLI::RequiredError(out->get_name());
+  });
   run->add_option("--threads", args->threads,
                   "solver threads (default: the cores this process may use, its CPU affinity)")
       ->check(CLI::Range(1, 1024));

@@ -7,7 +7,9 @@ target_link_libraries(slopesph_progress PUBLIC slopesph_solver PRIVATE slopesph_
 # Result files (HDF5 + XDMF + summary.json) and the job runner shared by `slopesph run` and the service.
 add_library(slopesph_results
   atomic_file.cc
+  checkpoint.cc
   h5_file.cc
+  h5_read.cc
   hdf5_lock.cc
   hdf5_writer.cc
   result_metadata.cc

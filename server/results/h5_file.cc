@@ -164,6 +164,30 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<std:
               sizeof(std::int32_t), units);
 }
 
+void write_dataset(hid_t parent, const std::string& name, const double* values, Shape shape,
+                   const std::string& units) {
+  write_typed(parent, name, values, shape.size(), shape, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+              sizeof(double), units);
+}
+
+void write_dataset(hid_t parent, const std::string& name, const std::uint8_t* values, Shape shape,
+                   const std::string& units) {
+  write_typed(parent, name, values, shape.size(), shape, H5T_STD_U8LE, H5T_NATIVE_UINT8,
+              sizeof(std::uint8_t), units);
+}
+
+void write_dataset(hid_t parent, const std::string& name, const std::uint16_t* values,
+                   Shape shape, const std::string& units) {
+  write_typed(parent, name, values, shape.size(), shape, H5T_STD_U16LE, H5T_NATIVE_UINT16,
+              sizeof(std::uint16_t), units);
+}
+
+void write_dataset(hid_t parent, const std::string& name, const std::uint32_t* values,
+                   Shape shape, const std::string& units) {
+  write_typed(parent, name, values, shape.size(), shape, H5T_STD_U32LE, H5T_NATIVE_UINT32,
+              sizeof(std::uint32_t), units);
+}
+
 void write_text_records(hid_t parent, const std::string& name,
                         const std::vector<std::string>& members,
                         const std::vector<std::vector<std::string>>& rows,

@@ -57,6 +57,17 @@ void write_dataset(hid_t parent, const std::string& name, const std::vector<std:
 void write_dataset(hid_t parent, const std::string& name, const std::vector<std::int32_t>& values,
                    Shape shape, const std::string& units);
 
+// The same from memory the caller owns, shape.size() values (a checkpoint's arrays, written
+// without a copy).
+void write_dataset(hid_t parent, const std::string& name, const double* values, Shape shape,
+                   const std::string& units);
+void write_dataset(hid_t parent, const std::string& name, const std::uint8_t* values, Shape shape,
+                   const std::string& units);
+void write_dataset(hid_t parent, const std::string& name, const std::uint16_t* values,
+                   Shape shape, const std::string& units);
+void write_dataset(hid_t parent, const std::string& name, const std::uint32_t* values,
+                   Shape shape, const std::string& units);
+
 // Text records: a one-dimensional dataset of compound records, one variable-length UTF-8 string
 // member per entry of `members` (h5py reads it as a structured array). `rows[r][m]` is member m
 // of record r. Chunked and deflated like every dataset, with its `units` attribute.

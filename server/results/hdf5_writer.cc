@@ -9,6 +9,7 @@
 
 #include "server/results/atomic_file.h"
 #include "server/results/h5_file.h"
+#include "server/results/h5_read.h"
 #include "server/results/hdf5_lock.h"
 #include "server/results/result_metadata.h"
 #include "server/results/summary_fields.h"
@@ -18,16 +19,6 @@ namespace slopesph::results {
 struct Hdf5ResultWriter::OpenFile {
   h5::Handle file;
   h5::Handle frames;
-};
-
-struct Hdf5ResultWriter::Series {
-  std::vector<double> time;                // s
-  std::vector<double> input_acceleration;  // m/s^2
-  std::vector<Energies> energies;          // J/m
-  struct MonitorSeries {
-    std::vector<double> displacement, velocity, acceleration;  // T x 2, row-major
-  };
-  std::vector<MonitorSeries> monitors;
 };
 
 namespace {
@@ -129,21 +120,19 @@ std::string monitor_group_name(const std::string& name, std::size_t index) {
   return usable ? name : "monitor_" + std::to_string(index);
 }
 
+std::filesystem::path segment_path(const std::filesystem::path& final_path, std::size_t k) {
+  std::filesystem::path path = final_path;
+  path += ".part" + std::to_string(k);
+  return path;
+}
+
 Hdf5ResultWriter::Hdf5ResultWriter(std::filesystem::path final_path, const Scenario& scenario,
                                    const std::string& scenario_json)
     : final_path_(std::move(final_path)),
       temporary_path_(results::temporary_path(final_path_)),
-      monitors_(scenario.output.monitors),
-      series_(std::make_unique<Series>()) {
-  for (std::size_t i = 0; i < monitors_.size(); ++i) {
-    std::string group = monitor_group_name(monitors_[i].name, i);
-    // Two monitors of one name would collide in /monitors; the second keeps its index instead.
-    if (std::find(monitor_groups_.begin(), monitor_groups_.end(), group) != monitor_groups_.end()) {
-      group = "monitor_" + std::to_string(i);
-    }
-    monitor_groups_.push_back(group);
-  }
-  series_->monitors.resize(monitors_.size());
+      monitors_(scenario.output.monitors) {
+  name_monitor_groups();
+  series_.monitors.resize(monitors_.size());
   std::lock_guard lock(hdf5_mutex());
   file_ = std::make_unique<OpenFile>();
   file_->file = h5::create_file(temporary_path_);
@@ -152,12 +141,115 @@ Hdf5ResultWriter::Hdf5ResultWriter(std::filesystem::path final_path, const Scena
   file_->frames = h5::create_group(file_->file.id(), "frames");
 }
 
+Hdf5ResultWriter::Hdf5ResultWriter(std::filesystem::path final_path, const Scenario& scenario,
+                                   const WriterState& state)
+    : final_path_(std::move(final_path)),
+      temporary_path_(results::temporary_path(final_path_)),
+      monitors_(scenario.output.monitors),
+      series_(state.series),
+      frames_(state.frames),
+      segment_frames_(state.segment_frames),
+      particle_count_(state.particle_count),
+      started_(true) {
+  name_monitor_groups();
+  if (segment_frames_.empty() || series_.monitors.size() != monitors_.size())
+    throw std::runtime_error("the checkpoint's result writer state does not fit the scenario");
+  for (std::size_t k = 0; k < segment_frames_.size(); ++k) {
+    if (!std::filesystem::exists(segment_path(final_path_, k)))
+      throw std::runtime_error("segment " + segment_path(final_path_, k).string() + " is missing");
+  }
+  remove_segments(final_path_, segment_frames_.size());
+  std::lock_guard lock(hdf5_mutex());
+  open_segment();
+}
+
+void Hdf5ResultWriter::name_monitor_groups() {
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    std::string group = monitor_group_name(monitors_[i].name, i);
+    // Two monitors of one name would collide in /monitors; the second keeps its index instead.
+    if (std::find(monitor_groups_.begin(), monitor_groups_.end(), group) != monitor_groups_.end()) {
+      group = "monitor_" + std::to_string(i);
+    }
+    monitor_groups_.push_back(group);
+  }
+}
+
+std::filesystem::path Hdf5ResultWriter::current_path() const {
+  return segment_frames_.empty()
+             ? temporary_path_
+             : results::temporary_path(segment_path(final_path_, segment_frames_.size()));
+}
+
+void Hdf5ResultWriter::open_segment() {
+  file_ = std::make_unique<OpenFile>();
+  file_->file = h5::create_file(current_path());
+  file_->frames = h5::create_group(file_->file.id(), "frames");
+}
+
+WriterState Hdf5ResultWriter::commit_segment() {
+  if (!started_ || finished_) throw std::logic_error("commit_segment outside a run");
+  std::lock_guard lock(hdf5_mutex());
+  const std::filesystem::path written = current_path();
+  file_->frames.close();
+  file_->file.close();
+  file_.reset();
+  commit_file(written, segment_path(final_path_, segment_frames_.size()));
+  segment_frames_.push_back(frames_.size());
+  open_segment();
+  return {particle_count_, frames_, series_, segment_frames_};
+}
+
+void Hdf5ResultWriter::remove_segments(const std::filesystem::path& final_path,
+                                       std::size_t first) {
+  const std::string prefix = final_path.filename().string() + ".part";
+  std::error_code error;
+  const std::filesystem::path folder =
+      final_path.has_parent_path() ? final_path.parent_path() : std::filesystem::path(".");
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());  // "3" or "3.tmp"
+    const std::size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0 || rest.empty()) continue;
+    if (std::stoul(rest.substr(0, digits)) >= first) remove_quietly(entry.path());
+  }
+}
+
+// Caller holds hdf5_mutex(). file_ is the closed last segment's successor: reopened here as
+// result.h5.tmp with /metadata and /particles of segment 0 and every segment's frames.
+void Hdf5ResultWriter::assemble_segments() {
+  std::vector<std::filesystem::path> segments;
+  for (std::size_t k = 0; k < segment_frames_.size(); ++k)
+    segments.push_back(segment_path(final_path_, k));
+  segments.push_back(current_path());
+  file_->frames.close();
+  file_->file.close();
+  file_ = std::make_unique<OpenFile>();
+  file_->file = h5::create_file(temporary_path_);
+  {
+    const h5::Handle first = h5::open_file_read_only(segments.front());
+    h5::copy_object(first.id(), "metadata", file_->file.id());
+    h5::copy_object(first.id(), "particles", file_->file.id());
+  }
+  file_->frames = h5::create_group(file_->file.id(), "frames");
+  std::size_t frame = 0;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const std::size_t end = k < segment_frames_.size() ? segment_frames_[k] : frames_.size();
+    const h5::Handle segment = h5::open_file_read_only(segments[k]);
+    const h5::Handle frames = h5::open_group(segment.id(), "frames");
+    for (; frame < end; ++frame) h5::copy_object(frames.id(), frame_group_name(frame), file_->frames.id());
+  }
+  remove_quietly(segments.back());
+}
+
 Hdf5ResultWriter::~Hdf5ResultWriter() {
   if (finished_) return;
   {
     std::lock_guard lock(hdf5_mutex());
     file_.reset();
   }
+  // The committed segments stay: a checkpoint may refer to them (run_job removes them).
+  remove_quietly(current_path());
   remove_quietly(temporary_path_);
 }
 
@@ -228,7 +320,7 @@ void Hdf5ResultWriter::on_sample(const Sample& sample) {
     throw std::logic_error("sample has " + std::to_string(sample.monitors.size()) +
                            " monitors, the scenario " + std::to_string(monitors_.size()));
   }
-  Series& s = *series_;
+  RecordedSeries& s = series_;
   s.time.push_back(sample.time);
   s.input_acceleration.push_back(sample.input_acceleration);
   s.energies.push_back(sample.energies);
@@ -243,6 +335,7 @@ void Hdf5ResultWriter::finish(const Summary& summary) {
   if (finished_) throw std::logic_error("finish called twice");
   {
     std::lock_guard lock(hdf5_mutex());
+    if (!segment_frames_.empty()) assemble_segments();
     h5::set_attribute(file_->frames.id(), "count", static_cast<std::int64_t>(frames_.size()));
     write_series();
     write_summary(summary);
@@ -256,7 +349,7 @@ void Hdf5ResultWriter::finish(const Summary& summary) {
 
 // Caller holds hdf5_mutex().
 void Hdf5ResultWriter::write_series() {
-  const Series& s = *series_;
+  const RecordedSeries& s = series_;
   const hid_t file = file_->file.id();
   const std::size_t t = s.time.size();
   {

@@ -1,9 +1,12 @@
 #include "server/results/run_job.h"
 
 #include <chrono>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "server/results/atomic_file.h"
+#include "server/results/checkpoint.h"
 #include "server/results/hdf5_writer.h"
 #include "server/results/xdmf_writer.h"
 #include "solver/simulation.h"
@@ -14,11 +17,32 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Sends every frame and sample to the HDF5 writer and passes progress on, at most every
-// `progress_interval_s` of wall time and at every stage change.
+// `progress_interval_s` of wall time and at every stage change; writes a checkpoint every
+// `checkpoint_interval_s` of wall time and when a stopped run asks for one.
 class JobObserver final : public Observer {
  public:
-  JobObserver(Hdf5ResultWriter& writer, const JobOptions& options)
-      : writer_(writer), options_(options) {}
+  JobObserver(Hdf5ResultWriter& writer, const JobOptions& options,
+              std::filesystem::path checkpoint, const std::string& scenario_json)
+      : writer_(writer),
+        options_(options),
+        checkpoint_(std::move(checkpoint)),
+        scenario_json_(scenario_json) {}
+
+  bool snapshot_due(bool stopping) override {
+    if (stopping) return options_.checkpoint_on_stop && options_.checkpoint_on_stop();
+    const double interval = options_.checkpoint_interval_s;
+    return interval > 0.0 &&
+           std::chrono::duration<double>(Clock::now() - checkpointed_at_).count() >= interval;
+  }
+
+  void on_snapshot(const RunSnapshot& snapshot) override {
+    write_checkpoint(checkpoint_, snapshot, writer_.commit_segment(), scenario_json_);
+    checkpointed_at_ = Clock::now();  // the interval runs between checkpoints, not from their start
+    if (options_.on_checkpoint) {
+      options_.on_checkpoint({CheckpointEvent::Kind::written, snapshot.run.stage,
+                              snapshot.solver.steps, snapshot.solver.time, ""});
+    }
+  }
 
   void on_start(const ParticleTable& particles) override { writer_.on_start(particles); }
   void on_frame(const FrameView& frame) override { writer_.on_frame(frame); }
@@ -52,6 +76,9 @@ class JobObserver final : public Observer {
 
   Hdf5ResultWriter& writer_;
   const JobOptions& options_;
+  std::filesystem::path checkpoint_;
+  const std::string& scenario_json_;
+  Clock::time_point checkpointed_at_ = Clock::now();
   Progress last_;
   bool reported_ = false;
   Stage reported_stage_ = Stage::gravity;
@@ -71,6 +98,73 @@ void remove_result_files(const JobFiles& files) noexcept {
   }
 }
 
+// The checkpoint and the frame segments it refers to; the checkpoint first, so that no
+// checkpoint is left whose segments are gone.
+void remove_checkpoint_files(const std::filesystem::path& out_dir, const JobFiles& files) noexcept {
+  remove_quietly(out_dir / kCheckpointName);
+  remove_quietly(temporary_path(out_dir / kCheckpointName));
+  try {
+    Hdf5ResultWriter::remove_segments(files.hdf5);
+  } catch (...) {  // best effort: a fresh run removes what is left
+  }
+}
+
+void tell(const JobOptions& options, CheckpointEvent event) {
+  if (options.on_checkpoint) options.on_checkpoint(event);
+}
+
+// The output folder's checkpoint, when it can continue this run; otherwise nothing, and the
+// caller is told why (a checkpoint of another scenario or code is never used).
+std::optional<Checkpoint> usable_checkpoint(const std::filesystem::path& path,
+                                            const std::string& scenario_json,
+                                            const JobOptions& options) {
+  if (!options.resume || !std::filesystem::exists(path)) return std::nullopt;
+  CheckpointEvent event{CheckpointEvent::Kind::ignored, Stage::gravity, 0, 0.0, ""};
+  try {
+    const CheckpointHeader header = read_checkpoint_header(path);
+    event.stage = header.stage;
+    event.step = header.step;
+    event.time = header.time;
+    event.detail = checkpoint_mismatch(header, scenario_json);
+    if (event.detail.empty()) return read_checkpoint(path);
+  } catch (const std::exception& error) {
+    event.detail = std::string("it cannot be read: ") + error.what();
+  }
+  tell(options, event);
+  return std::nullopt;
+}
+
+// The simulation and the writer, continued from `checkpoint` when there is one that fits them.
+struct Run {
+  std::unique_ptr<Simulation> simulation;
+  std::unique_ptr<Hdf5ResultWriter> writer;
+};
+
+Run start_run(const Scenario& scenario, const std::string& scenario_json, const JobFiles& files,
+              const JobOptions& options, std::optional<Checkpoint> checkpoint) {
+  const RunOptions run_options{options.threads};
+  Run run;
+  if (checkpoint) {
+    const RunSnapshot& s = checkpoint->snapshot;
+    CheckpointEvent event{CheckpointEvent::Kind::resumed, s.run.stage, s.solver.steps,
+                          s.solver.time, ""};
+    try {
+      run.simulation = std::make_unique<Simulation>(scenario, run_options, s);
+      run.writer = std::make_unique<Hdf5ResultWriter>(files.hdf5, scenario, checkpoint->writer);
+    } catch (const std::exception& error) {  // a checkpoint of this scenario's hash that does not fit it
+      run = Run{};
+      event.kind = CheckpointEvent::Kind::ignored;
+      event.detail = std::string("it does not fit the scenario: ") + error.what();
+    }
+    tell(options, event);
+    if (run.simulation) return run;
+  }
+  remove_checkpoint_files(files.hdf5.parent_path(), files);
+  run.simulation = std::make_unique<Simulation>(scenario, run_options);
+  run.writer = std::make_unique<Hdf5ResultWriter>(files.hdf5, scenario, scenario_json);
+  return run;
+}
+
 }  // namespace
 
 JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
@@ -81,10 +175,19 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
   // A failed run must not leave a previous run's files looking like its own.
   remove_result_files(files);
 
-  Simulation simulation(scenario, RunOptions{options.threads});
-  Hdf5ResultWriter writer(files.hdf5, scenario, scenario_json);
-  JobObserver observer(writer, options);
-  const Summary summary = simulation.run(observer, cancel);
+  const std::filesystem::path checkpoint = out_dir / kCheckpointName;
+  Run run = start_run(scenario, scenario_json, files, options,
+                      usable_checkpoint(checkpoint, scenario_json, options));
+  Hdf5ResultWriter& writer = *run.writer;
+  JobObserver observer(writer, options, checkpoint, scenario_json);
+  Summary summary;
+  try {
+    summary = run.simulation->run(observer, cancel);
+  } catch (const SimulationFailure&) {
+    run.writer.reset();
+    remove_checkpoint_files(out_dir, files);  // a resumed run would fail the same way
+    throw;
+  }
 
   observer.enter_stage(Stage::writing);
   try {
@@ -97,6 +200,7 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
     remove_result_files(files);
     throw;
   }
+  remove_checkpoint_files(out_dir, files);
   observer.enter_stage(Stage::done);
   return {files, summary};
 }

@@ -27,6 +27,20 @@ struct JobResult {
   Summary summary;
 };
 
+// What became of the output folder's checkpoint (checkpoint.h), for the caller's log.
+struct CheckpointEvent {
+  enum class Kind {
+    resumed,  // the run continues from it
+    ignored,  // it cannot continue this run (`detail` says why) and was removed
+    written,  // a new one was written (from the solver thread)
+  };
+  Kind kind = Kind::written;
+  Stage stage = Stage::gravity;
+  long step = 0;      // steps done at the checkpoint
+  double time = 0.0;  // s simulated at the checkpoint, gravity loading included
+  std::string detail;
+};
+
 struct JobOptions {
   int threads = 1;
   // Called from the solver thread at most every `progress_interval_s` of wall time, and at every
@@ -34,10 +48,22 @@ struct JobOptions {
   std::function<void(const Progress&)> on_progress;
   double progress_interval_s = 0.5;
   std::string job_id;  // the service's job, echoed in summary.json; "" from the command line
+  // Wall time between checkpoints, s (taken between steps; 0: none but the one on a stop).
+  double checkpoint_interval_s = 300.0;
+  // Asked once the run has been cancelled: true writes a checkpoint before it stops (a shutdown,
+  // Ctrl-C), false stops without one (a dismissal). Unset: false.
+  std::function<bool()> checkpoint_on_stop;
+  // Continue from the output folder's checkpoint when it is of this scenario and code; false
+  // removes it and starts over.
+  bool resume = true;
+  std::function<void(const CheckpointEvent&)> on_checkpoint;  // must not throw
 };
 
 // `scenario_json` is the normalized scenario document (api::ParsedScenario::normalized, dumped),
-// stored verbatim in /metadata. Throws slopesph::NumericalInstability,
+// stored verbatim in /metadata. A usable checkpoint in `out_dir` is continued from (the result is
+// bitwise the uninterrupted run's); once the result files are complete it is removed, as it is
+// after a numerical failure (which a resumed run would only repeat). A cancelled run keeps it.
+// Throws slopesph::NumericalInstability,
 // slopesph::ParticleLeftDomain, slopesph::Cancelled, or std::runtime_error for I/O failures.
 JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
                   const std::filesystem::path& out_dir, const JobOptions& options,

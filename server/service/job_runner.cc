@@ -20,6 +20,17 @@ JobRunner make_solver_runner() {
     options.threads = request.threads;
     options.on_progress = on_progress;
     options.job_id = request.job_id;
+    options.checkpoint_interval_s = request.checkpoint_interval_s;
+    options.checkpoint_on_stop = request.checkpoint_on_stop;
+    if (request.on_checkpoint) {
+      options.on_checkpoint = [&request](const results::CheckpointEvent& e) {
+        using Kind = results::CheckpointEvent::Kind;
+        const char* what = e.kind == Kind::resumed   ? "resumed"
+                           : e.kind == Kind::ignored ? "checkpoint ignored"
+                                                     : "checkpointed";
+        request.on_checkpoint(what, e.step, e.time, e.detail);
+      };
+    }
     try {
       return results::run_job(*parsed.scenario, request.scenario_json, request.out_dir, options,
                               cancel)

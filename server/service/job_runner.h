@@ -15,11 +15,22 @@
 
 namespace slopesph::service {
 
+// What became of a run's checkpoint (results::CheckpointEvent): `what` is "resumed" (the run
+// continues from step `step`, `time_s` simulated), "checkpoint ignored" (`detail` says why) or
+// "checkpointed" (a new checkpoint, from the solver thread).
+using CheckpointSink = std::function<void(const std::string& what, long step, double time_s,
+                                          const std::string& detail)>;
+
 struct RunRequest {
   std::string job_id;
-  std::string scenario_json;      // the normalized scenario document
-  std::filesystem::path out_dir;  // empty, created by the worker; result files go here
-  int threads = 1;                // solver threads for this job
+  std::string scenario_json;  // the normalized scenario document
+  // Created by the worker; result files go here. It holds what an earlier attempt left: a
+  // checkpoint the run continues from.
+  std::filesystem::path out_dir;
+  int threads = 1;  // solver threads for this job
+  double checkpoint_interval_s = 300.0;  // wall time between checkpoints; 0: only on a stop
+  std::function<bool()> checkpoint_on_stop;  // asked on a cancellation: leave a checkpoint?
+  CheckpointSink on_checkpoint;
 };
 
 // A failure the runner could classify (validation, numerical instability, ...).

@@ -37,6 +37,12 @@ std::filesystem::path ResultStore::fresh_partial(const std::string& id) const {
   return partial;
 }
 
+std::filesystem::path ResultStore::resumable_partial(const std::string& id) const {
+  const std::filesystem::path partial = partial_directory(id);
+  std::filesystem::create_directories(partial);
+  return partial;
+}
+
 void ResultStore::publish(const std::string& id) const {
   const std::filesystem::path published = published_directory(id);
   std::filesystem::remove_all(published);  // an earlier attempt's, never marked successful
@@ -54,13 +60,13 @@ std::filesystem::path ResultStore::file(const std::string& id, const std::string
   return published_directory(id) / name;
 }
 
-void ResultStore::sweep(const std::function<bool(const std::string& id)>& is_successful) const {
+void ResultStore::sweep(const JobPredicate& is_successful, const JobPredicate& is_queued) const {
   std::filesystem::create_directories(root_);
   for (const auto& entry : std::filesystem::directory_iterator(root_)) {
     const std::filesystem::path& path = entry.path();
-    if (path.extension() == kPartialSuffix || !is_successful(path.filename().string())) {
-      std::filesystem::remove_all(path);
-    }
+    const bool partial = path.extension() == kPartialSuffix;
+    const std::string id = (partial ? path.stem() : path.filename()).string();
+    if (partial ? !is_queued(id) : !is_successful(id)) std::filesystem::remove_all(path);
   }
 }
 

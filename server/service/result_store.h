@@ -15,6 +15,9 @@ class ResultStore {
 
   // An empty directory for a run of job `id`, replacing what an earlier attempt left there.
   std::filesystem::path fresh_partial(const std::string& id) const;
+  // The directory for a run of job `id` with what an earlier attempt left there (its checkpoint,
+  // which the run resumes from; results::run_job removes whatever else it cannot use).
+  std::filesystem::path resumable_partial(const std::string& id) const;
   // Moves the run's partial directory to its published place and makes the rename durable,
   // before the job may be marked successful.
   void publish(const std::string& id) const;
@@ -25,11 +28,13 @@ class ResultStore {
   // Where a published job's file is (nothing there for a job without results).
   std::filesystem::path file(const std::string& id, const std::string& name) const;
 
-  // At start-up, before any run: removes every partial directory (runs a crash interrupted; their
-  // jobs are queued again) and the published files of jobs that `is_successful` says are not (a
-  // crash between a dismissal and the removal of the files, or between publishing and marking
-  // the job successful).
-  void sweep(const std::function<bool(const std::string& id)>& is_successful) const;
+  // At start-up, before any run: removes the partial directories of jobs that `is_queued` says
+  // are not (a queued job's holds the checkpoint its next run resumes from), and the published
+  // files of jobs that `is_successful` says are not (a crash between a dismissal and the removal
+  // of the files, or between publishing and marking the job successful).
+  using JobPredicate = std::function<bool(const std::string& id)>;
+  void sweep(const JobPredicate& is_successful,
+             const JobPredicate& is_queued = [](const std::string&) { return false; }) const;
 
  private:
   std::filesystem::path partial_directory(const std::string& id) const;

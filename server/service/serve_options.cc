@@ -71,6 +71,12 @@ void add_job_options(CLI::App& serve, ServeOptions& options) {
       ->check(cli::kNonNegative)
       ->capture_default_str();
   serve
+      .add_option("--checkpoint-interval-s", options.checkpoint_interval_s,
+                  "wall time between a running job's checkpoints, which a restarted job resumes "
+                  "from; 0: only when the service stops")
+      ->check(cli::kNonNegative)
+      ->capture_default_str();
+  serve
       .add_option("--max-attempts", options.max_attempts,
                   "runs interrupted by a crash before a job fails")
       ->check(CLI::Range(1, 100))

@@ -23,6 +23,7 @@ struct ServeOptions {
   bool insecure = false;        // allow a non-loopback address without tokens
   bool public_metrics = false;  // /metrics without a token even with --token-file
   double job_timeout_s = 3600;  // wall-time limit of one run; 0: none
+  double checkpoint_interval_s = 300;  // wall time between a run's checkpoints; 0: on stop only
   int max_attempts = 3;         // runs interrupted by a crash before a job fails
   // Each keep-alive connection holds one for its life (cpp-httplib 0.11.4), and a screening
   // campaign's pollers are hundreds of connections: with 16, 200 pollers got 99 % 503 `busy`,

@@ -35,7 +35,8 @@ PoolOptions pool_options(const ServeOptions& options) {
   return {.workers = options.workers,
           .threads_per_job = options.threads_per_job,
           .job_timeout_s = options.job_timeout_s,
-          .progress_write_interval_s = 1.0};
+          .progress_write_interval_s = 1.0,
+          .checkpoint_interval_s = options.checkpoint_interval_s};
 }
 
 ServiceConfig service_config(const ServeOptions& options) {
@@ -47,12 +48,16 @@ ServiceConfig service_config(const ServeOptions& options) {
   return config;
 }
 
-// After start-up recovery, before the workers: only a successful job keeps files.
+// After start-up recovery, before the workers: only a successful job keeps its files, and a
+// queued one what its last run left (a checkpoint to resume from).
 void sweep_results(const ResultStore& results, const JobStore& store) {
-  results.sweep([&store](const std::string& id) {
-    const auto job = store.find(id, std::nullopt);
-    return job && job->status == JobStatus::successful;
-  });
+  const auto has_status = [&store](JobStatus status) {
+    return [&store, status](const std::string& id) {
+      const auto job = store.find(id, std::nullopt);
+      return job && job->status == status;
+    };
+  };
+  results.sweep(has_status(JobStatus::successful), has_status(JobStatus::accepted));
 }
 
 // The HTTP server's thread, stopped and joined however run_service is left: an exception from

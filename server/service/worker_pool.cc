@@ -106,7 +106,11 @@ std::optional<JobStatus> WorkerPool::dismiss(const std::string& id) {
   }
   // Finished before the dismissal: its worker (if still on its way out) no longer looks at the
   // files. A run that was going removes its own once its solver has stopped (execute, publish).
-  if (*before == JobStatus::successful || *before == JobStatus::failed) results_.remove(id);
+  // A queued job's partial directory holds the checkpoint of a stopped run, which no worker
+  // reads any more.
+  if (*before == JobStatus::successful || *before == JobStatus::failed ||
+      *before == JobStatus::accepted)
+    results_.remove(id);
   return before;
 }
 
@@ -237,8 +241,23 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
   log_.job(job.id, "started",
            {{"attempt", job.attempt}, {"solver_threads", options_.threads_per_job}});
   try {
-    const RunRequest request{job.id, job.scenario_json, results_.fresh_partial(job.id),
-                             options_.threads_per_job};
+    RunRequest request;
+    request.job_id = job.id;
+    request.scenario_json = job.scenario_json;
+    request.out_dir = results_.resumable_partial(job.id);
+    request.threads = options_.threads_per_job;
+    request.checkpoint_interval_s = options_.checkpoint_interval_s;
+    // Only a shutdown's stop leaves a checkpoint: the job goes back to the queue.
+    request.checkpoint_on_stop = [&running] {
+      return running.stop_reason.load() == StopReason::shutdown;
+    };
+    request.on_checkpoint = [&](const std::string& what, long step, double time_s,
+                                const std::string& detail) {
+      if (what == "resumed") last_step = step;  // the steps before it were counted then
+      nlohmann::ordered_json fields{{"step", step}, {"time_s", time_s}};
+      if (!detail.empty()) fields["detail"] = detail;
+      log_.job(job.id, what, fields);
+    };
     const std::vector<Warning> warnings = runner_(request, on_progress, running.token);
     publish(job, warnings, seconds_between(running.started, Clock::now()));
     return;
@@ -254,9 +273,10 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
 
 void WorkerPool::end_unfinished(const JobRecord& job, const RunningJob& running,
                                 const Failure& failure) {
-  // The files go first: once the store says failed or dismissed, none may be left to download.
-  results_.remove(job.id);
   const StopReason reason = running.stop_reason.load();
+  // The files go first: once the store says failed or dismissed, none may be left to download.
+  // A shutdown's run keeps its partial directory: its checkpoint, which the next run resumes.
+  if (reason != StopReason::shutdown) results_.remove(job.id);
   if (reason != StopReason::none || failure.reason == FailureReason::cancelled) {
     settle_stopped(job, reason, failure.detail);
   } else {

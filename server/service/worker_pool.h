@@ -29,6 +29,7 @@ struct PoolOptions {
   int threads_per_job = 1;
   double job_timeout_s = 0.0;  // 0: no limit
   double progress_write_interval_s = 1.0;
+  double checkpoint_interval_s = 300.0;  // wall time between a run's checkpoints; 0: on stop only
 };
 
 struct PoolStatistics {

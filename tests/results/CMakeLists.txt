@@ -46,3 +46,10 @@ if(SLOPESPH_PVBATCH)
 else()
   message(STATUS "pvbatch not found: results_paraview_opens_xdmf not registered")
 endif()
+
+# Killed twice (SIGKILL, then SIGTERM) and resumed: bitwise the uninterrupted run.
+add_test(NAME results_slopesph_run_resumed
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.py
+                 $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR}/tests/service/scenarios/tiny-2m.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/resumed)
+set_tests_properties(results_slopesph_run_resumed PROPERTIES LABELS regression TIMEOUT 300)

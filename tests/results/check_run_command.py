@@ -90,10 +90,13 @@ def check_interrupt(slopesph, scenario, work):
             break
     rest = process.stderr.read()
     code = process.wait(timeout=60)
-    check(code == 130, f"interrupted run: exit {code}, expected 130")
-    check("interrupted; no result files were written" in rest, f"interrupted run: {rest!r}")
-    left = os.listdir(out) if os.path.isdir(out) else []
-    check(left == [], f"interrupted run left {left}")
+    check(code == 75, f"interrupted run: exit {code}, expected 75")
+    check(f"`slopesph run --resume {out}` continues the run" in rest, f"interrupted run: {rest!r}")
+    left = sorted(os.listdir(out)) if os.path.isdir(out) else []
+    check("checkpoint.h5" in left, f"interrupted run left no checkpoint: {left}")
+    check(not any(f in left for f in RESULT_FILES), f"interrupted run left {left}")
+    check(all(f == "checkpoint.h5" or f.startswith("result.h5.part") for f in left),
+          f"interrupted run left {left}")
 
 
 def check_default_threads(slopesph, scenario, work):

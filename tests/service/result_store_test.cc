@@ -114,6 +114,21 @@ TEST_F(ResultStoreTest, SweepKeepsOnlyTheFilesOfSuccessfulJobs) {
   EXPECT_FALSE(fs::exists(rerun));
 }
 
+// A queued job's partial directory holds the checkpoint its next run resumes from.
+TEST_F(ResultStoreTest, SweepKeepsThePartialFilesOfQueuedJobs) {
+  const fs::path queued = results_.fresh_partial("queued");
+  std::ofstream(queued / "checkpoint.h5") << "state";
+  const fs::path failed = results_.fresh_partial("failed");
+  results_.sweep([](const std::string&) { return false; },
+                 [](const std::string& id) { return id == "queued"; });
+  EXPECT_TRUE(fs::exists(queued / "checkpoint.h5"));
+  EXPECT_FALSE(fs::exists(failed));
+  // The next run gets it as it is.
+  EXPECT_EQ(results_.resumable_partial("queued"), queued);
+  EXPECT_TRUE(fs::exists(queued / "checkpoint.h5"));
+  EXPECT_TRUE(fs::is_directory(results_.resumable_partial("new")));
+}
+
 TEST_F(ResultStoreTest, SweepOfAFreshDataDirectoryCreatesTheRoot) {
   const ResultStore fresh(directory_ / "new" / "jobs");
   fresh.sweep([](const std::string&) { return false; });

@@ -1,0 +1,62 @@
+// A running simulation's snapshot and its restoration (solver/snapshot.h): plain copies of the
+// state that the next steps read.
+#include <stdexcept>
+
+#include "solver/simulation_impl.h"
+
+namespace slopesph {
+
+RunSnapshot SimulationImpl::snapshot() const {
+  RunSnapshot s;
+  s.run = run_;
+  SolverState& v = s.solver;
+  v.particles = p_;
+  v.neighbours = list_;
+  v.listed_position = listed_position_;
+  v.plastic_work = plastic_work_;
+  v.parts = parts_;
+  v.works = works_;
+  v.boundary_work = boundary_work_;
+  v.steps = steps_;
+  v.csph_fallbacks = csph_fallbacks_;
+  v.rebuilds = rebuilds_;
+  v.max_speed = max_speed_;
+  v.accelerations_finite = accelerations_finite_;
+  v.time = time_;
+  v.highest_frequency = highest_frequency_;
+  v.frequency_mode = frequency_mode_;
+  return s;
+}
+
+void SimulationImpl::restore(const RunSnapshot& s) {
+  const SolverState& v = s.solver;
+  // The constructor built this scenario's particles: a snapshot of another has other counts.
+  const Particles& q = v.particles;
+  const bool same_particles = q.soil == p_.soil && q.real == p_.real &&
+                              v.plastic_work.size() == p_.soil &&
+                              v.parts.artificial.size() == p_.soil &&
+                              v.listed_position.size() == p_.real &&
+                              q.velocity.size() == q.size() && q.stress.size() == q.size();
+  if (!same_particles) throw std::invalid_argument("the snapshot is not of this scenario's particles");
+  if (s.run.stage != Stage::gravity && s.run.stage != Stage::shaking)
+    throw std::invalid_argument("the snapshot is not of a running stage");
+  run_ = s.run;
+  p_ = q;
+  list_ = v.neighbours;
+  listed_position_ = v.listed_position;
+  plastic_work_ = v.plastic_work;
+  parts_ = v.parts;
+  works_ = v.works;
+  boundary_work_ = v.boundary_work;
+  steps_ = v.steps;
+  csph_fallbacks_ = v.csph_fallbacks;
+  rebuilds_ = v.rebuilds;
+  max_speed_ = v.max_speed;
+  accelerations_finite_ = v.accelerations_finite;
+  time_ = v.time;
+  highest_frequency_ = v.highest_frequency;
+  frequency_mode_ = v.frequency_mode;
+  resumed_ = true;
+}
+
+}  // namespace slopesph
