@@ -10,8 +10,10 @@ add_library(slopesph_service_store
   event_log.cc
   job.cc
   job_store.cc
+  job_store_callbacks.cc
   result_store.cc
   sqlite_db.cc
+  status_document.cc
   worker_pool.cc
 )
 target_include_directories(slopesph_service_store PUBLIC ${PROJECT_SOURCE_DIR})
@@ -24,9 +26,12 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json OPENAPI_TEXT)
 configure_file(openapi_document.cc.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS openapi.json)
 
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # the callbacks' HMAC-SHA256, nothing else
 add_library(slopesph_service_http
+  callback_sender.cc
   connection_stream.cc
   guarded_server.cc
+  hmac.cc
   http_routes.cc
   job_query_params.cc
   http_server.cc
@@ -38,13 +43,13 @@ add_library(slopesph_service_http
   routes_results.cc
   serve_options.cc
   service_runtime.cc
-  status_document.cc
+  subscriber.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cc
 )
 target_include_directories(slopesph_service_http PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_service_http
   PUBLIC slopesph_service_store slopesph_api slopesph_command_line PkgConfig::HTTPLIB
-  PRIVATE slopesph_warnings)
+  PRIVATE slopesph_warnings OpenSSL::Crypto)
 target_compile_definitions(slopesph_service_http PRIVATE SLOPESPH_VERSION="${PROJECT_VERSION}")
 
 # The real scenario contract and job runner exist once api/ and results/ are implemented; until

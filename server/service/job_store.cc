@@ -57,6 +57,31 @@ CREATE TABLE idempotency_keys (
     R"sql(
 ALTER TABLE jobs ADD COLUMN name TEXT NOT NULL DEFAULT '';
 )sql",
+    // 5: callbacks: a job's subscriber, and each delivery of a status document to one of its
+    // URIs (pending until delivered or given up; times in seconds since the epoch).
+    R"sql(
+CREATE TABLE callback_subscriptions (
+  job_id TEXT PRIMARY KEY REFERENCES jobs (id),
+  success_uri TEXT,
+  failed_uri TEXT,
+  in_progress_uri TEXT,
+  secret TEXT NOT NULL,
+  link_base TEXT NOT NULL
+) STRICT;
+CREATE TABLE callback_deliveries (
+  id INTEGER PRIMARY KEY,
+  job_id TEXT NOT NULL REFERENCES jobs (id),
+  event TEXT NOT NULL CHECK (event IN ('inProgress', 'success', 'failed')),
+  uri TEXT NOT NULL,
+  body TEXT NOT NULL,
+  queued_unix_s REAL NOT NULL,
+  state TEXT NOT NULL DEFAULT 'pending' CHECK (state IN ('pending', 'delivered', 'given up')),
+  attempts INTEGER NOT NULL DEFAULT 0,
+  next_attempt_unix_s REAL NOT NULL,
+  last_outcome TEXT
+) STRICT;
+CREATE INDEX callback_deliveries_due ON callback_deliveries (state, next_attempt_unix_s);
+)sql",
 };
 static_assert(std::size(kMigrations) == JobStore::kSchemaVersion);
 
@@ -280,7 +305,15 @@ std::optional<JobRecord> JobStore::insert_in(WriteTransaction&, const NewJob& jo
   insert.step();
   JobRecord record = read_record(insert);
   insert.run();
+  if (job.subscriber) insert_subscription(record.id, *job.subscriber);
   return record;
+}
+
+std::optional<JobRecord> JobStore::read_job(const std::string& id) const {
+  auto query = db_.prepare(std::string("SELECT ") + kColumns + " FROM jobs WHERE id = ?1");
+  query.bind(1, id);
+  if (!query.step()) return std::nullopt;
+  return read_record(query);
 }
 
 std::optional<JobRecord> JobStore::find(const std::string& id,
@@ -332,6 +365,7 @@ std::optional<JobRecord> JobStore::claim_next() {
     JobRecord record = read_record(claim);
     claim.run();
     if (record.unreadable.empty()) {
+      queue_callbacks(record.id, CallbackEvent::in_progress);
       transaction.commit();
       return record;
     }
@@ -392,25 +426,37 @@ bool JobStore::apply(const std::string& id, const Transition& transition) {
     update.bind_null(11);
   }
   update.run();
-  return db_.changes() > 0;
+  const bool changed = db_.changes() > 0;
+  // The job's end (a start has its own, in claim_next): a dismissal after the end has none.
+  if (changed && transition.stamp_finished) {
+    queue_callbacks(id, transition.to == JobStatus::successful ? CallbackEvent::success
+                                                               : CallbackEvent::failed);
+  }
+  return changed;
 }
 
 bool JobStore::mark_successful(const std::string& id, const std::string& message,
                                const std::vector<Warning>& warnings) {
   std::lock_guard lock(mutex_);
-  return apply(id, {.to = JobStatus::successful,
-                    .message = message,
-                    .stamp_finished = true,
-                    .failure = {},
-                    .warnings = warnings});
+  WriteTransaction transaction(db_);  // with its callbacks
+  const bool changed = apply(id, {.to = JobStatus::successful,
+                                  .message = message,
+                                  .stamp_finished = true,
+                                  .failure = {},
+                                  .warnings = warnings});
+  transaction.commit();
+  return changed;
 }
 
 bool JobStore::mark_failed(const std::string& id, const Failure& failure) {
   std::lock_guard lock(mutex_);
-  return apply(id, {.to = JobStatus::failed,
-                    .message = std::string("failed: ") + reason_name(failure.reason),
-                    .stamp_finished = true,
-                    .failure = failure});
+  WriteTransaction transaction(db_);  // with its callbacks
+  const bool changed = apply(id, {.to = JobStatus::failed,
+                                  .message = std::string("failed: ") + reason_name(failure.reason),
+                                  .stamp_finished = true,
+                                  .failure = failure});
+  transaction.commit();
+  return changed;
 }
 
 bool JobStore::requeue_after_shutdown(const std::string& id) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "server/service/callback.h"
 #include "server/service/job.h"
 #include "server/service/sqlite_db.h"
 
@@ -24,6 +25,8 @@ struct NewJob {
   std::map<std::string, std::string> tags;
   double total_time_s = 0.0;
   std::string name;  // the scenario's, "" when it has none
+  // Its callbacks (the execute request's subscriber), kept with the job.
+  std::optional<Subscriber> subscriber{};
 };
 
 // What a submission with an Idempotency-Key came to.
@@ -65,7 +68,7 @@ struct RecoveryReport {
 
 class JobStore {
  public:
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
 
   // Opens DIR/jobs.sqlite3, creating or migrating the schema. Throws if the file was written by a
   // newer version of the service.
@@ -99,12 +102,25 @@ class JobStore {
 
   std::map<JobStatus, std::int64_t> count_by_status() const;
 
+  // Callbacks (job_store_callbacks.cc). A transition that has a callback (a run starts, the job
+  // ends) queues its deliveries in the transition's own transaction, so none is lost to a crash.
+  // Pending deliveries due by `now_unix_s`, soonest first, at most `limit`; a delivery waits
+  // while an older one of its job to the same URI is pending, so that one receiver sees a
+  // job's events in order.
+  std::vector<CallbackDelivery> due_callbacks(double now_unix_s, int limit) const;
+  void record_callback_attempt(std::int64_t delivery_id, const CallbackAttempt& attempt);
+
  private:
   struct Transition;
   // The insert of insert_accepted, inside the caller's transaction (not committed here).
   std::optional<JobRecord> insert_in(WriteTransaction& transaction, const NewJob& job,
                                      int max_queued);
   bool apply(const std::string& id, const Transition& transition);
+  // The job as stored, for a caller that holds the lock (find() takes it).
+  std::optional<JobRecord> read_job(const std::string& id) const;
+  void insert_subscription(const std::string& job_id, const Subscriber& subscriber);
+  // The deliveries of `event` for the job, inside the caller's transaction.
+  void queue_callbacks(const std::string& job_id, CallbackEvent event);
   void migrate();
 
   mutable std::mutex mutex_;

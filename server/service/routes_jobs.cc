@@ -6,6 +6,7 @@
 #include "server/service/problem.h"
 #include "server/service/service_context.h"
 #include "server/service/status_document.h"
+#include "server/service/subscriber.h"
 #include "solver/ground_motion.h"
 
 #include <httplib.h>
@@ -88,17 +89,26 @@ Submission store_submission(ServiceContext& context, const httplib::Request& req
   return submission;
 }
 
+// `subscriber`: the execute request's, checked; its errors are reported with the scenario's.
 void submit(ServiceContext& context, const httplib::Request& request, httplib::Response& response,
-            const nlohmann::json& scenario, const std::string& pointer_prefix) {
+            const nlohmann::json& scenario, const std::string& pointer_prefix,
+            ParsedSubscriber subscriber = {}) {
   const api::ParsedScenario parsed = context.contract.parse(scenario, context.config.limits);
-  if (!parsed.scenario) throw_invalid(parsed.errors, pointer_prefix);
+  if (!parsed.scenario || !subscriber.errors.empty()) {
+    std::vector<api::FieldError> errors = parsed.errors;
+    for (auto& error : errors) error.pointer = pointer_prefix + error.pointer;
+    errors.insert(errors.end(), subscriber.errors.begin(), subscriber.errors.end());
+    throw_invalid(errors, "");
+  }
+  if (subscriber.subscriber) subscriber.subscriber->link_base = link_base(request);
   NewJob job{
       new_job_id(),
       request_owner(context, request).value_or(""),
       parsed.normalized.dump(),
       parsed.tags,
       parsed.scenario->gravity_loading.duration + shaking_duration(parsed.scenario->ground_motion),
-      parsed.normalized.value("name", std::string())};
+      parsed.normalized.value("name", std::string()),
+      subscriber.subscriber};
   const Submission submission = store_submission(context, request, job);
   const JobRecord& record = *submission.job;
   if (submission.outcome == Submission::Outcome::created) {
@@ -122,7 +132,9 @@ void submit_execute_request(ServiceContext& context, const httplib::Request& req
   if (!document.is_object() || !document.contains("inputs")) {
     throw_invalid({{"/inputs", "required: the scenario document, {\"inputs\": {...}}"}}, "");
   }
-  submit(context, request, response, document.at("inputs"), "/inputs");
+  ParsedSubscriber subscriber;
+  if (document.contains("subscriber")) subscriber = parse_subscriber(document.at("subscriber"));
+  submit(context, request, response, document.at("inputs"), "/inputs", std::move(subscriber));
 }
 
 void list_jobs(ServiceContext& context, const httplib::Request& request,

@@ -77,11 +77,30 @@ void add_job_options(CLI::App& serve, ServeOptions& options) {
       ->capture_default_str();
 }
 
+void add_callback_options(CLI::App& serve, ServeOptions& options) {
+  serve
+      .add_option("--callback-retry-s", options.callback_retry_s,
+                  "how long a callback that fails is retried before it is given up")
+      ->check(CLI::Range(0.0, 7.0 * 86400.0))
+      ->capture_default_str();
+  serve
+      .add_option("--callback-backoff-s", options.callback_backoff_s,
+                  "the wait before a failed callback's first retry, doubling to 60 s")
+      ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
+  serve
+      .add_option("--callback-timeout-s", options.callback_timeout_s,
+                  "connect, read and write timeout of one callback attempt")
+      ->check(CLI::Range(0.1, 300.0))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 void add_serve_options(CLI::App& serve, ServeOptions& options) {
   add_network_options(serve, options);
   add_job_options(serve, options);
+  add_callback_options(serve, options);
   serve.footer(
       "A non-loopback HOST needs --token-file (or --insecure). With --token-file, /metrics "
       "needs a token too, unless --public-metrics.");

@@ -30,6 +30,11 @@ struct ServeOptions {
   // bounds how long.
   int http_threads = 256;
   std::size_t max_request_bytes = 8u << 20;
+  // Callbacks (callback_sender.h): retried for this long after the event, the first retry after
+  // callback_backoff_s and doubling, each attempt's socket timeouts callback_timeout_s.
+  double callback_retry_s = 600;
+  double callback_backoff_s = 1;
+  double callback_timeout_s = 5;
 };
 
 // Adds the options of `slopesph serve` to `serve` (also the test servers' parser), which parses

@@ -1,5 +1,6 @@
 #include "server/service/service_runtime.h"
 
+#include "server/service/callback_sender.h"
 #include "server/service/http_server.h"
 
 #include <pthread.h>
@@ -36,6 +37,14 @@ PoolOptions pool_options(const ServeOptions& options) {
           .threads_per_job = options.threads_per_job,
           .job_timeout_s = options.job_timeout_s,
           .progress_write_interval_s = 1.0};
+}
+
+CallbackOptions callback_options(const ServeOptions& options) {
+  CallbackOptions callbacks;
+  callbacks.retry_s = options.callback_retry_s;
+  callbacks.first_backoff_s = options.callback_backoff_s;
+  callbacks.timeout_s = options.callback_timeout_s;
+  return callbacks;
 }
 
 ServiceConfig service_config(const ServeOptions& options) {
@@ -95,6 +104,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   EventLog events(options.data_dir / "logs");
   ResultStore results(options.data_dir / "jobs");
   WorkerPool pool(store, results, events, std::move(runner), pool_options(options));
+  CallbackSender callbacks(store, events, callback_options(options));
   ServiceContext context{
       .config = service_config(options),
       .contract = std::move(contract),
@@ -120,6 +130,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   }
   sweep_results(results, store);
   pool.start();
+  callbacks.start();  // with the deliveries a stop or a crash left pending
   context.ready = true;
 
   int received = 0;
@@ -128,6 +139,8 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   context.ready = false;
   serving.stop();  // no new requests
   pool.stop();     // running solvers stop; their jobs wait in the queue for the next start
+  // After the workers' last transitions; what is still pending waits in the store.
+  callbacks.stop();
   return 0;
 }
 

@@ -11,13 +11,14 @@ slopesph_add_gtest(service_workers service worker_pool_test.cc LIBS slopesph_ser
 
 add_executable(fake_serve fake_serve_main.cc)
 target_link_libraries(fake_serve PRIVATE slopesph_service_fakes slopesph_service_http slopesph_warnings)
+slopesph_add_gtest(service_callbacks service callbacks_test.cc LIBS slopesph_service_http)
 slopesph_add_gtest(service_openapi service openapi_routes_test.cc readiness_test.cc
                    status_document_test.cc connection_stream_test.cc
                    LIBS slopesph_service_fakes slopesph_service_http)
 
 # HTTP on loopback against fake_serve: the serving code of `slopesph serve` with a stand-in solver.
 foreach(script ogc_documents_test http_behaviour_test hostile_input_test connection_test
-               store_faults_test)
+               store_faults_test callbacks_test)
   add_test(NAME service_fake_${script}
            COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py $<TARGET_FILE:fake_serve>)
   set_tests_properties(service_fake_${script} PROPERTIES LABELS service TIMEOUT 180)
