@@ -6,6 +6,7 @@
 
 #include "server/service/callback_sender.h"
 #include "server/service/hmac.h"
+#include "server/service/http_routes.h"
 #include "server/service/job_store.h"
 #include "server/service/subscriber.h"
 #include "tests/service/service_test_support.h"
@@ -75,6 +76,31 @@ TEST(Subscriber, NeedsAUriAndASecretOfBoundedLength) {
   }
   EXPECT_TRUE(
       parse_subscriber({{"successUri", uri}, {"secret", std::string(256, 's')}}).subscriber);
+}
+
+// The OpenAPI document states the checks parse_subscriber makes: the same keys, closed, and the
+// same secret lengths.
+TEST(Subscriber, TheOpenApiSchemaSaysWhatIsChecked) {
+  const nlohmann::json& document = openapi_document();
+  const nlohmann::json& schema = document.at("components").at("schemas").at("subscriber");
+  EXPECT_EQ(schema.at("additionalProperties"), false);
+  nlohmann::json every_key = nlohmann::json::object();
+  for (const auto& [key, property] : schema.at("properties").items()) {
+    every_key[key] = key == "secret" ? nlohmann::json(kSecret) : nlohmann::json("http://r/");
+  }
+  EXPECT_EQ(every_key.size(), 4u);
+  EXPECT_TRUE(parse_subscriber(every_key).subscriber) << every_key.dump();
+  const nlohmann::json& secret = schema.at("properties").at("secret");
+  EXPECT_EQ(secret.at("minLength"), kMinSecretLength);
+  EXPECT_EQ(secret.at("maxLength"), kMaxSecretLength);
+  const nlohmann::json& body = document.at("paths")
+                                   .at("/processes/{processID}/execution")
+                                   .at("post")
+                                   .at("requestBody")
+                                   .at("content")
+                                   .at("application/json")
+                                   .at("schema");
+  EXPECT_EQ(body.at("properties").at("subscriber").at("$ref"), "#/components/schemas/subscriber");
 }
 
 TEST(HttpUri, SplitsTheAuthorityFromTheTarget) {
