@@ -187,6 +187,25 @@ class Delivery(CallbackCase):
         self.assertEqual(len(receiver.calls), 2, [c.path for c in receiver.calls])
 
 
+class GivingUp(CallbackCase):
+    # Retries after 0.2, 0.4, 0.8 s...: within a 1 s budget two or three attempts (the sender's
+    # 0.25 s poll decides), then the one whose retry would start past the budget gives up.
+    extra = ["--callback-backoff-s", str(BACKOFF_S), "--callback-retry-s", "1"]
+
+    def test_a_receiver_that_always_fails_is_given_up_after_the_retry_budget(self):
+        receiver = self.receiver([500])
+        job_id = execute(self.server, {"successUri": receiver.uri(), "secret": SECRET}).json()["jobID"]
+        self.server.wait_until(lambda: any(l["outcome"] == "given up" for l in callback_lines(self.server, job_id)),
+                               "the delivery to be given up")
+        lines = callback_lines(self.server, job_id)
+        self.assertGreaterEqual(len(lines), 2)
+        self.assertEqual([l["outcome"] for l in lines], ["retrying"] * (len(lines) - 1) + ["given up"])
+        next_wait = BACKOFF_S * 2 ** (len(lines) - 1)
+        self.assertGreater(lines[-1]["pending_s"] + next_wait, 1.0, "given up only past the budget")
+        time.sleep(2 * next_wait)  # past the retry it would have made: nothing more is attempted
+        self.assertEqual(len(receiver.calls), len(lines))
+
+
 class HangingReceiver(CallbackCase):
     extra = FAST[:-1] + ["4"]  # a 4 s socket timeout: what the hanging receiver costs
 
