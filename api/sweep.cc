@@ -50,6 +50,31 @@ std::string unreachable(const json& scenario, const std::string& pointer) {
   return "names a field under " + parent.to_string() + ", which is a single value";
 }
 
+// A pointer under another varied pointer would be overwritten by it (or overwrite part of it):
+// the member would record a value its scenario does not have.
+void check_nesting(ParsedSweep& sweep) {
+  for (const VariedField& outer : sweep.varied) {
+    for (const VariedField& inner : sweep.varied) {
+      if (inner.pointer.size() > outer.pointer.size() &&
+          inner.pointer.compare(0, outer.pointer.size(), outer.pointer) == 0 &&
+          inner.pointer[outer.pointer.size()] == '/') {
+        sweep.errors.push_back({"/vary" + pointer_token(inner.pointer),
+                                "lies inside " + outer.pointer +
+                                    ", which is varied too: vary one or the other"});
+      }
+    }
+  }
+}
+
+// Puts the fields in the order the document wrote them.
+void order_fields(ParsedSweep& sweep, const std::vector<std::string>& vary_order) {
+  const auto rank = [&](const VariedField& field) {
+    return std::find(vary_order.begin(), vary_order.end(), field.pointer) - vary_order.begin();
+  };
+  std::stable_sort(sweep.varied.begin(), sweep.varied.end(),
+                   [&](const VariedField& a, const VariedField& b) { return rank(a) < rank(b); });
+}
+
 void read_varied(const json& vary, const json& scenario, ParsedSweep& sweep) {
   if (!vary.is_object() || vary.empty()) {
     sweep.errors.push_back({"/vary", "required: an object {\"/pointer/into/scenario\": [values]}"});
@@ -71,6 +96,7 @@ void read_varied(const json& vary, const json& scenario, ParsedSweep& sweep) {
       sweep.varied.push_back({pointer, std::vector<json>(values.begin(), values.end())});
     }
   }
+  check_nesting(sweep);
 }
 
 void read_options(const json& document, ParsedSweep& sweep) {
@@ -138,10 +164,14 @@ bool check_size(ParsedSweep& sweep, const SweepLimits& limits) {
 
 void expand(const json& base, ParsedSweep& sweep) {
   json tagged = base;
-  for (const auto& [key, value] : sweep.tags) tagged["tags"][key] = value;
+  // Tags the scenario gives as something else than an object are its parser's to report.
+  const bool tags_mergeable = !tagged.contains("tags") || tagged["tags"].is_object();
+  for (const auto& [key, value] : sweep.tags) {
+    if (tags_mergeable) tagged["tags"][key] = value;
+  }
   const std::size_t count = member_count(sweep);
   for (std::size_t index = 0; index < count; ++index) {
-    SweepMember member{static_cast<int>(index), json::object(), tagged};
+    SweepMember member{static_cast<int>(index), json::object(), tagged, {}};
     std::size_t rest = index;  // mixed radix, the last field fastest
     for (auto field = sweep.varied.rbegin(); field != sweep.varied.rend(); ++field) {
       const std::size_t n = field->values.size();
@@ -149,6 +179,7 @@ void expand(const json& base, ParsedSweep& sweep) {
       rest /= n;
       const json& value = field->values[pick];
       member.varied[field->pointer] = value;
+      member.picks[field->pointer] = pick;
       member.scenario[json::json_pointer(field->pointer)] = value;
     }
     sweep.members.push_back(std::move(member));
@@ -165,10 +196,8 @@ std::string sweep_pointer(const ParsedSweep& sweep, const SweepMember& member,
                        pointer.compare(0, field.pointer.size(), field.pointer) == 0 &&
                        pointer[field.pointer.size()] == '/';
     if (!at && !under) continue;
-    const auto value = std::find(field.values.begin(), field.values.end(),
-                                 member.varied.at(field.pointer));
     return "/vary" + pointer_token(field.pointer) + "/" +
-           std::to_string(value - field.values.begin()) + pointer.substr(field.pointer.size());
+           std::to_string(member.picks.at(field.pointer)) + pointer.substr(field.pointer.size());
   }
   const std::string tags = "/tags/";
   if (pointer.compare(0, tags.size(), tags) == 0) {
@@ -194,7 +223,18 @@ std::string pointer_token(const std::string& key) {
   return token;
 }
 
-ParsedSweep parse_sweep(const json& document, const SweepLimits& limits) {
+std::vector<std::string> vary_order_of(const std::string& text) {
+  const nlohmann::ordered_json document = nlohmann::ordered_json::parse(text, nullptr, false);
+  std::vector<std::string> keys;
+  if (!document.is_object() || !document.contains("vary") || !document["vary"].is_object()) {
+    return keys;
+  }
+  for (const auto& [key, value] : document["vary"].items()) keys.push_back(key);
+  return keys;
+}
+
+ParsedSweep parse_sweep(const json& document, const SweepLimits& limits,
+                        const std::vector<std::string>& vary_order) {
   ParsedSweep sweep;
   if (!document.is_object()) {
     sweep.errors.push_back({"", "a sweep is an object: {\"scenario\": {...}, \"vary\": {...}}"});
@@ -210,7 +250,11 @@ ParsedSweep parse_sweep(const json& document, const SweepLimits& limits) {
   read_varied(document.value("vary", json()), scenario != document.end() ? *scenario : no_scenario,
               sweep);
   if (!sweep.errors.empty() || !check_size(sweep, limits)) return sweep;
-  if (sweep.name.empty()) sweep.name = scenario->value("name", std::string());
+  order_fields(sweep, vary_order);
+  const auto scenario_name = scenario->find("name");
+  if (sweep.name.empty() && scenario_name != scenario->end() && scenario_name->is_string()) {
+    sweep.name = scenario_name->get<std::string>();
+  }
   expand(*scenario, sweep);
   return sweep;
 }

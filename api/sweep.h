@@ -34,19 +34,25 @@ struct SweepMember {
   int index = 0;               // 0-based, in expansion order (the last varied field fastest)
   nlohmann::json varied;       // {pointer: value}, one entry per varied field
   nlohmann::json scenario;     // the base scenario with the varied values and the sweep's tags
+  std::map<std::string, std::size_t> picks;  // pointer -> the index of its value in the list
 };
 
 struct ParsedSweep {
   std::vector<FieldError> errors;  // of the sweep document itself; members are not made then
   std::string name;                // the sweep's, else the scenario's, else ""
   std::string combine = "grid";
-  std::vector<VariedField> varied;  // in pointer order (the document's keys, sorted)
+  std::vector<VariedField> varied;  // in the order the document wrote them
   std::map<std::string, std::string> tags;
   std::vector<SweepMember> members;
 };
 
-// Reads and expands a sweep document. Never throws for bad input.
-ParsedSweep parse_sweep(const nlohmann::json& document, const SweepLimits& limits);
+// Reads and expands a sweep document. `vary_order`: the keys of "vary" as the text wrote them
+// (nlohmann::json sorts an object's keys; vary_order_of reads them), which sets the members'
+// order, the last fastest; keys it lacks come after, sorted. Never throws for bad input.
+ParsedSweep parse_sweep(const nlohmann::json& document, const SweepLimits& limits,
+                        const std::vector<std::string>& vary_order = {});
+// The keys of the document's "vary" object in the order of `text`; empty when it has none.
+std::vector<std::string> vary_order_of(const std::string& text);
 
 // A problem of one or more members, at a pointer into the sweep document: under /vary when it is
 // a varied value's, under /scenario otherwise.

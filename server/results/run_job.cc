@@ -165,6 +165,13 @@ Run start_run(const Scenario& scenario, const std::string& scenario_json, const 
   return run;
 }
 
+// What summary.json says it is about: the job, the scenario's name and tags, a member's sweep.
+SummaryIdentity member_identity(const JobOptions& options, const std::string& scenario_json) {
+  SummaryIdentity identity = summary_identity(options.job_id, scenario_json);
+  identity.sweep = options.sweep;
+  return identity;
+}
+
 }  // namespace
 
 JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
@@ -195,7 +202,7 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
     write_xdmf(files.xdmf, files.hdf5.filename().string(), writer.particle_count(),
                writer.frames());
     write_text_file_atomically(
-        files.summary, summary_to_json(summary, summary_identity(options.job_id, scenario_json)));
+        files.summary, summary_to_json(summary, member_identity(options, scenario_json)));
   } catch (...) {
     remove_result_files(files);
     throw;

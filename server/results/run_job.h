@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "solver/observer.h"
@@ -41,6 +42,13 @@ struct CheckpointEvent {
   std::string detail;
 };
 
+// A sweep member's place in its sweep, so that its summary.json says what was varied.
+struct SummarySweep {
+  std::string sweep_id;     // the service's sweep; "" (written as null) from the command line
+  int member = 0;           // 0-based, the sweep's expansion order
+  std::string varied_json;  // {pointer into the scenario: value}, as JSON text
+};
+
 struct JobOptions {
   int threads = 1;
   // Called from the solver thread at most every `progress_interval_s` of wall time, and at every
@@ -57,6 +65,7 @@ struct JobOptions {
   // removes it and starts over.
   bool resume = true;
   std::function<void(const CheckpointEvent&)> on_checkpoint;  // must not throw
+  std::optional<SummarySweep> sweep;  // a sweep member's place, echoed in summary.json
 };
 
 // `scenario_json` is the normalized scenario document (api::ParsedScenario::normalized, dumped),
@@ -75,6 +84,7 @@ struct SummaryIdentity {
   std::string job_id;         // "" (written as null) from the command line
   std::string scenario_name;  // the scenario's "name"
   std::map<std::string, std::string> tags;
+  std::optional<SummarySweep> sweep;  // only for a sweep's member
 };
 // From the normalized scenario document (its "name" and "tags").
 SummaryIdentity summary_identity(const std::string& job_id, const std::string& scenario_json);

@@ -41,7 +41,7 @@ nlohmann::ordered_json rounded(const std::variant<double, std::int64_t, bool>& v
 }  // namespace
 
 SummaryIdentity summary_identity(const std::string& job_id, const std::string& scenario_json) {
-  SummaryIdentity identity{job_id, "", {}};
+  SummaryIdentity identity{job_id, "", {}, std::nullopt};
   const nlohmann::json scenario = nlohmann::json::parse(scenario_json, nullptr, false);
   if (!scenario.is_object()) return identity;
   if (const auto name = scenario.find("name"); name != scenario.end() && name->is_string()) {
@@ -133,6 +133,13 @@ std::string summary_to_json(const Summary& summary, const SummaryIdentity& ident
       identity.job_id.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(identity.job_id);
   document["scenario_name"] = identity.scenario_name;
   document["tags"] = identity.tags;
+  if (identity.sweep) {
+    const SummarySweep& sweep = *identity.sweep;
+    document["sweep"] = {
+        {"sweep_id", sweep.sweep_id.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(sweep.sweep_id)},
+        {"member", sweep.member},
+        {"varied", nlohmann::ordered_json::parse(sweep.varied_json, nullptr, false)}};
+  }
   document["code_version"] = code_version();
   document["format_version"] = kFormatVersion;
   for (const SummaryField& field : summary_fields(summary))

@@ -25,7 +25,7 @@ struct PostResult {
   std::string error;  // why not, then
 };
 
-PostResult post(const CallbackDelivery& delivery, double timeout_s) {
+PostResult post_once(const CallbackDelivery& delivery, double timeout_s) {
   const std::optional<HttpUri> uri = split_http_uri(delivery.uri);
   if (!uri) return {0, "not an http:// URI"};  // validated at submission: an edited store
   httplib::Client client(uri->scheme_host_port);
@@ -43,6 +43,16 @@ PostResult post(const CallbackDelivery& delivery, double timeout_s) {
       client.Post(uri->target, headers, delivery.body, "application/json");
   if (!result) return {0, httplib::to_string(result.error())};
   return {result->status, ""};
+}
+
+// One attempt, whatever the library throws (a port it cannot read, memory): an error outcome
+// for the delivery, never an exception out of the sender's thread, which would end the process.
+PostResult post(const CallbackDelivery& delivery, double timeout_s) {
+  try {
+    return post_once(delivery, timeout_s);
+  } catch (const std::exception& error) {
+    return {0, std::string("the request could not be made: ") + error.what()};
+  }
 }
 
 double round_to_ms(double seconds) { return std::round(seconds * 1000.0) / 1000.0; }

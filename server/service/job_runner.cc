@@ -20,6 +20,10 @@ JobRunner make_solver_runner() {
     options.threads = request.threads;
     options.on_progress = on_progress;
     options.job_id = request.job_id;
+    if (request.sweep) {
+      options.sweep = results::SummarySweep{request.sweep->sweep_id, request.sweep->index,
+                                            request.sweep->varied.dump()};
+    }
     options.checkpoint_interval_s = request.checkpoint_interval_s;
     options.checkpoint_on_stop = request.checkpoint_on_stop;
     if (request.on_checkpoint) {

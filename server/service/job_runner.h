@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct RunRequest {
   double checkpoint_interval_s = 300.0;  // wall time between checkpoints; 0: only on a stop
   std::function<bool()> checkpoint_on_stop;  // asked on a cancellation: leave a checkpoint?
   CheckpointSink on_checkpoint;
+  std::optional<SweepMembership> sweep;  // a sweep member's place, for its summary.json
 };
 
 // A failure the runner could classify (validation, numerical instability, ...).

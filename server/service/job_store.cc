@@ -333,7 +333,8 @@ Submission JobStore::insert_once(const NewJob& job, const std::string& key, int 
   earlier.bind(1, job.owner).bind(2, key);
   if (earlier.step()) {
     JobRecord original = read_record(earlier);
-    const bool same = original.scenario_json == job.scenario_json;
+    const bool same = original.scenario_json == job.scenario_json &&
+                      same_subscription(original.id, job.subscriber);
     return {same ? Submission::Outcome::replayed : Submission::Outcome::key_reused,
             std::move(original)};
   }

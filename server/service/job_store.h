@@ -169,6 +169,10 @@ class JobStore {
   // The job as stored, for a caller that holds the lock (find() takes it).
   std::optional<JobRecord> read_job(const std::string& id) const;
   void insert_subscription(const std::string& job_id, const Subscriber& subscriber);
+  // Whether the job was submitted with this subscriber (or, both nullopt, with none): an
+  // Idempotency-Key replay must match the whole request, callbacks included.
+  bool same_subscription(const std::string& job_id,
+                         const std::optional<Subscriber>& subscriber) const;
   // The deliveries of `event` for the job, inside the caller's transaction.
   void queue_callbacks(const std::string& job_id, CallbackEvent event);
   void migrate();

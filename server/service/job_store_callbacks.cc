@@ -1,4 +1,4 @@
-// The job store's callback tables (schema version 5): subscriptions, kept with their job, and
+// The job store's callback tables (migration 6 in job_store.cc): subscriptions, kept with their job, and
 // deliveries, queued in the transaction of the transition they report.
 #include <chrono>
 
@@ -49,6 +49,21 @@ const char* event_name(CallbackEvent event) {
       return "failed";
   }
   return "failed";
+}
+
+bool JobStore::same_subscription(const std::string& job_id,
+                                 const std::optional<Subscriber>& subscriber) const {
+  auto query = db_.prepare(
+      "SELECT success_uri, failed_uri, in_progress_uri, secret FROM callback_subscriptions "
+      "WHERE job_id = ?1");
+  query.bind(1, job_id);
+  if (!query.step()) return !subscriber;
+  if (!subscriber) return false;
+  const auto column = [&](int i) {
+    return query.is_null(i) ? std::optional<std::string>() : std::optional<std::string>(query.text(i));
+  };
+  return column(0) == subscriber->success_uri && column(1) == subscriber->failed_uri &&
+         column(2) == subscriber->in_progress_uri && query.text(3) == subscriber->secret;
 }
 
 void JobStore::insert_subscription(const std::string& job_id, const Subscriber& subscriber) {

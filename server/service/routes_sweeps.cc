@@ -26,8 +26,9 @@ namespace {
 
 // The sweep read, expanded and every member validated, or a 422 problem listing every error.
 api::ParsedSweep checked_sweep(ServiceContext& context, const nlohmann::json& document,
-                               std::vector<api::ParsedScenario>& parsed) {
-  api::ParsedSweep sweep = api::parse_sweep(document, {context.config.max_sweep_members});
+                               const std::string& body, std::vector<api::ParsedScenario>& parsed) {
+  api::ParsedSweep sweep =
+      api::parse_sweep(document, {context.config.max_sweep_members}, api::vary_order_of(body));
   if (sweep.errors.empty() && sweep.members.size() > static_cast<std::size_t>(context.config.max_queued)) {
     sweep.errors.push_back({"/vary", "the sweep has " + std::to_string(sweep.members.size()) +
                                          " members; this server queues at most " +
@@ -44,8 +45,10 @@ api::ParsedSweep checked_sweep(ServiceContext& context, const nlohmann::json& do
   return sweep;
 }
 
+// `body`: the request as sent; a replay must match it in its order of keys too, which orders the
+// members.
 NewSweep new_sweep(const ServiceContext& context, const httplib::Request& request,
-                   const api::ParsedSweep& sweep, const nlohmann::json& document) {
+                   const api::ParsedSweep& sweep, const std::string& body) {
   nlohmann::json varied = nlohmann::json::array();
   for (const api::VariedField& field : sweep.varied) {
     varied.push_back({{"pointer", field.pointer}, {"values", field.values}});
@@ -53,7 +56,7 @@ NewSweep new_sweep(const ServiceContext& context, const httplib::Request& reques
   return {new_id(),    request_owner(context, request).value_or(""),
           sweep.name,  sweep.tags,
           sweep.combine, std::move(varied),
-          document.dump()};
+          nlohmann::ordered_json::parse(body).dump()};
 }
 
 [[noreturn]] void throw_no_room(const ServiceContext& context, std::int64_t waiting,
@@ -74,8 +77,8 @@ void submit_sweep(ServiceContext& context, const httplib::Request& request,
   const nlohmann::json document = parse_body(body);
   const std::optional<std::string> key = idempotency_key(request);
   std::vector<api::ParsedScenario> parsed;
-  const api::ParsedSweep sweep = checked_sweep(context, document, parsed);
-  const NewSweep record = new_sweep(context, request, sweep, document);
+  const api::ParsedSweep sweep = checked_sweep(context, document, body, parsed);
+  const NewSweep record = new_sweep(context, request, sweep, body);
   std::vector<NewJob> members;
   for (std::size_t i = 0; i < parsed.size(); ++i) {
     NewJob job = new_job(context, request, parsed[i]);

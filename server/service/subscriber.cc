@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <regex>
 
 #include "api/field_spec.h"  // pointer_token
 
@@ -68,6 +69,22 @@ void check_secret(const nlohmann::json& block, Subscriber& subscriber,
   subscriber.secret = secret;
 }
 
+// Why HOST[:PORT] cannot be connected to ("" when it can): a DNS name or IPv4 address, or an
+// [IPv6] address, and a port of 1 to 65535 when one is given.
+std::string authority_problem(const std::string& authority) {
+  static const std::regex form(R"(([A-Za-z0-9.-]+|\[[0-9A-Fa-f:.]+\])(:([0-9]{1,5}))?)");
+  std::smatch part;
+  if (!std::regex_match(authority, part, form)) {
+    return "must name a host as HOST or HOST:PORT (a DNS name, an IPv4 address or an [IPv6] "
+           "address), got '" + authority.substr(0, 80) + "'";
+  }
+  if (part[2].matched) {
+    const int port = part[3].length() > 0 ? std::stoi(part[3].str()) : 0;
+    if (port < 1 || port > 65535) return "must have a port of 1 to 65535";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::optional<HttpUri> split_http_uri(const std::string& uri, std::string* why) {
@@ -93,6 +110,7 @@ std::optional<HttpUri> split_http_uri(const std::string& uri, std::string* why) 
   if (authority.find('@') != std::string::npos) {
     return refuse("must not carry user information (user@host): sign with the secret instead");
   }
+  if (const std::string bad = authority_problem(authority); !bad.empty()) return refuse(bad);
   std::string target = target_at == std::string::npos ? "/" : uri.substr(target_at);
   if (target.front() == '?') target = "/" + target;
   return HttpUri{scheme + authority, target};

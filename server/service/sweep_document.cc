@@ -57,9 +57,9 @@ JobStatus sweep_status(const std::vector<JobRecord>& members) {
   const int total = static_cast<int>(members.size());
   if (count[JobStatus::accepted] == total) return JobStatus::accepted;
   if (count[JobStatus::accepted] + count[JobStatus::running] > 0) return JobStatus::running;
-  if (count[JobStatus::successful] == total) return JobStatus::successful;
-  if (count[JobStatus::dismissed] == total) return JobStatus::dismissed;
-  return JobStatus::failed;
+  if (count[JobStatus::failed] > 0) return JobStatus::failed;
+  if (count[JobStatus::dismissed] > 0) return JobStatus::dismissed;
+  return JobStatus::successful;
 }
 
 nlohmann::json sweep_document(const SweepRecord& sweep, const std::vector<JobRecord>& members,

@@ -12,7 +12,7 @@
 namespace slopesph::service {
 
 // The sweep's status: accepted until a member starts; running while any member waits or runs;
-// then successful when every member is, dismissed when every member is, failed otherwise.
+// then failed when any member failed, else dismissed when any was dismissed, else successful.
 JobStatus sweep_status(const std::vector<JobRecord>& members);
 
 // Every href starts with `link_base` (http_routes.h).

@@ -244,6 +244,7 @@ void WorkerPool::execute(const JobRecord& job, RunningJob& running) {
     RunRequest request;
     request.job_id = job.id;
     request.scenario_json = job.scenario_json;
+    request.sweep = job.sweep;
     request.out_dir = results_.resumable_partial(job.id);
     request.threads = options_.threads_per_job;
     request.checkpoint_interval_s = options_.checkpoint_interval_s;

@@ -141,6 +141,50 @@ TEST(Sweep, MemberErrorsAreListedOnceWithTheMembersTheyConcern) {
   EXPECT_EQ(listed[2]["members"], json({2, 3}));
 }
 
+TEST(Sweep, MembersFollowTheOrderTheDocumentWroteTheFieldsIn) {
+  const std::string text = R"({"scenario": {"geometry": {"angle_deg": 45}, "z": 0, "a": 0},
+                               "vary": {"/z": [1, 2], "/a": [3, 4]}})";
+  const ParsedSweep parsed =
+      parse_sweep(json::parse(text), {}, vary_order_of(text));
+  ASSERT_TRUE(parsed.errors.empty());
+  ASSERT_EQ(parsed.varied.size(), 2u);
+  EXPECT_EQ(parsed.varied[0].pointer, "/z");  // as written, not sorted
+  EXPECT_EQ(parsed.members[1].varied, json({{"/z", 1}, {"/a", 4}}));  // /a, last, fastest
+  EXPECT_TRUE(vary_order_of("not json").empty());
+}
+
+TEST(Sweep, AFieldInsideAnotherVariedFieldIsRefused) {
+  // Written in expansion order, /geometry would overwrite the angle a member says it has.
+  const ParsedSweep parsed = parse_sweep(
+      sweep({{"/geometry", {base_scenario()["geometry"]}}, {"/geometry/angle_deg", {40, 45}}}), {});
+  EXPECT_EQ(pointers(parsed.errors), std::set<std::string>{"/vary/~1geometry~1angle_deg"});
+  EXPECT_TRUE(parsed.members.empty());
+  // A sibling that shares a prefix of characters is not inside it.
+  const ParsedSweep siblings = parse_sweep(
+      {{"scenario", {{"m", 1}, {"mm", 2}}}, {"vary", {{"/m", {1}}, {"/mm", {2}}}}}, {});
+  EXPECT_TRUE(siblings.errors.empty());
+}
+
+TEST(Sweep, AScenarioNameOrTagsOfTheWrongTypeAreLeftToItsParser) {
+  json odd = sweep({{"/geometry/angle_deg", {40}}}, {{"tags", {{"campaign", "c"}}}});
+  odd["scenario"]["name"] = 5;
+  odd["scenario"]["tags"] = "not an object";
+  const ParsedSweep parsed = parse_sweep(odd, {});
+  ASSERT_TRUE(parsed.errors.empty());
+  EXPECT_EQ(parsed.name, "");
+  EXPECT_EQ(parsed.members[0].scenario["tags"], "not an object");  // reported by the parser
+}
+
+TEST(Sweep, AMemberErrorPointsAtTheValueItCameFromEvenWhenValuesRepeat) {
+  const ParsedSweep parsed = parse_sweep(sweep({{"/geometry/angle_deg", {70, 70}}}), {});
+  std::vector<ParsedScenario> members;
+  const std::vector<MemberError> errors = validate_members(parsed, fake_parse, members);
+  std::set<std::string> at;
+  for (const MemberError& e : errors) at.insert(e.pointer);
+  EXPECT_TRUE(at.count("/vary/~1geometry~1angle_deg/0"));
+  EXPECT_TRUE(at.count("/vary/~1geometry~1angle_deg/1"));
+}
+
 TEST(Sweep, PointerTokensEscapeTildeAndSlash) {
   EXPECT_EQ(pointer_token("a/b~c"), "/a~1b~0c");
 }

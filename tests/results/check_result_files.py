@@ -20,6 +20,7 @@ every warning of summary.json on stderr.
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -40,6 +41,14 @@ ENERGY_SERIES = ("kinetic", "strain", "gravity_work", "base_work", "plastic", "r
 UNITS.update({name: "J/m" for name in ENERGY_SERIES + ("damped",)})
 # summary.json's keys between its warnings and its numbers (server/results/summary_fields.cc).
 IDENTITY = ["job_id", "scenario_name", "tags", "code_version", "format_version"]
+DOCS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs",
+                    "results-format.md")
+
+
+def documented_format_version():
+    """The version docs/results-format.md describes: the one the code must write."""
+    with open(DOCS) as page:
+        return re.search(r"\*\*format version (\d+\.\d+)\*\*", page.read()).group(1)
 # summary.json's polylines (server/results/summary_fields.h kSummaryPolylines): key -> dataset of
 # /summary, whose points the key gives rounded to the millimetre.
 POLYLINES = {"slip_surface_m": "slip_surface"}
@@ -129,7 +138,8 @@ def check_xdmf(folder):
 def check_hdf5_as_a_user(folder, grids):
     with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
         metadata = f["metadata"].attrs
-        check(metadata["format_version"] == "1.3", "format_version 1.3")
+        check(metadata["format_version"] == documented_format_version(),
+              "format_version is the documented " + documented_format_version())
         check(isinstance(json.loads(metadata["scenario"]), dict), "/metadata scenario is JSON")
         datasets = []
         f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
@@ -186,10 +196,12 @@ def check_summary(folder, group):
     warnings = summary.pop("warnings", None)
     check(warnings == stored_warnings(group),
           f"warnings: json {warnings}, hdf5 {stored_warnings(group)}")
+    summary.pop("sweep", None)  # a sweep member's place (not a number); checked by the sweep tests
     identity = {key: summary.pop(key, "missing") for key in IDENTITY}
     check(list(identity) == IDENTITY and "missing" not in identity.values(),
           f"summary.json says which job, scenario and code made it: {identity}")
-    check(identity["format_version"] == "1.3" and isinstance(identity["tags"], dict),
+    check(identity["format_version"] == documented_format_version()
+          and isinstance(identity["tags"], dict),
           f"summary identity: {identity}")
     for key, dataset in POLYLINES.items():
         points = summary.pop(key, None)

@@ -116,6 +116,22 @@ TEST(HttpUri, SplitsTheAuthorityFromTheTarget) {
   }
 }
 
+// The sender's HTTP client reads the port with std::stoi: a port past int, or one that is not a
+// port, must be refused at submission, or the delivery thread would throw on it after every
+// restart.
+TEST(HttpUri, RefusesAuthoritiesThatCannotBeConnectedTo) {
+  for (const char* refused :
+       {"http://127.0.0.1:4294967296/", "http://127.0.0.1:99999999999/", "http://h:0/",
+        "http://h:70000/", "http://h:/x", "http://h:ab/", "http://[::1/x", "http://:80/x",
+        "http://a%20b/x", "http://a_b/"}) {
+    std::string why;
+    EXPECT_FALSE(split_http_uri(refused, &why)) << refused;
+    EXPECT_FALSE(why.empty()) << refused;
+  }
+  EXPECT_TRUE(split_http_uri("http://receiver.example:65535/hook"));
+  EXPECT_TRUE(split_http_uri("http://10.0.0.1:1/"));
+}
+
 TEST(RetrySchedule, DoublesFromTheFirstBackoffUntilTheBudgetIsSpent) {
   const CallbackOptions options{.retry_s = 10.0, .first_backoff_s = 1.0, .longest_backoff_s = 4.0};
   CallbackDelivery delivery;

@@ -196,6 +196,24 @@ TEST_F(JobStoreTest, ASweepsIdempotencyKeyReplaysTheSameRequestAndRefusesAnother
   EXPECT_FALSE(store.find("m1", std::nullopt));  // neither made a job
 }
 
+TEST_F(JobStoreTest, AnIdempotencyKeyReplayMustMatchTheSubscriberToo) {
+  JobStore store(database());
+  NewJob with_callbacks = job("a");
+  with_callbacks.subscriber = Subscriber{"http://h/ok", std::nullopt, std::nullopt,
+                                         "0123456789abcdef", ""};
+  ASSERT_EQ(store.insert_once(with_callbacks, "k", 10).outcome, Submission::Outcome::created);
+  NewJob same = with_callbacks;
+  same.id = "b";
+  EXPECT_EQ(store.insert_once(same, "k", 10).outcome, Submission::Outcome::replayed);
+  NewJob other_secret = same;
+  other_secret.subscriber->secret = "fedcba9876543210";
+  EXPECT_EQ(store.insert_once(other_secret, "k", 10).outcome, Submission::Outcome::key_reused);
+  NewJob without = same;
+  without.subscriber.reset();
+  EXPECT_EQ(store.insert_once(without, "k", 10).outcome, Submission::Outcome::key_reused);
+  EXPECT_FALSE(store.find("b", std::nullopt));
+}
+
 TEST_F(JobStoreTest, OwnerFilterHidesOtherOwnersJobs) {
   JobStore store(database());
   store.insert_accepted(job("a", "alice"), 10);

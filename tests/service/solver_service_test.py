@@ -12,6 +12,9 @@ import h5py
 
 import service_client
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "results"))
+from check_result_files import documented_format_version  # noqa: E402
+
 COMMAND = []
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -61,7 +64,7 @@ class SolverService(unittest.TestCase):
             self.assertEqual(next(iter(summary)), "warnings")
             # Who made it, for a pipeline that holds only this file.
             self.assertEqual(summary["job_id"], job_id)
-            self.assertEqual(summary["format_version"], "1.3")
+            self.assertEqual(summary["format_version"], documented_format_version())
             self.assertTrue(summary["code_version"])
             self.assertIsInstance(summary["tags"], dict)
             self.assertIn("scenario_name", summary)

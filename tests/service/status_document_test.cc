@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "server/service/http_routes.h"
+#include "server/service/sweep_document.h"
 
 namespace slopesph::service {
 namespace {
@@ -76,6 +77,25 @@ TEST(StatusDocument, EveryKeyIsDeclaredInTheOpenApiSchema) {
   EXPECT_EQ(items.at("required"), nlohmann::json({"code", "message"}));
   EXPECT_EQ(items.at("properties").at("code").at("type"), "string");
   EXPECT_EQ(items.at("properties").at("message").at("type"), "string");
+}
+
+// A sweep's status says the worst that happened to its members once they have all ended.
+TEST(SweepDocument, StatusIsTheWorstOutcomeOnceEveryMemberEnded) {
+  const auto members = [](std::initializer_list<JobStatus> statuses) {
+    std::vector<JobRecord> jobs;
+    for (const JobStatus status : statuses) {
+      JobRecord job;
+      job.status = status;
+      jobs.push_back(job);
+    }
+    return jobs;
+  };
+  using S = JobStatus;
+  EXPECT_EQ(sweep_status(members({S::accepted, S::accepted})), S::accepted);
+  EXPECT_EQ(sweep_status(members({S::accepted, S::successful})), S::running);
+  EXPECT_EQ(sweep_status(members({S::successful, S::successful})), S::successful);
+  EXPECT_EQ(sweep_status(members({S::successful, S::dismissed})), S::dismissed);
+  EXPECT_EQ(sweep_status(members({S::dismissed, S::failed, S::successful})), S::failed);
 }
 
 }  // namespace

@@ -42,10 +42,10 @@ class SweepTest(unittest.TestCase):
         self.assertEqual(created.header("Location"), "/sweeps/" + sweep["sweepID"])
         self.assertEqual(sweep["numberOfMembers"], 6)
         self.assertEqual(sweep["vary"], {"/step_ms": [1, 2], "/steps": [5, 10, 20]})
-        # Pointers in sorted order, the last (/steps) fastest.
+        # In the order the request wrote them, the last (/step_ms) fastest.
         self.assertEqual([m["varied"] for m in sweep["members"]][:4],
-                         [{"/step_ms": 1, "/steps": 5}, {"/step_ms": 1, "/steps": 10},
-                          {"/step_ms": 1, "/steps": 20}, {"/step_ms": 2, "/steps": 5}])
+                         [{"/steps": 5, "/step_ms": 1}, {"/steps": 5, "/step_ms": 2},
+                          {"/steps": 10, "/step_ms": 1}, {"/steps": 10, "/step_ms": 2}])
         done = self.wait_finished(sweep["sweepID"])
         self.assertEqual(done["status"], "successful")
         self.assertEqual(done["counts"]["successful"], 6)
@@ -53,13 +53,13 @@ class SweepTest(unittest.TestCase):
 
         member = self.server.job(done["members"][4]["jobID"])
         self.assertEqual(member["sweep"], {"sweepID": sweep["sweepID"], "member": 4,
-                                           "varied": {"/step_ms": 2, "/steps": 10}})
+                                           "varied": {"/steps": 20, "/step_ms": 1}})
         self.assertEqual(member["tags"], {"site": "A", "campaign": "c1"})
         listed = self.server.request("GET", "/jobs?sweep=" + sweep["sweepID"]).json()
         self.assertEqual(listed["numberMatched"], 6)
 
         table = self.server.request("GET", "/sweeps/%s/summary" % sweep["sweepID"]).json()
-        self.assertEqual(table["columns"], {"varied": ["/step_ms", "/steps"],
+        self.assertEqual(table["columns"], {"varied": ["/steps", "/step_ms"],
                                             "summary": ["steps", "step_ms"]})
         for row in table["members"]:
             # The fake's summary.json is the member's scenario: the varied values came through.
@@ -72,10 +72,10 @@ class SweepTest(unittest.TestCase):
         by_suffix = self.server.request("GET", "/sweeps/%s/summary.csv" % sweep["sweepID"])
         self.assertEqual(as_csv.body, by_suffix.body)
         rows = list(csv.reader(io.StringIO(as_csv.body.decode())))
-        self.assertEqual(rows[0], ["member", "job_id", "status", "/step_ms", "/steps", "warnings",
+        self.assertEqual(rows[0], ["member", "job_id", "status", "/steps", "/step_ms", "warnings",
                                    "steps", "step_ms"])
         self.assertEqual(len(rows), 7)
-        self.assertEqual(rows[6][:5], ["5", done["members"][5]["jobID"], "successful", "2", "20"])
+        self.assertEqual(rows[6][:5], ["5", done["members"][5]["jobID"], "successful", "20", "2"])
         self.assertEqual(rows[6][6:], ["20", "2"])
 
     def test_zip_pairs_the_lists(self):
