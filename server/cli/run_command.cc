@@ -29,6 +29,7 @@
 #include "api/json_text.h"
 #include "api/scenario_json.h"
 #include "server/command_line.h"
+#include "server/cli/interrupt_guard.h"
 #include "server/commands.h"
 #include "server/results/checkpoint.h"
 #include "server/results/progress_meter.h"
@@ -133,35 +134,6 @@ class ProgressDisplay {
   results::ProgressMeter meter_;
   bool terminal_;
   bool bar_open_ = false;
-};
-
-// Ctrl-C and SIGTERM cancel the run cooperatively, so run_job removes its partial files.
-std::atomic<CancelToken*> interrupt_target{nullptr};
-extern "C" void cancel_on_signal(int /*signal*/) {
-  if (CancelToken* token = interrupt_target.load()) token->cancel();
-}
-
-class InterruptGuard {
- public:
-  explicit InterruptGuard(CancelToken& token) {
-    interrupt_target.store(&token);
-    struct sigaction action {};
-    action.sa_handler = cancel_on_signal;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGINT, &action, &previous_int_);
-    ::sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~InterruptGuard() {
-    ::sigaction(SIGINT, &previous_int_, nullptr);
-    ::sigaction(SIGTERM, &previous_term_, nullptr);
-    interrupt_target.store(nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
 };
 
 // The headline numbers, read back from summary.json (the file the user will keep).

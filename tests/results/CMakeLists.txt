@@ -53,3 +53,10 @@ add_test(NAME results_slopesph_run_resumed
                  $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR}/tests/service/scenarios/tiny-2m.json
                  ${CMAKE_CURRENT_BINARY_DIR}/resumed)
 set_tests_properties(results_slopesph_run_resumed PROPERTIES LABELS regression TIMEOUT 300)
+
+# `slopesph sweep`: members to subfolders, summary.csv beside them, interrupted and finished.
+add_test(NAME results_slopesph_sweep
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_command.py
+                 $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR}/tests/service/scenarios/tiny-2m.json
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+set_tests_properties(results_slopesph_sweep PROPERTIES LABELS regression TIMEOUT 300)
