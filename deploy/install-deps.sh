@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git clang-format
   libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev libsqlite3-dev
   libhdf5-dev libgtest-dev libcli11-dev libssl-dev
-  python3 python3-h5py python3-jsonschema python3-yaml python3-numpy curl
+  python3 python3-h5py python3-jsonschema python3-yaml python3-numpy python3-requests curl
 )
 
 missing=()
