@@ -72,6 +72,7 @@ JobRunner fake_runner(FakeRunLog& log) {
     const double total_time = 25.0;  // s: the default scenario's gravity + shaking
     for (long step = 1; step <= steps; ++step) {
       if (cancel.cancelled()) throw Cancelled();
+      ++log.steps_begun;
       std::this_thread::sleep_for(step_time);
       ++log.steps;
       Progress progress;

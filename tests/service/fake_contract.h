@@ -18,6 +18,8 @@ ScenarioContract fake_contract();
 // Counts the steps every run has taken, to see that a stopped run really stopped.
 struct FakeRunLog {
   std::atomic<long> steps{0};
+  // Past its cancellation check: that step will be taken whatever is cancelled meanwhile.
+  std::atomic<long> steps_begun{0};
   std::atomic<int> runs_started{0};
 };
 

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <thread>
 
 #include "tests/service/fake_contract.h"
 #include "tests/service/service_test_support.h"
@@ -125,7 +124,9 @@ TEST_F(WorkerPoolTest, DismissDequeuesAWaitingJob) {
   start_pool();
   submit("long", R"({"steps": 100000, "step_ms": 5})");
   submit("waiting", R"({"steps": 1, "step_ms": 1})");
-  ASSERT_TRUE(eventually([&] { return status("long") == JobStatus::running; }));
+  // Its solver, not only its claim: `running` in the store comes first, and a DELETE landing
+  // between the two rightly keeps the solver from ever starting.
+  ASSERT_TRUE(eventually([&] { return log_.runs_started == 1; }));
   EXPECT_EQ(pool_->dismiss("waiting"), JobStatus::accepted);
   pool_->dismiss("long");
   ASSERT_TRUE(eventually([&] { return solver_stopped(); }));
@@ -139,7 +140,8 @@ TEST_F(WorkerPoolTest, DismissDequeuesAWaitingJob) {
 TEST_F(WorkerPoolTest, DismissDoesNotWaitForTheSolverToStop) {
   start_pool();
   submit("a", R"({"steps": 100, "step_ms": 2000})");
-  ASSERT_TRUE(eventually([&] { return log_.runs_started == 1; }));
+  // Inside its first step: a run only started may still see the dismissal before that step.
+  ASSERT_TRUE(eventually([&] { return log_.steps_begun == 1; }));
   const auto before = std::chrono::steady_clock::now();
   EXPECT_EQ(pool_->dismiss("a"), JobStatus::running);
   EXPECT_LT(std::chrono::steady_clock::now() - before, std::chrono::milliseconds(500));
@@ -155,8 +157,7 @@ TEST_F(WorkerPoolTest, DismissDoesNotWaitForTheSolverToStop) {
 TEST_F(WorkerPoolTest, ARunFinishingAsItIsDismissedEndsDismissedWithoutFiles) {
   start_pool();
   submit("a", R"({"steps": 1, "step_ms": 1000})");
-  ASSERT_TRUE(eventually([&] { return log_.runs_started == 1; }));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into its only step
+  ASSERT_TRUE(eventually([&] { return log_.steps_begun == 1; }));  // past its only check
   EXPECT_EQ(pool_->dismiss("a"), JobStatus::running);
   ASSERT_TRUE(eventually([&] { return solver_stopped(); }));
   EXPECT_EQ(log_.steps, 1);  // the run did finish
@@ -194,7 +195,8 @@ TEST_F(WorkerPoolTest, ClassifiedFailureIsRecordedWithItsReason) {
 TEST_F(WorkerPoolTest, ShutdownPutsTheRunningJobBackInTheQueue) {
   start_pool();
   submit("a", R"({"steps": 100000, "step_ms": 5})");
-  ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::running; }));
+  // Its solver, not only its claim: a stop before the run begins takes the claimed-mid-stop path.
+  ASSERT_TRUE(eventually([&] { return log_.runs_started == 1; }));
   pool_->stop();
   const auto job = store_->find("a", std::nullopt);
   EXPECT_EQ(job->status, JobStatus::accepted);
