@@ -259,6 +259,7 @@ Summary summarize(const Particles& p, const Scenario& scenario, const std::vecto
     s.crest_displacement_x = p.displacement[crest].x();
     s.crest_displacement_y = p.displacement[crest].y();
     s.crest_displacement = p.displacement[crest].norm();
+    s.crest_point = start[crest];
   }
   const ModelDomain domain = model_domain(scenario);
   const std::vector<double> strain(p.plastic_strain.begin(),

@@ -46,6 +46,9 @@ struct Summary {
   double crest_displacement_x = 0.0;    // m, permanent horizontal displacement of the crest monitor
   double crest_displacement_y = 0.0;    // m, permanent vertical displacement (settlement negative)
   double crest_displacement = 0.0;      // m, magnitude
+  // m: where the crest figures are read, the initial position of the soil particle that started
+  // nearest the crest edge (a polygon's highest vertex), the `crest_edge` landmark
+  Vec2 crest_point = Vec2::Zero();
   double max_displacement = 0.0;        // m, largest |u| of any soil particle
   double displaced_area = 0.0;          // m^2, area of soil with |u| above the threshold
   double displacement_threshold = 0.0;  // m, the threshold used

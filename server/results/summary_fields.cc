@@ -59,10 +59,15 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
   using I = std::int64_t;
   return {
       {"crest_displacement_x_m", s.crest_displacement_x,
-       "permanent horizontal displacement of the crest monitor"},
+       "permanent horizontal displacement of the crest point (crest_point_x_m, crest_point_y_m)"},
       {"crest_displacement_y_m", s.crest_displacement_y,
-       "permanent vertical displacement of the crest monitor (settlement negative)"},
+       "permanent vertical displacement of the crest point (settlement negative)"},
       {"crest_displacement_m", s.crest_displacement, "magnitude of the crest displacement"},
+      {"crest_point_x_m", s.crest_point.x(),
+       "where the crest figures are read: the initial x of the soil particle that started "
+       "nearest the crest edge (the crest_edge landmark: a slope's top of face, a polygon's "
+       "highest vertex), not the scenario's crest monitor"},
+      {"crest_point_y_m", s.crest_point.y(), "and its initial y"},
       {"max_displacement_m", s.max_displacement, "largest |u| of any soil particle"},
       {"displaced_area_m2", s.displaced_area,
        "area of soil whose |u| exceeds displacement_threshold_m"},

@@ -93,6 +93,7 @@ TEST(Summary, SlidingMassAboveTheCriticalCircle) {
   EXPECT_EQ(s.crest_displacement_x, u.x());
   EXPECT_EQ(s.crest_displacement_y, u.y());
   EXPECT_NEAR(s.crest_displacement, u.norm(), 1e-15);
+  EXPECT_EQ(s.crest_point, m.start[crest]);  // the summary says which point it read
 }
 
 TEST(Summary, DisplacementAtTheThresholdIsNotCounted) {
