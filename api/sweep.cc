@@ -10,7 +10,9 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::vector<std::string> kSweepKeys = {"scenario", "vary", "combine", "name", "tags"};
+// "subscriber" is the service's (its callbacks, for every member); read there, not here.
+const std::vector<std::string> kSweepKeys = {"scenario", "vary", "combine", "name", "tags",
+                                             "subscriber"};
 constexpr std::size_t kMaxVariedFields = 16;
 
 void check_keys(const json& document, std::vector<FieldError>& errors) {
@@ -19,7 +21,7 @@ void check_keys(const json& document, std::vector<FieldError>& errors) {
     std::string message = "unknown key";
     if (const auto near = suggest_key(key, kSweepKeys)) message += "; did you mean '" + *near + "'?";
     errors.push_back({pointer_token(key), message + " (a sweep has: scenario, vary, combine, name, "
-                                                    "tags)"});
+                                                    "tags, subscriber)"});
   }
 }
 

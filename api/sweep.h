@@ -2,7 +2,8 @@
 // member scenarios (the full grid, or paired lists). The service's POST /sweeps and
 // `slopesph sweep` both read it here, so a document means the same to both.
 //   {"scenario": {...}, "vary": {"/geometry/angle_deg": [40, 45], ...},
-//    "combine": "grid" | "zip", "name": "...", "tags": {"key": "value"}}
+//    "combine": "grid" | "zip", "name": "...", "tags": {"key": "value"}, "subscriber": {...}}
+// ("subscriber", the callbacks of every member, is the service's to read: it is only allowed here.)
 // The keys of "vary" are JSON Pointers (RFC 6901) into the scenario; the members are validated
 // by the caller's scenario parser, every error listed once with the members it concerns.
 #pragma once

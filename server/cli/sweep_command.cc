@@ -64,6 +64,10 @@ std::optional<api::ParsedSweep> load_sweep(const SweepArguments& args,
   }
   api::ParsedSweep sweep =
       api::parse_sweep(*document.document, {args.max_members}, api::vary_order_of(text.str()));
+  if (document.document->is_object() && document.document->contains("subscriber")) {
+    sweep.errors.push_back({"/subscriber", "callbacks are the service's (POST /sweeps); the "
+                                           "command line sends none: remove it"});
+  }
   for (const api::FieldError& e : sweep.errors) say(args.sweep.string() + ": " + e.pointer + ": " + e.message);
   if (!sweep.errors.empty()) return std::nullopt;
   const auto parse = [](const nlohmann::json& scenario) { return api::parse_scenario(scenario); };

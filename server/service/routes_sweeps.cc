@@ -5,6 +5,7 @@
 #include "server/service/problem.h"
 #include "server/service/service_context.h"
 #include "server/service/submission.h"
+#include "server/service/subscriber.h"
 #include "server/service/sweep_document.h"
 #include "server/sweeps/sweep_table.h"
 
@@ -26,9 +27,14 @@ namespace {
 
 // The sweep read, expanded and every member validated, or a 422 problem listing every error.
 api::ParsedSweep checked_sweep(ServiceContext& context, const nlohmann::json& document,
-                               const std::string& body, std::vector<api::ParsedScenario>& parsed) {
+                               const std::string& body, std::vector<api::ParsedScenario>& parsed,
+                               ParsedSubscriber& subscriber) {
   api::ParsedSweep sweep =
       api::parse_sweep(document, {context.config.max_sweep_members}, api::vary_order_of(body));
+  if (document.is_object() && document.contains("subscriber")) {
+    subscriber = parse_subscriber(document.at("subscriber"));
+    sweep.errors.insert(sweep.errors.end(), subscriber.errors.begin(), subscriber.errors.end());
+  }
   if (sweep.errors.empty() && sweep.members.size() > static_cast<std::size_t>(context.config.max_queued)) {
     sweep.errors.push_back({"/vary", "the sweep has " + std::to_string(sweep.members.size()) +
                                          " members; this server queues at most " +
@@ -77,12 +83,15 @@ void submit_sweep(ServiceContext& context, const httplib::Request& request,
   const nlohmann::json document = parse_body(body);
   const std::optional<std::string> key = idempotency_key(request);
   std::vector<api::ParsedScenario> parsed;
-  const api::ParsedSweep sweep = checked_sweep(context, document, body, parsed);
+  ParsedSubscriber subscriber;
+  const api::ParsedSweep sweep = checked_sweep(context, document, body, parsed, subscriber);
+  if (subscriber.subscriber) subscriber.subscriber->link_base = link_base(request);
   const NewSweep record = new_sweep(context, request, sweep, body);
   std::vector<NewJob> members;
   for (std::size_t i = 0; i < parsed.size(); ++i) {
     NewJob job = new_job(context, request, parsed[i]);
     job.sweep = SweepMembership{record.id, sweep.members[i].index, sweep.members[i].varied};
+    job.subscriber = subscriber.subscriber;  // every member's events, each signed alike
     members.push_back(std::move(job));
   }
   const SweepSubmission submission =

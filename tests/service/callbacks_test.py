@@ -146,6 +146,23 @@ class Delivery(CallbackCase):
         for text in seen:
             self.assertNotIn(SECRET.encode(), text)
 
+    def test_every_member_of_a_sweep_reports_to_the_sweeps_subscriber(self):
+        receiver = self.receiver()
+        response = self.server.request("POST", "/sweeps", {
+            "scenario": QUICK, "vary": {"/steps": [3, 4, 5]},
+            "subscriber": {"successUri": receiver.uri(), "secret": SECRET}})
+        self.assertEqual(response.status, 201, response.body)
+        calls = receiver.wait_for(3)
+        self.assertEqual(sorted(c.json()["sweep"]["member"] for c in calls), [0, 1, 2])
+        for call in calls:
+            self.assertEqual(call.headers["x-slopesph-signature"], signature(call.body))
+            self.assertEqual(call.json()["sweep"]["sweepID"], response.json()["sweepID"])
+        bad = self.server.request("POST", "/sweeps", {
+            "scenario": QUICK, "vary": {"/steps": [3]},
+            "subscriber": {"successUri": "https://receiver/", "secret": SECRET}})
+        self.assertEqual(bad.status, 422, bad.body)
+        self.assertEqual([e["pointer"] for e in bad.json()["errors"]], ["/subscriber/successUri"])
+
     def test_a_failing_receiver_is_retried_with_a_growing_back_off(self):
         receiver = self.receiver([500, 500, 503, 200])
         job_id = execute(self.server, {"successUri": receiver.uri(), "secret": SECRET}).json()["jobID"]
