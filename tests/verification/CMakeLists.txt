@@ -9,3 +9,10 @@ slopesph_add_gtest(verification_domain_sweep verification domain_sweep_test.cc L
 # The issue's deliverables 2 and 3: at rest with no damping at all, and the energy budget's closure.
 slopesph_add_gtest(verification_undamped_stability verification undamped_stability_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_energy_budget verification energy_budget_test.cc LIBS slopesph_solver)
+# Issue 15, item 3: the Newmark (1965) sliding block against closed forms and its properties.
+slopesph_add_gtest(verification_newmark_closed_form verification newmark_closed_form_test.cc
+                   LIBS slopesph_newmark)
+slopesph_add_gtest(verification_newmark_properties verification newmark_properties_test.cc
+                   LIBS slopesph_newmark nlohmann_json::nlohmann_json)
+target_compile_definitions(verification_newmark_properties PRIVATE
+                           SLOPESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
