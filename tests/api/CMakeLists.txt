@@ -25,3 +25,7 @@ add_test(NAME cli_top_level COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DI
                                     $<TARGET_FILE:slopesph>)
 set_tests_properties(cli_top_level PROPERTIES LABELS unit TIMEOUT 60)
 slopesph_add_gtest(api_sweep unit sweep_test.cc LIBS slopesph_api)
+add_test(NAME api_newmark_cli
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/newmark_cli_test.py
+                 $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(api_newmark_cli PROPERTIES LABELS unit TIMEOUT 60)
