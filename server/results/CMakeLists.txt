@@ -8,6 +8,7 @@ target_link_libraries(slopesph_progress PUBLIC slopesph_solver PRIVATE slopesph_
 add_library(slopesph_results
   atomic_file.cc
   checkpoint.cc
+  csv_tables.cc
   h5_file.cc
   h5_read.cc
   hdf5_lock.cc

@@ -76,6 +76,9 @@ class Hdf5ResultWriter final : public Observer {
   const std::filesystem::path& temporary_path() const { return temporary_path_; }
   const std::vector<FrameRecord>& frames() const { return frames_; }
   std::size_t particle_count() const { return particle_count_; }
+  // The samples recorded (also after finish()) and each monitor's group name under /monitors.
+  const RecordedSeries& series() const { return series_; }
+  const std::vector<std::string>& monitor_groups() const { return monitor_groups_; }
 
  private:
   struct OpenFile;  // the HDF5 file and its top-level groups

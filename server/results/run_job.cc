@@ -7,6 +7,7 @@
 
 #include "server/results/atomic_file.h"
 #include "server/results/checkpoint.h"
+#include "server/results/csv_tables.h"
 #include "server/results/hdf5_writer.h"
 #include "server/results/xdmf_writer.h"
 #include "solver/simulation.h"
@@ -86,13 +87,16 @@ class JobObserver final : public Observer {
 };
 
 JobFiles files_in(const std::filesystem::path& out_dir) {
-  return {out_dir / "result.h5", out_dir / "result.xdmf", out_dir / "summary.json"};
+  return {out_dir / "result.h5", out_dir / "result.xdmf", out_dir / "summary.json",
+          csv_table_paths(out_dir)};
 }
 
 // summary.json first: it is the last file written, its presence marks a complete result. The
 // temporaries too: a killed process (no destructor ran) leaves them behind.
 void remove_result_files(const JobFiles& files) noexcept {
-  for (const std::filesystem::path& path : {files.summary, files.xdmf, files.hdf5}) {
+  std::vector<std::filesystem::path> paths = {files.summary, files.xdmf, files.hdf5};
+  paths.insert(paths.end(), files.tables.begin(), files.tables.end());
+  for (const std::filesystem::path& path : paths) {
     remove_quietly(path);
     remove_quietly(temporary_path(path));
   }
@@ -201,6 +205,7 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
     writer.finish(summary);
     write_xdmf(files.xdmf, files.hdf5.filename().string(), writer.particle_count(),
                writer.frames());
+    write_csv_tables(out_dir, writer.series(), writer.monitor_groups());
     write_text_file_atomically(
         files.summary, summary_to_json(summary, member_identity(options, scenario_json)));
   } catch (...) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "solver/observer.h"
 #include "solver/scenario.h"
@@ -19,6 +20,7 @@ struct JobFiles {
   std::filesystem::path hdf5;     // result.h5
   std::filesystem::path xdmf;     // result.xdmf
   std::filesystem::path summary;  // summary.json
+  std::vector<std::filesystem::path> tables;  // monitors.csv, energy.csv, input_motion.csv
 };
 
 // What a finished run leaves: its files, and the summary they carry (for callers that act on

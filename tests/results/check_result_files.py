@@ -28,6 +28,8 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
+from published_files import published_files
+
 # The unit each dataset's name calls for (docs/results-format.md).
 UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "Pa",
          "stress_zz": "Pa", "stress_xy": "Pa", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
@@ -321,6 +323,44 @@ def check_solver_physics(folder):
             check(np.all(f["energy"][series][:] >= 0.0), f"energy/{series} >= 0")
 
 
+def read_csv_table(folder, name):
+    """The table's header and its rows as floats: csv as a spreadsheet user reads it."""
+    import csv
+    with open(os.path.join(folder, name), newline="", encoding="utf-8") as handle:
+        rows = list(csv.reader(handle))
+    return rows[0], [[float(value) for value in row] for row in rows[1:]]
+
+
+def check_csv_tables(folder):
+    """monitors.csv, energy.csv, input_motion.csv hold /monitors, /energy and /input_motion: every
+    value equal to the float64 in result.h5 (17 significant digits read back exactly)."""
+    with h5py.File(os.path.join(folder, "result.h5"), "r") as f:
+        header, rows = read_csv_table(folder, "input_motion.csv")
+        check(header == ["time_s", "acceleration_m_s2"], f"input_motion.csv header {header}")
+        columns = list(zip(*rows))
+        check(list(columns[0]) == list(f["input_motion/time_s"][()]), "input_motion.csv time_s")
+        check(list(columns[1]) == list(f["input_motion/acceleration"][()]),
+              "input_motion.csv acceleration_m_s2")
+        header, rows = read_csv_table(folder, "energy.csv")
+        names = [*ENERGY_SERIES, "damped"]
+        check(header == ["time_s", *[n + "_J_per_m" for n in names]], f"energy.csv header {header}")
+        columns = list(zip(*rows))
+        for k, name in enumerate(["time_s", *names]):
+            check(list(columns[k]) == list(f["energy/" + name][()]), f"energy.csv {name}")
+        header, rows = read_csv_table(folder, "monitors.csv")
+        columns = dict(zip(header, zip(*rows)))
+        check(list(columns.get("time_s", [])) == list(f["energy/time_s"][()]), "monitors.csv time_s")
+        check(len(header) == 1 + 6 * len(f["monitors"]), f"monitors.csv header {header}")
+        for group in f["monitors"]:
+            for dataset, prefix, unit in (("displacement", "u", "m"), ("velocity", "v", "m_s"),
+                                          ("acceleration", "a", "m_s2")):
+                stored = f["monitors"][group][dataset][()]
+                for axis, component in enumerate("xy"):
+                    column = f"{group}_{prefix}{component}_{unit}"
+                    check(list(columns.get(column, [])) == list(stored[:, axis]),
+                          f"monitors.csv {column}")
+
+
 def main():
     args = sys.argv[1:]
     folder = args[0]
@@ -333,7 +373,7 @@ def main():
         stderr = result.stderr
         if result.returncode != 0:
             sys.exit(f"{command[0]} exited with {result.returncode}")
-    for name in ("result.h5", "result.xdmf", "summary.json"):
+    for name in published_files():
         check(os.path.isfile(os.path.join(folder, name)), f"{name} missing")
         check(not os.path.exists(os.path.join(folder, name + ".tmp")), f"{name}.tmp left behind")
     if not failures:
@@ -342,6 +382,7 @@ def main():
         check_solver_physics(folder)
         check_balance_error(folder)
         check_warnings_printed(folder, stderr)
+        check_csv_tables(folder)
     elif not failures:
         check_synthetic_values(folder)
     for failure in failures:

@@ -20,6 +20,7 @@ import h5py
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import result_compare  # noqa: E402
+from published_files import published_files  # noqa: E402
 
 failures = []
 INTERVAL = ["--checkpoint-interval-s", "0.1"]
@@ -103,7 +104,7 @@ def main():
         differences, datasets = result_compare.compare_results(whole, cut)
         check(datasets > 100, f"only {datasets} datasets compared")
         check(differences == [], f"resumed result differs: {differences[:10]}")
-        left = sorted(set(os.listdir(cut)) - {"result.h5", "result.xdmf", "summary.json"})
+        left = sorted(set(os.listdir(cut)) - set(published_files()))
         check(left == [], f"left in the folder: {left}")
 
     nothing = subprocess.run([slopesph, "run", "--resume", whole], capture_output=True, text=True)

@@ -53,6 +53,13 @@ def compare_hdf5(path_a, path_b):
     return differences, datasets
 
 
+def same_bytes(path_a, path_b):
+    if not os.path.exists(path_b):
+        return False
+    with open(path_a, "rb") as a, open(path_b, "rb") as b:
+        return a.read() == b.read()
+
+
 def compare_results(dir_a, dir_b, ignore_summary_keys=()):
     """The differences between two result folders (empty: bitwise the same) and the number of
     datasets compared."""
@@ -64,6 +71,8 @@ def compare_results(dir_a, dir_b, ignore_summary_keys=()):
     for key in sorted(set(summary_a) | set(summary_b)):
         if key not in skip and summary_a.get(key, KeyError) != summary_b.get(key, KeyError):
             differences.append(f"summary.json {key}: {summary_a.get(key)!r} != {summary_b.get(key)!r}")
-    if open(os.path.join(dir_a, "result.xdmf")).read() != open(os.path.join(dir_b, "result.xdmf")).read():
-        differences.append("result.xdmf differs")
+    for name in sorted(os.listdir(dir_a)):
+        if name == "result.xdmf" or name.endswith(".csv"):  # text written from the same numbers
+            if not same_bytes(os.path.join(dir_a, name), os.path.join(dir_b, name)):
+                differences.append(name + " differs")
     return differences, datasets

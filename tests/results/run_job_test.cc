@@ -54,7 +54,9 @@ TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   EXPECT_EQ(files.hdf5, dir_ / "result.h5");
   EXPECT_EQ(files.xdmf, dir_ / "result.xdmf");
   EXPECT_EQ(files.summary, dir_ / "summary.json");
-  EXPECT_EQ(files_in_dir().size(), 3u);  // and no temporary left behind
+  // The three, the CSV tables, and no temporary left behind.
+  EXPECT_EQ(files_in_dir().size(), 3u + files.tables.size());
+  EXPECT_EQ(files.tables.size(), 3u);  // monitors, energy, input motion
 
   H5Reader file(files.hdf5);
   // Frames every 0.125 s over 0.5 s of shaking, both ends included.

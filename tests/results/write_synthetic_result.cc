@@ -1,10 +1,11 @@
-// Test helper: writes a synthetic result.h5 + result.xdmf + summary.json into DIR, the way
-// run_job does, without running the solver. Used by the python reader test.
+// Test helper: writes a synthetic result.h5 + result.xdmf + the CSV tables + summary.json into
+// DIR, the way run_job does, without running the solver. Used by the python reader test.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 
 #include "server/results/atomic_file.h"
+#include "server/results/csv_tables.h"
 #include "server/results/hdf5_writer.h"
 #include "server/results/run_job.h"
 #include "server/results/xdmf_writer.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     const Summary summary = testing::synthetic_summary();
     writer.finish(summary);
     results::write_xdmf(dir / "result.xdmf", "result.h5", writer.particle_count(), writer.frames());
+    results::write_csv_tables(dir, writer.series(), writer.monitor_groups());
     results::write_text_file_atomically(dir / "summary.json", results::summary_to_json(summary));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "write_synthetic_result: %s\n", error.what());

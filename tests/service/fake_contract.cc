@@ -4,6 +4,7 @@
 #include <fstream>
 #include <thread>
 
+#include "server/service/result_files.h"
 #include "solver/simulation.h"
 
 namespace slopesph::service::testing {
@@ -86,9 +87,12 @@ JobRunner fake_runner(FakeRunLog& log) {
       throw JobFailure(parse_reason(document.at("fail")).value_or(FailureReason::internal),
                        "the fake run failed on request");
     }
-    write_file(request.out_dir / "result.h5", std::string(1000, 'h'));
-    write_file(request.out_dir / "result.xdmf", "<Xdmf/>\n");
-    write_file(request.out_dir / "summary.json", request.scenario_json);
+    // Every published file (result_files.h), summary.json the scenario, the others filler.
+    for (const ResultFile& file : kResultFiles) {
+      const std::string name = file.name;
+      write_file(request.out_dir / name,
+                 name == "summary.json" ? request.scenario_json : std::string(1000, 'h'));
+    }
     if (!document.contains("warnings")) return std::vector<Warning>{};
     return warnings_from_json(document.at("warnings"));
   };

@@ -67,7 +67,7 @@ class OgcDocuments(service_client.ServerCase):
         ogc_schemas.validate(description, "process.yaml")
         self.assertLinksNameThisServer(processes["links"] + description["links"])
         self.assertTrue(description["inputs"])
-        self.assertEqual(set(description["outputs"]), {"result.h5", "result.xdmf", "summary.json"})
+        self.assertEqual(set(description["outputs"]), set(service_client.published_files()))
 
     def test_status_documents_through_a_whole_run(self):
         created = self.server.request("POST", "/processes/slope-sph/execution",

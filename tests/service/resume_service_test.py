@@ -90,7 +90,7 @@ class ResumedJob(unittest.TestCase):
             self.assertGreater(datasets, 100)
             self.assertEqual(differences, [])
             self.assertEqual(sorted(os.listdir(os.path.join(jobs, job_id))),
-                             ["result.h5", "result.xdmf", "summary.json"])
+                             sorted(service_client.published_files()))
         finally:
             server.close()
 

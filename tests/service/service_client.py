@@ -11,7 +11,11 @@ import tempfile
 import threading
 import time
 import unittest
+import sys
 import urllib.parse
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "results"))
+from published_files import published_files  # noqa: E402,F401  (the tests' one list of result files)
 
 
 class Response:

@@ -1,4 +1,5 @@
 // The workers: runs to published files, real progress, cancellation, wall-time limit, shutdown.
+#include "server/service/result_files.h"
 #include "server/service/worker_pool.h"
 
 #include <gtest/gtest.h>
@@ -57,8 +58,8 @@ TEST_F(WorkerPoolTest, RunPublishesFilesThenMarksSuccessful) {
   start_pool();
   submit("a", R"({"steps": 5, "step_ms": 1})");
   ASSERT_TRUE(eventually([&] { return status("a") == JobStatus::successful; }));
-  for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
-    EXPECT_TRUE(std::filesystem::exists(results_->file("a", name))) << name;
+  for (const ResultFile& file : kResultFiles) {
+    EXPECT_TRUE(std::filesystem::exists(results_->file("a", file.name))) << file.name;
   }
   EXPECT_FALSE(std::filesystem::exists(directory_ / "jobs" / "a.partial"));
   const auto job = store_->find("a", std::nullopt);
