@@ -4,6 +4,7 @@ add_library(slopesph_command_line command_line.cc)
 target_include_directories(slopesph_command_line PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_command_line PUBLIC CLI11::CLI11 PRIVATE slopesph_warnings)
 
+add_subdirectory(plots)     # pictures drawn from result.h5 (PLplot)
 add_subdirectory(results)   # HDF5 + XDMF + summary.json writer, run_job
 add_subdirectory(sweeps)    # the table of a sweep's members (CSV, JSON)
 add_subdirectory(cli)       # run, validate

@@ -1,6 +1,7 @@
 #include "server/results/run_job.h"
 
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "server/results/atomic_file.h"
 #include "server/results/checkpoint.h"
 #include "server/results/hdf5_writer.h"
+#include "server/plots/run_pictures.h"
 #include "server/results/xdmf_writer.h"
 #include "solver/simulation.h"
 
@@ -95,6 +97,24 @@ void remove_result_files(const JobFiles& files) noexcept {
   for (const std::filesystem::path& path : {files.summary, files.xdmf, files.hdf5}) {
     remove_quietly(path);
     remove_quietly(temporary_path(path));
+  }
+  for (const char* name : plots::kRunPictureNames) {
+    remove_quietly(files.hdf5.parent_path() / name);
+    remove_quietly(temporary_path(files.hdf5.parent_path() / name));
+  }
+}
+
+// The pictures are a view of result.h5, which stays complete without them: a picture that cannot
+// be drawn is left out and said, and the run still succeeds.
+void draw_pictures(const JobFiles& files, const JobOptions& options) noexcept {
+  for (const plots::PictureFailure& failure :
+       plots::write_run_pictures(files.hdf5, files.hdf5.parent_path())) {
+    const std::string message = failure.name + " not drawn: " + failure.reason;
+    if (options.on_picture_failure) {
+      options.on_picture_failure(message);
+    } else {
+      std::fprintf(stderr, "slopesph: warning: %s\n", message.c_str());
+    }
   }
 }
 
@@ -201,6 +221,7 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
     writer.finish(summary);
     write_xdmf(files.xdmf, files.hdf5.filename().string(), writer.particle_count(),
                writer.frames());
+    draw_pictures(files, options);
     write_text_file_atomically(
         files.summary, summary_to_json(summary, member_identity(options, scenario_json)));
   } catch (...) {

@@ -1,6 +1,7 @@
-// Runs one validated scenario to result files: DIR/result.h5, DIR/result.xdmf, DIR/summary.json.
-// Shared by `slopesph run` and the service's workers. Files appear complete or not at all
-// (written under temporary names, fsynced, renamed).
+// Runs one validated scenario to result files: DIR/result.h5, DIR/result.xdmf, DIR/summary.json,
+// and the pictures drawn from result.h5 (server/plots/run_pictures.h: final.png, ...). Shared by
+// `slopesph run` and the service's workers. Files appear complete or not at all (written under
+// temporary names, fsynced, renamed); a picture that cannot be drawn is left out, not a failure.
 #pragma once
 
 #include <filesystem>
@@ -66,6 +67,9 @@ struct JobOptions {
   bool resume = true;
   std::function<void(const CheckpointEvent&)> on_checkpoint;  // must not throw
   std::optional<SummarySweep> sweep;  // a sweep member's place, echoed in summary.json
+  // Told "NAME not drawn: why" for each picture that could not be drawn (the run still
+  // succeeds). Unset: one line on stderr, "slopesph: warning: ...". Must not throw.
+  std::function<void(const std::string&)> on_picture_failure;
 };
 
 // `scenario_json` is the normalized scenario document (api::ParsedScenario::normalized, dumped),

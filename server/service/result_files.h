@@ -16,6 +16,12 @@ inline constexpr ResultFile kResultFiles[] = {
     {"result.h5", "application/x-hdf5", "particle frames, monitors, energies (HDF5)"},
     {"result.xdmf", "application/xml", "XDMF index of result.h5, opens in ParaView"},
     {"summary.json", "application/json", "engineering summary"},
+    // Pictures drawn from result.h5 (server/plots/run_pictures.h); a run publishes them when
+    // they could be drawn (a picture that failed is a 404, the run is still successful).
+    {"final.png", "image/png", "last frame coloured by plastic shear strain, with the slip surface"},
+    {"displacement.png", "image/png", "last frame coloured by displacement magnitude"},
+    {"monitors.png", "image/png", "monitor displacements and accelerations, input motion"},
+    {"energy.png", "image/png", "energy budget against time"},
 };
 
 inline const ResultFile* find_result_file(const std::string& name) {

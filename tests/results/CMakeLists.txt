@@ -60,3 +60,10 @@ add_test(NAME results_slopesph_sweep
                  $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR}/tests/service/scenarios/tiny-2m.json
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep)
 set_tests_properties(results_slopesph_sweep PROPERTIES LABELS regression TIMEOUT 300)
+
+# The pictures: written by `slopesph run`, drawn again by `slopesph plot`, the critical circle
+# when present, bad input refused.
+add_test(NAME results_slopesph_pictures
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py
+                 $<TARGET_FILE:slopesph> ${tiny_scenario} ${CMAKE_CURRENT_BINARY_DIR}/pictures)
+set_tests_properties(results_slopesph_pictures PROPERTIES LABELS regression TIMEOUT 120)

@@ -103,7 +103,9 @@ def main():
         differences, datasets = result_compare.compare_results(whole, cut)
         check(datasets > 100, f"only {datasets} datasets compared")
         check(differences == [], f"resumed result differs: {differences[:10]}")
-        left = sorted(set(os.listdir(cut)) - {"result.h5", "result.xdmf", "summary.json"})
+        left = sorted(set(os.listdir(cut)) - {"result.h5", "result.xdmf", "summary.json",
+                                               "final.png", "displacement.png", "monitors.png",
+                                               "energy.png"})
         check(left == [], f"left in the folder: {left}")
 
     nothing = subprocess.run([slopesph, "run", "--resume", whole], capture_output=True, text=True)

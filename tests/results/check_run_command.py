@@ -15,7 +15,7 @@ import subprocess
 import sys
 
 failures = []
-RESULT_FILES = ("result.h5", "result.xdmf", "summary.json")
+RESULT_FILES = ("result.h5", "result.xdmf", "summary.json", "final.png", "displacement.png", "monitors.png", "energy.png")
 
 
 def check(condition, message):

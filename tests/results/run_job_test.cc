@@ -54,7 +54,7 @@ TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   EXPECT_EQ(files.hdf5, dir_ / "result.h5");
   EXPECT_EQ(files.xdmf, dir_ / "result.xdmf");
   EXPECT_EQ(files.summary, dir_ / "summary.json");
-  EXPECT_EQ(files_in_dir().size(), 3u);  // and no temporary left behind
+  EXPECT_EQ(files_in_dir().size(), 7u);  // the 3 files and 4 pictures, no temporary left behind
 
   H5Reader file(files.hdf5);
   // Frames every 0.125 s over 0.5 s of shaking, both ends included.
@@ -116,7 +116,7 @@ TEST_F(RunJobTest, NoResultFileExistsBeforeTheRunCompletes) {
   options.on_progress = [&](const Progress& progress) {
     if (progress.stage == Stage::done) return;
     checked_while_solving = true;
-    for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
+    for (const char* name : {"result.h5", "result.xdmf", "summary.json", "final.png"}) {
       result_visible_early = result_visible_early || fs::exists(dir_ / name);
     }
     temporary_missing = temporary_missing || !fs::exists(dir_ / "result.h5.tmp");
@@ -131,7 +131,8 @@ TEST_F(RunJobTest, CancelledRunLeavesNoResultFiles) {
   // A previous run's files must not pass for this run's.
   fs::create_directories(dir_);
   for (const char* name :
-       {"result.h5", "result.xdmf", "summary.json", "result.xdmf.tmp", "summary.json.tmp"}) {
+       {"result.h5", "result.xdmf", "summary.json", "result.xdmf.tmp", "summary.json.tmp",
+        "final.png", "energy.png.tmp"}) {
     std::ofstream(dir_ / name) << "stale";  // a finished run, and one that was killed
   }
   CancelToken cancel;

@@ -151,7 +151,7 @@ class Jobs(ServerTest):
         job_id = self.submit(QUICK)
         self.server.wait_for_status(job_id, ["successful"])
         links = self.server.request("GET", "/jobs/%s/results" % job_id).json()
-        self.assertEqual(set(links), {"result.h5", "result.xdmf", "summary.json"})
+        self.assertEqual(set(links), {"result.h5", "result.xdmf", "summary.json", "final.png", "displacement.png", "monitors.png", "energy.png"})
         path = links["result.h5"]["href"]
         whole = self.server.request("GET", path)
         self.assertEqual(whole.status, 200)

@@ -67,7 +67,8 @@ class OgcDocuments(service_client.ServerCase):
         ogc_schemas.validate(description, "process.yaml")
         self.assertLinksNameThisServer(processes["links"] + description["links"])
         self.assertTrue(description["inputs"])
-        self.assertEqual(set(description["outputs"]), {"result.h5", "result.xdmf", "summary.json"})
+        self.assertEqual(set(description["outputs"]), {"result.h5", "result.xdmf", "summary.json",
+                                                       "final.png", "displacement.png", "monitors.png", "energy.png"})
 
     def test_status_documents_through_a_whole_run(self):
         created = self.server.request("POST", "/processes/slope-sph/execution",

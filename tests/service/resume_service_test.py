@@ -90,7 +90,8 @@ class ResumedJob(unittest.TestCase):
             self.assertGreater(datasets, 100)
             self.assertEqual(differences, [])
             self.assertEqual(sorted(os.listdir(os.path.join(jobs, job_id))),
-                             ["result.h5", "result.xdmf", "summary.json"])
+                             ["displacement.png", "energy.png", "final.png", "monitors.png",
+                              "result.h5", "result.xdmf", "summary.json"])
         finally:
             server.close()
 
