@@ -175,7 +175,7 @@ void draw_particle_picture(const RunOverview& run, const ParticleFrame& frame,
   Canvas canvas(png, {1200, 600});
   plstream& pls = canvas.pls();
   canvas.text_scale(1.0);
-  pls.vpas(0.07, 0.84, 0.14, 0.91, (box.y1 - box.y0) / (box.x1 - box.x0));
+  pls.vpas(0.09, 0.84, 0.14, 0.91, (box.y1 - box.y0) / (box.x1 - box.x0));
   pls.wind(box.x0, box.x1, box.y0, box.y1);
   draw_particles(canvas, frame, *look.values, top, 0.5 * spacing);
   draw_cased_line(pls, run.slip_surface.x_m, run.slip_surface.y_m, kBlack, false);

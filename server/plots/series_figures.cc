@@ -74,7 +74,7 @@ void draw_panel(Canvas& canvas, const Panel& panel, Range time, const std::vecto
   pls.box("g", 0.0, 0, "g", 0.0, 0);  // a light grid: values read off at a glance
   pls.lsty(1);
   pls.col0(kBlack);
-  pls.box(time_labels ? "bcnst" : "bcst", 0.0, 0, "bcnstv", 0.0, 0);
+  pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);  // times on every panel: read without a ruler
   pls.width(2.0);
   canvas.series_colour(0);
   draw_series(pls, t, x);
@@ -126,20 +126,21 @@ Scaled in_readable_unit(const std::vector<double>& x, const std::vector<double>&
 }
 
 // Rows: one per monitor (displacement left, absolute acceleration right), then the input motion.
-// 190 pixels a row keeps the tick labels apart; the page grows past 600 with the monitors.
+// 210 pixels a row leaves room for a panel's time labels and the next panel's title; the page
+// grows past 600 with the monitors.
 void draw_monitors_picture(const RunOverview& run, const std::filesystem::path& png) {
   const int rows = static_cast<int>(run.monitors.size()) + 1;
-  const int height = std::max(600, 90 + 190 * rows);
+  const int height = std::max(600, 90 + 210 * rows);
   Canvas canvas(png, {1200, height});
   plstream& pls = canvas.pls();
   canvas.text_scale(0.85);
   const Range time = time_range(run);
   const double top_margin = 70.0 / height, bottom_margin = 60.0 / height;
   const double row_height = (1.0 - top_margin - bottom_margin) / rows;
-  const double gap = 34.0 / height;  // the panel title sits in it
+  const double gap = 56.0 / height;  // the row above's time labels and this panel's title
   const auto row_panel = [&](int row, double left, double right) {
     const double top = 1.0 - top_margin - row * row_height;
-    return Panel{left, right, top - row_height + gap, top - gap * 0.15};
+    return Panel{left, right, top - row_height + gap, top - 0.1 * gap};
   };
   for (int m = 0; m < rows - 1; ++m) {
     const MonitorSeries& monitor = run.monitors[static_cast<std::size_t>(m)];

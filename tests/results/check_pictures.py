@@ -19,7 +19,7 @@ from png_pixels import read_png  # noqa: E402
 
 failures = []
 PICTURES = {"final.png": (1200, 600), "displacement.png": (1200, 600),
-            "monitors.png": (1200, 660), "energy.png": (1200, 600)}  # 2 monitors: 3 rows
+            "monitors.png": (1200, 720), "energy.png": (1200, 600)}  # 2 monitors: 3 rows
 CIRCLE_RED = bytes((214, 39, 40))  # canvas.cc's second line colour, the critical circle's
 
 
