@@ -2,6 +2,8 @@
 
 #include <plstream.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -52,6 +54,12 @@ void set_palette(plstream& pls) {
 Canvas::Canvas(const std::filesystem::path& png, PageSize size) : lock_(plplot_mutex()) {
   if (!has_device("pngcairo"))
     throw std::runtime_error("PLplot has no pngcairo device: install plplot-driver-cairo");
+  // PLplot exits the process when it cannot open its file (after asking stdin for another name
+  // eleven times): a folder that is gone or read-only must be an exception instead.
+  std::FILE* probe = std::fopen(png.c_str(), "wb");
+  if (probe == nullptr)
+    throw std::runtime_error("cannot write " + png.string() + ": " + std::strerror(errno));
+  std::fclose(probe);
   stream_ = std::make_unique<plstream>();
   plstream& pls = *stream_;
   pls.sdev("pngcairo");

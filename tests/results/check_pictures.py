@@ -92,6 +92,10 @@ def check_bad_input(slopesph, out, work):
         "not HDF5": ([os.path.join(out, "summary.json"), "--out", target], "not a readable"),
         "no --out": ([result], "--out"),
     }
+    unwritable = plot(slopesph, result, "--out", os.path.join(work, "gone", "x.png"))
+    check(unwritable.returncode == 1 and "cannot write" in unwritable.stderr
+          and len(unwritable.stderr.strip().splitlines()) == 1,
+          f"unwritable --out: exit {unwritable.returncode}: {unwritable.stderr!r}")
     for name, (args, expected) in cases.items():
         done = plot(slopesph, *args)
         lines = done.stderr.strip().splitlines()
