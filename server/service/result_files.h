@@ -19,6 +19,12 @@ inline constexpr ResultFile kResultFiles[] = {
     {"monitors.csv", "text/csv", "monitor displacement, velocity, acceleration per sample (CSV)"},
     {"energy.csv", "text/csv", "energy budget terms per sample (CSV)"},
     {"input_motion.csv", "text/csv", "base acceleration per sample (CSV)"},
+    // Pictures drawn from result.h5 (server/plots/run_pictures.h); a run publishes them when
+    // they could be drawn (a picture that failed is a 404, the run is still successful).
+    {"final.png", "image/png", "last frame coloured by plastic shear strain, with the slip surface"},
+    {"displacement.png", "image/png", "last frame coloured by displacement magnitude"},
+    {"monitors.png", "image/png", "monitor displacements and accelerations, input motion"},
+    {"energy.png", "image/png", "energy budget against time"},
 };
 
 inline const ResultFile* find_result_file(const std::string& name) {

@@ -12,7 +12,8 @@ slopesph_add_gtest(results_run_job_test regression run_job_test.cc
                    LIBS slopesph_results_testing nlohmann_json::nlohmann_json)
 
 add_executable(write_synthetic_result write_synthetic_result.cc)
-target_link_libraries(write_synthetic_result PRIVATE slopesph_results_testing slopesph_warnings)
+target_link_libraries(write_synthetic_result PRIVATE slopesph_results_testing slopesph_plots
+                                                     slopesph_warnings)
 
 set(tiny_scenario ${CMAKE_CURRENT_SOURCE_DIR}/tiny-slope.json)
 set(check_files ${CMAKE_CURRENT_SOURCE_DIR}/check_result_files.py)
@@ -60,3 +61,10 @@ add_test(NAME results_slopesph_sweep
                  $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR}/tests/service/scenarios/tiny-2m.json
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep)
 set_tests_properties(results_slopesph_sweep PROPERTIES LABELS regression TIMEOUT 300)
+
+# The pictures: written by `slopesph run`, drawn again by `slopesph plot`, the critical circle
+# when present, bad input refused.
+add_test(NAME results_slopesph_pictures
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py
+                 $<TARGET_FILE:slopesph> ${tiny_scenario} ${CMAKE_CURRENT_BINARY_DIR}/pictures)
+set_tests_properties(results_slopesph_pictures PROPERTIES LABELS regression TIMEOUT 120)

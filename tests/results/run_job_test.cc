@@ -54,8 +54,8 @@ TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   EXPECT_EQ(files.hdf5, dir_ / "result.h5");
   EXPECT_EQ(files.xdmf, dir_ / "result.xdmf");
   EXPECT_EQ(files.summary, dir_ / "summary.json");
-  // The three, the CSV tables, and no temporary left behind.
-  EXPECT_EQ(files_in_dir().size(), 3u + files.tables.size());
+  // The three, the CSV tables, the 4 pictures, and no temporary left behind.
+  EXPECT_EQ(files_in_dir().size(), 3u + files.tables.size() + 4u);
   EXPECT_EQ(files.tables.size(), 3u);  // monitors, energy, input motion
 
   H5Reader file(files.hdf5);
@@ -118,7 +118,7 @@ TEST_F(RunJobTest, NoResultFileExistsBeforeTheRunCompletes) {
   options.on_progress = [&](const Progress& progress) {
     if (progress.stage == Stage::done) return;
     checked_while_solving = true;
-    for (const char* name : {"result.h5", "result.xdmf", "summary.json"}) {
+    for (const char* name : {"result.h5", "result.xdmf", "summary.json", "final.png"}) {
       result_visible_early = result_visible_early || fs::exists(dir_ / name);
     }
     temporary_missing = temporary_missing || !fs::exists(dir_ / "result.h5.tmp");
@@ -133,7 +133,8 @@ TEST_F(RunJobTest, CancelledRunLeavesNoResultFiles) {
   // A previous run's files must not pass for this run's.
   fs::create_directories(dir_);
   for (const char* name :
-       {"result.h5", "result.xdmf", "summary.json", "result.xdmf.tmp", "summary.json.tmp"}) {
+       {"result.h5", "result.xdmf", "summary.json", "result.xdmf.tmp", "summary.json.tmp",
+        "final.png", "energy.png.tmp"}) {
     std::ofstream(dir_ / name) << "stale";  // a finished run, and one that was killed
   }
   CancelToken cancel;

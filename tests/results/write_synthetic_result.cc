@@ -1,10 +1,11 @@
-// Test helper: writes a synthetic result.h5 + result.xdmf + the CSV tables + summary.json into
-// DIR, the way run_job does, without running the solver. Used by the python reader test.
+// Test helper: writes a synthetic result.h5 + result.xdmf + the CSV tables + the pictures +
+// summary.json into DIR, the way run_job does, without running the solver. Used by the python reader test.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 
 #include "server/results/atomic_file.h"
+#include "server/plots/run_pictures.h"
 #include "server/results/csv_tables.h"
 #include "server/results/hdf5_writer.h"
 #include "server/results/run_job.h"
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
     writer.finish(summary);
     results::write_xdmf(dir / "result.xdmf", "result.h5", writer.particle_count(), writer.frames());
     results::write_csv_tables(dir, writer.series(), writer.monitor_groups());
+    for (const plots::PictureFailure& failure : plots::write_run_pictures(dir / "result.h5", dir)) {
+      throw std::runtime_error(failure.name + " not drawn: " + failure.reason);
+    }
     results::write_text_file_atomically(dir / "summary.json", results::summary_to_json(summary));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "write_synthetic_result: %s\n", error.what());
