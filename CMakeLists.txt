@@ -46,6 +46,7 @@ add_custom_target(slopesph_version
   VERBATIM)
 
 add_subdirectory(solver)
+add_subdirectory(stability)  # limit equilibrium
 add_subdirectory(api)
 add_subdirectory(server)
 

@@ -21,7 +21,7 @@ function(slopesph_add_gtest name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(layer unit verification regression api results service bench)
+foreach(layer unit verification regression api results service bench stability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -1,0 +1,57 @@
+// Limit equilibrium of a scenario's slope over circular slip surfaces: the static factor of
+// safety, the critical circle, pseudo-static factors of safety and the yield coefficient k_y.
+// Pure functions of the scenario's geometry and peak strength (c, phi), unit weight rho g; the
+// SPH solver is not involved. Reference: ../shared/references/validation.md, sections 5, 6, 9.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/scenario.h"
+#include "stability/circle_search.h"
+
+namespace slopesph::stability {
+
+struct LimitEquilibriumOptions {
+  // Horizontal seismic coefficients for the pseudo-static factors of safety (validation.md 9).
+  std::vector<double> seismic_coefficients = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  // Slices per circle. Equal widths between the circle's exit and entry, heights at each slice's
+  // middle: the midpoint rule, exact where the ground and the arc are straight; its error, from
+  // the ground's corners and the arc's curvature, falls as 1/n^2. On the default slope 40
+  // slices give the factor of safety within 0.1 % of 640 slices (tests/stability).
+  int slices = 40;
+  // Thinner slip masses are not failures worth reporting: on a cohesionless slope the minimum
+  // would otherwise be a skin of zero depth (the infinite slope's F = tan(phi)/tan(beta)).
+  double minimum_depth_fraction = 0.01;  // of the relief (top minus lowest ground)
+  SearchOptions search;
+};
+
+struct CriticalCircle {
+  SlipCircle circle;
+  Vec2 entry, exit;         // m: where it leaves the ground, behind the crest and at the toe side
+  double factor_of_safety;  // at the seismic coefficient it was found for
+};
+
+struct PseudoStaticResult {
+  double seismic_coefficient;  // kh, -
+  CriticalCircle critical;
+};
+
+struct LimitEquilibriumResult {
+  std::string method = "bishop_simplified";
+  int slices = 0;
+  bool found = false;  // false: no admissible circle (then the figures below are meaningless)
+  CriticalCircle critical;  // static (kh = 0)
+  std::vector<PseudoStaticResult> pseudo_static;
+  // k_y: the smallest kh at which some circle's factor of safety is 1, and that circle. Each
+  // circle's F falls monotonically with kh, so the kh where the minimum over circles of F(kh)
+  // reaches 1 is the minimum over circles of each circle's own k at F = 1, found by one search.
+  // Negative when the slope fails under gravity alone.
+  double yield_coefficient = 0.0;
+  CriticalCircle yield_critical;
+  long trial_circles = 0;  // every circle evaluated, over all searches
+};
+
+LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options);
+
+}  // namespace slopesph::stability

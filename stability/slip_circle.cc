@@ -1,0 +1,163 @@
+#include "stability/slip_circle.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slopesph::stability {
+
+SoilSection soil_section(const Geometry& geometry) {
+  SoilSection section{soil_polygon(geometry), true, {}};
+  section.counter_clockwise = signed_area(section.outline) > 0.0;
+  section.box = bounding_box(section.outline);
+  return section;
+}
+
+std::vector<Interval> soil_column(const SoilSection& section, double x) {
+  const Polygon& p = section.outline;
+  std::vector<double> crossings;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    // Half-open in x, so a vertex on the line counts once and a vertical edge not at all.
+    if ((a.x() <= x) == (b.x() <= x)) continue;
+    crossings.push_back(a.y() + (x - a.x()) * (b.y() - a.y()) / (b.x() - a.x()));
+  }
+  std::sort(crossings.begin(), crossings.end());
+  std::vector<Interval> column;
+  for (std::size_t k = 0; k + 1 < crossings.size(); k += 2)
+    column.push_back({crossings[k], crossings[k + 1]});
+  return column;
+}
+
+namespace {
+
+struct Crossing {
+  Vec2 point;
+  bool through_ground;  // on an edge whose outward normal points up: the ground surface
+};
+
+// The points where the lower half of the circle (y <= centre y) meets the outline's edges.
+std::vector<Crossing> lower_arc_crossings(const SoilSection& section, const SlipCircle& circle) {
+  const Polygon& p = section.outline;
+  std::vector<Crossing> crossings;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2& a = p[i];
+    const Vec2 d = p[(i + 1) % p.size()] - a;
+    // |a + t d - centre|^2 = R^2, 0 <= t < 1 (half-open: a shared vertex counts once).
+    const Vec2 f = a - circle.centre;
+    const double qa = d.squaredNorm(), qb = 2.0 * f.dot(d);
+    const double qc = f.squaredNorm() - circle.radius * circle.radius;
+    const double discriminant = qb * qb - 4.0 * qa * qc;
+    if (discriminant < 0.0 || qa <= 0.0) continue;
+    // The outward normal of a counter-clockwise edge is (dy, -dx).
+    const double normal_y = section.counter_clockwise ? -d.x() : d.x();
+    const bool side_wall = d.x() == 0.0 && (a.x() == section.box.min.x() || a.x() == section.box.max.x());
+    const bool ground = normal_y > 0.0 || (d.x() == 0.0 && !side_wall);
+    for (const double sign : {-1.0, 1.0}) {
+      const double t = (-qb + sign * std::sqrt(discriminant)) / (2.0 * qa);
+      if (t < 0.0 || t >= 1.0) continue;
+      const Vec2 q = a + t * d;
+      if (q.y() <= circle.centre.y()) crossings.push_back({q, ground});
+    }
+  }
+  return crossings;
+}
+
+// Soil above height y in the column, and the height of its centre of mass.
+struct ColumnAbove {
+  double length = 0.0;   // m
+  double moment = 0.0;   // m^2, integral of y over the soil above
+  bool base_in_soil = false;
+};
+
+ColumnAbove column_above(const std::vector<Interval>& column, double y) {
+  ColumnAbove above;
+  for (const Interval& interval : column) {
+    if (interval.top <= y) continue;
+    const double bottom = std::max(interval.bottom, y);
+    above.length += interval.top - bottom;
+    above.moment += 0.5 * (interval.top * interval.top - bottom * bottom);
+    if (interval.bottom <= y) above.base_in_soil = true;
+  }
+  return above;
+}
+
+struct SliceSpan {
+  double middle, width;  // m
+};
+
+// About `count` slices of equal width over [from, to], with a slice boundary at every outline
+// vertex in between (the crest edge, the toe): the ground is then straight over each slice and
+// the midpoint heights give its area exactly; only the arc's curvature is approximated.
+std::vector<SliceSpan> slice_spans(const Polygon& outline, double from, double to, int count) {
+  std::vector<double> breaks{from, to};
+  for (const Vec2& vertex : outline)
+    if (vertex.x() > from && vertex.x() < to) breaks.push_back(vertex.x());
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const double nominal = (to - from) / count;
+  std::vector<SliceSpan> spans;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double length = breaks[k + 1] - breaks[k];
+    const int pieces = std::max(1, static_cast<int>(std::lround(length / nominal)));
+    for (int i = 0; i < pieces; ++i)
+      spans.push_back({breaks[k] + (i + 0.5) * length / pieces, length / pieces});
+  }
+  return spans;
+}
+
+// The lower arc over a slice: its mean height, exact (the integral of sqrt(R^2 - u^2) is
+// (u sqrt(R^2 - u^2) + R^2 asin(u / R)) / 2), so that the slice's area is exact where the ground
+// is straight; and its chord's slope. Midpoint values instead underestimate the base's length
+// by up to a factor sqrt(2) where the arc turns vertical (a centre at the crest's height), which
+// lowered the default slope's factor of safety by 0.3 % at 40 slices.
+struct ArcSegment {
+  double mean_y, chord_slope;
+};
+
+ArcSegment arc_segment(const SlipCircle& circle, const SliceSpan& span) {
+  const double r = circle.radius;
+  auto depth = [r](double u) { return std::sqrt(std::max(r * r - u * u, 0.0)); };
+  auto integral = [r, &depth](double u) {
+    return 0.5 * (u * depth(u) + r * r * std::asin(std::clamp(u / r, -1.0, 1.0)));
+  };
+  const double u0 = span.middle - 0.5 * span.width - circle.centre.x();
+  const double u1 = span.middle + 0.5 * span.width - circle.centre.x();
+  return {circle.centre.y() - (integral(u1) - integral(u0)) / span.width,
+          (depth(u0) - depth(u1)) / span.width};
+}
+
+}  // namespace
+
+std::optional<SlipMass> slice_slip_mass(const SoilSection& section, const SlipCircle& circle,
+                                        int slice_count, double minimum_depth) {
+  const std::vector<Crossing> crossings = lower_arc_crossings(section, circle);
+  if (crossings.size() < 2) return std::nullopt;
+  for (const Crossing& crossing : crossings)
+    if (!crossing.through_ground) return std::nullopt;
+  const Vec2 side(circle.radius, 0.0);
+  if (point_in_polygon(circle.centre - side, section.outline) ||
+      point_in_polygon(circle.centre + side, section.outline))
+    return std::nullopt;
+  const auto [left, right] = std::minmax_element(
+      crossings.begin(), crossings.end(),
+      [](const Crossing& a, const Crossing& b) { return a.point.x() < b.point.x(); });
+  SlipMass mass{{}, right->point, left->point};
+  double deepest = 0.0;
+  for (const SliceSpan& span : slice_spans(section.outline, mass.exit.x(), mass.entry.x(),
+                                           slice_count)) {
+    const ArcSegment arc = arc_segment(circle, span);
+    const ColumnAbove above = column_above(soil_column(section, span.middle), arc.mean_y);
+    if (above.length <= 0.0) continue;  // the arc runs in air here: no slice, no strength
+    // Soil above but not around the base: the arc runs below the soil (through the rigid base)
+    // or in a gap under an overhang, neither a surface soil can slide on.
+    if (!above.base_in_soil) return std::nullopt;
+    deepest = std::max(deepest, above.length);
+    mass.slices.push_back({span.middle, span.width, above.length * span.width, arc.mean_y,
+                           arc.chord_slope, above.moment / above.length});
+  }
+  if (deepest < minimum_depth) return std::nullopt;
+  return mass;
+}
+
+}  // namespace slopesph::stability
