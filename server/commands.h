@@ -19,6 +19,7 @@ struct Command {
 Command add_run_command(CLI::App& slopesph);       // server/cli/run_command.cc
 Command add_sweep_command(CLI::App& slopesph);     // server/cli/sweep_command.cc
 Command add_validate_command(CLI::App& slopesph);  // server/cli/validate_command.cc
+Command add_stability_command(CLI::App& slopesph);  // server/cli/stability_command.cc
 Command add_bench_command(CLI::App& slopesph);     // server/bench/bench_command.cc
 Command add_serve_command(CLI::App& slopesph);     // server/service/serve_command.cc
 

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       slopesph::cli::add_serve_command(slopesph), slopesph::cli::add_run_command(slopesph),
       slopesph::cli::add_sweep_command(slopesph), slopesph::cli::add_validate_command(slopesph),
+      slopesph::cli::add_stability_command(slopesph),
       slopesph::cli::add_bench_command(slopesph)};
   // After the subcommands: each would inherit it as its own footer.
   slopesph.footer("Run 'slopesph COMMAND --help' for the options of a command.");

@@ -13,7 +13,7 @@ import tempfile
 # Each command with what it needs besides options: an unknown option is reported once they are
 # there (CLI11 reports a missing requirement first).
 REQUIRED = {"serve": (), "run": ("scenario.json", "--out", "results"),
-            "validate": ("scenario.json",), "bench": ()}
+            "validate": ("scenario.json",), "stability": ("scenario.json",), "bench": ()}
 COMMANDS = tuple(REQUIRED)
 
 def run(binary, *args):

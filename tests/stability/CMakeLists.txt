@@ -4,3 +4,7 @@ slopesph_add_gtest(verification_stability_default_slope verification default_slo
 slopesph_add_gtest(verification_stability_taylor verification taylor_test.cc LIBS slopesph_stability)
 slopesph_add_gtest(verification_stability_properties verification properties_test.cc
                    LIBS slopesph_stability)
+add_test(NAME stability_cli
+         COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli_test.py
+                 $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(stability_cli PROPERTIES LABELS unit TIMEOUT 60)
