@@ -47,6 +47,7 @@ add_custom_target(slopesph_version
 
 add_subdirectory(solver)
 add_subdirectory(newmark)  # Newmark (1965) sliding block beside the SPH result
+add_subdirectory(stability)  # limit equilibrium
 add_subdirectory(api)
 add_subdirectory(server)
 
