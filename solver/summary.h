@@ -36,6 +36,17 @@ struct EnergyBudget {
   double loading_damping = 0.0;  // J/m dissipated by the gravity-loading damping (seed eq. 19)
 };
 
+// The closed-form answers beside the SPH result, filled by the results layer (stability/ and
+// newmark/, not the solver): NaN when not computed or not found.
+struct LimitEquilibriumAnswers {
+  double factor_of_safety = std::numeric_limits<double>::quiet_NaN();  // static, Bishop
+  double yield_coefficient = std::numeric_limits<double>::quiet_NaN();  // k_y, -
+  Vec2 circle_centre = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // m
+  double circle_radius = std::numeric_limits<double>::quiet_NaN();                // m
+  // m, the Newmark (1965) rigid block of k_y under the scenario's motion, downslope
+  double newmark_displacement = std::numeric_limits<double>::quiet_NaN();
+};
+
 // Soil whose accumulated plastic shear strain exceeds a threshold.
 struct ShearedSoil {
   long particles = 0;
@@ -71,6 +82,7 @@ struct Summary {
   // drop at first yield, so it counts yielding, not failure; sheared_* say how far it went
   long failed_particles = 0;
   GravityEquilibrium gravity;
+  LimitEquilibriumAnswers limit_equilibrium;
   long steps = 0;               // total time steps, gravity + shaking
   double simulated_time = 0.0;  // s of shaking simulated
   long csph_fallbacks = 0;      // particle-steps whose CSPH matrix was near-singular

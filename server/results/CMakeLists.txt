@@ -16,6 +16,7 @@ target_link_libraries(slopesph_h5 PUBLIC hdf5::hdf5 PRIVATE slopesph_warnings)
 add_library(slopesph_results
   checkpoint.cc
   csv_tables.cc
+  engineering_answers.cc
   hdf5_writer.cc
   result_metadata.cc
   run_job.cc
@@ -25,7 +26,8 @@ add_library(slopesph_results
 target_include_directories(slopesph_results PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_results
   PUBLIC slopesph_solver slopesph_progress slopesph_h5 hdf5::hdf5
-  PRIVATE slopesph_plots nlohmann_json::nlohmann_json slopesph_warnings)
+  PRIVATE slopesph_plots slopesph_stability slopesph_newmark nlohmann_json::nlohmann_json
+          slopesph_warnings)
 # slopesph_version.h: the commit of the compiled code (top-level CMakeLists.txt).
 target_include_directories(slopesph_results PRIVATE ${SLOPESPH_GENERATED_DIR})
 add_dependencies(slopesph_results slopesph_version)

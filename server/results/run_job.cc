@@ -9,6 +9,7 @@
 #include "server/results/atomic_file.h"
 #include "server/results/checkpoint.h"
 #include "server/results/csv_tables.h"
+#include "server/results/engineering_answers.h"
 #include "server/results/hdf5_writer.h"
 #include "server/plots/run_pictures.h"
 #include "server/results/xdmf_writer.h"
@@ -221,6 +222,7 @@ JobResult run_job(const Scenario& scenario, const std::string& scenario_json,
   }
 
   observer.enter_stage(Stage::writing);
+  add_engineering_answers(scenario, summary);
   try {
     writer.finish(summary);
     write_xdmf(files.xdmf, files.hdf5.filename().string(), writer.particle_count(),

@@ -68,6 +68,19 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
        "nearest the crest edge (the crest_edge landmark: a slope's top of face, a polygon's "
        "highest vertex), not the scenario's crest monitor"},
       {"crest_point_y_m", s.crest_point.y(), "and its initial y"},
+      {"limit_equilibrium_factor_of_safety", s.limit_equilibrium.factor_of_safety,
+       "static factor of safety of the critical circle, Bishop's simplified method at peak "
+       "strength (stability/; NaN when no circle was admissible)"},
+      {"yield_coefficient_kh", s.limit_equilibrium.yield_coefficient,
+       "k_y: the horizontal seismic coefficient at which the limit-equilibrium factor of safety "
+       "is 1 (negative: the slope fails under gravity)"},
+      {"critical_circle_centre_x_m", s.limit_equilibrium.circle_centre.x(),
+       "the static critical circle's centre: x"},
+      {"critical_circle_centre_y_m", s.limit_equilibrium.circle_centre.y(), "and y"},
+      {"critical_circle_radius_m", s.limit_equilibrium.circle_radius, "and its radius"},
+      {"newmark_displacement_m", s.limit_equilibrium.newmark_displacement,
+       "Newmark (1965) rigid-block permanent displacement at k_y under the input motion, "
+       "downslope: the closed-form estimate beside crest_displacement_m (NaN when k_y <= 0)"},
       {"max_displacement_m", s.max_displacement, "largest |u| of any soil particle"},
       {"displaced_area_m2", s.displaced_area,
        "area of soil whose |u| exceeds displacement_threshold_m"},

@@ -2,11 +2,12 @@
 """The pictures of a run (server/plots): `slopesph run` writes final.png, displacement.png,
 monitors.png and energy.png beside result.h5, each a PNG of its documented size that shows
 something (many colours, not a white page); `slopesph plot` draws a frame again from result.h5,
-draws the critical circle when /summary has one and not otherwise, and refuses bad input with
+draws the critical circle when /summary has one (every run's, from limit equilibrium) and not otherwise, and refuses bad input with
 exit 2 and one line.
 
 usage: check_pictures.py SLOPESPH SCENARIO.json WORKDIR
 """
+import math
 import os
 import shutil
 import subprocess
@@ -66,19 +67,23 @@ def check_redraw_and_circle(slopesph, out, work):
     drawn = plot(slopesph, result, "--frame", "0", "--field", "displacement", "--out", redrawn)
     check(drawn.returncode == 0, f"plot: exit {drawn.returncode}: {drawn.stderr}")
     check_picture(redrawn, (1200, 600), 5)
-    without = read_png(os.path.join(out, "final.png"))
-    check(CIRCLE_RED not in without.colours(), "final.png has the circle's colour without a circle")
-    circled = os.path.join(work, "circled.h5")
-    shutil.copy(result, circled)
-    with h5py.File(circled, "r+") as f:  # through the toe and behind the crest of tiny-slope
-        f["summary"].attrs.update({"critical_circle_centre_x_m": 12.0,
-                                   "critical_circle_centre_y_m": 24.0,
-                                   "critical_circle_radius_m": 19.0})
-    with_circle = os.path.join(work, "circled.png")
-    drawn = plot(slopesph, circled, "--out", with_circle)
-    check(drawn.returncode == 0, f"plot with a circle: exit {drawn.returncode}: {drawn.stderr}")
-    png = check_picture(with_circle, (1200, 600), 30)
-    check(png is not None and CIRCLE_RED in png.colours(), "the critical circle is not drawn")
+    # Every run has the limit-equilibrium circle in /summary, and its final.png draws it.
+    run_picture = read_png(os.path.join(out, "final.png"))
+    check(CIRCLE_RED in run_picture.colours(), "the run's final.png draws its critical circle")
+    with h5py.File(result, "r") as f:
+        radius = f["summary"].attrs["critical_circle_radius_m"]
+    check(math.isfinite(radius) and radius > 0, "the run's /summary has its critical circle")
+    # Without one (NaN: no admissible circle), nothing is drawn in its colour.
+    uncircled = os.path.join(work, "uncircled.h5")
+    shutil.copy(result, uncircled)
+    with h5py.File(uncircled, "r+") as f:
+        f["summary"].attrs["critical_circle_radius_m"] = float("nan")
+    without_circle = os.path.join(work, "uncircled.png")
+    drawn = plot(slopesph, uncircled, "--out", without_circle)
+    check(drawn.returncode == 0, f"plot without a circle: exit {drawn.returncode}: {drawn.stderr}")
+    png = check_picture(without_circle, (1200, 600), 30)
+    check(png is not None and CIRCLE_RED not in png.colours(),
+          "no circle's colour without a circle")
 
 
 def check_bad_input(slopesph, out, work):

@@ -92,6 +92,30 @@ TEST_F(RunJobTest, WritesTheThreeFilesOfACompleteRun) {
   EXPECT_EQ(file.shape("/summary/warnings"), (std::vector<std::size_t>{warnings.size()}));
 }
 
+// Every run carries the closed-form answers beside its SPH numbers, in both files: they are the
+// stability and newmark libraries' own (verified in tests/stability and tests/verification), so
+// here only that they are there, finite and consistent.
+TEST_F(RunJobTest, TheSummaryCarriesTheLimitEquilibriumAndNewmarkAnswers) {
+  const JobResult result =
+      run_job(testing::tiny_slope_scenario(), kScenarioJson, dir_, {}, CancelToken{});
+  const LimitEquilibriumAnswers& answers = result.summary.limit_equilibrium;
+  EXPECT_GT(answers.factor_of_safety, 0.0);
+  EXPECT_TRUE(std::isfinite(answers.yield_coefficient));
+  EXPECT_GT(answers.circle_radius, 0.0);
+  // A positive k_y gives a displacement (0 when the motion never exceeds it), never NaN.
+  if (answers.yield_coefficient > 0.0) {
+    EXPECT_GE(answers.newmark_displacement, 0.0);
+  }
+  H5Reader file(result.files.hdf5);
+  EXPECT_EQ(file.double_attribute("/summary", "limit_equilibrium_factor_of_safety"),
+            answers.factor_of_safety);
+  EXPECT_EQ(file.double_attribute("/summary", "critical_circle_radius_m"), answers.circle_radius);
+  std::ifstream summary_file(result.files.summary);
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  EXPECT_NEAR(summary.at("yield_coefficient_kh").get<double>(), answers.yield_coefficient,
+              5e-6 * std::abs(answers.yield_coefficient));  // 6 significant digits
+}
+
 TEST_F(RunJobTest, ReportsEveryStageInOrder) {
   std::vector<Stage> stages;
   double last_time = -1.0;

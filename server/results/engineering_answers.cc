@@ -1,0 +1,40 @@
+#include "server/results/engineering_answers.h"
+
+#include <exception>
+#include <string>
+
+#include "newmark/scenario_motion.h"
+#include "stability/limit_equilibrium.h"
+
+namespace slopesph::results {
+
+void add_engineering_answers(const Scenario& scenario, Summary& summary) noexcept {
+  try {
+    stability::LimitEquilibriumOptions options;
+    options.seismic_coefficients.clear();  // the summary needs k_y only, one search of its own
+    const stability::LimitEquilibriumResult result = stability::analyse(scenario, options);
+    if (!result.found) {
+      summary.warnings.push_back(
+          {"limit_equilibrium_not_found",
+           "no admissible circular slip surface in this geometry: no factor of safety, k_y or "
+           "Newmark displacement"});
+      return;
+    }
+    LimitEquilibriumAnswers& answers = summary.limit_equilibrium;
+    answers.factor_of_safety = result.critical.factor_of_safety;
+    answers.yield_coefficient = result.yield_coefficient;
+    answers.circle_centre = result.critical.circle.centre;
+    answers.circle_radius = result.critical.circle.radius;
+    if (result.yield_coefficient > 0.0) {
+      answers.newmark_displacement =
+          newmark::scenario_sliding_block(scenario, result.yield_coefficient)
+              .permanent_displacement_m;
+    }
+  } catch (const std::exception& error) {
+    summary.warnings.push_back({"limit_equilibrium_failed",
+                                std::string("the limit-equilibrium answers could not be "
+                                            "computed: ") + error.what()});
+  }
+}
+
+}  // namespace slopesph::results
