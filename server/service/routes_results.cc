@@ -75,8 +75,16 @@ void download(ServiceContext& context, const httplib::Request& request, httplib:
   const std::filesystem::path path = context.results.file(job.id, input.path[1]);
   struct stat info {};
   if (file == nullptr || ::stat(path.c_str(), &info) != 0) {
+    std::string names;
+    for (const ResultFile& each : kResultFiles)
+      names += (names.empty() ? "" : ", ") + std::string(each.name);
+    // A listed file that is missing is a picture the run could not draw (the run still succeeded).
     throw ProblemError({404, problem_type("no-such-file"), "No such result file",
-                        "the results are result.h5, result.xdmf and summary.json"});
+                        file == nullptr
+                            ? "the results are " + names
+                            : input.path[1] + " was not written by this run: a picture "
+                                              "that could not be drawn (the server's log "
+                                              "says why); the other files are there"});
   }
   const auto size = static_cast<std::uint64_t>(info.st_size);
   const std::string tag = entity_tag(job.id, info);
