@@ -9,9 +9,9 @@
 #include <memory>
 #include <string>
 
-#include "api/document_file.h"
 #include "api/scenario_json.h"
 #include "newmark/scenario_motion.h"
+#include "server/cli/closed_form_input.h"
 #include "server/command_line.h"
 #include "server/commands.h"
 
@@ -59,25 +59,14 @@ nlohmann::json result_json(const Options& options, const Scenario& scenario,
 }
 
 int newmark_parsed(const Options& options) {
-  const api::DocumentFile file = api::read_document_file(options.path);
-  if (!file.error.empty()) {
-    std::fprintf(stderr, "slopesph newmark: %s\n", file.error.c_str());
-    return kInvalid;
-  }
-  // The block's cost does not grow with the particle count: no limit on the model's size.
-  const api::Limits unlimited{std::numeric_limits<long>::max(), std::numeric_limits<long>::max()};
-  const api::ParsedScenario parsed = api::parse_scenario(file.document, unlimited);
-  if (!parsed.errors.empty()) {
-    std::cout << nlohmann::json{{"errors", api::errors_to_json(parsed.errors)}}.dump(
-                     2, ' ', false, nlohmann::json::error_handler_t::replace)
-              << '\n';
-    return kInvalid;
-  }
+  const std::optional<api::ParsedScenario> parsed =
+      read_closed_form_scenario("newmark", options.path);
+  if (!parsed) return kInvalid;
   const auto downslope = options.downslope == "-x" ? newmark::Downslope::toward_negative_x
                                                    : newmark::Downslope::toward_positive_x;
   const newmark::NewmarkResult result =
-      newmark::scenario_sliding_block(*parsed.scenario, options.yield_coefficient, downslope);
-  std::cout << result_json(options, *parsed.scenario, result).dump(2) << '\n';
+      newmark::scenario_sliding_block(*parsed->scenario, options.yield_coefficient, downslope);
+  std::cout << result_json(options, *parsed->scenario, result).dump(2) << '\n';
   return 0;
 }
 

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/document_file.h"
 #include "api/scenario_json.h"
+#include "server/cli/closed_form_input.h"
 #include "server/command_line.h"
 #include "server/commands.h"
 #include "stability/limit_equilibrium.h"
@@ -56,24 +56,13 @@ nlohmann::json result_to_json(const stability::LimitEquilibriumResult& r, double
 }
 
 int stability_parsed(const Options& options) {
-  const api::DocumentFile file = api::read_document_file(options.path);
-  if (!file.error.empty()) {
-    std::fprintf(stderr, "slopesph stability: %s\n", file.error.c_str());
-    return kInvalid;
-  }
-  // No particle or step budget: limit equilibrium does not build the particle model.
-  const api::Limits unlimited{std::numeric_limits<long>::max(), std::numeric_limits<long>::max()};
-  const api::ParsedScenario parsed = api::parse_scenario(file.document, unlimited);
-  if (!parsed.errors.empty()) {
-    std::cout << nlohmann::json{{"errors", api::errors_to_json(parsed.errors)}}.dump(
-                     2, ' ', false, nlohmann::json::error_handler_t::replace)
-              << '\n';
-    return kInvalid;
-  }
+  const std::optional<api::ParsedScenario> parsed =
+      read_closed_form_scenario("stability", options.path);
+  if (!parsed) return kInvalid;
   stability::LimitEquilibriumOptions le;
   le.seismic_coefficients = options.kh;
   const auto start = std::chrono::steady_clock::now();
-  const stability::LimitEquilibriumResult result = stability::analyse(*parsed.scenario, le);
+  const stability::LimitEquilibriumResult result = stability::analyse(*parsed->scenario, le);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!result.found) {
