@@ -5,7 +5,6 @@
 // scenario, or one line on stderr when the file cannot be read or the options are wrong.
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <string>
 

@@ -10,6 +10,8 @@ add_library(slopesph_service_store
   event_log.cc
   job.cc
   job_store.cc
+  job_store_schema.cc
+  job_store_sweeps.cc
   job_store_callbacks.cc
   result_store.cc
   sqlite_db.cc

@@ -1,156 +1,20 @@
 #include "server/service/job_store.h"
+#include "server/service/job_store_rows.h"
 
 #include <initializer_list>
 #include <iterator>
-#include <limits>
 #include <stdexcept>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
 namespace slopesph::service {
-namespace {
-
-// kMigrations[v] takes the schema from version v to v + 1. A later version appends a migration;
-// never edit a released one.
-const char* const kMigrations[] = {
-    R"sql(
-CREATE TABLE jobs (
-  sequence INTEGER PRIMARY KEY,
-  id TEXT NOT NULL UNIQUE,
-  owner TEXT NOT NULL,
-  status TEXT NOT NULL
-    CHECK (status IN ('accepted', 'running', 'successful', 'failed', 'dismissed')),
-  message TEXT NOT NULL,
-  scenario TEXT NOT NULL,
-  tags TEXT NOT NULL,
-  created TEXT NOT NULL,
-  started TEXT,
-  finished TEXT,
-  updated TEXT NOT NULL,
-  stage TEXT,
-  simulated_time_s REAL NOT NULL DEFAULT 0,
-  total_time_s REAL NOT NULL,
-  step INTEGER NOT NULL DEFAULT 0,
-  eta_s REAL,
-  attempt INTEGER NOT NULL DEFAULT 1,
-  failure_reason TEXT,
-  failure_detail TEXT
-) STRICT;
-CREATE INDEX jobs_by_status ON jobs (status, sequence);
-CREATE INDEX jobs_by_owner ON jobs (owner, sequence);
-)sql",
-    // 2: the warnings of a successful run, as a JSON array (warnings_to_json).
-    R"sql(
-ALTER TABLE jobs ADD COLUMN warnings TEXT NOT NULL DEFAULT '[]';
-)sql",
-    // 3: Idempotency-Key of a submission, per owner: the job it created and when.
-    R"sql(
-CREATE TABLE idempotency_keys (
-  owner TEXT NOT NULL,
-  key TEXT NOT NULL,
-  job_id TEXT NOT NULL REFERENCES jobs (id),
-  created TEXT NOT NULL,
-  PRIMARY KEY (owner, key)
-) STRICT;
-)sql",
-    // 4: the scenario's name, for status documents (the scenario itself can be megabytes).
-    R"sql(
-ALTER TABLE jobs ADD COLUMN name TEXT NOT NULL DEFAULT '';
-)sql",
-    // 5: sweeps, their Idempotency-Keys, and each member job's sweep, place and varied values.
-    R"sql(
-CREATE TABLE sweeps (
-  sequence INTEGER PRIMARY KEY,
-  id TEXT NOT NULL UNIQUE,
-  owner TEXT NOT NULL,
-  name TEXT NOT NULL,
-  tags TEXT NOT NULL,
-  combine TEXT NOT NULL CHECK (combine IN ('grid', 'zip')),
-  varied TEXT NOT NULL,
-  request TEXT NOT NULL,
-  member_count INTEGER NOT NULL,
-  created TEXT NOT NULL
-) STRICT;
-CREATE INDEX sweeps_by_owner ON sweeps (owner, sequence);
-CREATE TABLE sweep_idempotency_keys (
-  owner TEXT NOT NULL,
-  key TEXT NOT NULL,
-  sweep_id TEXT NOT NULL REFERENCES sweeps (id),
-  created TEXT NOT NULL,
-  PRIMARY KEY (owner, key)
-) STRICT;
-ALTER TABLE jobs ADD COLUMN sweep_id TEXT;
-ALTER TABLE jobs ADD COLUMN sweep_index INTEGER;
-ALTER TABLE jobs ADD COLUMN varied TEXT;
-CREATE INDEX jobs_by_sweep ON jobs (sweep_id, sweep_index) WHERE sweep_id IS NOT NULL;
-)sql",
-    // 6: callbacks: a job's subscriber, and each delivery of a status document to one of its
-    // URIs (pending until delivered or given up; times in seconds since the epoch).
-    R"sql(
-CREATE TABLE callback_subscriptions (
-  job_id TEXT PRIMARY KEY REFERENCES jobs (id),
-  success_uri TEXT,
-  failed_uri TEXT,
-  in_progress_uri TEXT,
-  secret TEXT NOT NULL,
-  link_base TEXT NOT NULL
-) STRICT;
-CREATE TABLE callback_deliveries (
-  id INTEGER PRIMARY KEY,
-  job_id TEXT NOT NULL REFERENCES jobs (id),
-  event TEXT NOT NULL CHECK (event IN ('inProgress', 'success', 'failed')),
-  uri TEXT NOT NULL,
-  body TEXT NOT NULL,
-  queued_unix_s REAL NOT NULL,
-  state TEXT NOT NULL DEFAULT 'pending' CHECK (state IN ('pending', 'delivered', 'given up')),
-  attempts INTEGER NOT NULL DEFAULT 0,
-  next_attempt_unix_s REAL NOT NULL,
-  last_outcome TEXT
-) STRICT;
-CREATE INDEX callback_deliveries_due ON callback_deliveries (state, next_attempt_unix_s);
-)sql",
-};
-static_assert(std::size(kMigrations) == JobStore::kSchemaVersion);
+namespace store_rows {
 
 const char* const kColumns =
     "sequence, id, owner, status, message, scenario, tags, created, started, finished, updated, "
     "stage, simulated_time_s, total_time_s, step, eta_s, attempt, failure_reason, failure_detail, "
     "warnings, name, sweep_id, sweep_index, varied";
-// The same, qualified, for a query that joins another table to jobs.
-const char* const kJoinedColumns =
-    "jobs.sequence, jobs.id, jobs.owner, jobs.status, jobs.message, jobs.scenario, jobs.tags, "
-    "jobs.created, jobs.started, jobs.finished, jobs.updated, jobs.stage, jobs.simulated_time_s, "
-    "jobs.total_time_s, jobs.step, jobs.eta_s, jobs.attempt, jobs.failure_reason, "
-    "jobs.failure_detail, jobs.warnings, jobs.name, jobs.sweep_id, jobs.sweep_index, jobs.varied";
-const char* const kSweepColumns =
-    "sequence, id, owner, name, tags, combine, varied, member_count, created";
-
-// The state machine of a job, in one place: the statuses a job may enter `to` from.
-std::vector<JobStatus> allowed_sources(JobStatus to) {
-  switch (to) {
-    case JobStatus::accepted:
-      return {JobStatus::running};  // re-queued after a shutdown or a crash
-    case JobStatus::running:
-      return {JobStatus::accepted};
-    case JobStatus::successful:
-    case JobStatus::failed:
-      return {JobStatus::running};
-    case JobStatus::dismissed:
-      return {JobStatus::accepted, JobStatus::running, JobStatus::successful, JobStatus::failed};
-  }
-  return {};
-}
-
-std::string sql_status_list(const std::vector<JobStatus>& statuses) {
-  std::string list;
-  for (const JobStatus status : statuses) {
-    list += list.empty() ? "'" : ", '";
-    list += status_name(status);
-    list += "'";
-  }
-  return "(" + list + ")";
-}
 
 // A column the store wrote as JSON, decoded by `decode`; when that fails (an edited or damaged
 // row), an empty value and a note in job.unreadable instead of an exception.
@@ -203,26 +67,47 @@ JobRecord read_record(const Statement& row) {
   return job;
 }
 
-SweepRecord read_sweep(const Statement& row) {
-  SweepRecord sweep;
-  sweep.sequence = row.integer(0);
-  sweep.id = row.text(1);
-  sweep.owner = row.text(2);
-  sweep.name = row.text(3);
-  // Written by the store from valid JSON; an edited row shows empty rather than failing.
-  const nlohmann::json tags = nlohmann::json::parse(row.text(4), nullptr, false);
-  if (tags.is_object()) {
-    for (const auto& [key, value] : tags.items()) {
-      if (value.is_string()) sweep.tags[key] = value.get<std::string>();
-    }
+}  // namespace store_rows
+
+namespace {
+
+using store_rows::kColumns;
+using store_rows::read_record;
+
+
+// The same, qualified, for a query that joins another table to jobs.
+const char* const kJoinedColumns =
+    "jobs.sequence, jobs.id, jobs.owner, jobs.status, jobs.message, jobs.scenario, jobs.tags, "
+    "jobs.created, jobs.started, jobs.finished, jobs.updated, jobs.stage, jobs.simulated_time_s, "
+    "jobs.total_time_s, jobs.step, jobs.eta_s, jobs.attempt, jobs.failure_reason, "
+    "jobs.failure_detail, jobs.warnings, jobs.name, jobs.sweep_id, jobs.sweep_index, jobs.varied";
+
+// The state machine of a job, in one place: the statuses a job may enter `to` from.
+std::vector<JobStatus> allowed_sources(JobStatus to) {
+  switch (to) {
+    case JobStatus::accepted:
+      return {JobStatus::running};  // re-queued after a shutdown or a crash
+    case JobStatus::running:
+      return {JobStatus::accepted};
+    case JobStatus::successful:
+    case JobStatus::failed:
+      return {JobStatus::running};
+    case JobStatus::dismissed:
+      return {JobStatus::accepted, JobStatus::running, JobStatus::successful, JobStatus::failed};
   }
-  sweep.combine = row.text(5);
-  sweep.varied = nlohmann::json::parse(row.text(6), nullptr, false);
-  if (sweep.varied.is_discarded()) sweep.varied = nlohmann::json::array();
-  sweep.member_count = row.integer(7);
-  sweep.created = row.text(8);
-  return sweep;
+  return {};
 }
+
+std::string sql_status_list(const std::vector<JobStatus>& statuses) {
+  std::string list;
+  for (const JobStatus status : statuses) {
+    list += list.empty() ? "'" : ", '";
+    list += status_name(status);
+    list += "'";
+  }
+  return "(" + list + ")";
+}
+
 
 // The WHERE clause of a job query (every condition but the page cursor) and its parameters, in
 // the order of their `?`.
@@ -298,20 +183,6 @@ struct JobStore::Transition {
 
 JobStore::JobStore(const std::filesystem::path& database_file) : db_(database_file) { migrate(); }
 
-void JobStore::migrate() {
-  std::lock_guard lock(mutex_);
-  WriteTransaction transaction(db_);
-  auto version_query = db_.prepare("PRAGMA user_version");
-  version_query.step();
-  const auto version = static_cast<int>(version_query.integer(0));
-  if (version > kSchemaVersion) {
-    throw std::runtime_error("the job database has schema version " + std::to_string(version) +
-                             ", newer than this slopesph (" + std::to_string(kSchemaVersion) + ")");
-  }
-  for (int next = version; next < kSchemaVersion; ++next) db_.execute(kMigrations[next]);
-  db_.execute("PRAGMA user_version = " + std::to_string(kSchemaVersion));
-  transaction.commit();
-}
 
 std::optional<JobRecord> JobStore::insert_accepted(const NewJob& job, int max_queued) {
   std::lock_guard lock(mutex_);
@@ -592,107 +463,6 @@ std::map<JobStatus, std::int64_t> JobStore::count_by_status() const {
     if (const auto status = parse_status(query.text(0))) counts[*status] = query.integer(1);
   }
   return counts;
-}
-
-std::optional<SweepRecord> JobStore::sweep_for_key(const std::string& owner,
-                                                   const std::string& key,
-                                                   std::string& request_json) {
-  auto earlier = db_.prepare(
-      "SELECT s.sequence, s.id, s.owner, s.name, s.tags, s.combine, s.varied, s.member_count, "
-      "s.created, s.request FROM sweep_idempotency_keys k JOIN sweeps s ON s.id = k.sweep_id "
-      "WHERE k.owner = ?1 AND k.key = ?2 AND "
-      "k.created > strftime('%Y-%m-%dT%H:%M:%fZ', 'now', '-1 day')");
-  earlier.bind(1, owner).bind(2, key);
-  if (earlier.step()) {
-    request_json = earlier.text(9);
-    return read_sweep(earlier);
-  }
-  auto expired = db_.prepare("DELETE FROM sweep_idempotency_keys WHERE owner = ?1 AND key = ?2");
-  expired.bind(1, owner).bind(2, key);
-  expired.run();
-  return std::nullopt;
-}
-
-SweepSubmission JobStore::insert_sweep(const NewSweep& sweep, const std::vector<NewJob>& members,
-                                       const std::optional<std::string>& key, int max_queued) {
-  std::lock_guard lock(mutex_);
-  WriteTransaction transaction(db_);
-  if (key) {
-    std::string earlier_request;
-    if (std::optional<SweepRecord> earlier = sweep_for_key(sweep.owner, *key, earlier_request)) {
-      const bool same = earlier_request == sweep.request_json;
-      return {same ? Submission::Outcome::replayed : Submission::Outcome::key_reused,
-              std::move(earlier)};
-    }
-  }
-  auto queued = db_.prepare("SELECT count(*) FROM jobs WHERE status = 'accepted'");
-  queued.step();
-  const std::int64_t waiting = queued.integer(0);
-  if (waiting + static_cast<std::int64_t>(members.size()) > max_queued) {
-    return {Submission::Outcome::queue_full, std::nullopt, waiting};
-  }
-  auto insert = db_.prepare(
-      std::string("INSERT INTO sweeps (id, owner, name, tags, combine, varied, request, "
-                  "member_count, created) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) RETURNING ") +
-      kSweepColumns);
-  insert.bind(1, sweep.id).bind(2, sweep.owner).bind(3, sweep.name);
-  insert.bind(4, nlohmann::json(sweep.tags).dump()).bind(5, sweep.combine);
-  insert.bind(6, sweep.varied.dump()).bind(7, sweep.request_json);
-  insert.bind(8, static_cast<std::int64_t>(members.size())).bind(9, rfc3339_now());
-  insert.step();
-  SweepRecord record = read_sweep(insert);
-  insert.run();
-  // The room for every member was checked above, once.
-  for (const NewJob& member : members) {
-    insert_in(transaction, member, std::numeric_limits<int>::max());
-  }
-  if (key) {
-    auto remember = db_.prepare(
-        "INSERT INTO sweep_idempotency_keys (owner, key, sweep_id, created) VALUES (?1, ?2, ?3, ?4)");
-    remember.bind(1, sweep.owner).bind(2, *key).bind(3, record.id).bind(4, record.created);
-    remember.run();
-  }
-  transaction.commit();
-  return {Submission::Outcome::created, std::move(record)};
-}
-
-std::optional<SweepRecord> JobStore::find_sweep(const std::string& id,
-                                                const std::optional<std::string>& owner) const {
-  std::lock_guard lock(mutex_);
-  auto query = db_.prepare(std::string("SELECT ") + kSweepColumns +
-                           " FROM sweeps WHERE id = ?1 AND (?2 IS NULL OR owner = ?2)");
-  query.bind(1, id).bind(2, owner);
-  if (!query.step()) return std::nullopt;
-  return read_sweep(query);
-}
-
-std::vector<JobRecord> JobStore::sweep_members(const std::string& id) const {
-  static const std::string sql = [] {
-    std::string columns = kColumns;
-    columns.replace(columns.find("scenario"), std::string("scenario").size(), "'' AS scenario");
-    return "SELECT " + columns + " FROM jobs WHERE sweep_id = ?1 ORDER BY sweep_index";
-  }();
-  std::lock_guard lock(mutex_);
-  auto query = db_.prepare(sql);
-  query.bind(1, id);
-  std::vector<JobRecord> members;
-  while (query.step()) members.push_back(read_record(query));
-  return members;
-}
-
-SweepPage JobStore::list_sweeps(const std::optional<std::string>& owner, int limit) const {
-  std::lock_guard lock(mutex_);
-  auto query = db_.prepare(std::string("SELECT ") + kSweepColumns +
-                           " FROM sweeps WHERE ?1 IS NULL OR owner = ?1 ORDER BY sequence DESC "
-                           "LIMIT ?2");
-  query.bind(1, owner).bind(2, std::int64_t{limit});
-  SweepPage page;
-  while (query.step()) page.sweeps.push_back(read_sweep(query));
-  auto count = db_.prepare("SELECT count(*) FROM sweeps WHERE ?1 IS NULL OR owner = ?1");
-  count.bind(1, owner);
-  count.step();
-  page.matched = count.integer(0);
-  return page;
 }
 
 }  // namespace slopesph::service
