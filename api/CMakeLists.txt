@@ -4,11 +4,13 @@ add_library(slopesph_api
   json_text.cc
   field_spec.cc
   key_suggestion.cc
+  material_checks.cc
   landmarks.cc
   document_walker.cc
   schema_writer.cc
   sweep.cc
   scenario_binder.cc
+  scenario_fields_materials.cc
   scenario_fields_model.cc
   scenario_fields_run.cc
   scenario_checks.cc

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "api/material_checks.h"
 #include "api/scenario_json.h"
 #include "solver/damping.h"
 #include "solver/geometry.h"
@@ -29,7 +30,6 @@ std::string format(double value) {
   return out.str();
 }
 
-double degrees(double radians) { return radians * 180.0 / kPi; }
 
 bool has_error_under(const std::vector<FieldError>& errors, const std::string& prefix) {
   const auto within = [](const std::string& pointer, const std::string& ancestor) {
@@ -70,26 +70,14 @@ void check_outline(const Scenario& s, const json&, std::vector<FieldError>& erro
     errors.push_back({"/geometry", "the slope's outline is not a simple polygon"});
 }
 
-void check_strength_drop(const Scenario& s, const json&, std::vector<FieldError>& errors) {
-  const Material& m = s.material;
-  if (m.cohesion_residual > m.cohesion_peak)
-    errors.push_back({"/material/cohesion_residual_pa",
-                      "must not exceed cohesion_peak_pa (" + format(m.cohesion_peak) +
-                          " Pa): the strength drops from peak to residual"});
-  if (m.friction_angle_residual > m.friction_angle_peak + 1e-12)
-    errors.push_back({"/material/friction_angle_residual_deg",
-                      "must not exceed friction_angle_peak_deg (" +
-                          format(degrees(m.friction_angle_peak)) +
-                          " deg): the strength drops from peak to residual"});
+// `material` alone: the document's only soil (check_material_list covers `materials`).
+void check_single_strength_drop(const Scenario& s, const json& walked,
+                                std::vector<FieldError>& errors) {
+  if (!walked.contains("materials")) check_strength_drop(s.materials.front(), "/material", errors);
 }
 
-void check_dilation(const Scenario& s, const json&, std::vector<FieldError>& errors) {
-  const Material& m = s.material;
-  const double friction = std::min(m.friction_angle_peak, m.friction_angle_residual);
-  if (m.dilation_angle > friction + 1e-12)
-    errors.push_back({"/material/dilation_angle_deg",
-                      "must not exceed the friction angles (" + format(degrees(friction)) +
-                          " deg here): a dilation above friction creates energy"});
+void check_single_dilation(const Scenario& s, const json& walked, std::vector<FieldError>& errors) {
+  if (!walked.contains("materials")) check_dilation(s.materials.front(), "/material", errors);
 }
 
 void check_support(const Scenario& s, const json&, std::vector<FieldError>& errors) {
@@ -148,10 +136,11 @@ const std::vector<Rule>& rules() {
       {{"/geometry"}, check_outline},
       {{"/material/cohesion_peak_pa", "/material/cohesion_residual_pa",
         "/material/friction_angle_peak_deg", "/material/friction_angle_residual_deg"},
-       check_strength_drop},
+       check_single_strength_drop},
       {{"/material/friction_angle_peak_deg", "/material/friction_angle_residual_deg",
         "/material/dilation_angle_deg"},
-       check_dilation},
+       check_single_dilation},
+      {{"/materials", "/material_zones"}, check_material_list},
       {{"/discretization"}, check_support},
       {{"/ground_motion"}, check_ground_motion},
       {{"/damping"}, check_rayleigh},

@@ -71,46 +71,6 @@ const VariantSpec& geometry_spec() {
   return spec;
 }
 
-const ObjectSpec& material_spec() {
-  static const ObjectSpec spec{
-      .doc =
-          "Elastic, Mohr-Coulomb soil whose strength drops from peak to residual once a "
-          "particle first fails (seed eq. 17, Table 1). Residual strength may not exceed peak, "
-          "and the dilation angle may not exceed the friction angles.",
-      .fields = {
-          number("density_kg_m3", "kg_m3", 1610, open_closed(0, 1.0e5), "Bulk density.",
-                 [](Scenario& s, double v) { s.material.density = v; }),
-          number("youngs_modulus_pa", "pa", 3.89e8, open_closed(0, 1.0e13), "Young's modulus E.",
-                 [](Scenario& s, double v) { s.material.youngs_modulus = v; }),
-          number("poisson_ratio", "", 0.466, open(0, 0.5), "Poisson's ratio (plane strain).",
-                 [](Scenario& s, double v) { s.material.poisson_ratio = v; }),
-          number("cohesion_peak_pa", "pa", 143300, closed(0, 1.0e10), "Peak cohesion c_p.",
-                 [](Scenario& s, double v) { s.material.cohesion_peak = v; }),
-          number("friction_angle_peak_deg", "deg", 5.9, half_open(0, 90),
-                 "Peak internal friction angle phi_p.",
-                 [](Scenario& s, double v) { s.material.friction_angle_peak = v; }),
-          number("cohesion_residual_pa", "pa", 103100, closed(0, 1.0e10),
-                 "Residual cohesion c_R, used once a particle has reached the peak failure line; "
-                 "not above cohesion_peak_pa.",
-                 [](Scenario& s, double v) { s.material.cohesion_residual = v; }),
-          number("friction_angle_residual_deg", "deg", 5.9, half_open(0, 90),
-                 "Residual internal friction angle phi_R; not above friction_angle_peak_deg.",
-                 [](Scenario& s, double v) { s.material.friction_angle_residual = v; }),
-          number("dilation_angle_deg", "deg", 0, half_open(0, 90),
-                 "Dilation angle of the non-associated flow rule; not above the friction angles.",
-                 [](Scenario& s, double v) { s.material.dilation_angle = v; }),
-          number("tensile_strength_pa", "pa", nullptr, closed(0, 1.0e10),
-                 "Tension cut-off: the largest principal stress (tension positive) stays at or "
-                 "below it. Absent: none besides the Mohr-Coulomb apex c cot(phi).",
-                 [](Scenario& s, double v) { s.material.tensile_strength = v; }),
-          number("softening_plastic_strain", "", nullptr, open_closed(0, 10),
-                 "Accumulated plastic shear strain over which cohesion and friction soften "
-                 "linearly from peak to residual. Absent: the seed's drop at first yield.",
-                 [](Scenario& s, double v) { s.material.softening_plastic_strain = v; }),
-      }};
-  return spec;
-}
-
 const ObjectSpec& discretization_spec() {
   static const ObjectSpec spec{
       .doc = "Regular particle lattice (seed Figure 3) and the rigid base beneath it.",
@@ -171,7 +131,9 @@ const ObjectSpec& scenario_spec() {
                 .pattern = "^[A-Za-z0-9_.:-]{1,64}$",
                 .doc = "Free labels (string -> string) that travel with the job, for filtering."},
           variant("geometry", geometry_spec(), nullptr, "Outline of the soil."),
-          object("material", material_spec(), "The soil."),
+          object("material", material_spec(), "The soil, when there is one."),
+          materials_field(),
+          material_zones_field(),
           object("discretization", discretization_spec(), "Particles."),
           object("gravity_loading", gravity_loading_spec(), "Stage 1: gravity loading."),
           variant("ground_motion", ground_motion_spec(), nullptr,

@@ -3,6 +3,7 @@
 #include "api/scenario_json.h"
 
 #include "api/landmarks.h"
+#include "api/material_checks.h"
 
 #include <exception>
 
@@ -49,6 +50,7 @@ ParsedScenario parse_scenario(const json& document, const Limits& limits) {
   ParsedScenario parsed;
   try {
     parsed.normalized = walk_document(scenario_spec(), document, parsed.errors);
+    check_material_forms(document, parsed.errors);
     Scenario scenario;
     bind_document(scenario_spec(), parsed.normalized, scenario);
     fill_default_monitors(scenario, parsed.normalized);

@@ -15,6 +15,7 @@ add_library(slopesph_solver
   ground_motion.cc
   highest_frequency.cc
   kernel.cc
+  materials.cc
   mohr_coulomb.cc
   momentum_pairs.cc
   neighbour_search.cc

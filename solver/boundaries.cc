@@ -53,7 +53,7 @@ void update_ghosts(Particles& p) {
 }
 
 void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
-                        const Vec2& body, double lateral_ratio, int threads) {
+                        const Vec2& body, const std::vector<SoilModel>& soils, int threads) {
   const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = first; q < last; ++q) {
@@ -62,8 +62,9 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
     double weights = 0.0;
     for (std::uint32_t k = list.offsets[b]; k < list.offsets[b + 1]; ++k) {
       const std::uint32_t j = list.indices[k];
-      const bool soil_like = j < p.soil || (j >= p.real && p.ghost_source[j - p.real] < p.soil);
-      if (!soil_like) continue;
+      const std::size_t source = j < p.real ? j : p.ghost_source[j - p.real];
+      if (source >= p.soil) continue;  // base, or a base particle's ghost
+      const double lateral_ratio = soils[p.material[source]].lateral_ratio;
       const double w =
           p.mass[j] / p.density[j] * kernel.value((p.position[b] - p.position[j]).norm());
       // Equilibrium d(sigma_yy)/dy = -rho b_y, d(sigma_xy)/dy = -rho b_x over the depth below j.
@@ -81,7 +82,7 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
 }
 
 double advance_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
-                           const ElasticConstants& elastic, double dt, int threads) {
+                           const std::vector<SoilModel>& soils, double dt, int threads) {
   const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
   std::vector<double> power(p.real - p.soil, 0.0);
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -90,7 +91,7 @@ double advance_base_stress(Particles& p, const NeighbourList& list, const CubicS
     const Eigen::Matrix2d L = base_velocity_gradient(p, list, kernel, b);
     const Stress before = p.stress[b];
     p.stress[b] = before + jaumann_rotation(before, spin(L), dt) +
-                  hooke_increment(elastic, strain_increment(L, dt));
+                  hooke_increment(soils[p.material[b]].elastic, strain_increment(L, dt));
     // V sigma : L at the step's middle, the stress averaged over it.
     const Stress& after = p.stress[b];
     const double sxy = 0.5 * (before.xy + after.xy);

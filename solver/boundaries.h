@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "solver/domain.h"  // SideWalls, where the walls stand
-#include "solver/elasticity.h"
+#include "solver/materials.h"
 #include "solver/kernel.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
@@ -30,10 +30,11 @@ void update_ghosts(Particles& p);
 
 // Stress of each base particle from its soil neighbours (Shepard weights V_j W_bj; base queries
 // must have full lists). `body` is the body force per unit mass
-// (m/s^2) in the base frame; `lateral_ratio` = nu / (1 - nu) spreads the vertical increment to
-// sigma_xx and sigma_zz as in a laterally confined column.
+// (m/s^2) in the base frame; the lateral ratio K0 = nu / (1 - nu) of each soil neighbour's
+// material spreads the vertical increment to sigma_xx and sigma_zz as in a laterally confined
+// column.
 void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
-                        const Vec2& body, double lateral_ratio, int threads);
+                        const Vec2& body, const std::vector<SoilModel>& soils, int threads);
 
 // The base's velocity gradient L_b = sum_j m_j (v_j - v_b) (x) C_b g_bj with C_b = I / rho_b
 // (forces.h: the correction the momentum loop gives the base), over b's full neighbour list.
@@ -51,7 +52,7 @@ Eigen::Matrix2d base_velocity_gradient(const Particles& p, const NeighbourList& 
 // energy and gives it back, so the soil and the base exchange energy and create none. The base
 // starts shaking with the extrapolated geostatic stress of gravity loading.
 double advance_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
-                           const ElasticConstants& elastic, double dt, int threads);
+                           const std::vector<SoilModel>& soils, double dt, int threads);
 
 // Holds v_x = 0 (and a_x = 0) on soil particle i when it is on a side column.
 inline void hold_on_side_wall(Particles& p, std::size_t i) {

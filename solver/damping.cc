@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/elasticity.h"
+#include "solver/materials.h"
 
 namespace slopesph {
 
@@ -17,7 +17,7 @@ double rayleigh_ratio(const RayleighDamping& d, double omega) {
 }
 
 double max_lattice_frequency(const Scenario& s) {
-  return 2.0 * p_wave_speed(s.material) / s.discretization.particle_spacing;  // rad/s
+  return 2.0 * fastest_p_wave_speed(s) / s.discretization.particle_spacing;  // rad/s
 }
 
 double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_active) {
@@ -27,7 +27,7 @@ double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_activ
 double stable_time_step(const Scenario& s, double max_speed, bool rayleigh_active, double w_max) {
   if (!(w_max > 0.0) || !std::isfinite(w_max)) w_max = max_lattice_frequency(s);  // no estimate
   const double h = s.discretization.particle_spacing * s.discretization.smoothing_length_ratio;
-  double dt = s.time_integration.cfl * h / (p_wave_speed(s.material) + max_speed);
+  double dt = s.time_integration.cfl * h / (fastest_p_wave_speed(s) + max_speed);
   if (rayleigh_active && s.damping.beta > 0.0) {
     const double xi = s.damping.beta * w_max / 2.0;
     // 0.8: margin for w_max, an estimate (the lattice bound, or a power iteration that converges

@@ -13,7 +13,8 @@ RayleighDamping rayleigh_from_ratio(double ratio, double f1_hz, double f2_hz);
 // xi(w) = alpha / (2 w) + beta w / 2.
 double rayleigh_ratio(const RayleighDamping& damping, double omega);
 
-// Highest circular frequency a lattice of spacing dp carries, w_max ~ 2 Vp / dp (sph-solids.md):
+// Highest circular frequency a lattice of spacing dp carries, w_max ~ 2 Vp / dp with the fastest
+// soil's Vp (sph-solids.md):
 // the cost estimate's value, without particles. A run measures its own operator's
 // (highest_frequency.h): about 0.56-0.75 of this on the seed slope at rest, and up to 1.8 times
 // it on the failing seed slope at 0.5 and 1 m (the energy-conjugate operator in deformed

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "solver/csph.h"
-#include "solver/elasticity.h"
+#include "solver/materials.h"
 #include "solver/internal/pair_scratch.h"
 #include "solver/internal/pair_terms.h"
 #include "solver/internal/stress_terms.h"
@@ -85,7 +85,9 @@ MomentumParameters momentum_parameters(const Scenario& s) {
   const CubicSplineKernel kernel(dp * s.discretization.smoothing_length_ratio);
   const ArtificialViscosity& av = s.artificial_viscosity;
   const ArtificialStress& as = s.artificial_stress;
-  return {kernel.h(),  p_wave_speed(s.material), av.alpha, av.beta, av.eta, as.enabled,
+  // One c for every pair: with several soils the fastest, which gives a slower soil's pairs
+  // more linear viscosity (by c_max / c) than their own c would.
+  return {kernel.h(),  fastest_p_wave_speed(s), av.alpha, av.beta, av.eta, as.enabled,
           as.exponent, kernel.value(dp)};
 }
 

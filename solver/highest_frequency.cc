@@ -48,8 +48,7 @@ class ElasticOperator {
         list_(list),
         cache_(cache),
         kernel_(s.discretization.particle_spacing * s.discretization.smoothing_length_ratio),
-        elastic_(elastic_constants(s.material)),
-        lateral_(lateral_stress_ratio(s.material)),
+        soils_(soil_models(s)),
         threads_(threads),
         velocity_(p_.velocity),
         stress_(p_.stress) {
@@ -71,8 +70,9 @@ class ElasticOperator {
     update_ghosts(p_);
     compute_velocity_gradients(p_, list_, cache_, scratch_, gradient_, threads_);
     for (std::size_t i = 0; i < p_.soil; ++i)
-      p_.stress[i] = hooke_increment(elastic_, strain_increment(gradient_[i], 1.0));
-    assign_base_stress(p_, list_, kernel_, Vec2::Zero(), lateral_, threads_);
+      p_.stress[i] =
+          hooke_increment(soils_[p_.material[i]].elastic, strain_increment(gradient_[i], 1.0));
+    assign_base_stress(p_, list_, kernel_, Vec2::Zero(), soils_, threads_);
     update_ghosts(p_);
     compute_stress_accelerations(p_, list_, cache_, momentum_, scratch_, columns_, ku, viscous_,
                                  threads_);
@@ -85,8 +85,7 @@ class ElasticOperator {
   const NeighbourList& list_;
   PairCache& cache_;
   CubicSplineKernel kernel_;
-  ElasticConstants elastic_;
-  double lateral_;
+  std::vector<SoilModel> soils_;
   int threads_;
   std::vector<Vec2> velocity_;  // the caller's, put back on destruction
   std::vector<Stress> stress_;

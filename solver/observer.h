@@ -32,7 +32,8 @@ struct Progress {
 struct ParticleTable {
   std::vector<Vec2> initial_position;  // m
   std::vector<ParticleKind> kind;
-  std::vector<int> material;      // material index (0: the scenario's soil)
+  std::vector<int> material;      // index into material_names (Scenario::materials)
+  std::vector<std::string> material_names;
   double spacing = 0.0;           // m
   double smoothing_length = 0.0;  // m
 };

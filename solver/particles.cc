@@ -1,9 +1,11 @@
 #include "solver/particles.h"
 
 #include <cmath>
+#include <limits>
 
 #include "solver/domain.h"
 #include "solver/geometry.h"
+#include "solver/materials.h"
 
 namespace slopesph {
 
@@ -23,6 +25,21 @@ void resize_state(Particles& p, std::size_t n) {
   p.side_fixed.assign(n, 0);
 }
 
+// Soil: the material where it starts (materials.h). Base: that of the nearest soil particle, whose
+// stress its own continues (boundaries.h); a few base rows against the whole soil, once per run.
+void assign_materials(Particles& p, const Scenario& scenario) {
+  p.material.assign(p.real, 0);
+  if (scenario.materials.size() == 1) return;
+  for (std::size_t i = 0; i < p.soil; ++i) p.material[i] = material_at(scenario, p.position[i]);
+  for (std::size_t b = p.soil; b < p.real; ++b) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.soil; ++i) {
+      const double d2 = (p.position[i] - p.position[b]).squaredNorm();
+      if (d2 < nearest) nearest = d2, p.material[b] = p.material[i];
+    }
+  }
+}
+
 }  // namespace
 
 Particles build_particles(const Scenario& scenario) {
@@ -37,9 +54,14 @@ Particles build_particles(const Scenario& scenario) {
   p.position = soil;
   p.position.insert(p.position.end(), base.begin(), base.end());
   resize_state(p, p.real);
-  p.density.assign(p.real, scenario.material.density);
-  p.mass.assign(p.real, scenario.material.density * dp * dp);
-  p.correction.assign(p.real, uncorrected(scenario.material.density));
+  assign_materials(p, scenario);
+  p.density.resize(p.real);
+  p.mass.resize(p.real);
+  for (std::size_t i = 0; i < p.real; ++i) {
+    p.density[i] = scenario.materials[p.material[i]].density;
+    p.mass[i] = p.density[i] * dp * dp;
+    p.correction[i] = uncorrected(p.density[i]);
+  }
 
   // The lattice column next to each side wall keeps its horizontal displacement fixed: the first
   // and last columns of the lattice, whose outer edges the walls are (domain.h).
@@ -56,7 +78,8 @@ ParticleTable particle_table(const Particles& p, const Scenario& scenario) {
   table.initial_position.assign(p.position.begin(), p.position.begin() + static_cast<long>(p.real));
   table.kind.assign(p.real, ParticleKind::soil);
   for (std::size_t i = p.soil; i < p.real; ++i) table.kind[i] = ParticleKind::boundary;
-  table.material.assign(p.real, 0);
+  table.material.assign(p.material.begin(), p.material.end());
+  for (const Material& m : scenario.materials) table.material_names.push_back(m.name);
   table.spacing = scenario.discretization.particle_spacing;
   table.smoothing_length =
       scenario.discretization.particle_spacing * scenario.discretization.smoothing_length_ratio;

@@ -46,6 +46,9 @@ struct Particles {
   std::vector<double> plastic_history;    // the same since the start of the run (softening), -
   std::vector<std::uint8_t> failed;       // on residual strength
   std::vector<std::uint8_t> side_fixed;   // horizontal velocity held at zero (side boundaries)
+  // Index into Scenario::materials of soil and base particles, [0, real): fixed for the run; a
+  // ghost's is its source's (ghost_source).
+  std::vector<MaterialIndex> material;
 
   // Ghost particle k = real + g is an image of ghost_source[g]: mirrored across the wall at
   // x = ghost_offset[g] (roller sides), or shifted by ghost_offset[g] (periodic sides).

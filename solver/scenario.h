@@ -3,6 +3,7 @@
 // (seed Table 1 for the soil, section 3 for the model set-up).
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ struct Geometry {
 
 // Elastic + Mohr-Coulomb soil with a peak -> residual strength drop (seed eq. 17, Table 1).
 struct Material {
+  std::string name = "soil";                           // for zones and results
   double density = 1610.0;                             // kg/m^3
   double youngs_modulus = 3.89e8;                      // Pa
   double poisson_ratio = 0.466;                        // -
@@ -51,6 +53,18 @@ struct Material {
   // Plastic shear strain over which c and phi soften linearly from peak to residual; 0: the seed's
   // drop at first yield.
   double softening_plastic_strain = 0.0;
+};
+
+// Index of a material in Scenario::materials.
+using MaterialIndex = std::uint16_t;
+
+// Where one of the scenario's materials lies (layered ground): a horizontal layer
+// bottom <= y < top, or, when `vertices` is not empty, the region inside that polygon.
+struct MaterialZone {
+  MaterialIndex material = 0;
+  double bottom = -std::numeric_limits<double>::infinity();  // m
+  double top = std::numeric_limits<double>::infinity();      // m
+  std::vector<Vec2> vertices;                                // m
 };
 
 // Side boundaries. roller (seed Figure 2): horizontal displacement fixed, walls mirror the soil.
@@ -127,7 +141,11 @@ struct Output {
 struct Scenario {
   std::string name = "scenario";
   Geometry geometry;
-  Material material;
+  // The soils: materials[0] wherever no zone lies, and everywhere when there is one material
+  // (the seed's uniform slope). A particle takes the material of the last zone that contains
+  // the point it starts at (materials.h).
+  std::vector<Material> materials = {Material{}};
+  std::vector<MaterialZone> material_zones;
   Discretization discretization;
   GravityLoading gravity_loading;
   GroundMotion ground_motion;

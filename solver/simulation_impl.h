@@ -13,7 +13,7 @@
 #include "solver/forces.h"
 #include "solver/kernel.h"
 #include "solver/load_balance.h"
-#include "solver/mohr_coulomb.h"
+#include "solver/materials.h"
 #include "solver/neighbour_search.h"
 #include "solver/particles.h"
 #include "solver/simulation.h"
@@ -107,9 +107,8 @@ class SimulationImpl {
   Scenario scenario_;
   ModelDomain domain_;
   int threads_;
-  ElasticConstants elastic_;
   CubicSplineKernel kernel_;
-  MohrCoulomb material_;
+  std::vector<SoilModel> soils_;  // scenario_.materials with their derived constants
   MomentumParameters momentum_;
   SideWalls walls_;
   double skin_;

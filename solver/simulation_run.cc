@@ -63,7 +63,7 @@ Energies SimulationImpl::energies() const {
   for (std::size_t i = 0; i < p_.soil; ++i) {
     const double volume = p_.mass[i] / p_.density[i];
     e.kinetic += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
-    e.strain += volume * strain_energy_density(elastic_, p_.stress[i]);
+    e.strain += volume * strain_energy_density(soils_[p_.material[i]].elastic, p_.stress[i]);
     e.plastic += plastic_work_[i];
   }
   e.gravity_work = works_[kGravityWork];

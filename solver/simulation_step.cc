@@ -17,24 +17,13 @@
 
 namespace slopesph {
 
-namespace {
-
-MohrCoulomb make_material(const Material& m) {
-  return MohrCoulomb(elastic_constants(m), {m.cohesion_peak, m.friction_angle_peak},
-                     {m.cohesion_residual, m.friction_angle_residual}, m.dilation_angle,
-                     {m.tensile_strength, m.softening_plastic_strain});
-}
-
-}  // namespace
-
 SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& options)
     : scenario_(scenario),
       domain_(model_domain(scenario)),
       threads_(std::max(1, options.threads)),
-      elastic_(elastic_constants(scenario.material)),
       kernel_(scenario.discretization.particle_spacing *
               scenario.discretization.smoothing_length_ratio),
-      material_(make_material(scenario.material)),
+      soils_(soil_models(scenario)),
       walls_(domain_.walls),
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)),
@@ -137,7 +126,7 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 void SimulationImpl::update_stress(double dt) {
   prepare_gradient_sums(p_, *scratch_, threads_);
   size_momentum_columns(p_, columns_);
-  const StressModel model{elastic_, material_, scenario_.artificial_stress.coefficient};
+  const StressModel model{soils_, p_.material, scenario_.artificial_stress.coefficient};
   const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
   long fallbacks = 0;
   stress_balance_.adapt(threads_);
@@ -162,10 +151,9 @@ void SimulationImpl::update_stress(double dt) {
 void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   if (f.elastic_base) {
     // The soil's work on the base's stress is minus the base's stress power (forces.h).
-    boundary_work_ -= advance_base_stress(p_, list_, kernel_, elastic_, dt, threads_) * dt;
+    boundary_work_ -= advance_base_stress(p_, list_, kernel_, soils_, dt, threads_) * dt;
   } else {
-    assign_base_stress(p_, list_, kernel_, f.body, lateral_stress_ratio(scenario_.material),
-                       threads_);
+    assign_base_stress(p_, list_, kernel_, f.body, soils_, threads_);
   }
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
@@ -210,7 +198,7 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
 }
 
 void SimulationImpl::check_stability(long step, double time) const {
-  const double limit = p_wave_speed(scenario_.material);
+  const double limit = fastest_p_wave_speed(scenario_);
   const bool bad = !(max_speed_ <= limit) || !accelerations_finite_;  // also catches NaN
   if (!bad) return;
   long worst = -1;

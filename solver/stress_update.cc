@@ -4,6 +4,7 @@
 // strength drop (seed eq. 17), artificial stress (Gray et al. 2001).
 #include "solver/stress_update.h"
 
+#include <algorithm>
 #include <cstring>
 #include <type_traits>
 
@@ -215,7 +216,7 @@ MaskOf<T> failed_mask(const std::vector<std::uint8_t>& failed, std::size_t i) {
 // Particles i .. i + width - 1; returns their CSPH fallbacks.
 template <typename T>
 long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
-                  const StressModel& m, double dt,
+                  const SoilModel& soil, double artificial_coefficient, double dt,
                   std::size_t i, std::vector<double>& plastic_work) {
   const T old_density = load_column<T>(p.density, i);
   const T per_old_density = 1.0 / old_density;
@@ -232,19 +233,19 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
   const StressT<T> rotated = s + jaumann_rotation_of(s, spin_of(L.xy, L.yx), dt);
   const StressT<T> trial =
       rotated + hooke_increment_of<StressT<T>>(
-                    m.elastic, strain_increment_of<StrainT<T>>(L.xx, L.xy, L.yx, L.yy, dt));
+                    soil.elastic, strain_increment_of<StrainT<T>>(L.xx, L.xy, L.yx, L.yy, dt));
 
   // Inside its surface (peak until failed, residual after), a trial stress stands; any other
   // particle, a non-finite one included, takes the scalar return, which also sets `failed`.
   const MohrCircle<T> circle = mohr_circle<T>(trial);
   const MaskOf<T> failed = failed_mask<T>(p.failed, i);
   MaskOf<T> inside =
-      choose(failed, yield_value_of(circle, trial.zz, m.material.residual_surface()) <= 0.0,
-             yield_value_of(circle, trial.zz, m.material.peak_surface()) <= 0.0);
+      choose(failed, yield_value_of(circle, trial.zz, soil.strength.residual_surface()) <= 0.0,
+             yield_value_of(circle, trial.zz, soil.strength.peak_surface()) <= 0.0);
   // Below the tension cut-off too; a particle part-way through its softening has a strength of
   // its own, which the scalar return computes.
-  inside = inside & (larger(circle.centre + circle.radius, trial.zz) <= m.material.tensile_strength());
-  if (m.material.softens())
+  inside = inside & (larger(circle.centre + circle.radius, trial.zz) <= soil.strength.tensile_strength());
+  if (soil.strength.softens())
     inside = inside & ((load_column<T>(p.plastic_history, i) == 0.0) | failed);
   StressT<T> stress = trial;
   const bool all_inside = all_true<T>(inside);
@@ -252,7 +253,7 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
     if (lane_true(inside, l)) continue;
     const std::size_t k = i + l;
     const PlasticReturn r =
-        m.material.return_map(lane_stress<T>(trial, l), p.failed[k], p.plastic_history[k]);
+        soil.strength.return_map(lane_stress<T>(trial, l), p.failed[k], p.plastic_history[k]);
     set_lane(stress.xx, l, r.stress.xx);
     set_lane(stress.yy, l, r.stress.yy);
     set_lane(stress.zz, l, r.stress.zz);
@@ -263,7 +264,7 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
   scatter_stress<T>(p.stress, i, stress);
   const MohrCircle<T> final_circle = all_inside ? circle : mohr_circle<T>(stress);
   const StressT<T> artificial =
-      artificial_stress_of(stress, final_circle, density, m.artificial_coefficient);
+      artificial_stress_of(stress, final_circle, density, artificial_coefficient);
   scatter_stress<T>(p.artificial_stress, i, artificial);
   write_momentum_columns<T>(columns, i, stress, artificial, density, correction);
   long fallbacks = 0;
@@ -277,10 +278,25 @@ long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& 
                      const StressModel& model, double dt,
                      std::size_t begin, std::size_t end, std::vector<double>& plastic_work) {
   long fallbacks = 0;
+  const double epsilon = model.artificial_coefficient;
+  auto one_by_one = [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k)
+      fallbacks += update_group<double>(p, scratch, columns, model.soils[model.material[k]],
+                                        epsilon, dt, k, plastic_work);
+  };
   std::size_t i = begin;
-  for (; i + kStressGroup <= end; i += kStressGroup)
-    fallbacks += update_group<Lanes>(p, scratch, columns, model, dt, i, plastic_work);
-  for (; i < end; ++i) fallbacks += update_group<double>(p, scratch, columns, model, dt, i, plastic_work);
+  for (; i + kStressGroup <= end; i += kStressGroup) {
+    const MaterialIndex first = model.material[i];
+    const bool one_soil = std::all_of(model.material.begin() + static_cast<long>(i),
+                                      model.material.begin() + static_cast<long>(i + kStressGroup),
+                                      [first](MaterialIndex k) { return k == first; });
+    if (one_soil)
+      fallbacks += update_group<Lanes>(p, scratch, columns, model.soils[first], epsilon, dt, i,
+                                       plastic_work);
+    else
+      one_by_one(i, i + kStressGroup);
+  }
+  one_by_one(i, end);
   return fallbacks;
 }
 

@@ -3,22 +3,23 @@
 // peak -> residual strength drop (seed eq. 17, MohrCoulomb::return_map for the particles that
 // yield), and the artificial stress of Gray et al. (2001). Eight particles at a time, one lane
 // each: the elastic update is one vector formula, and only a particle whose trial stress is
-// outside its surface runs the scalar return.
+// outside its surface runs the scalar return. A group whose particles are not all of one material
+// (at a layer's boundary) is updated one particle at a time, with the same formulas.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
-#include "solver/elasticity.h"
 #include "solver/forces.h"
-#include "solver/mohr_coulomb.h"
+#include "solver/materials.h"
 #include "solver/particles.h"
 
 namespace slopesph {
 
+// Each particle's soil is soils[material[i]] (materials.h).
 struct StressModel {
-  ElasticConstants elastic;
-  const MohrCoulomb& material;
+  const std::vector<SoilModel>& soils;
+  const std::vector<MaterialIndex>& material;
   double artificial_coefficient;  // epsilon of Gray et al. (2001), -
 };
 

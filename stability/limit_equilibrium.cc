@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "stability/bishop.h"
 
@@ -29,7 +31,7 @@ Problem make_problem(const Scenario& scenario, const LimitEquilibriumOptions& op
   Problem problem;
   problem.section = soil_section(scenario.geometry);
   problem.region = search_region(problem.section);
-  const Material& soil = scenario.material;
+  const Material& soil = scenario.materials[0];
   problem.strength = {soil.cohesion_peak, std::tan(soil.friction_angle_peak),
                       soil.density * scenario.gravity_loading.gravity};
   problem.slices = options.slices;
@@ -64,6 +66,9 @@ SearchResult yield_critical(const Problem& problem, const SearchOptions& options
 }  // namespace
 
 LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options) {
+  if (scenario.materials.size() != 1)  // slices of one unit weight and one strength (bishop.h)
+    throw std::invalid_argument("limit equilibrium covers one soil; this scenario has " +
+                                std::to_string(scenario.materials.size()) + " materials");
   const Problem problem = make_problem(scenario, options);
   LimitEquilibriumResult result;
   result.slices = options.slices;

@@ -52,6 +52,7 @@ struct LimitEquilibriumResult {
   long trial_circles = 0;  // every circle evaluated, over all searches
 };
 
+// One soil (scenario.materials): throws std::invalid_argument for layered ground.
 LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options);
 
 }  // namespace slopesph::stability

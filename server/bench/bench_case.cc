@@ -40,7 +40,7 @@ void prepare_shaking_state(SimulationImpl& sim) {
   Particles& p = sim.particles();
   const Scenario& s = sim.scenario();
   const double dp = s.discretization.particle_spacing;
-  const double k0 = lateral_stress_ratio(s.material);
+  const double k0 = lateral_stress_ratio(s.materials[0]);
   std::map<long, double> top;  // lattice column -> highest soil particle, m
   auto column = [&](std::size_t i) { return std::lround(std::floor(p.position[i].x() / dp)); };
   for (std::size_t i = 0; i < p.soil; ++i) {

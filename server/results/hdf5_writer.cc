@@ -275,6 +275,10 @@ void Hdf5ResultWriter::on_start(const ParticleTable& particles) {
   h5::write_dataset(group.id(), "vertex_index", vertex_index, Shape{n, 0}, "1");
   h5::set_attribute(group.id(), "count", static_cast<std::int64_t>(n));
   h5::set_attribute(group.id(), "kind_values", "0 soil, 1 boundary");
+  std::string material_values;  // "0 stiff, 1 soft": the scenario's materials in order
+  for (std::size_t k = 0; k < particles.material_names.size(); ++k)
+    material_values += (k ? ", " : "") + std::to_string(k) + " " + particles.material_names[k];
+  h5::set_attribute(group.id(), "material_values", material_values);
   h5::set_attribute(group.id(), "spacing_m", particles.spacing);
   h5::set_attribute(group.id(), "smoothing_length_m", particles.smoothing_length);
 }

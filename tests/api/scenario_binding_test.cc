@@ -39,13 +39,13 @@ TEST(ScenarioBinding, SeedExampleInSiUnits) {
   EXPECT_DOUBLE_EQ(s.geometry.slope.height, doc.at("geometry").at("height_m").get<double>());
   EXPECT_DOUBLE_EQ(s.geometry.slope.face_angle,
                    degrees_to_radians(doc.at("geometry").at("angle_deg").get<double>()));
-  EXPECT_DOUBLE_EQ(s.material.youngs_modulus,
+  EXPECT_DOUBLE_EQ(s.materials[0].youngs_modulus,
                    doc.at("material").at("youngs_modulus_pa").get<double>());
   EXPECT_DOUBLE_EQ(
-      s.material.friction_angle_peak,
+      s.materials[0].friction_angle_peak,
       degrees_to_radians(doc.at("material").at("friction_angle_peak_deg").get<double>()));
   EXPECT_DOUBLE_EQ(
-      s.material.friction_angle_residual,
+      s.materials[0].friction_angle_residual,
       degrees_to_radians(doc.at("material").at("friction_angle_residual_deg").get<double>()));
   EXPECT_DOUBLE_EQ(s.discretization.particle_spacing,
                    doc.at("discretization").at("particle_spacing_m").get<double>());
@@ -71,9 +71,9 @@ TEST(ScenarioBinding, EmptyDocumentGivesTheSeedDefaults) {
   const Scenario seed;
   // Both sides compute the angles as degrees * pi / 180.
   EXPECT_NEAR(s.geometry.slope.face_angle, seed.geometry.slope.face_angle, 1e-9);
-  EXPECT_NEAR(s.material.friction_angle_peak, seed.material.friction_angle_peak, 1e-9);
-  EXPECT_DOUBLE_EQ(s.material.cohesion_peak, seed.material.cohesion_peak);
-  EXPECT_DOUBLE_EQ(s.material.poisson_ratio, seed.material.poisson_ratio);
+  EXPECT_NEAR(s.materials[0].friction_angle_peak, seed.materials[0].friction_angle_peak, 1e-9);
+  EXPECT_DOUBLE_EQ(s.materials[0].cohesion_peak, seed.materials[0].cohesion_peak);
+  EXPECT_DOUBLE_EQ(s.materials[0].poisson_ratio, seed.materials[0].poisson_ratio);
   EXPECT_DOUBLE_EQ(s.discretization.particle_spacing, seed.discretization.particle_spacing);
   EXPECT_EQ(s.discretization.boundary_layers, seed.discretization.boundary_layers);
   EXPECT_DOUBLE_EQ(s.gravity_loading.duration, seed.gravity_loading.duration);

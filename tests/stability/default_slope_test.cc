@@ -20,9 +20,9 @@ double factor_of_safety_of(const SlipCircle& circle, int slices) {
   const std::optional<SlipMass> mass =
       slice_slip_mass(soil_section(scenario.geometry), circle, slices, 0.0);
   if (!mass) return -1.0;
-  const Strength strength{scenario.material.cohesion_peak,
-                          std::tan(scenario.material.friction_angle_peak),
-                          scenario.material.density * scenario.gravity_loading.gravity};
+  const Strength strength{scenario.materials[0].cohesion_peak,
+                          std::tan(scenario.materials[0].friction_angle_peak),
+                          scenario.materials[0].density * scenario.gravity_loading.gravity};
   return bishop_factor_of_safety(*mass, circle, strength, 0.0);
 }
 

@@ -16,8 +16,8 @@ LimitEquilibriumResult analyse_slope(double angle_deg, double height, double coh
   Scenario scenario;
   scenario.geometry.slope.face_angle = degrees_to_radians(angle_deg);
   scenario.geometry.slope.height = height;
-  scenario.material.cohesion_peak = cohesion;
-  scenario.material.friction_angle_peak = degrees_to_radians(phi_deg);
+  scenario.materials[0].cohesion_peak = cohesion;
+  scenario.materials[0].friction_angle_peak = degrees_to_radians(phi_deg);
   LimitEquilibriumOptions options;
   options.seismic_coefficients = std::move(kh);
   return analyse(scenario, options);

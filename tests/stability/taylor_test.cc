@@ -16,13 +16,13 @@ double stability_number(double face_angle_deg, double foundation_depth) {
   Scenario scenario;
   scenario.geometry.slope = {kHeight, degrees_to_radians(face_angle_deg), 60.0, 60.0,
                              foundation_depth};
-  scenario.material.cohesion_peak = kCohesion;
-  scenario.material.friction_angle_peak = 0.0;
+  scenario.materials[0].cohesion_peak = kCohesion;
+  scenario.materials[0].friction_angle_peak = 0.0;
   LimitEquilibriumOptions options;
   options.seismic_coefficients = {};
   const LimitEquilibriumResult result = analyse(scenario, options);
   EXPECT_TRUE(result.found);
-  const double unit_weight = scenario.material.density * scenario.gravity_loading.gravity;
+  const double unit_weight = scenario.materials[0].density * scenario.gravity_loading.gravity;
   return result.critical.factor_of_safety * unit_weight * kHeight / kCohesion;
 }
 

@@ -15,6 +15,7 @@ slopesph_add_gtest(unit_highest_frequency unit highest_frequency_test.cc LIBS sl
 slopesph_add_gtest(unit_stability_guard unit stability_guard_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_half_pairs unit half_pairs_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_stress_update unit stress_update_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_materials unit materials_test.cc LIBS slopesph_solver)
 
 slopesph_add_gtest(verification_kernel verification kernel_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_neighbour_search verification neighbour_search_test.cc

@@ -121,7 +121,8 @@ TEST(Boundaries, BaseStressExtrapolatesTheGeostaticField) {
   for (std::size_t i = 0; i < p.soil; ++i) p.stress[i] = geostatic(p.position[i].y());
   update_ghosts(p);
   const NeighbourList list = find_neighbours(p.position, p.real, 2.0 * kH, 1);
-  assign_base_stress(p, list, CubicSplineKernel(kH), Vec2(bx, -g), k0, 1);
+  // The default soil: nu = 0.466, the K0 above.
+  assign_base_stress(p, list, CubicSplineKernel(kH), Vec2(bx, -g), soil_models(Scenario{}), 1);
   const double tolerance = 1e-9 * rho * g * kHeight;
   int checked = 0;
   for (std::size_t b = p.soil; b < p.real; ++b) {

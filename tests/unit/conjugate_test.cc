@@ -62,7 +62,7 @@ Model random_model(double angle_deg, double jitter, unsigned seed) {
   const double radius = m.kernel.support_radius() + 0.2 * kH;
   make_ghosts(p, {box.min.x(), box.max.x()}, radius);
   m.list = find_neighbours(p.position, p.real, radius, 1, p.soil);
-  assign_base_stress(p, m.list, m.kernel, Vec2(0.0, -9.81), 0.87, 1);
+  assign_base_stress(p, m.list, m.kernel, Vec2(0.0, -9.81), soil_models(s), 1);
   update_ghosts(p);
   return m;
 }

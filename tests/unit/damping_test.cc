@@ -55,7 +55,7 @@ TEST(Damping, CflStepWithoutStiffnessDamping) {
   Scenario s = small_model();
   s.damping = {0.5, 0.0};
   const double h = 2.0 * 1.2;
-  const double vp = p_wave_speed(s.material);
+  const double vp = p_wave_speed(s.materials[0]);
   // dt = C h / (Vp + |v|max); round-off tolerance.
   EXPECT_NEAR(stable_time_step(s, 0.0, true), 0.2 * h / vp, 1e-16);
   EXPECT_NEAR(stable_time_step(s, 50.0, true), 0.2 * h / (vp + 50.0), 1e-16);
@@ -66,7 +66,7 @@ TEST(Damping, StiffnessDampingShortensTheStepAsTheDampedLimit) {
   Scenario s = small_model();
   const double cfl_step = stable_time_step(s, 0.0, false);
   const double w_max = max_lattice_frequency(s);
-  EXPECT_NEAR(w_max, 2.0 * p_wave_speed(s.material) / 2.0, 1e-12);  // 2 Vp / dp, rad/s
+  EXPECT_NEAR(w_max, 2.0 * p_wave_speed(s.materials[0]) / 2.0, 1e-12);  // 2 Vp / dp, rad/s
   double previous = cfl_step;
   for (double beta : {1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2}) {
     s.damping = {0.0, beta};

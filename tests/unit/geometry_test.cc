@@ -61,7 +61,7 @@ TEST(Geometry, ParticlesOfTheDefaultModelAtTwoMetres) {
   for (std::size_t i = 0; i < p.soil; ++i) EXPECT_GT(p.position[i].y(), 0.0);
   for (std::size_t i = p.soil; i < p.real; ++i) EXPECT_LT(p.position[i].y(), 0.0);
   // Mass of a lattice cell, rho dp^2 per m of thickness (round-off tolerance).
-  EXPECT_NEAR(p.mass.front(), s.material.density * 4.0, 1e-9);
+  EXPECT_NEAR(p.mass.front(), s.materials[0].density * 4.0, 1e-9);
 }
 
 TEST(Geometry, SimplePolygons) {

@@ -68,7 +68,7 @@ inline Scenario elastic_square(double side) {
   s.geometry.vertices = {{0, 0}, {side, 0}, {side, side}, {0, side}};
   s.discretization.particle_spacing = 1.0;
   s.ground_motion.type = GroundMotion::Type::none;
-  s.material.cohesion_peak = s.material.cohesion_residual = 1e12;  // stays elastic
+  s.materials[0].cohesion_peak = s.materials[0].cohesion_residual = 1e12;  // stays elastic
   return s;
 }
 

@@ -21,7 +21,7 @@ TEST(StabilityGuard, SpeedAboveThePWaveSpeedStopsTheRun) {
   const Forcing none;
   sim.evaluate(dt, none);
   // An acceleration that takes particle 5 past Vp within one step.
-  const double vp = p_wave_speed(sim.scenario().material);
+  const double vp = p_wave_speed(sim.scenario().materials[0]);
   sim.particles().acceleration[5] = Vec2(2.0 * vp / dt, 0.0);
   try {
     sim.step(dt, none);

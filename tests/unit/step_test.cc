@@ -83,7 +83,7 @@ TEST(StepKinematics, LinearVelocityFieldDrivesContinuityAndHooke) {
   sim.step(dt, none);
 
   const Eigen::Matrix2d L = A * (Eigen::Matrix2d::Identity() + A * dt).inverse();
-  const ElasticConstants e = elastic_constants(sim.scenario().material);
+  const ElasticConstants e = elastic_constants(sim.scenario().materials[0]);
   const Stress expected = hooke_increment(e, strain_increment(L, dt));
   const double stress_scale = e.p_wave * A.norm() * dt;  // Pa, ~100
   int checked = 0;

@@ -31,6 +31,22 @@ const MohrCoulomb kMaterial(kElastic, {1e4, 35.0 * kDegree}, {0.0, 25.0 * kDegre
 // the random plastic histories (0 to 2e-3) sit inside.
 const MohrCoulomb kSoftening(kElastic, {1e4, 35.0 * kDegree}, {0.0, 25.0 * kDegree}, 0.0,
                              {1.5e3, 2e-3});
+// A second, stiffer and weaker soil (nu 0.25), for groups that straddle a layer boundary.
+const ElasticConstants kStiff{8e7, 8e7, 1.333e8, 2.4e8};
+const MohrCoulomb kWeak(kStiff, {4e3, 20.0 * kDegree}, {1e3, 15.0 * kDegree}, 0.0);
+
+const std::vector<SoilModel> kSoils{{kElastic, kMaterial, 0.0, 0.0}};
+const std::vector<SoilModel> kSofteningSoils{{kElastic, kSoftening, 0.0, 0.0}};
+const std::vector<SoilModel> kTwoSoils{{kElastic, kMaterial, 0.0, 0.0},
+                                       {kStiff, kWeak, 0.0, 0.0}};
+const std::vector<MaterialIndex> kOneSoil(kParticles, 0);
+// Group 0 all the first soil, group 1 all the second, groups 2-3 mixed, the tail mixed.
+const std::vector<MaterialIndex> kLayered = [] {
+  std::vector<MaterialIndex> m(kParticles, 0);
+  for (std::size_t i = 8; i < 16; ++i) m[i] = 1;
+  for (std::size_t i = 16; i < kParticles; ++i) m[i] = i % 3 == 0 ? 1 : 0;
+  return m;
+}();
 
 struct State {
   Particles p;
@@ -81,7 +97,7 @@ State random_state() {
 struct Reference {
   long fallbacks = 0, yielded = 0, newly_failed = 0;
 };
-Reference reference_update(State& s, const MohrCoulomb& material) {
+Reference reference_update(State& s, const StressModel& model) {
   Reference r;
   Particles& p = s.p;
   for (std::size_t i = 0; i < kParticles; ++i) {
@@ -91,9 +107,10 @@ Reference reference_update(State& s, const MohrCoulomb& material) {
     r.fallbacks += correction.fallback ? 1 : 0;
     p.density[i] *= std::max(0.5, 1.0 - L.trace() * kDt);
     const Stress rotated = p.stress[i] + jaumann_rotation(p.stress[i], spin(L), kDt);
-    const Stress trial = rotated + hooke_increment(kElastic, strain_increment(L, kDt));
+    const SoilModel& soil = model.soils[model.material[i]];
+    const Stress trial = rotated + hooke_increment(soil.elastic, strain_increment(L, kDt));
     const std::uint8_t was_failed = p.failed[i];
-    const PlasticReturn back = material.return_map(trial, p.failed[i], p.plastic_history[i]);
+    const PlasticReturn back = soil.strength.return_map(trial, p.failed[i], p.plastic_history[i]);
     r.yielded += back.yielded ? 1 : 0;
     r.newly_failed += p.failed[i] != was_failed ? 1 : 0;
     p.stress[i] = back.stress;
@@ -104,8 +121,9 @@ Reference reference_update(State& s, const MohrCoulomb& material) {
   return r;
 }
 
-const StressModel kModel{kElastic, kMaterial, 0.3};
-const StressModel kSofteningModel{kElastic, kSoftening, 0.3};
+const StressModel kModel{kSoils, kOneSoil, 0.3};
+const StressModel kSofteningModel{kSofteningSoils, kOneSoil, 0.3};
+const StressModel kLayeredModel{kTwoSoils, kLayered, 0.3};
 
 // Equal within `tolerance`, or both NaN (the non-finite particle passes through).
 void expect_close(double a, double b, double tolerance, std::size_t i) {
@@ -115,7 +133,7 @@ void expect_close(double a, double b, double tolerance, std::size_t i) {
 
 void expect_eight_at_a_time_as_one_at_a_time(const StressModel& model) {
   State expected = random_state(), actual = random_state();
-  const Reference r = reference_update(expected, model.material);
+  const Reference r = reference_update(expected, model);
   // The state must hold every branch, or the comparison below would not cover it.
   EXPECT_EQ(r.fallbacks, 1);
   EXPECT_GE(r.yielded, 3);
@@ -181,6 +199,19 @@ TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGives) {
 // cannot decide (above the cut-off, part-way through softening): the same result.
 TEST(StressUpdate, EightAtATimeGivesWhatOneAtATimeGivesWithCutOffAndSoftening) {
   expect_eight_at_a_time_as_one_at_a_time(kSofteningModel);
+}
+
+// Groups of one soil take the lanes with that soil's constants, mixed groups go one particle at a
+// time: each particle's result is that of its own soil.
+TEST(StressUpdate, EachParticleTakesItsOwnSoilInUniformAndMixedGroups) {
+  expect_eight_at_a_time_as_one_at_a_time(kLayeredModel);
+  // The second soil must change the answer, or the check above could not tell the soils apart.
+  State one = random_state(), two = random_state();
+  update_stresses(one.p, one.scratch, one.columns, kModel, kDt, 0, kParticles, one.plastic_work);
+  update_stresses(two.p, two.scratch, two.columns, kLayeredModel, kDt, 0, kParticles,
+                  two.plastic_work);
+  for (std::size_t i : {9ul, 18ul, 36ul})  // second soil: in group 1, a mixed group, the tail
+    EXPECT_GT(std::abs(one.p.stress[i].xx - two.p.stress[i].xx), 1.0) << "particle " << i;
 }
 
 // A thread's part starts at a multiple of the group size: any such split gives bitwise the

@@ -2,6 +2,7 @@
 slopesph_add_gtest(verification_geostatic verification geostatic_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_waves verification wave_speed_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_layer_modes verification layer_modes_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(verification_layered_ground verification layered_ground_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_site_response verification site_response_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_thread_determinism verification thread_determinism_test.cc LIBS slopesph_solver)
 # The model's extent over slopes that are not multiples of the spacing (construction only).

@@ -21,7 +21,7 @@ inline Scenario elastic_column(const ColumnSpec& c) {
   s.geometry.type = Geometry::Type::polygon;
   s.geometry.vertices = {{0, 0}, {c.width, 0}, {c.width, c.height}, {0, c.height}};
   s.discretization.particle_spacing = c.spacing;
-  s.material.cohesion_peak = s.material.cohesion_residual = 1e12;
+  s.materials[0].cohesion_peak = s.materials[0].cohesion_residual = 1e12;
   s.gravity_loading.gravity = 0.0;
   s.gravity_loading.duration = 0.0;
   s.ground_motion.type = GroundMotion::Type::none;
@@ -35,7 +35,7 @@ inline Scenario elastic_column(const ColumnSpec& c) {
 // Elastic soil (strength so high that it never yields) with the artificial viscosity off: the
 // conservative set-up of the energy and stability checks.
 inline void make_elastic_and_inviscid(Scenario& s) {
-  s.material.cohesion_peak = s.material.cohesion_residual = 1e9;  // Pa: never yields
+  s.materials[0].cohesion_peak = s.materials[0].cohesion_residual = 1e9;  // Pa: never yields
   s.artificial_viscosity.alpha = s.artificial_viscosity.beta = 0.0;
 }
 

@@ -42,7 +42,7 @@ std::vector<Row> rows_of(const Particles& p, const ColumnSpec& spec) {
 GeostaticResult load_column(double poisson_ratio) {
   const ColumnSpec spec{10.0, 20.0, 1.0};
   Scenario s = elastic_column(spec);
-  s.material.poisson_ratio = poisson_ratio;
+  s.materials[0].poisson_ratio = poisson_ratio;
   s.gravity_loading = GravityLoading{};  // the seed's defaults: 5 s quarter-sine ramp, xi = 0.005
   s.gravity_loading.duration = 2.0;      // long enough for equilibrium at this size (checked below)
   SimulationImpl sim(s, {2});
@@ -50,7 +50,7 @@ GeostaticResult load_column(double poisson_ratio) {
   const Summary summary = sim.run(quiet, CancelToken{});
   const Particles& p = sim.particles();
   const double k0 = poisson_ratio / (1.0 - poisson_ratio);
-  const double weight = s.material.density * s.gravity_loading.gravity;
+  const double weight = s.materials[0].density * s.gravity_loading.gravity;
   GeostaticResult r;
   r.kinetic_energy_ratio = summary.gravity.kinetic_energy_ratio;
   for (std::size_t i = 0; i < p.soil; ++i) {
