@@ -37,16 +37,19 @@ struct Trace {
 // Rayleigh damping on; `on_start` may set initial velocities. Returns the surface trace of the
 // quantity picked by `probe` (particle index, simulation, base acceleration at that time).
 using Probe = std::function<double(const SimulationImpl&, std::size_t, double)>;
+// `elastic_base`: the base's stress follows its own strain (a shaking run's, boundaries.h) rather
+// than the soil's by extrapolation (gravity loading's).
 inline Trace run_layer(const Scenario& s, double duration,
                        const std::function<double(double)>& base_acceleration,
-                       const std::function<void(Particles&)>& on_start, const Probe& probe) {
+                       const std::function<void(Particles&)>& on_start, const Probe& probe,
+                       bool elastic_base = false) {
   SimulationImpl sim(s, {1});  // tiny: one thread avoids barrier overhead
   if (on_start) on_start(sim.particles());
   const std::vector<std::size_t> column =
       lattice_column(sim.particles(), 0.5 * s.geometry.vertices[1].x());
   const std::size_t top = column.back();
   auto forcing_at = [&](double t) {
-    return Forcing{Vec2(-base_acceleration(t), 0.0), 0.0, true};  // base frame
+    return Forcing{Vec2(-base_acceleration(t), 0.0), 0.0, true, elastic_base};  // base frame
   };
   sim.measure_highest_frequency(300);  // the step a run takes (simulation_run.cc)
   const double dt = sim.stable_step(true);

@@ -137,7 +137,8 @@ double measured_frequency_hz(double spacing) {
   };
   const Trace tr = run_layer(
       s, 3.0, [](double) { return 0.0; }, start_in_two_layer_mode(two_layer_fundamental_hz()),
-      displacement);
+      displacement, /*elastic_base=*/true);  // a shaking run's base: the extrapolated one of
+                                              // gravity loading pumps a mode at the interface
   const std::vector<double> up = upward_crossings(tr);
   return up.size() >= 2 ? static_cast<double>(up.size() - 1) / (up.back() - up.front()) : 0.0;
 }
