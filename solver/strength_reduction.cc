@@ -63,7 +63,7 @@ TrialRun run_trial(const Scenario& scenario, const RunOptions& options, Observer
   const GravityLoading& loading = scenario.gravity_loading;
   const double ramp = loading.duration, end = ramp + scenario.strength_reduction.hold;
   Scenario reduced = scenario;
-  reduced.material = reduced_strength(scenario.material, clock.factor);
+  for (Material& soil : reduced.materials) soil = reduced_strength(soil, clock.factor);
   SimulationImpl sim(reduced, options);
   const Particles& p = sim.particles();
   std::vector<Vec2> start(p.position.begin(), p.position.begin() + static_cast<long>(p.soil));

@@ -69,6 +69,7 @@ struct LimitEquilibriumResult {
   std::vector<Warning> warnings;
 };
 
+// One soil (scenario.materials): throws std::invalid_argument for layered ground.
 LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options);
 
 }  // namespace slopesph::stability

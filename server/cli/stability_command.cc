@@ -32,6 +32,11 @@ int stability_parsed(const Options& options) {
   const std::optional<api::ParsedScenario> parsed =
       read_closed_form_scenario("stability", options.path);
   if (!parsed) return kInvalid;
+  if (parsed->scenario->materials.size() != 1) {
+    std::fprintf(stderr, "slopesph stability: limit equilibrium covers one soil; this scenario has "
+                         "%zu materials\n", parsed->scenario->materials.size());
+    return kInvalid;
+  }
   const nlohmann::json answer = results::limit_equilibrium_json(*parsed->scenario, options.kh);
   if (!answer.at("found").get<bool>()) {
     std::fprintf(stderr, "slopesph stability: no admissible slip circle in this geometry\n");

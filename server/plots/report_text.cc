@@ -64,6 +64,18 @@ std::string soil_words(const json& m) {
          number(field(m, "friction_angle_residual_deg")) + " deg";
 }
 
+// `materials` (layered ground) when the document has it, else its one `material`.
+std::string soils_words(const json& scenario) {
+  const json& list = field(scenario, "materials");
+  if (!list.is_array()) return soil_words(field(scenario, "material"));
+  std::string words;
+  for (const json& m : list)
+    words += (words.empty() ? "" : "; ") + text_of(field(m, "name")) + ": " + soil_words(m);
+  const json& zones = field(scenario, "material_zones");
+  return words + " (" + std::to_string(zones.is_array() ? zones.size() : 0) +
+         " zones place them)";
+}
+
 std::string motion_words(const json& motion) {
   const std::string type = text_of(field(motion, "type"));
   if (type == "sine") {
@@ -116,7 +128,7 @@ std::vector<ReportRow> scenario_rows(const json& scenario) {
   const json& gravity = field(scenario, "gravity_loading");
   return {
       {"geometry", geometry_words(field(scenario, "geometry"))},
-      {"soil", soil_words(field(scenario, "material"))},
+      {"soil", soils_words(scenario)},
       {"base motion", motion_words(field(scenario, "ground_motion"))},
       {"damping", damping_words(scenario)},
       {"particles", particle_words(field(scenario, "discretization"))},

@@ -24,6 +24,8 @@ void limit_equilibrium(const ServiceContext& context, httplib::Response& respons
   const api::Limits unlimited{std::numeric_limits<long>::max(), std::numeric_limits<long>::max()};
   const api::ParsedScenario parsed = context.contract.parse(parse_body(input.body), unlimited);
   if (!parsed.scenario) throw_invalid(parsed.errors, "");
+  if (parsed.scenario->materials.size() != 1)  // stability/limit_equilibrium.h: one soil
+    throw_invalid({{"/materials", "limit equilibrium covers one soil; give `material`"}}, "");
   send_json(response, 200, context.contract.limit_equilibrium(*parsed.scenario));
 }
 

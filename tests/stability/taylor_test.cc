@@ -25,8 +25,8 @@ Scenario taylor_slope(double face_angle_deg, double foundation_depth, double hei
   Scenario scenario;
   scenario.geometry.slope = {height, degrees_to_radians(face_angle_deg), 60.0, 60.0,
                              foundation_depth};
-  scenario.material.cohesion_peak = kCohesion;
-  scenario.material.friction_angle_peak = degrees_to_radians(phi_deg);
+  scenario.materials[0].cohesion_peak = kCohesion;
+  scenario.materials[0].friction_angle_peak = degrees_to_radians(phi_deg);
   return scenario;
 }
 
@@ -40,7 +40,7 @@ double factor_of_safety(const Scenario& scenario) {
 
 double stability_number(double face_angle_deg, double foundation_depth) {
   const Scenario scenario = taylor_slope(face_angle_deg, foundation_depth, kHeight, 0.0);
-  const double unit_weight = scenario.material.density * scenario.gravity_loading.gravity;
+  const double unit_weight = scenario.materials[0].density * scenario.gravity_loading.gravity;
   return factor_of_safety(scenario) * unit_weight * kHeight / kCohesion;
 }
 
@@ -86,7 +86,7 @@ TEST(Taylor, VerticalCutWithTenDegreesOfFrictionStandsToHcOf383TanFortyFivePlusH
   // modelled here (measured at phi = 10: 0.98).
   const double phi = 10.0;
   const Scenario probe = taylor_slope(90.0, 10.0, kHeight, phi);
-  const double unit_weight = probe.material.density * probe.gravity_loading.gravity;
+  const double unit_weight = probe.materials[0].density * probe.gravity_loading.gravity;
   const double hc = 3.83 * kCohesion / unit_weight * std::tan(degrees_to_radians(45.0 + phi / 2));
   EXPECT_NEAR(factor_of_safety(taylor_slope(90.0, 10.0, hc, phi)), 1.0, 0.03);
 }

@@ -32,15 +32,15 @@ Scenario coarse_default_slope() {
 
 // The soil Bishop's method assumes: peak strength everywhere, no drop to residual.
 Scenario without_strength_drop(Scenario s) {
-  s.material.cohesion_residual = s.material.cohesion_peak;
-  s.material.friction_angle_residual = s.material.friction_angle_peak;
+  s.materials[0].cohesion_residual = s.materials[0].cohesion_peak;
+  s.materials[0].friction_angle_residual = s.materials[0].friction_angle_peak;
   return s;
 }
 
 // The seed soil at its residual strength throughout, for Bishop's lower bound.
 Scenario at_residual_strength(Scenario s) {
-  s.material.cohesion_peak = s.material.cohesion_residual;
-  s.material.friction_angle_peak = s.material.friction_angle_residual;
+  s.materials[0].cohesion_peak = s.materials[0].cohesion_residual;
+  s.materials[0].friction_angle_peak = s.materials[0].friction_angle_residual;
   return s;
 }
 
