@@ -68,14 +68,6 @@ void check_material_list(const Scenario& s, const nlohmann::json& walked,
       errors.push_back({pointer + "/name", "repeats the material name \"" + m.name + "\""});
     check_strength_drop(m, pointer, errors);
     check_dilation(m, pointer, errors);
-    // The pair sums are mass weighted (solver/csph.h): where the particle mass jumps, a uniform
-    // stress gives a spurious force (measured: 7 % off the overburden next to a 1610 / 2000
-    // kg/m^3 interface). Until the sums are volume weighted, the soils share one density.
-    if (i > 0 && m.density != s.materials.front().density)
-      errors.push_back({pointer + "/density_kg_m3",
-                        "must equal the first material's density (" +
-                            format(s.materials.front().density) +
-                            " kg/m^3): layers of different density are not supported yet"});
   }
   check_zones(s, errors);
 }

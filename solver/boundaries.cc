@@ -112,9 +112,10 @@ Eigen::Matrix2d base_velocity_gradient(const Particles& p, const NeighbourList& 
     const Vec2 xbj = p.position[b] - p.position[j];
     const double r = xbj.norm();
     if (r >= kernel.support_radius()) continue;
-    L += p.mass[j] * (p.velocity[j] - p.velocity[b]) * kernel.gradient(xbj, r).transpose();
+    L += p.mass[j] / p.density[j] * (p.velocity[j] - p.velocity[b]) *
+         kernel.gradient(xbj, r).transpose();
   }
-  return L / p.density[b];
+  return L;
 }
 
 void enforce_side_walls(Particles& p) {

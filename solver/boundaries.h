@@ -36,8 +36,8 @@ void update_ghosts(Particles& p);
 void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
                         const Vec2& body, const std::vector<SoilModel>& soils, int threads);
 
-// The base's velocity gradient L_b = sum_j m_j (v_j - v_b) (x) C_b g_bj with C_b = I / rho_b
-// (forces.h: the correction the momentum loop gives the base), over b's full neighbour list.
+// The base's velocity gradient L_b = sum_j V_j (v_j - v_b) (x) C_b g_bj with C_b = I (forces.h:
+// the correction the momentum loop gives the base), over b's full neighbour list.
 Eigen::Matrix2d base_velocity_gradient(const Particles& p, const NeighbourList& list,
                                        const CubicSplineKernel& kernel, std::size_t b);
 

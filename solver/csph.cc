@@ -24,13 +24,13 @@ void pack_gradient_states(const Particles& p, std::vector<GradientState>& state)
   for (long q = 0; q < all; ++q) {
     const auto j = static_cast<std::size_t>(q);
     state[j].lanes = Lanes{p.position[j].x(), p.position[j].y(), p.velocity[j].x(),
-                           p.velocity[j].y(), p.mass[j]};
+                           p.velocity[j].y(), p.mass[j] / p.density[j]};
   }
 }
 
 // Sums of M (xx, xy, yy: symmetric, since g_ij is parallel to x_i - x_j) and of the raw
-// gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6, mass weighted. For j the pair factor
-// is the same: (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by m_i instead of m_j.
+// gradient (xx, xy, yx, yy) in PairSum slots 0-2 and 3-6, volume weighted. For j the pair factor
+// is the same: (x_i - x_j) (x) g_ji = (x_j - x_i) (x) g_ij, weighted by V_i instead of V_j.
 // With d = state_j - state_i = (dx, dy, dvx, dvy, ...) and g_ij = -F (dx, dy), the seven terms
 // are -F (dx dx, dx dy, dy dy, dvx dx, dvx dy, dvy dx, dvy dy): two lane shuffles of d and two
 // vector products, then one vector add per end (lane 7 pairs the zero padding with itself).
@@ -44,8 +44,8 @@ void gradient_half_pairs(const Particles& p, const NeighbourList& list, const Pa
       [&](std::size_t i, std::uint32_t k, std::uint32_t j, PairSum& own, PairSum* partner) {
         const Lanes d = st[j].lanes - st[i].lanes;
         const Lanes terms = __builtin_shuffle(d, rows) * __builtin_shuffle(d, columns) * -factor[k];
-        own.v += st[j].lanes[kMassLane] * terms;
-        if (partner) partner->v += st[i].lanes[kMassLane] * terms;
+        own.v += st[j].lanes[kVolumeLane] * terms;
+        if (partner) partner->v += st[i].lanes[kVolumeLane] * terms;
       });
 }
 
@@ -63,23 +63,20 @@ void accumulate_gradient_sums(const Particles& p, const NeighbourList& list, con
   gradient_half_pairs(p, list, c, scratch);
 }
 
-CsphCorrection corrected_gradient(const PairScratch& scratch, std::size_t i, double density,
+CsphCorrection corrected_gradient(const PairScratch& scratch, std::size_t i,
                                   Eigen::Matrix2d& gradient) {
   PairSum t;
   scratch.sums.total(i, t);
-  const double per_density = 1.0 / density;  // as the stress update: one product per sum
   Eigen::Matrix2d moment, raw;
-  moment << t.v[0] * per_density, t.v[1] * per_density, t.v[1] * per_density, t.v[2] * per_density;
-  raw << t.v[3] * per_density, t.v[4] * per_density, t.v[5] * per_density, t.v[6] * per_density;
+  moment << t.v[0], t.v[1], t.v[1], t.v[2];
+  raw << t.v[3], t.v[4], t.v[5], t.v[6];
   const CsphCorrection correction = csph_correction(moment);
   gradient.noalias() = raw * correction.inverse;
   return correction;
 }
 
-GradientCorrection gradient_correction(const CsphCorrection& c, double density) {
-  const double per_density = 1.0 / density;
-  return {c.inverse(0, 0) * per_density, c.inverse(0, 1) * per_density,
-          c.inverse(1, 1) * per_density};
+GradientCorrection gradient_correction(const CsphCorrection& c) {
+  return {c.inverse(0, 0), c.inverse(0, 1), c.inverse(1, 1)};
 }
 
 long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& c,
@@ -95,8 +92,8 @@ long compute_velocity_gradients(Particles& p, const NeighbourList& list, const P
 #pragma omp for schedule(static) reduction(+ : fallbacks)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const CsphCorrection correction = corrected_gradient(scratch, i, p.density[i], gradients[i]);
-      p.correction[i] = gradient_correction(correction, p.density[i]);
+      const CsphCorrection correction = corrected_gradient(scratch, i, gradients[i]);
+      p.correction[i] = gradient_correction(correction);
       fallbacks += correction.fallback ? 1 : 0;
     }
   }

@@ -1,11 +1,11 @@
 // Corrective SPH (Chen, Beraun & Carney 1999; seed eqs. 4-5).
-// With the pair gradient g_ij = grad_i W(x_i - x_j) and mass weights m_j (seed eq. 5 has
-// m_j / rho_j; any common weight gives a gradient exact for linear fields, and mass weights make
-// the momentum equation's adjoint the seed's sigma / rho^2 form, forces.h):
-//   M_i = sum_j m_j (x_j - x_i) (x) g_ij / rho_i     (~ identity with full support, symmetric)
-//   grad f_i = M_i^-1 sum_j m_j (f_j - f_i) g_ij / rho_i    (exact for linear f)
-// For a vector field v: L_i = [sum_j m_j (v_j - v_i) (x) g_ij / rho_i] M_i^-1, L_ab = dv_a / dx_b,
-// and the particle's GradientCorrection is C_i = M_i^-1 / rho_i (I / rho_i on fallback).
+// With the pair gradient g_ij = grad_i W(x_i - x_j) and the volume weights V_j = m_j / rho_j of
+// seed eq. 5 (any common weight gives a gradient exact for linear fields; volumes, unlike masses,
+// stay right where the density jumps, at a soil interface or a water table):
+//   M_i = sum_j V_j (x_j - x_i) (x) g_ij     (~ identity with full support, symmetric)
+//   grad f_i = M_i^-1 sum_j V_j (f_j - f_i) g_ij    (exact for linear f)
+// For a vector field v: L_i = [sum_j V_j (v_j - v_i) (x) g_ij] M_i^-1, L_ab = dv_a / dx_b,
+// and the particle's GradientCorrection is C_i = M_i^-1 (I on fallback).
 #pragma once
 
 #include <vector>
@@ -30,7 +30,7 @@ CsphCorrection csph_correction(const Eigen::Matrix2d& moment);
 
 // L_i = dv/dx at every soil particle, and its GradientCorrection in p.correction; returns the
 // number of CSPH fallbacks. One loop over pairs accumulates M and the raw gradient of both ends
-// (the pair factor (x_j - x_i) (x) g_ij is the same for i and j, weighted by m_j and m_i), with
+// (the pair factor (x_j - x_i) (x) g_ij is the same for i and j, weighted by V_j and V_i), with
 // the blocks of half_pairs.h, so the result does not depend on the thread count.
 long compute_velocity_gradients(Particles& p, const NeighbourList& list, const PairCache& cache,
                                 PairScratch& scratch, std::vector<Eigen::Matrix2d>& gradients,
@@ -42,15 +42,14 @@ long compute_velocity_gradients(Particles& p, const NeighbourList& list, const P
 // The two halves of compute_velocity_gradients, for a caller that fuses the per-particle work
 // after it into the same parallel region. Call prepare_gradient_sums outside the region and
 // accumulate_gradient_sums inside; corrected_gradient(i) is valid after accumulate_gradient_sums
-// returned on every thread (its orphaned loop ends with a barrier); `density` is rho_i, the
-// normalisation of M_i.
+// returned on every thread (its orphaned loop ends with a barrier).
 void prepare_gradient_sums(const Particles& p, PairScratch& scratch, int threads);
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list,
                               const PairCache& cache, PairScratch& scratch);
-CsphCorrection corrected_gradient(const PairScratch& scratch, std::size_t i, double density,
+CsphCorrection corrected_gradient(const PairScratch& scratch, std::size_t i,
                                   Eigen::Matrix2d& gradient);
-// C_i = M_i^-1 / rho_i of a correction (particles.h).
-GradientCorrection gradient_correction(const CsphCorrection& correction, double density);
+// C_i = M_i^-1 of a correction (particles.h).
+GradientCorrection gradient_correction(const CsphCorrection& correction);
 
 // Shepard-normalised interpolation (seed eq. 4): sum V_j f_j W_ij / sum V_j W_ij.
 template <typename Value>

@@ -100,16 +100,20 @@ void PairScratchDeleter::operator()(PairScratch* scratch) const { delete scratch
 PairScratchPtr make_pair_scratch() { return PairScratchPtr(new PairScratch); }
 
 MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
-                                             bool artificial_stress) {
+                                             double density, bool artificial_stress) {
   PairSum t;
   scratch.sums.total(i, t);
+  // The sums are volume weighted (forces.h): a_i is the sum over rho_i.
+  const double per_density = 1.0 / density;
   // Lanes 4-5 repeat lanes 0-1 when the artificial stress is off (momentum_pairs.cc).
-  const Vec2 artificial = artificial_stress ? Vec2(t.v[4], t.v[5]) : Vec2::Zero();
-  return {Vec2(t.v[0], t.v[1]), Vec2(t.v[2], t.v[3]), artificial};
+  const Vec2 artificial =
+      artificial_stress ? Vec2(Vec2(t.v[4], t.v[5]) * per_density) : Vec2(Vec2::Zero());
+  return {Vec2(t.v[0], t.v[1]) * per_density, Vec2(t.v[2], t.v[3]) * per_density, artificial};
 }
 
 void size_momentum_columns(const Particles& p, MomentumColumns& c) {
-  for (auto* column : {&c.density, &c.sxx, &c.sxy, &c.syx, &c.syy}) column->resize(p.size());
+  for (auto* column : {&c.density, &c.volume, &c.sxx, &c.sxy, &c.syx, &c.syy})
+    column->resize(p.size());
   c.tensile.resize(p.size());
 }
 
@@ -135,7 +139,8 @@ void compute_stress_accelerations(const Particles& p, const NeighbourList& list,
 #pragma omp for schedule(static)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const MomentumAccelerations a = momentum_accelerations(scratch, i, m.artificial_stress);
+      const MomentumAccelerations a =
+          momentum_accelerations(scratch, i, p.density[i], m.artificial_stress);
       internal[i] = a.internal();
       viscous[i] = a.viscous;
     }

@@ -1,19 +1,22 @@
 // The two pair loops of a step, over a precomputed neighbour list:
 //  1. velocity gradient with the CSPH correction (Chen et al. 1999; seed eq. 5):
-//       L_i = sum_j m_j (v_j - v_i) (x) C_i g_ij,   g_ij = grad_i W(x_i - x_j),
+//       L_i = sum_j V_j (v_j - v_i) (x) C_i g_ij,   g_ij = grad_i W(x_i - x_j),   V = m / rho,
 //     C_i the particle's GradientCorrection (particles.h);
 //  2. momentum, seed eq. 7 in its energy-conjugate corrected form (Bonet & Lok 1999, CMAME 180):
-//       a_i = sum_j m_j (S_i + S_j) g_ij + (viscosity, artificial stress),   S = sigma C / rho,
-//     which is seed eq. 7's sigma_i / rho_i^2 + sigma_j / rho_j^2 where C = I / rho. It is
-//     -dP/dv of the stress power P = sum_i V_i sigma_i : L_i (V = m / rho), so for any state
+//       a_i = (1 / rho_i) sum_j V_j (T_i + T_j) g_ij + (viscosity, artificial stress),
+//     T = sigma C, which is seed eq. 7's m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) where C = I
+//     and the density is uniform; with volumes it stays the divergence of sigma where the density
+//     jumps (a layer or a water table), where the mass form gives a spurious interface force. It
+//     is -dP/dv of the stress power P = sum_i V_i sigma_i : L_i, so for any state
 //     sum_i m_i v_i . a_i = -P to round-off, the pair forces cancel (linear momentum) and, where
 //     every L_i is exact for linear fields, so do their moments (angular momentum). Sign
 //     convention: tension positive, g_ij points from i toward j (dW/dr < 0), so a compressed
-//     pair pushes apart. The base enters as partners with S = sigma / rho^2 (C = I / rho, its
-//     stress extrapolated, boundaries.h) and the wall ghosts with their source's S mirrored:
+//     pair pushes apart. The base enters as partners with T = sigma (C = I, its
+//     stress extrapolated, boundaries.h) and the wall ghosts with their source's T mirrored:
 //     the identity then includes the base's own term V_b sigma_b : L_b (v_b = 0).
 //     Monaghan (1989) artificial viscosity (seed eqs. 12-14) and the artificial stress of Gray,
-//     Monaghan & Swift (2001) against tensile instability are pair terms on plain g_ij.
+//     Monaghan & Swift (2001) against tensile instability are pair terms on plain g_ij, in their
+//     mass form m_j Pi_ij = V_j rho_i rho_j Pi_ij / rho_i (so symmetric in the pair).
 // Pair terms know nothing about how the neighbours were found. Every loop gives each thread a
 // fixed range of particles and sums each particle's terms in list order: results do not depend
 // on the thread count, bitwise.
@@ -46,7 +49,8 @@ PairScratchPtr make_pair_scratch();
 // per quantity: a run of consecutive particles is then one vector load (momentum_pairs.cc).
 struct MomentumColumns {
   std::vector<double> density;             // kg/m^3
-  std::vector<double> sxx, sxy, syx, syy;  // S = sigma C / rho, Pa m^6/kg^2 (sigma / rho^2 at C = I / rho)
+  std::vector<double> volume;              // V = m / rho, m^2 (per m of thickness)
+  std::vector<double> sxx, sxy, syx, syy;  // T = sigma C, Pa (sigma at C = I)
   std::vector<std::uint8_t> tensile;       // R_j != 0
 };
 
@@ -104,7 +108,7 @@ struct MomentumAccelerations {
   Vec2 internal() const { return stress + artificial; }  // what the stresses and R exert
 };
 MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
-                                             bool artificial_stress);
+                                             double density, bool artificial_stress);
 
 // Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations,
 // packing every column from the particles' current state.

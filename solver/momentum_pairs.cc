@@ -1,5 +1,5 @@
-// The momentum pair loop: seed eq. 7 in its energy-conjugate corrected form (forces.h: S_i + S_j
-// with S = sigma C / rho, sigma / rho^2 where C = I / rho), Monaghan (1989) artificial viscosity
+// The momentum pair loop: seed eq. 7 in its energy-conjugate corrected form (forces.h: V_j (T_i +
+// T_j) with T = sigma C, the sum over rho_i the acceleration), Monaghan (1989) artificial viscosity
 // (seed eqs. 12-14) and the artificial stress of Gray, Monaghan & Swift (2001). Each pair is
 // visited once and adds to both ends (half_pairs.h). A regular group of eight receivers (a
 // stretch of a lattice row, most of a slope) runs as one vector per neighbour offset, all
@@ -19,9 +19,9 @@ namespace slopesph {
 
 namespace {
 
-// What a pair reads: the packed columns, positions and velocities (x, y interleaved), masses, R.
+// What a pair reads: the packed columns, positions and velocities (x, y interleaved), volumes, R.
 struct MomentumInputs {
-  const double *x, *u, *mass, *density, *sxx, *sxy, *syx, *syy;
+  const double *x, *u, *volume, *density, *sxx, *sxy, *syx, *syy;
   const Stress* r;
   const std::uint8_t* tensile;
   SplinePair spline;
@@ -32,7 +32,7 @@ struct MomentumInputs {
   MomentumInputs(const Particles& p, const MomentumColumns& c, const MomentumParameters& m)
       : x(p.position.data()->data()),
         u(p.velocity.data()->data()),
-        mass(p.mass.data()),
+        volume(c.volume.data()),
         density(c.density.data()),
         sxx(c.sxx.data()),
         sxy(c.sxy.data()),
@@ -50,20 +50,20 @@ struct MomentumInputs {
 // entry (T = Lanes, particle j0 + l in lane l).
 template <typename T>
 struct PairState {
-  T x, y, u, v, mass, density, sxx, sxy, syx, syy;
+  T x, y, u, v, volume, density, sxx, sxy, syx, syy;
 };
 
 // Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes).
 template <typename T>
 PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
   if constexpr (std::is_same_v<T, double>) {
-    return {in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.mass[j],
+    return {in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.volume[j],
             in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
   } else {
     PairState<Lanes> s;
     load_pairs(in.x + 2 * j, s.x, s.y);
     load_pairs(in.u + 2 * j, s.u, s.v);
-    s.mass = load(in.mass + j);
+    s.volume = load(in.volume + j);
     s.density = load(in.density + j);
     s.sxx = load(in.sxx + j);
     s.sxy = load(in.sxy + j);
@@ -93,8 +93,9 @@ ArtificialState<T> artificial_of(const MomentumInputs& in, std::size_t j) {
   }
 }
 
-// A pair's accelerations per unit partner mass: stress, viscosity and artificial stress (zero
-// unless kArtificial), kept apart for the energy budget (observer.h).
+// A pair's terms per unit partner volume (times rho_i, the receiver's acceleration): stress,
+// viscosity and artificial stress (zero unless kArtificial), kept apart for the energy budget
+// (observer.h).
 template <typename T>
 struct Terms {
   T internal_x, internal_y, viscous_x, viscous_y, artificial_x, artificial_y;
@@ -104,9 +105,9 @@ struct Terms {
 // sigma_j / rho_j^2) dW^ij / dx with its own derivative convention; here, tension positive and
 // g = grad_i W(x_i - x_j) pointing from i toward j, the stress term is +m_j P g, so a compressed
 // pair (P negative) pushes i away from j.
-// The pair's terms (P g, -Pi g, f^n (R_i + R_j) g), with P = S_i + S_j, S = sigma C / rho
-// (forces.h), and g = F x_ij = grad_i W, for one pair or for a group entry's eight at once (one
-// formula for both). The kernel comes from the separation here rather than from the pair cache:
+// The pair's terms (P g, -rho_i rho_j Pi g, rho_i rho_j f^n (R_i + R_j) g), with P = T_i + T_j,
+// T = sigma C (forces.h), and g = F x_ij = grad_i W, for one pair or for a group entry's eight at
+// once (one formula for both). The kernel comes from the separation here rather than from the pair cache:
 // a few vector operations, cheaper than loading it. With R_i + R_j = 0 (compression, most of a
 // slope) the artificial term is exactly zero, so running it for a pair that does not need it
 // changes nothing.
@@ -121,13 +122,16 @@ template <bool kArtificial, bool kFourth, typename T>
   const T factor = in.spline.gradient_factor(r);
   const T sxx = a.sxx + b.sxx, sxy = a.sxy + b.sxy, syx = a.syx + b.syx, syy = a.syy + b.syy;
   const T approach = (a.u - b.u) * dx + (a.v - b.v) * dy;
-  const T pi = viscosity_term(approach, r2, a.density + b.density, in.viscosity);
+  // The viscosity and the artificial stress keep their mass form (forces.h).
+  const T densities = a.density * b.density;
+  const T pi = densities * viscosity_term(approach, r2, a.density + b.density, in.viscosity);
   const T gx = factor * dx, gy = factor * dy;
   Terms<T> t{gx * sxx + gy * sxy, gx * syx + gy * syy, -pi * gx, -pi * gy, T{}, T{}};
   if constexpr (kArtificial) {
     const T w = in.spline.value(r);
     const T f = artificial_stress_factor<kFourth>(w * in.per_kernel_at_spacing, in.parameters);
-    const T rxx = f * (ra->xx + rb->xx), rxy = f * (ra->xy + rb->xy), ryy = f * (ra->yy + rb->yy);
+    const T fd = f * densities;
+    const T rxx = fd * (ra->xx + rb->xx), rxy = fd * (ra->xy + rb->xy), ryy = fd * (ra->yy + rb->yy);
     t.artificial_x = gx * rxx + gy * rxy;
     t.artificial_y = gx * rxy + gy * ryy;
   }
@@ -161,8 +165,8 @@ void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std:
       t = pair_terms<false, kFourth, double>(a, b, nullptr, nullptr, in);
     }
     const Lanes terms = as_lanes(t);
-    sum += b.mass * terms;
-    if (PairSum* partner = partners.of(j)) partner->v -= a.mass * terms;
+    sum += b.volume * terms;
+    if (PairSum* partner = partners.of(j)) partner->v -= a.volume * terms;
   }
   own.v = sum;
 }
@@ -216,19 +220,19 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
     } else {
       t = pair_terms<false, kFourth, Lanes>(a, b, nullptr, nullptr, in);
     }
-    sum.internal_x += b.mass * t.internal_x;
-    sum.internal_y += b.mass * t.internal_y;
-    sum.viscous_x += b.mass * t.viscous_x;
-    sum.viscous_y += b.mass * t.viscous_y;
+    sum.internal_x += b.volume * t.internal_x;
+    sum.internal_y += b.volume * t.internal_y;
+    sum.viscous_x += b.volume * t.viscous_x;
+    sum.viscous_y += b.volume * t.viscous_y;
     if constexpr (kArtificial) {
-      sum.artificial_x += b.mass * t.artificial_x;
-      sum.artificial_y += b.mass * t.artificial_y;
+      sum.artificial_x += b.volume * t.artificial_x;
+      sum.artificial_y += b.volume * t.artificial_y;
     }
     PairSum* partner = partners.of(static_cast<std::uint32_t>(j0));
     if (!partner) continue;
-    const Terms<Lanes> scaled = {a.mass * t.internal_x,   a.mass * t.internal_y,
-                                 a.mass * t.viscous_x,    a.mass * t.viscous_y,
-                                 a.mass * t.artificial_x, a.mass * t.artificial_y};
+    const Terms<Lanes> scaled = {a.volume * t.internal_x,   a.volume * t.internal_y,
+                                 a.volume * t.viscous_x,    a.volume * t.viscous_y,
+                                 a.volume * t.artificial_x, a.volume * t.artificial_y};
     // One cache line per partner sum: consecutive entries' partner runs overlap by whole lines,
     // so a store reaches the next entry's load (with half lines it could not be forwarded).
     Lanes pairs[kGroup];
@@ -262,7 +266,7 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 
 // Called inside a parallel region, after the columns were sized: the particles [from, real) from
 // their own stress, correction and density, then each ghost from its source's columns (a mirror
-// across a wall, x -> -x, turns S into Q S Q with Q = diag(-1, 1): S_xy and S_yx change sign).
+// across a wall, x -> -x, turns T into Q T Q with Q = diag(-1, 1): T_xy and T_yx change sign).
 // The tensile flag: whether R_j is not zero (R is zero unless a principal stress is tensile).
 void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
   const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
@@ -270,8 +274,9 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
   for (long q = first; q < real; ++q) {
     const auto j = static_cast<std::size_t>(q);
     const GradientCorrection& k = p.correction[j];
-    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
+    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy);
     c.density[j] = p.density[j];
+    c.volume[j] = p.mass[j] / p.density[j];
     c.sxx[j] = s.xx;
     c.sxy[j] = s.xy;
     c.syx[j] = s.yx;
@@ -285,6 +290,7 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
     const std::size_t j = p.real + static_cast<std::size_t>(g);
     const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
     c.density[j] = c.density[source];
+    c.volume[j] = c.volume[source];
     c.sxx[j] = c.sxx[source];
     c.sxy[j] = shear_sign * c.sxy[source];
     c.syx[j] = shear_sign * c.syx[source];

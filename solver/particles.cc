@@ -60,7 +60,7 @@ Particles build_particles(const Scenario& scenario) {
   for (std::size_t i = 0; i < p.real; ++i) {
     p.density[i] = scenario.materials[p.material[i]].density;
     p.mass[i] = p.density[i] * dp * dp;
-    p.correction[i] = uncorrected(p.density[i]);
+    p.correction[i] = uncorrected();
   }
 
   // The lattice column next to each side wall keeps its horizontal displacement fixed: the first

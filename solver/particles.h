@@ -12,19 +12,17 @@
 namespace slopesph {
 
 // The CSPH correction of a particle's kernel gradients (seed eq. 5 in matrix form), symmetric:
-// C_i = M_i^-1 with the mass-weighted moment matrix M_i = sum_j m_j (x_j - x_i) (x) grad_i W_ij,
-// so that the corrected gradient of pair (i, j) is C_i grad_i W_ij and C ~ I / rho with full
-// support (csph.h). The velocity gradient and the momentum equation use the same C: the discrete
-// operators are adjoint and the internal forces do exactly the work the stresses absorb
-// (forces.h). kg^-1 m^2 per m of thickness.
+// C_i = M_i^-1 with the volume-weighted moment matrix M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij
+// (V = m / rho), so that the corrected gradient of pair (i, j) is C_i grad_i W_ij and C ~ I with
+// full support (csph.h). The velocity gradient and the momentum equation use the same C: the
+// discrete operators are adjoint and the internal forces do exactly the work the stresses absorb
+// (forces.h). Dimensionless.
 struct GradientCorrection {
   double xx = 0.0, xy = 0.0, yy = 0.0;
 };
 
-// The correction of a particle with no usable moment matrix: the plain kernel gradient, I / rho.
-inline GradientCorrection uncorrected(double density) {
-  return {1.0 / density, 0.0, 1.0 / density};
-}
+// The correction of a particle with no usable moment matrix: the plain kernel gradient, I.
+inline GradientCorrection uncorrected() { return {1.0, 0.0, 1.0}; }
 
 struct Particles {
   std::size_t soil = 0;  // soil particles
@@ -40,7 +38,7 @@ struct Particles {
   std::vector<double> mass;               // kg per m of thickness
   std::vector<Stress> stress;             // Pa
   std::vector<Stress> artificial_stress;  // R of Gray et al. (2001), Pa m^6/kg^2 (already / rho^2)
-  // Of the last stress update (soil; csph.h), I / rho for the base, mirrored for ghosts.
+  // Of the last stress update (soil; csph.h), I for the base, mirrored for ghosts.
   std::vector<GradientCorrection> correction;
   std::vector<double> plastic_strain;     // accumulated plastic shear strain since shaking, -
   std::vector<double> plastic_history;    // the same since the start of the run (softening), -

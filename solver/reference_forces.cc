@@ -74,18 +74,18 @@ void corrections_and_gradients(const Particles& p, const Bins& bins,
   for (std::size_t i = 0; i < p.soil; ++i) {
     Eigen::Matrix2d moment = Eigen::Matrix2d::Zero(), raw = Eigen::Matrix2d::Zero();
     for_each_neighbour(p, bins, kernel, i, [&](std::size_t j, const Vec2&, double, const Vec2& g) {
-      moment += p.mass[j] / p.density[i] * (p.position[j] - p.position[i]) * g.transpose();
-      raw += p.mass[j] / p.density[i] * (p.velocity[j] - p.velocity[i]) * g.transpose();
+      const double volume = p.mass[j] / p.density[j];
+      moment += volume * (p.position[j] - p.position[i]) * g.transpose();
+      raw += volume * (p.velocity[j] - p.velocity[i]) * g.transpose();
     });
     const double det = moment.determinant();
     const bool fallback = !std::isfinite(det) || std::abs(det) < kCsphMinDeterminant;
     const Eigen::Matrix2d inverse =
         fallback ? Eigen::Matrix2d(Eigen::Matrix2d::Identity()) : Eigen::Matrix2d(moment.inverse());
     out.velocity_gradient[i] = raw * inverse;
-    const Eigen::Matrix2d c = inverse / p.density[i];
-    out.correction[i] = {c(0, 0), c(0, 1), c(1, 1)};
+    out.correction[i] = {inverse(0, 0), inverse(0, 1), inverse(1, 1)};
   }
-  for (std::size_t b = p.soil; b < p.real; ++b) out.correction[b] = uncorrected(p.density[b]);
+  for (std::size_t b = p.soil; b < p.real; ++b) out.correction[b] = uncorrected();
   for (std::size_t g = 0; g < p.ghost_source.size(); ++g) {
     GradientCorrection c = out.correction[p.ghost_source[g]];
     if (p.mirror_ghosts) c.xy = -c.xy;  // Q C Q, Q = diag(-1, 1)
@@ -96,22 +96,24 @@ void corrections_and_gradients(const Particles& p, const Bins& bins,
 }  // namespace
 
 ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& kernel,
-                                 const MomentumParameters& m) {
+                                 const MomentumParameters& m, ReferenceCorrections corrections) {
   const Bins bins(p.position, kernel.support_radius());
   ReferenceForces out;
   corrections_and_gradients(p, bins, kernel, out);
+  if (corrections == ReferenceCorrections::carried) out.correction = p.correction;
   out.internal.resize(p.soil);
   out.viscous.resize(p.soil);
   for (std::size_t i = 0; i < p.soil; ++i) {
     Vec2 internal = Vec2::Zero(), viscous = Vec2::Zero();
-    const Eigen::Matrix2d s_i = in_plane(p.stress[i]) * matrix(out.correction[i]) / p.density[i];
+    // a_i = (1 / rho_i) sum_j V_j (T_i + T_j) g_ij, T = sigma C; the artificial stress and the
+    // viscosity as m_j (R_i + R_j) and m_j Pi_ij (forces.h).
+    const Eigen::Matrix2d t_i = in_plane(p.stress[i]) * matrix(out.correction[i]);
     for_each_neighbour(p, bins, kernel, i, [&](std::size_t j, const Vec2& xij, double r, const Vec2& g) {
-      const Eigen::Matrix2d s_j = in_plane(p.stress[j]) * matrix(out.correction[j]) / p.density[j];
-      Eigen::Matrix2d pair = s_i + s_j;
+      const Eigen::Matrix2d t_j = in_plane(p.stress[j]) * matrix(out.correction[j]);
+      internal += p.mass[j] / p.density[j] / p.density[i] * (t_i + t_j) * g;
       if (m.artificial_stress)
-        pair += std::pow(kernel.value(r) / m.kernel_at_spacing, m.artificial_exponent) *
-                (in_plane(p.artificial_stress[i]) + in_plane(p.artificial_stress[j]));
-      internal += p.mass[j] * pair * g;
+        internal += p.mass[j] * std::pow(kernel.value(r) / m.kernel_at_spacing, m.artificial_exponent) *
+                    (in_plane(p.artificial_stress[i]) + in_plane(p.artificial_stress[j])) * g;
 
       const Vec2 vij = p.velocity[i] - p.velocity[j];
       if (vij.dot(xij) < 0.0) {

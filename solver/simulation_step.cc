@@ -178,7 +178,8 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
 #pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const MomentumAccelerations a = momentum_accelerations(*scratch_, i, momentum_.artificial_stress);
+      const MomentumAccelerations a =
+          momentum_accelerations(*scratch_, i, p_.density[i], momentum_.artificial_stress);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = loading_damping(f.loading_damping, dt, v);
       if (f.rayleigh)

@@ -127,14 +127,15 @@ T load_column(const std::vector<double>& column, std::size_t i) {
 }
 
 // What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
-// values still in registers): rho, S = sigma C / rho (forces.h), and whether R is not zero.
+// values still in registers): rho, V = m / rho, T = sigma C (forces.h), and whether R is not zero.
 template <typename T>
 void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>& stress,
-                            const StressT<T>& artificial, const T& density,
+                            const StressT<T>& artificial, const T& density, const T& mass,
                             const CsphInverse<T>& correction) {
   const CorrectedStress<T> s =
-      corrected_stress_of(stress, correction.xx, correction.xy, correction.yy, density);
+      corrected_stress_of(stress, correction.xx, correction.xy, correction.yy);
   store(c.density.data() + i, density);
+  store(c.volume.data() + i, mass / density);
   store(c.sxx.data() + i, s.xx);
   store(c.sxy.data() + i, s.xy);
   store(c.syx.data() + i, s.yx);
@@ -175,17 +176,15 @@ struct Gradient {
   CsphInverse<T> inverse;
 };
 
-// The sums are mass weighted (csph.cc); divided by rho_i they are the normalised M and raw
-// gradient of csph.h, with one product per sum as corrected_gradient.
+// The sums are volume weighted (csph.cc): M and the raw gradient of csph.h as they stand.
 template <typename T>
-Gradient<T> corrected_gradient_of(GradientSums<T> s, T per_density) {
-  for (T* sum : {&s.mxx, &s.mxy, &s.myy, &s.rxx, &s.rxy, &s.ryx, &s.ryy}) *sum = *sum * per_density;
+Gradient<T> corrected_gradient_of(const GradientSums<T>& s) {
   const CsphInverse<T> m = csph_inverse(s.mxx, s.mxy, s.myy);
   return {s.rxx * m.xx + s.rxy * m.xy, s.rxx * m.xy + s.rxy * m.yy, s.ryx * m.xx + s.ryy * m.xy,
           s.ryx * m.xy + s.ryy * m.yy, m};
 }
 
-// C = M^-1 / rho of each particle into p.correction.
+// C = M^-1 of each particle into p.correction.
 template <typename T>
 void store_corrections(Particles& p, std::size_t i, const CsphInverse<T>& c) {
   for (std::size_t l = 0; l < kWidth<T>; ++l)
@@ -219,12 +218,9 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
                   const SoilModel& soil, double artificial_coefficient, double dt,
                   std::size_t i, std::vector<double>& plastic_work) {
   const T old_density = load_column<T>(p.density, i);
-  const T per_old_density = 1.0 / old_density;
-  const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(scratch, i), per_old_density);
-  // C = M^-1 / rho with the rho that normalised M: L_i = sum_j m_j (v_j - v_i) (x) C_i g_ij.
-  const CsphInverse<T> correction = {L.inverse.xx * per_old_density,
-                                     L.inverse.xy * per_old_density,
-                                     L.inverse.yy * per_old_density, L.inverse.fallback};
+  const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(scratch, i));
+  // C = M^-1: L_i = sum_j V_j (v_j - v_i) (x) C_i g_ij.
+  const CsphInverse<T>& correction = L.inverse;
   store_corrections<T>(p, i, correction);
   // Continuity, d rho/dt = -rho div v, the factor bounded against a runaway compression step.
   const T density = old_density * larger(splat<T>(0.5), 1.0 - (L.xx + L.yy) * dt);
@@ -266,7 +262,8 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
   const StressT<T> artificial =
       artificial_stress_of(stress, final_circle, density, artificial_coefficient);
   scatter_stress<T>(p.artificial_stress, i, artificial);
-  write_momentum_columns<T>(columns, i, stress, artificial, density, correction);
+  write_momentum_columns<T>(columns, i, stress, artificial, density, load_column<T>(p.mass, i),
+                            correction);
   long fallbacks = 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.inverse.fallback, l) ? 1 : 0;
   return fallbacks;

@@ -88,6 +88,8 @@ json validate(const SimulationImpl& sim, int threads) {
   const CubicSplineKernel kernel(s.discretization.particle_spacing *
                                  s.discretization.smoothing_length_ratio);
   const ReferenceForces ref = reference_forces(p, kernel, momentum_parameters(s));
+  const ReferenceForces stepped_ref =
+      reference_forces(p, kernel, momentum_parameters(s), ReferenceCorrections::carried);
   const bench::FastForces fast = bench::fast_forces(sim, threads);
   std::vector<Vec2> reference_total(ref.internal.size());
   for (std::size_t i = 0; i < reference_total.size(); ++i)
@@ -95,7 +97,7 @@ json validate(const SimulationImpl& sim, int threads) {
   const std::vector<Vec2> stepped(p.internal_acceleration.begin(),
                                   p.internal_acceleration.begin() + static_cast<long>(p.soil));
   const double total = max_relative_difference(fast.total, reference_total);
-  const double step_internal = max_relative_difference(stepped, ref.internal);
+  const double step_internal = max_relative_difference(stepped, stepped_ref.internal);
   const double gradient =
       max_relative_difference(fast.velocity_gradient, ref.velocity_gradient);
   const double worst = std::max({total, step_internal, gradient});

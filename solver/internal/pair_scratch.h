@@ -12,11 +12,12 @@ namespace slopesph {
 
 // What the CSPH loop reads of a particle, packed into one cache line: a pair then loads one line
 // of its partner instead of one from each of three arrays (~10 % of that loop,
-// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), mass m (kg/m), then three zeros.
+// docs/performance.md). Lanes: x, y (m), vx, vy (m/s), volume V = m / rho (m^2), then three
+// zeros.
 struct GradientState {
   Lanes lanes;
 };
-constexpr int kMassLane = 4;
+constexpr int kVolumeLane = 4;
 
 struct PairScratch {
   std::vector<GradientState> gradient_state;      // CSPH loop, all particles

@@ -65,18 +65,17 @@ S artificial_stress_of(const S& s, const MohrCircle<T>& c, T density, double coe
   return {r_centre + r_radius * cos2, r_centre - r_radius * cos2, zero, r_radius * sin2};
 }
 
-// S = sigma C / rho (xx, xy, yx, yy; not symmetric), what the momentum loop reads of a particle
-// (MomentumColumns): sigma / rho^2 where C = I / rho. C is a particle's GradientCorrection
-// (cxx, cxy = cyx, cyy).
+// T = sigma C (xx, xy, yx, yy; not symmetric), what the momentum loop reads of a particle
+// (MomentumColumns): sigma where C = I. C is a particle's GradientCorrection (cxx, cxy = cyx,
+// cyy).
 template <typename T>
 struct CorrectedStress {
   T xx, xy, yx, yy;
 };
 template <typename T, typename S>
-CorrectedStress<T> corrected_stress_of(const S& s, T cxx, T cxy, T cyy, T density) {
-  const T per_rho = 1.0 / density;
-  return {(s.xx * cxx + s.xy * cxy) * per_rho, (s.xx * cxy + s.xy * cyy) * per_rho,
-          (s.xy * cxx + s.yy * cxy) * per_rho, (s.xy * cxy + s.yy * cyy) * per_rho};
+CorrectedStress<T> corrected_stress_of(const S& s, T cxx, T cxy, T cyy) {
+  return {s.xx * cxx + s.xy * cxy, s.xx * cxy + s.xy * cyy, s.xy * cxx + s.yy * cxy,
+          s.xy * cxy + s.yy * cyy};
 }
 
 // Whether R is not zero (it is zero unless a principal stress is tensile): nonzero, or a mask

@@ -112,14 +112,13 @@ TEST(Materials, AZoneGivesALayerOrARegionNotBoth) {
       << describe(parsed);
 }
 
-// Not yet: the mass-weighted pair sums put a spurious force at a density jump.
-TEST(Materials, LayersOfDifferentDensityAreRefusedForNow) {
+// The pair sums are volume weighted (solver/csph.h), so soils of different density may meet.
+TEST(Materials, LayersOfDifferentDensityAreAccepted) {
   json doc = layered();
   doc["materials"][1]["density_kg_m3"] = 1900;
   const ParsedScenario parsed = parse_scenario(doc);
-  EXPECT_NE(message_at(parsed, "/materials/1/density_kg_m3").find("not supported yet"),
-            std::string::npos)
-      << describe(parsed);
+  ASSERT_TRUE(parsed.scenario) << describe(parsed);
+  EXPECT_DOUBLE_EQ(parsed.scenario->materials[1].density, 1900.0);
 }
 
 TEST(Materials, ANameIsRequiredAndTheListIsBounded) {

@@ -87,7 +87,8 @@ double double_dot(const Stress& s, const Eigen::Matrix2d& L) {
   return s.xx * L(0, 0) + s.xy * (L(0, 1) + L(1, 0)) + s.yy * L(1, 1);
 }
 
-// L_b of a base particle (at rest) with C_b = I / rho_b over its full neighbour list.
+// L_b = sum_j V_j (v_j - v_b) (x) g_bj of a base particle (at rest, C_b = I) over its full
+// neighbour list.
 Eigen::Matrix2d base_gradient(const Model& m, std::size_t b) {
   const Particles& p = m.p;
   Eigen::Matrix2d L = Eigen::Matrix2d::Zero();
@@ -96,8 +97,8 @@ Eigen::Matrix2d base_gradient(const Model& m, std::size_t b) {
     const Vec2 xbj = p.position[b] - p.position[j];
     const double r = xbj.norm();
     if (r >= m.kernel.support_radius()) continue;
-    L += p.mass[j] * (p.velocity[j] - p.velocity[b]) * m.kernel.gradient(xbj, r).transpose() /
-         p.density[b];
+    L += p.mass[j] / p.density[j] * (p.velocity[j] - p.velocity[b]) *
+         m.kernel.gradient(xbj, r).transpose();
   }
   return L;
 }
@@ -145,13 +146,45 @@ TEST(Conjugate, PlainMomentumWithCorrectedGradientIsNotConjugate) {
   // fails by far more than round-off near the free surfaces, which is what let it gain energy.
   Model m = random_model(45.0, 0.1, 3);
   const Operators corrected = fast_operators(m, elastic_parameters(false));
-  for (std::size_t i = 0; i < m.p.real; ++i) m.p.correction[i] = uncorrected(m.p.density[i]);
+  for (std::size_t i = 0; i < m.p.real; ++i) m.p.correction[i] = uncorrected();
   update_ghosts(m.p);
   Operators mixed = corrected;
   compute_stress_accelerations(m.p, m.list, m.cache, elastic_parameters(false), mixed.internal,
                                mixed.viscous, 1);
   const PowerBalance b = power_balance(m, mixed);
   EXPECT_GT(std::abs(b.force_power + b.stress_power), 1e-4 * b.scale);
+}
+
+// Two soils of different density on one lattice (the lower half 2000, the upper 1610 kg/m^3,
+// the mass per particle rho dp^2 of each): a uniform stress has no divergence, so no particle
+// two kernel supports inside the block feels a force, at the interface included. The
+// volume-weighted sums (forces.h) give zero there to round-off; mass weights did not (a particle
+// at the interface felt m_j / rho_j^2 weights that differ across it: 7 % of the overburden).
+TEST(Conjugate, UniformStressGivesNoForceAcrossADensityInterface) {
+  Model m;
+  m.p = testing::particle_block(16, 16, 0.0, 1);
+  for (std::size_t i = 0; i < m.p.soil; ++i) {
+    const double rho = m.p.position[i].y() < 4.0 ? 2000.0 : 1610.0;
+    m.p.density[i] = rho;
+    m.p.mass[i] = rho * testing::kBlockSpacing * testing::kBlockSpacing;
+    m.p.stress[i] = {-2e5, -3e5, -2e5, 4e4};
+  }
+  m.list = find_neighbours(m.p.position, m.p.real, 2.0 * kH, 1, m.p.soil);
+  const Operators o = fast_operators(m, elastic_parameters(false));
+  // Scale: one pair term, |sigma| |g| V / rho ~ 3e5 Pa x 1.9 / m^3 x 0.25 m^2 / 1610 kg/m^3.
+  const double scale = 3e5 * 1.9 * 0.25 / 1610.0;
+  int interior = 0, at_interface = 0;
+  for (std::size_t i = 0; i < m.p.soil; ++i) {
+    const Vec2& x = m.p.position[i];
+    // Its neighbours' supports inside too: their C are then exact (I), as the closed form assumes.
+    const double margin = 4.0 * kH;
+    if (x.x() < margin || x.x() > 8.0 - margin || x.y() < margin || x.y() > 8.0 - margin) continue;
+    ++interior;
+    if (std::abs(x.y() - 4.0) < 2.0 * kH) ++at_interface;
+    EXPECT_LT(o.internal[i].norm(), 1e-12 * scale) << "particle at " << x.transpose();
+  }
+  EXPECT_GT(at_interface, 20);  // the check covers the interface rows
+  EXPECT_GT(interior, 30);
 }
 
 // A free block (no base, no walls): the pair forces conserve linear momentum always and angular

@@ -32,7 +32,7 @@ inline Particles particle_block(int columns, int rows, double jitter, unsigned s
   p.mass.assign(p.real, kBlockDensity * kBlockSpacing * kBlockSpacing);
   p.stress.assign(p.real, Stress{});
   p.artificial_stress.assign(p.real, Stress{});
-  p.correction.assign(p.real, uncorrected(kBlockDensity));  // the plain gradient until a CSPH pass
+  p.correction.assign(p.real, uncorrected());  // the plain gradient until a CSPH pass
   return p;
 }
 
@@ -45,7 +45,7 @@ inline void add_particles(Particles& p, std::initializer_list<Vec2> positions) {
   p.mass.resize(p.real, kBlockDensity * kBlockSpacing * kBlockSpacing);
   p.stress.resize(p.real, Stress{});
   p.artificial_stress.resize(p.real, Stress{});
-  p.correction.resize(p.real, uncorrected(kBlockDensity));
+  p.correction.resize(p.real, uncorrected());
 }
 
 struct Pairs {

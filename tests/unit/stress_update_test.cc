@@ -87,8 +87,7 @@ State random_state() {
     sums[2] = m * (1.0 + 0.1 * u(rng));
     for (int k = 3; k < 7; ++k) sums[k] = 0.2 * u(rng);  // 1/s: strain increments ~2e-5
     if (i == kNotFinite) sums[4] = std::nan("");
-    // The loop's sums are mass weighted (csph.cc): rho_i times the normalised ones above.
-    for (int k = 0; k < 7; ++k) sums[k] *= p.density[i];
+    // The loop's sums are volume weighted (csph.cc): M and the raw gradient as they stand.
   }
   return s;
 }
@@ -102,8 +101,8 @@ Reference reference_update(State& s, const StressModel& model) {
   Particles& p = s.p;
   for (std::size_t i = 0; i < kParticles; ++i) {
     Eigen::Matrix2d L;
-    const CsphCorrection correction = corrected_gradient(s.scratch, i, p.density[i], L);
-    p.correction[i] = gradient_correction(correction, p.density[i]);
+    const CsphCorrection correction = corrected_gradient(s.scratch, i, L);
+    p.correction[i] = gradient_correction(correction);
     r.fallbacks += correction.fallback ? 1 : 0;
     p.density[i] *= std::max(0.5, 1.0 - L.trace() * kDt);
     const Stress rotated = p.stress[i] + jaumann_rotation(p.stress[i], spin(L), kDt);
@@ -165,13 +164,13 @@ void expect_eight_at_a_time_as_one_at_a_time(const StressModel& model) {
   }
   EXPECT_TRUE(std::isnan(actual.p.stress[kNotFinite].xy));
 
-  // The corrections (C = M^-1 / rho_old, 1e-13 relative: the inverse's association) and the
-  // momentum columns: rho, S = sigma C / rho and the tensile flag of what was just written.
+  // The corrections (C = M^-1, 1e-13 relative: the inverse's association) and the momentum
+  // columns: rho, V = m / rho, T = sigma C and the tensile flag of what was just written.
   const MomentumColumns& c = actual.columns;
   long tensile = 0;
   for (std::size_t i = 0; i < kParticles; ++i) {
     const GradientCorrection &C = actual.p.correction[i], &C_expected = expected.p.correction[i];
-    const double c_scale = 1e-13 / 2000.0;
+    const double c_scale = 1e-13;
     expect_close(C.xx, C_expected.xx, c_scale, i);
     expect_close(C.xy, C_expected.xy, c_scale, i);
     expect_close(C.yy, C_expected.yy, c_scale, i);
@@ -179,12 +178,13 @@ void expect_eight_at_a_time_as_one_at_a_time(const StressModel& model) {
     const Stress& sigma = actual.p.stress[i];
     const Stress& R = actual.p.artificial_stress[i];
     EXPECT_EQ(c.density[i], rho);
-    // sigma C rho: a few roundings of products of 1e5 Pa and ~1 (1e-15 * 1e5 each).
+    EXPECT_EQ(c.volume[i], actual.p.mass[i] / rho);  // the same division
+    // sigma C: a few roundings of products of 1e5 Pa and ~1 (1e-15 * 1e5 each).
     const double s_tolerance = 4e-15 * 1e5;
-    expect_close(c.sxx[i] * rho, sigma.xx * C.xx + sigma.xy * C.xy, s_tolerance / rho, i);
-    expect_close(c.sxy[i] * rho, sigma.xx * C.xy + sigma.xy * C.yy, s_tolerance / rho, i);
-    expect_close(c.syx[i] * rho, sigma.xy * C.xx + sigma.yy * C.xy, s_tolerance / rho, i);
-    expect_close(c.syy[i] * rho, sigma.xy * C.xy + sigma.yy * C.yy, s_tolerance / rho, i);
+    expect_close(c.sxx[i], sigma.xx * C.xx + sigma.xy * C.xy, s_tolerance, i);
+    expect_close(c.sxy[i], sigma.xx * C.xy + sigma.xy * C.yy, s_tolerance, i);
+    expect_close(c.syx[i], sigma.xy * C.xx + sigma.yy * C.xy, s_tolerance, i);
+    expect_close(c.syy[i], sigma.xy * C.xy + sigma.yy * C.yy, s_tolerance, i);
     EXPECT_EQ(c.tensile[i] != 0, R.xx != 0.0 || R.xy != 0.0 || R.yy != 0.0) << i;
     tensile += c.tensile[i];
   }

@@ -24,10 +24,10 @@ constexpr double kInterface = 10.0;  // m above the base; the column is kLayerHe
 Material stiff_soil() {
   Material m;
   m.name = "stiff";
-  m.density = 1610.0;
+  m.density = 2000.0;
   m.youngs_modulus = 8.0e8;
   m.poisson_ratio = 0.3;
-  return m;  // Vs = 437 m/s
+  return m;  // Vs = 392 m/s
 }
 
 Material soft_soil() {
