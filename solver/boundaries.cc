@@ -3,6 +3,10 @@
 #include "solver/csph.h"
 #include "solver/kinematics.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 namespace slopesph {
 
 namespace {
@@ -78,6 +82,47 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
       weights += w;
     }
     p.stress[b] = shepard_average(weighted, weights, Stress{});
+  }
+}
+
+std::vector<Stress> overburden_per_gravity(const Particles& p, double spacing,
+                                           const std::vector<SoilModel>& soils) {
+  // Columns by lattice index: the base lattice shares the soil's columns (geometry.h).
+  std::map<long, double> weight;  // kg/m^2 of soil above, per column
+  std::map<long, std::size_t> lowest;
+  auto column = [&](const Vec2& x) { return std::lround(x.x() / spacing); };
+  for (std::size_t j = 0; j < p.soil; ++j) {
+    const long c = column(p.position[j]);
+    weight[c] += p.density[j] * spacing;
+    const auto it = lowest.find(c);
+    if (it == lowest.end() || p.position[j].y() < p.position[it->second].y()) lowest[c] = j;
+  }
+  std::vector<Stress> out(p.real, Stress{});
+  for (std::size_t b = p.soil; b < p.real; ++b) {
+    const auto it = lowest.find(column(p.position[b]));
+    if (it == lowest.end()) continue;  // no soil above: as a Shepard average of nothing
+    const std::size_t j = it->second;
+    const double below = p.position[j].y() - 0.5 * spacing - p.position[b].y();
+    const double yy = -(weight[it->first] + p.density[j] * below);
+    const double lateral = soils[p.material[j]].lateral_ratio * yy;
+    out[b] = {lateral, yy, lateral, 0.0};
+  }
+  return out;
+}
+
+void relax_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
+                       const Vec2& body, const std::vector<SoilModel>& soils,
+                       const std::vector<Stress>& overburden, double gravity_increment, double dt,
+                       double relaxation, std::vector<Stress>& target, int threads) {
+  // `target` holds the stresses with the load's increment while the extrapolation overwrites them.
+  target.resize(p.real - p.soil);
+  for (std::size_t b = p.soil; b < p.real; ++b)
+    target[b - p.soil] = p.stress[b] + gravity_increment * overburden[b];
+  assign_base_stress(p, list, kernel, body, soils, threads);
+  const double w = std::min(1.0, dt / relaxation);
+  for (std::size_t b = p.soil; b < p.real; ++b) {
+    const Stress& current = target[b - p.soil];
+    p.stress[b] = current + w * (p.stress[b] + (-1.0) * current);
   }
 }
 

@@ -1,11 +1,12 @@
 // Boundary conditions of seed Figure 2: a rigid base of fixed particles below the soil, and
 // side boundaries whose horizontal displacement is fixed.
 //  - Base particles stay at rest in the frame of the base and carry a stress. During gravity
-//    loading it is extrapolated from the soil they support: a Shepard average (seed eq. 4) of the
-//    neighbouring soil stress plus the hydrostatic increment of the body force over the distance
-//    (the solid analogue of Adami, Hu & Adams 2012), so the soil next to the base feels no
-//    spurious traction jump (sph-solids.md). During shaking it advances from the base's own
-//    strain rate (advance_base_stress), so that the boundary does no work of its own.
+//    loading it follows, with a lag (relax_base_stress), the extrapolation of the soil it
+//    supports: a Shepard average (seed eq. 4) of the neighbouring soil stress plus the
+//    hydrostatic increment of the body force over the distance (the solid analogue of Adami, Hu &
+//    Adams 2012), so the soil next to the base feels no spurious traction jump (sph-solids.md).
+//    During shaking it advances from the base's own strain rate (advance_base_stress), so that
+//    the boundary does no work of its own.
 //  - Side walls are roller walls: the lattice column next to each wall has v_x = 0, and particles
 //    within the kernel support of a wall are mirrored across it as ghosts (x -> 2 x_w - x,
 //    v_x -> -v_x, sigma_xy -> -sigma_xy), which completes the truncated kernel support.
@@ -35,6 +36,32 @@ void update_ghosts(Particles& p);
 // column.
 void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
                         const Vec2& body, const std::vector<SoilModel>& soils, int threads);
+
+// The geostatic stress of each base particle per unit gravity (Pa per m/s^2, indexed by particle;
+// zero for soil): the weight of the soil lattice column above it, sum_j rho_j dp over the soil
+// particles of its lattice column, and of that soil continued down to the base particle (rho of
+// the lowest): sigma_yy = -g times that, sigma_xx = sigma_zz = K0 sigma_yy with the lowest soil's
+// K0, no shear. A function of the lattice alone (the starting positions).
+std::vector<Stress> overburden_per_gravity(const Particles& p, double spacing,
+                                           const std::vector<SoilModel>& soils);
+
+// Gravity loading's base: each base particle's stress takes the increment of its overburden at
+// once, sigma_b += O_b dg (dg the step's change of gravity, O_b of overburden_per_gravity), and
+// then relaxes toward the extrapolation of assign_base_stress over `relaxation` s:
+// sigma_b += min(1, dt / relaxation) (extrapolated - sigma_b).
+// Why: a base stress that is the extrapolation of the soil's at every step is a feedback that no
+// energy defines; on layered ground, where a stiffness contrast meets a free face or a wall, it
+// pumped a growing mode through gravity loading (KE 27 % of the work of gravity at its end with
+// the seed's damping and viscosity; undamped elastic slopes moved metres). A base that does not
+// follow the soil at all (the overburden alone, or the elastic base of shaking) leaves a stress
+// mismatch under a slope's face that excites the lattice's odd-even mode. The overburden carries
+// the load as it grows, with no feedback; the lagged extrapolation adds what the soil's actual
+// stress differs from it (the spreading under a face) without feeding back at the growing modes'
+// frequencies. `target` is working memory.
+void relax_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
+                       const Vec2& body, const std::vector<SoilModel>& soils,
+                       const std::vector<Stress>& overburden, double gravity_increment, double dt,
+                       double relaxation, std::vector<Stress>& target, int threads);
 
 // The base's velocity gradient L_b = sum_j V_j (v_j - v_b) (x) C_b g_bj with C_b = I (forces.h:
 // the correction the momentum loop gives the base), over b's full neighbour list.

@@ -30,7 +30,23 @@ struct Forcing {
   // The base's stress: extrapolated from the soil (gravity loading, which builds the geostatic
   // state), or advanced from its own strain rate (shaking: no spurious work, boundaries.h).
   bool elastic_base = false;
+  // s: an extrapolated base stress takes its overburden's share of `gravity_increment` (m/s^2,
+  // this step's change of gravity) and relaxes toward the extrapolation over this time
+  // (relax_base_stress, boundaries.h); 0: it is the extrapolation.
+  double base_relaxation = 0.0;
+  double gravity_increment = 0.0;
 };
+
+// The base's relaxation time in gravity loading (boundaries.h, relax_base_stress): long against
+// the growing modes it cuts (0.02 s made them worse), short against the loading (5 s by default).
+// Shaking's elastic base starts from the relaxed stress, with which the soil ended in equilibrium
+// (taking the extrapolation itself there was a jump: on an undamped 60 degree slope it raised
+// the kinetic energy to 11 times its value at the end of loading).
+constexpr double kGravityBaseRelaxation = 0.2;
+
+// Gravity loading's forcing for the step that ends at t + dt: ramped gravity (seed eq. 18), the
+// loading damping (eq. 19), the relaxed base with this step's increment of gravity.
+Forcing gravity_forcing(const GravityLoading& loading, double t, double dt);
 
 struct FrameBuffers;  // simulation_run.cc
 
@@ -109,6 +125,8 @@ class SimulationImpl {
   int threads_;
   CubicSplineKernel kernel_;
   std::vector<SoilModel> soils_;  // scenario_.materials with their derived constants
+  std::vector<Stress> base_target_;  // relax_base_stress's working memory
+  std::vector<Stress> overburden_;   // of the base per unit gravity (boundaries.h)
   MomentumParameters momentum_;
   SideWalls walls_;
   double skin_;

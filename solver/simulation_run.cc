@@ -93,8 +93,14 @@ void SimulationImpl::pause_point(Observer& observer, const CancelToken& cancel) 
   if (stopping) throw Cancelled();
 }
 
+Forcing gravity_forcing(const GravityLoading& loading, double t, double dt) {
+  const double g = ramped_gravity(loading, t + dt);
+  return {Vec2(0.0, -g), loading.damping_ratio, false, false, kGravityBaseRelaxation,
+          g - ramped_gravity(loading, t)};
+}
+
 // Gravity loading (seed eqs. 18-19): ramped gravity, velocity damping (xi / dt) v, no Rayleigh
-// damping, the base's stress extrapolated (geostatic).
+// damping, the base's stress relaxing toward the extrapolated geostatic one (relax_base_stress).
 void SimulationImpl::load_gravity(Observer& observer, const CancelToken& cancel,
                                   Progress& progress, bool starting) {
   const GravityLoading& loading = scenario_.gravity_loading;
@@ -106,12 +112,12 @@ void SimulationImpl::load_gravity(Observer& observer, const CancelToken& cancel,
   observer.on_progress(progress);
   if (starting) {
     evaluate(stable_step(false),
-             {Vec2(0.0, -ramped_gravity(loading, 0.0)), loading.damping_ratio, false});
+             gravity_forcing(loading, 0.0, 0.0));
   }
   while (t < loading.duration) {
     pause_point(observer, cancel);
     const double dt = std::min(stable_step(false), loading.duration - t);
-    step(dt, {Vec2(0.0, -ramped_gravity(loading, t + dt)), loading.damping_ratio, false});
+    step(dt, gravity_forcing(loading, t, dt));
     t += dt;
     if (steps_ % kProgressEverySteps == 0) {
       progress.time = progress.stage_time = t;

@@ -29,6 +29,7 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       p_(build_particles(scenario)),
       scratch_(make_pair_scratch()) {
   momentum_ = momentum_parameters(scenario);
+  overburden_ = overburden_per_gravity(p_, scenario.discretization.particle_spacing, soils_);
   plastic_work_.assign(p_.soil, 0.0);
   for (auto* part : {&parts_.artificial, &parts_.viscous, &parts_.damping})
     part->assign(p_.soil, Vec2::Zero());
@@ -152,6 +153,9 @@ void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   if (f.elastic_base) {
     // The soil's work on the base's stress is minus the base's stress power (forces.h).
     boundary_work_ -= advance_base_stress(p_, list_, kernel_, soils_, dt, threads_) * dt;
+  } else if (f.base_relaxation > 0.0) {
+    relax_base_stress(p_, list_, kernel_, f.body, soils_, overburden_, f.gravity_increment, dt,
+                      f.base_relaxation, base_target_, threads_);
   } else {
     assign_base_stress(p_, list_, kernel_, f.body, soils_, threads_);
   }

@@ -68,9 +68,7 @@ TrialRun run_trial(const Scenario& scenario, const RunOptions& options, Observer
   const Particles& p = sim.particles();
   std::vector<Vec2> start(p.position.begin(), p.position.begin() + static_cast<long>(p.soil));
   const std::size_t crest = crest_particle(start, scenario.geometry);
-  auto forcing = [&](double t) {
-    return Forcing{Vec2(0.0, -ramped_gravity(loading, t)), loading.damping_ratio, false, false};
-  };
+
   TrialRun run;
   run.trial.factor = clock.factor;
   progress.trial = clock.number;
@@ -79,12 +77,12 @@ TrialRun run_trial(const Scenario& scenario, const RunOptions& options, Observer
   bool ramp_done = ramp <= 0.0;
   double t = 0.0;
   try {
-    sim.evaluate(sim.stable_step(false), forcing(0.0));
+    sim.evaluate(sim.stable_step(false), gravity_forcing(loading, 0.0, 0.0));
     while (t < end) {
       if (cancel.cancelled()) throw Cancelled();
       const double stop = ramp_done ? end : ramp;  // the ramp's end is stepped onto exactly
       const double dt = std::min(sim.stable_step(false), stop - t);
-      sim.step(dt, forcing(t + dt));
+      sim.step(dt, gravity_forcing(loading, t, dt));
       t = t + dt >= stop ? stop : t + dt;
       if (!ramp_done && t >= ramp) ramp_done = true, at_ramp_end = p.displacement[crest];
       if (sim.steps() % kProgressEverySteps == 0 || t >= end) {

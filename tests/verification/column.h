@@ -35,7 +35,7 @@ inline Scenario elastic_column(const ColumnSpec& c) {
 // Elastic soil (strength so high that it never yields) with the artificial viscosity off: the
 // conservative set-up of the energy and stability checks.
 inline void make_elastic_and_inviscid(Scenario& s) {
-  s.materials[0].cohesion_peak = s.materials[0].cohesion_residual = 1e9;  // Pa: never yields
+  for (Material& m : s.materials) m.cohesion_peak = m.cohesion_residual = 1e9;  // Pa: never yields
   s.artificial_viscosity.alpha = s.artificial_viscosity.beta = 0.0;
 }
 

@@ -172,6 +172,27 @@ TEST(UndampedStability, ElasticKinkedPolygonStaysAtRest) {
       leave_alone("kinked polygon, 20 m, elastic", at_rest(kinked_polygon(), Soil::elastic)));
 }
 
+// Layered ground: a soft layer (E 1e8 Pa against the seed's 3.89e8, lighter too: 1500 against
+// 1610 kg/m^3) from 6 to 9 m, which outcrops on the toe platform and the face and meets both
+// walls. Where a stiffness contrast met a free face or a wall, a base stress that followed the
+// soil's at once pumped a growing mode through gravity loading (this case: 0.55 m of displacement
+// and kinetic energy 2.5e7 J/m after 15 s); the relaxed base of gravity loading
+// (relax_base_stress, boundaries.h) holds it at rest like the uniform slopes.
+TEST(UndampedStability, ElasticLayeredSlopeStaysAtRest) {
+  Scenario s = at_rest(Geometry{}, Soil::elastic);
+  Material soft = s.materials[0];
+  soft.name = "soft";
+  soft.youngs_modulus = 1.0e8;
+  soft.density = 1500.0;
+  s.materials.push_back(soft);
+  MaterialZone layer;
+  layer.material = 1;
+  layer.bottom = 6.0;
+  layer.top = 9.0;
+  s.material_zones = {layer};
+  expect_at_rest(leave_alone("seed slope, soft layer 6-9 m, elastic", s));
+}
+
 // Bishop FS 1.57 under gravity for the seed slope: no mechanism. The elastic stress concentrates
 // at the re-entrant toe corner, where the particles next to it may reach the failure line
 // (measured: 2, at (29, 9) and (31, 9) m, both already during gravity loading, creeping by
