@@ -45,6 +45,10 @@ struct LimitEquilibriumAnswers {
   double circle_radius = std::numeric_limits<double>::quiet_NaN();                // m
   // m, the Newmark (1965) rigid block of k_y under the scenario's motion, downslope
   double newmark_displacement = std::numeric_limits<double>::quiet_NaN();
+  // Spencer's method (stability/spencer.h): NaN where it has no solution
+  double spencer_factor_of_safety = std::numeric_limits<double>::quiet_NaN();  // its critical
+  double spencer_interslice_angle = std::numeric_limits<double>::quiet_NaN();  // rad, theta there
+  double spencer_yield_coefficient = std::numeric_limits<double>::quiet_NaN();  // its k_y, -
 };
 
 // One trial of a strength-reduction run (solver/strength_reduction.h).

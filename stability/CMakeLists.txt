@@ -1,6 +1,6 @@
-# Limit equilibrium (Bishop's simplified method over circular slip surfaces): its own small
-# library beside the SPH one, which it uses only for the Scenario and Geometry types.
+# Limit equilibrium (Bishop's simplified method and Spencer's over circular slip surfaces): its
+# own small library beside the SPH one, which it uses only for the Scenario and Geometry types.
 add_library(slopesph_stability bishop.cc circle_search.cc limit_equilibrium.cc nelder_mead.cc
-                               slip_circle.cc)
+                               slice_terms.cc slip_circle.cc spencer.cc)
 target_include_directories(slopesph_stability PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slopesph_stability PUBLIC slopesph_solver PRIVATE slopesph_warnings)

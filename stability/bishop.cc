@@ -4,41 +4,13 @@
 #include <limits>
 #include <vector>
 
+#include "stability/slice_terms.h"
+
 namespace slopesph::stability {
 
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// Per slice, what the method's sums need, with alpha, the inclination of the slice's base chord,
-// measured so that positive alpha drives the mass; s = +1 when the weight turns the mass towards
-// -x at its base (the slope faces -x), -1 when it faces +x. The weight's moment arm is its
-// horizontal distance to the centre, s (x - xc), which for a base on the circle is R sin(alpha).
-struct SliceTerms {
-  double weight;          // N/m, W
-  double sin_alpha;       // -
-  double cos_alpha;       // -
-  double weight_lever;    // s (x - xc) / R, -
-  double seismic_lever;   // d / R, -
-  double cohesive_force;  // N/m, c b
-};
-
-std::vector<SliceTerms> slice_terms(const SlipMass& mass, const SlipCircle& circle,
-                                    const Strength& strength) {
-  double weight_moment = 0.0;
-  for (const Slice& slice : mass.slices) weight_moment += slice.area * (slice.x - circle.centre.x());
-  const double sense = weight_moment >= 0.0 ? 1.0 : -1.0;
-  std::vector<SliceTerms> terms;
-  terms.reserve(mass.slices.size());
-  const double r = circle.radius;
-  for (const Slice& slice : mass.slices) {
-    const double secant = std::sqrt(1.0 + slice.base_slope * slice.base_slope);
-    terms.push_back({strength.unit_weight * slice.area, sense * slice.base_slope / secant,
-                     1.0 / secant, sense * (slice.x - circle.centre.x()) / r,
-                     (circle.centre.y() - slice.centroid_y) / r, strength.cohesion * slice.width});
-  }
-  return terms;
-}
 
 // sum[(c b + W tan(phi)) / m_alpha(F)]; infinity when the m_alpha guard rejects the circle.
 double resisting_sum(const std::vector<SliceTerms>& terms, double tan_phi, double f) {

@@ -4,15 +4,9 @@
 // horizontal. Dry soil (no pore pressure), no tension crack, strength c + sigma' tan(phi).
 #pragma once
 
-#include "stability/slip_circle.h"
+#include "stability/slice_terms.h"
 
 namespace slopesph::stability {
-
-struct Strength {
-  double cohesion;     // Pa
-  double tan_phi;      // -
-  double unit_weight;  // N/m^3, rho g
-};
 
 // Whitman & Bailey (1967), followed by Duncan & Wright (2014, sec. 6.8): where m_alpha falls
 // below about 0.2 on the toe side (alpha < 0), the slice's normal force, (W - c l sin(alpha)/F) /

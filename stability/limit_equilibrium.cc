@@ -1,5 +1,6 @@
 #include "stability/limit_equilibrium.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -7,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "stability/bishop.h"
 
@@ -70,21 +72,24 @@ Problem make_problem(const Scenario& scenario, const LimitEquilibriumOptions& op
   return problem;
 }
 
+// The circle with its mass's ends and whether a side wall holds them; factor_of_safety unset.
+CriticalCircle locate(const Problem& problem, const SlipCircle& circle, const SlipMass& mass) {
+  CriticalCircle critical{circle, mass.entry, mass.exit, kInfinity};
+  const BoundingBox& box = problem.section.box;
+  const double tolerance = kDomainEdgeFraction * (box.max.x() - box.min.x());
+  for (const double x : {critical.entry.x(), critical.exit.x()})
+    if (x - box.min.x() <= tolerance || box.max.x() - x <= tolerance)
+      critical.at_domain_edge = true;
+  return critical;
+}
+
 // The circle's critical mass (chosen by `objective`) described, with its factor of safety at kh.
 CriticalCircle describe(const Problem& problem, const SlipCircle& circle,
                         const MassObjective& objective, double kh) {
-  CriticalCircle critical{circle, Vec2::Zero(), Vec2::Zero(), kInfinity};
-  if (const MassChoice choice = most_critical(problem, circle, objective); choice.mass) {
-    critical.entry = choice.mass->entry;
-    critical.exit = choice.mass->exit;
-    critical.factor_of_safety =
-        bishop_factor_of_safety(*choice.mass, circle, problem.strength, kh);
-    const BoundingBox& box = problem.section.box;
-    const double tolerance = kDomainEdgeFraction * (box.max.x() - box.min.x());
-    for (const double x : {critical.entry.x(), critical.exit.x()})
-      if (x - box.min.x() <= tolerance || box.max.x() - x <= tolerance)
-        critical.at_domain_edge = true;
-  }
+  const MassChoice choice = most_critical(problem, circle, objective);
+  if (!choice.mass) return {circle, Vec2::Zero(), Vec2::Zero(), kInfinity};
+  CriticalCircle critical = locate(problem, circle, *choice.mass);
+  critical.factor_of_safety = bishop_factor_of_safety(*choice.mass, circle, problem.strength, kh);
   return critical;
 }
 
@@ -99,6 +104,82 @@ SearchResult yield_critical(const Problem& problem, const SearchOptions& options
     return most_critical(problem, circle, yield_coefficient_of(problem, circle)).value;
   });
 }
+
+// Spencer's method on one mass: a solution, and the value a search minimises (infinity where
+// it does not converge).
+using SpencerSolver =
+    std::function<SpencerSolution(const SlipMass&, const SlipCircle&, bool scan)>;
+using SpencerValue = double (*)(const SpencerSolution&);
+double spencer_factor(const SpencerSolution& s) {
+  return s.converged ? s.factor_of_safety : kInfinity;
+}
+double spencer_yield(const SpencerSolution& s) {
+  return s.converged ? s.seismic_coefficient : kInfinity;
+}
+
+SpencerCritical spencer_critical(const Problem& problem, const SearchOptions& options,
+                                 const SpencerSolver& solve, SpencerValue value, long& trials) {
+  auto objective_of = [&](const SlipCircle& circle) -> MassObjective {
+    return [&, circle](const SlipMass& mass) { return value(solve(mass, circle, false)); };
+  };
+  const SearchResult search = find_critical_circle(problem.region, options, [&](const SlipCircle& c) {
+    return most_critical(problem, c, objective_of(c)).value;
+  });
+  trials += search.trials;
+  SpencerCritical result;
+  const MassChoice choice = most_critical(problem, search.circle, objective_of(search.circle));
+  if (!std::isfinite(search.value) || !choice.mass) {
+    result.solution.failure = "Spencer's iteration converged on none of the " +
+                              std::to_string(search.trials) + " trial circles";
+    return result;
+  }
+  result.solution = solve(*choice.mass, search.circle, true);
+  result.critical = locate(problem, search.circle, *choice.mass);
+  result.critical.factor_of_safety = result.solution.factor_of_safety;
+  return result;
+}
+
+SpencerAnswers spencer_answers(const Problem& problem, const SearchOptions& options,
+                               const SlipCircle& bishop_circle, long& trials) {
+  SpencerAnswers answers;
+  answers.computed = true;
+  const SpencerSolver factor = [&problem](const SlipMass& mass, const SlipCircle& circle,
+                                          bool scan) {
+    return spencer_factor_of_safety(mass, circle, problem.strength, 0.0, scan);
+  };
+  const SpencerSolver yield = [&problem](const SlipMass& mass, const SlipCircle& circle,
+                                         bool scan) {
+    return spencer_yield_coefficient(mass, circle, problem.strength, scan);
+  };
+  const MassChoice bishop_mass =
+      most_critical(problem, bishop_circle, factor_of_safety_at(problem, bishop_circle, 0.0));
+  answers.on_bishop_circle = factor(*bishop_mass.mass, bishop_circle, true);
+  answers.critical = spencer_critical(problem, options, factor, spencer_factor, trials);
+  answers.yield = spencer_critical(problem, options, yield, spencer_yield, trials);
+  return answers;
+}
+
+}  // namespace
+
+std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, bool with_bishop_circle) {
+  if (!spencer.computed) return {};
+  std::string absent;
+  const std::pair<const char*, const SpencerSolution*> answers[] = {
+      {"on Bishop's critical circle", &spencer.on_bishop_circle},
+      {"critical circle", &spencer.critical.solution},
+      {"k_y", &spencer.yield.solution}};
+  for (const auto& [name, solution] : answers) {
+    if (solution == &spencer.on_bishop_circle && !with_bishop_circle) continue;
+    if (!solution->converged)
+      absent += std::string(absent.empty() ? "" : "; ") + name + ": " + solution->failure;
+  }
+  if (absent.empty()) return {};
+  return {{"spencer_not_converged",
+           "Spencer's method has no solution for some answers, which are therefore absent (" +
+               absent + "); Bishop's figures stand"}};
+}
+
+namespace {
 
 std::string format_coefficient(double kh) {
   char text[32];
@@ -115,6 +196,10 @@ std::vector<Warning> domain_edge_warnings(const LimitEquilibriumResult& result) 
       held.push_back("k_h " + format_coefficient(p.seismic_coefficient));
   }
   if (result.yield_critical.at_domain_edge) held.push_back("k_y");
+  if (result.spencer.critical.solution.converged && result.spencer.critical.critical.at_domain_edge)
+    held.push_back("Spencer F");
+  if (result.spencer.yield.solution.converged && result.spencer.yield.critical.at_domain_edge)
+    held.push_back("Spencer k_y");
   if (held.empty()) return {};
   std::string which;
   for (const std::string& name : held) which += (which.empty() ? "" : ", ") + name;
@@ -152,6 +237,8 @@ LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumO
   result.yield_coefficient = yield.value;
   result.yield_critical = describe(problem, yield.circle,
                                    yield_coefficient_of(problem, yield.circle), yield.value);
+  if (options.spencer)
+    result.spencer = spencer_answers(problem, options.search, statics.circle, result.trial_circles);
   result.warnings = domain_edge_warnings(result);
   return result;
 }

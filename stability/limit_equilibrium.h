@@ -1,5 +1,7 @@
 // Limit equilibrium of a scenario's slope over circular slip surfaces: the static factor of
-// safety, the critical circle, pseudo-static factors of safety and the yield coefficient k_y.
+// safety, the critical circle, pseudo-static factors of safety and the yield coefficient k_y, by
+// Bishop's simplified method (bishop.h), and by Spencer's (spencer.h) the static factor of safety
+// on Bishop's critical circle and on its own, and k_y.
 // Pure functions of the scenario's geometry and peak strength (c, phi), unit weight rho g; the
 // SPH solver is not involved. Reference: ../shared/references/validation.md, sections 5, 6, 9.
 //
@@ -16,6 +18,7 @@
 #include "solver/scenario.h"
 #include "solver/summary.h"
 #include "stability/circle_search.h"
+#include "stability/spencer.h"
 
 namespace slopesph::stability {
 
@@ -31,6 +34,7 @@ struct LimitEquilibriumOptions {
   // would otherwise be a skin of zero depth (the infinite slope's F = tan(phi)/tan(beta)).
   double minimum_depth_fraction = 0.01;  // of the relief (top minus lowest ground)
   SearchOptions search;
+  bool spencer = true;  // Spencer's answers too (two more searches)
 };
 
 struct CriticalCircle {
@@ -52,6 +56,20 @@ struct PseudoStaticResult {
   CriticalCircle critical;
 };
 
+// A critical circle by Spencer's method: the search of circle_search.h with Spencer's objective
+// (F, or the k at F = 1), a circle whose iteration does not converge counting as inadmissible.
+struct SpencerCritical {
+  SpencerSolution solution;  // converged false: no trial circle converged (failure says so)
+  CriticalCircle critical;   // factor_of_safety: Spencer's (1 for the k_y circle)
+};
+
+struct SpencerAnswers {
+  bool computed = false;             // options.spencer
+  SpencerSolution on_bishop_circle;  // on the mass of Bishop's static critical circle
+  SpencerCritical critical;          // static
+  SpencerCritical yield;             // k_y: yield.solution.seismic_coefficient
+};
+
 struct LimitEquilibriumResult {
   std::string method = "bishop_simplified";
   int slices = 0;
@@ -64,10 +82,15 @@ struct LimitEquilibriumResult {
   // Negative when the slope fails under gravity alone.
   double yield_coefficient = 0.0;
   CriticalCircle yield_critical;
+  SpencerAnswers spencer;
   long trial_circles = 0;  // every circle evaluated, over all searches
   // critical_circle_at_domain_edge when any critical circle above is at a side wall.
   std::vector<Warning> warnings;
 };
+
+// spencer_not_converged, naming each absent Spencer answer (the one on Bishop's circle only when
+// asked: the summary does not report it) and why; none when all are there or none computed.
+std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, bool with_bishop_circle);
 
 // One soil (scenario.materials): throws std::invalid_argument for layered ground.
 LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options);

@@ -51,7 +51,7 @@ int stability_parsed(const Options& options) {
 Command add_stability_command(CLI::App& slopesph) {
   auto options = std::make_shared<Options>();
   CLI::App* stability = slopesph.add_subcommand(
-      "stability", "limit equilibrium of a scenario's slope (Bishop's method, circles)");
+      "stability", "limit equilibrium of a scenario's slope (Bishop's and Spencer's methods, circles)");
   stability->add_option("SCENARIO.json", options->path, "the scenario")->type_name("")->required();
   stability
       ->add_option("--kh", options->kh,
@@ -62,7 +62,8 @@ Command add_stability_command(CLI::App& slopesph) {
       ->capture_default_str();
   stability->footer(
       "Prints the factor of safety, critical circle, yield coefficient and pseudo-static factors "
-      "as JSON and exits 0, or prints the scenario's errors as JSON and exits 2.");
+      "(Bishop), and Spencer's factor of safety, interslice force angle and yield coefficient, as "
+      "JSON and exits 0, or prints the scenario's errors as JSON and exits 2.");
   return {stability, [options] { return stability_parsed(*options); }};
 }
 

@@ -152,6 +152,10 @@ std::vector<ReportRow> answer_rows(const json& s) {
        pair(figure(s, "critical_circle_centre_x_m"), figure(s, "critical_circle_centre_y_m")) +
            " m, R " + figure(s, "critical_circle_radius_m") + " m"},
       {"yield coefficient k_y (horizontal, FoS = 1)", figure(s, "yield_coefficient_kh")},
+      {"static factor of safety (Spencer, his critical circle)",
+       figure(s, "spencer_factor_of_safety") + ", interslice force angle " +
+           figure(s, "spencer_interslice_force_angle_deg") + " deg"},
+      {"yield coefficient k_y (Spencer)", figure(s, "spencer_yield_coefficient_kh")},
       {"Newmark rigid-block displacement at k_y", figure(s, "newmark_displacement_m") + " m"},
       {"SPH crest displacement |u|", figure(s, "crest_displacement_m") + " m"},
       {"SPH crest displacement (x, y)",

@@ -2,11 +2,28 @@
 
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "newmark/scenario_motion.h"
 #include "stability/limit_equilibrium.h"
 
 namespace slopesph::results {
+
+namespace {
+
+void add_spencer_answers(const stability::SpencerAnswers& spencer, Summary& summary) {
+  LimitEquilibriumAnswers& answers = summary.limit_equilibrium;
+  if (spencer.critical.solution.converged) {
+    answers.spencer_factor_of_safety = spencer.critical.solution.factor_of_safety;
+    answers.spencer_interslice_angle = spencer.critical.solution.interslice_angle;
+  }
+  if (spencer.yield.solution.converged)
+    answers.spencer_yield_coefficient = spencer.yield.solution.seismic_coefficient;
+  for (Warning& warning : stability::spencer_warnings(spencer, false))
+    summary.warnings.push_back(std::move(warning));
+}
+
+}  // namespace
 
 void add_engineering_answers(const Scenario& scenario, Summary& summary) noexcept {
   try {
@@ -27,6 +44,7 @@ void add_engineering_answers(const Scenario& scenario, Summary& summary) noexcep
     answers.yield_coefficient = result.yield_coefficient;
     answers.circle_centre = result.critical.circle.centre;
     answers.circle_radius = result.critical.circle.radius;
+    add_spencer_answers(result.spencer, summary);
     if (result.yield_coefficient > 0.0) {
       answers.newmark_displacement =
           newmark::scenario_sliding_block(scenario, result.yield_coefficient)

@@ -1,5 +1,6 @@
 // The closed-form answers written beside every SPH result: the limit-equilibrium factor of
-// safety, critical circle and yield coefficient (stability/, Bishop's simplified method) and the
+// safety, critical circle and yield coefficient (stability/, Bishop's simplified method; and
+// Spencer's factor of safety, interslice force angle and yield coefficient) and the
 // Newmark (1965) rigid-block displacement at that yield coefficient (newmark/).
 #pragma once
 

@@ -1,6 +1,7 @@
 #include "server/results/limit_equilibrium_json.h"
 
 #include <chrono>
+#include <utility>
 
 #include "stability/limit_equilibrium.h"
 
@@ -21,7 +22,34 @@ nlohmann::json warnings_to_json(const std::vector<Warning>& warnings) {
   return list;
 }
 
+constexpr double kDegreesPerRadian = 57.29577951308232;
+
+// A Spencer figure, or null where Spencer's method has no solution (the warning says why).
+nlohmann::json spencer_value(const stability::SpencerSolution& s, double value) {
+  return s.converged ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json spencer_to_json(const stability::SpencerAnswers& a) {
+  const stability::SpencerSolution& on_bishop = a.on_bishop_circle;
+  const stability::SpencerSolution& statics = a.critical.solution;
+  const stability::SpencerSolution& yield = a.yield.solution;
+  return {{"method", "spencer"},
+          {"factor_of_safety", spencer_value(statics, statics.factor_of_safety)},
+          {"interslice_force_angle_deg",
+           spencer_value(statics, statics.interslice_angle * kDegreesPerRadian)},
+          {"critical_circle", statics.converged ? circle_to_json(a.critical.critical) : nullptr},
+          {"bishop_circle_factor_of_safety", spencer_value(on_bishop, on_bishop.factor_of_safety)},
+          {"bishop_circle_interslice_force_angle_deg",
+           spencer_value(on_bishop, on_bishop.interslice_angle * kDegreesPerRadian)},
+          {"yield_coefficient_kh", spencer_value(yield, yield.seismic_coefficient)},
+          {"yield_interslice_force_angle_deg",
+           spencer_value(yield, yield.interslice_angle * kDegreesPerRadian)},
+          {"yield_critical_circle", yield.converged ? circle_to_json(a.yield.critical) : nullptr}};
+}
+
 nlohmann::json result_to_json(const stability::LimitEquilibriumResult& r) {
+  std::vector<Warning> warnings = r.warnings;
+  for (Warning& w : stability::spencer_warnings(r.spencer, true)) warnings.push_back(std::move(w));
   nlohmann::json pseudo = nlohmann::json::array();
   for (const stability::PseudoStaticResult& p : r.pseudo_static) {
     pseudo.push_back({{"kh", p.seismic_coefficient},
@@ -37,7 +65,8 @@ nlohmann::json result_to_json(const stability::LimitEquilibriumResult& r) {
           {"yield_coefficient_kh", r.yield_coefficient},
           {"yield_critical_circle", circle_to_json(r.yield_critical)},
           {"pseudo_static", pseudo},
-          {"warnings", warnings_to_json(r.warnings)},
+          {"spencer", spencer_to_json(r.spencer)},
+          {"warnings", warnings_to_json(warnings)},
           {"trial_circles", r.trial_circles}};
 }
 
@@ -51,6 +80,7 @@ nlohmann::json not_found_to_json(const stability::LimitEquilibriumResult& r) {
           {"yield_coefficient_kh", nullptr},
           {"yield_critical_circle", nullptr},
           {"pseudo_static", nlohmann::json::array()},
+          {"spencer", nullptr},
           {"warnings", warnings_to_json({{"limit_equilibrium_not_found",
                                           "no admissible circular slip surface in this "
                                           "geometry"}})},

@@ -12,9 +12,11 @@ namespace slopesph::results {
 
 // stability::analyse of the scenario with these pseudo-static coefficients, timed: method,
 // factor_of_safety, critical_circle (centre_x_m, centre_y_m, radius_m, entry and exit points,
-// at_domain_edge), yield_coefficient_kh and its circle, pseudo_static, warnings, trial_circles,
-// elapsed_ms. With no admissible circle: "found": false, the figures null and the warning
-// limit_equilibrium_not_found.
+// at_domain_edge), yield_coefficient_kh and its circle, pseudo_static, spencer (Spencer's factor
+// of safety, interslice force angle and circle, his factor on Bishop's circle, his k_y; each null
+// where his method has no solution, with the warning spencer_not_converged), warnings,
+// trial_circles, elapsed_ms. With no admissible circle: "found": false, the figures and spencer
+// null and the warning limit_equilibrium_not_found.
 nlohmann::json limit_equilibrium_json(const Scenario& scenario,
                                       const std::vector<double>& seismic_coefficients);
 

@@ -7,6 +7,7 @@
 
 #include "server/results/result_metadata.h"
 #include "server/results/run_job.h"
+#include "solver/scenario.h"
 
 namespace slopesph::results {
 
@@ -99,6 +100,14 @@ std::vector<SummaryField> dynamic_fields(const Summary& s) {
        "the static critical circle's centre: x"},
       {"critical_circle_centre_y_m", s.limit_equilibrium.circle_centre.y(), "and y"},
       {"critical_circle_radius_m", s.limit_equilibrium.circle_radius, "and its radius"},
+      {"spencer_factor_of_safety", s.limit_equilibrium.spencer_factor_of_safety,
+       "static factor of safety of Spencer's critical circle at peak strength (stability/; NaN, "
+       "with the warning spencer_not_converged, where his method has no solution)"},
+      {"spencer_interslice_force_angle_deg",
+       s.limit_equilibrium.spencer_interslice_angle * 180.0 / kPi,
+       "Spencer's interslice force angle theta on that circle"},
+      {"spencer_yield_coefficient_kh", s.limit_equilibrium.spencer_yield_coefficient,
+       "k_y by Spencer's method: the kh at which his factor of safety is 1"},
       {"newmark_displacement_m", s.limit_equilibrium.newmark_displacement,
        "Newmark (1965) rigid-block permanent displacement at k_y under the input motion, "
        "downslope: the closed-form estimate beside crest_displacement_m (NaN when k_y <= 0)"},

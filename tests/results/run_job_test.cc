@@ -116,6 +116,11 @@ TEST_F(RunJobTest, TheSummaryCarriesTheLimitEquilibriumAndNewmarkAnswers) {
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
   EXPECT_NEAR(summary.at("yield_coefficient_kh").get<double>(), answers.yield_coefficient,
               5e-6 * std::abs(answers.yield_coefficient));  // 6 significant digits
+  // Spencer's answers beside Bishop's (stability/spencer.h), in both files.
+  EXPECT_EQ(file.double_attribute("/summary", "spencer_factor_of_safety"),
+            answers.spencer_factor_of_safety);
+  EXPECT_TRUE(summary.contains("spencer_interslice_force_angle_deg"));
+  EXPECT_TRUE(summary.contains("spencer_yield_coefficient_kh"));
 }
 
 TEST(EngineeringAnswers, AKyCircleHeldByTheSideWallIsAWarningOfTheSummary) {
@@ -127,6 +132,19 @@ TEST(EngineeringAnswers, AKyCircleHeldByTheSideWallIsAWarningOfTheSummary) {
   EXPECT_EQ(summary.warnings[0].code, "critical_circle_at_domain_edge");
   EXPECT_NE(summary.warnings[0].message.find("k_y"), std::string::npos);
   EXPECT_EQ(summary.warnings[0].message.find("static"), std::string::npos);  // 96.5 m: clear
+}
+
+TEST(EngineeringAnswers, SpencersFiguresStandBesideBishops) {
+  // The default slope (tests/stability/spencer_test.cc): Spencer's least F 1.6136 at theta
+  // -2.5 degrees, his k_y 0.3296; his absence on Bishop's circle is not a summary figure, so
+  // not a summary warning (the single warning above).
+  Summary summary;
+  add_engineering_answers(Scenario{}, summary);
+  const LimitEquilibriumAnswers& a = summary.limit_equilibrium;
+  EXPECT_NEAR(a.spencer_factor_of_safety, 1.6136, 1e-4);  // the search's convergence
+  EXPECT_NEAR(a.spencer_interslice_angle * 180.0 / kPi, -2.47, 0.05);
+  EXPECT_NEAR(a.spencer_yield_coefficient, 0.3296, 1e-4);
+  ASSERT_EQ(summary.warnings.size(), 1u);
 }
 
 TEST_F(RunJobTest, ReportsEveryStageInOrder) {

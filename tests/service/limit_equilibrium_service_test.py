@@ -44,6 +44,12 @@ class LimitEquilibriumService(unittest.TestCase):
         self.assertGreater(circle["radius_m"], 0.0)
         self.assertEqual([p["kh"] for p in answer["pseudo_static"]],
                          [0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+        # Spencer's block (tests/stability/spencer_test.cc: 1.6136 and 0.3296 on this slope).
+        spencer = answer["spencer"]
+        self.assertAlmostEqual(spencer["factor_of_safety"], answer["factor_of_safety"],
+                               delta=0.04 * 1.57)
+        self.assertAlmostEqual(spencer["yield_coefficient_kh"], answer["yield_coefficient_kh"],
+                               delta=0.02 * 0.33)
         # The seismic circles of the default slope reach the wall at x = 100 m: said, not silent.
         codes = [w["code"] for w in answer["warnings"]]
         self.assertIn("critical_circle_at_domain_edge", codes, answer["warnings"])

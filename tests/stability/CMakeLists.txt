@@ -8,3 +8,5 @@ add_test(NAME stability_cli
          COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli_test.py
                  $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(stability_cli PROPERTIES LABELS unit TIMEOUT 60)
+slopesph_add_gtest(verification_stability_spencer verification spencer_test.cc
+                   LIBS slopesph_stability)

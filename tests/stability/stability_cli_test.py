@@ -37,6 +37,17 @@ def main():
     assert abs(report["yield_coefficient_kh"] - 0.33) < 0.02, report
     assert [p["kh"] for p in report["pseudo_static"]] == [0.1, 0.2, 0.3, 0.4, 0.5, 0.6], report
     assert report["trial_circles"] > 1000 and report["elapsed_ms"] > 0, report
+    # Spencer beside Bishop (tests/stability/spencer_test.cc, docs/validation.md "Spencer's
+    # method"): his least F 1.6136, his k_y 0.3296; none on Bishop's circle, said with its reason.
+    spencer = report["spencer"]
+    assert spencer["method"] == "spencer", spencer
+    assert abs(spencer["factor_of_safety"] - report["factor_of_safety"]) < 0.04 * 1.57, spencer
+    assert abs(spencer["yield_coefficient_kh"] - report["yield_coefficient_kh"]) < 0.02 * 0.33, spencer
+    assert isinstance(spencer["interslice_force_angle_deg"], float), spencer
+    assert isinstance(spencer["critical_circle"]["radius_m"], float), spencer
+    assert spencer["bishop_circle_factor_of_safety"] is None, spencer
+    absent = [w for w in report["warnings"] if w["code"] == "spencer_not_converged"]
+    assert len(absent) == 1 and "Bishop's critical circle" in absent[0]["message"], report["warnings"]
 
     code, out, err = stability(binary, example, "--kh", "0.25,0.5")
     assert code == 0, (code, out, err)
