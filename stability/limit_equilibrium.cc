@@ -153,7 +153,11 @@ SpencerAnswers spencer_answers(const Problem& problem, const SearchOptions& opti
   };
   const MassChoice bishop_mass =
       most_critical(problem, bishop_circle, factor_of_safety_at(problem, bishop_circle, 0.0));
-  answers.on_bishop_circle = factor(*bishop_mass.mass, bishop_circle, true);
+  if (bishop_mass.mass) {
+    answers.on_bishop_circle = factor(*bishop_mass.mass, bishop_circle, true);
+  } else {  // not reached: Bishop's search returns a circle with a mass
+    answers.on_bishop_circle.failure = "Bishop's critical circle cuts no slip mass";
+  }
   answers.critical = spencer_critical(problem, options, factor, spencer_factor, trials);
   answers.yield = spencer_critical(problem, options, yield, spencer_yield, trials);
   return answers;
@@ -161,22 +165,33 @@ SpencerAnswers spencer_answers(const Problem& problem, const SearchOptions& opti
 
 }  // namespace
 
-std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, bool with_bishop_circle) {
+std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, double bishop_factor) {
   if (!spencer.computed) return {};
-  std::string absent;
-  const std::pair<const char*, const SpencerSolution*> answers[] = {
-      {"on Bishop's critical circle", &spencer.on_bishop_circle},
-      {"critical circle", &spencer.critical.solution},
-      {"k_y", &spencer.yield.solution}};
-  for (const auto& [name, solution] : answers) {
-    if (solution == &spencer.on_bishop_circle && !with_bishop_circle) continue;
-    if (!solution->converged)
-      absent += std::string(absent.empty() ? "" : "; ") + name + ": " + solution->failure;
+  std::vector<Warning> warnings;
+  const SpencerSolution& statics = spencer.critical.solution;
+  if (!spencer.on_bishop_circle.converged && statics.converged) {
+    char comparison[128];
+    std::snprintf(comparison, sizeof comparison, "%.4g against Bishop's %.4g, %+.1f %%",
+                  statics.factor_of_safety, bishop_factor,
+                  100.0 * (statics.factor_of_safety / bishop_factor - 1.0));
+    warnings.push_back(
+        {"spencer_off_bishop_circle",
+         "Spencer's method has no solution on Bishop's critical circle (" +
+             spencer.on_bishop_circle.failure + "): parallel side forces cannot hold that mass, "
+             "so Spencer's factor of safety is the least over the circles they can hold (" +
+             comparison + "), not a second opinion on Bishop's mechanism; Bishop's figures "
+             "stand (docs/validation.md, \"Spencer's method\")"});
   }
-  if (absent.empty()) return {};
-  return {{"spencer_not_converged",
-           "Spencer's method has no solution for some answers, which are therefore absent (" +
-               absent + "); Bishop's figures stand"}};
+  std::string absent;
+  if (!statics.converged) absent = "critical circle: " + statics.failure;
+  if (!spencer.yield.solution.converged)
+    absent += std::string(absent.empty() ? "" : "; ") + "k_y: " + spencer.yield.solution.failure;
+  if (!absent.empty()) {
+    warnings.push_back({"spencer_not_converged",
+                        "Spencer's method has no solution for some answers, which are therefore "
+                        "absent (" + absent + "); Bishop's figures stand"});
+  }
+  return warnings;
 }
 
 namespace {

@@ -88,9 +88,10 @@ struct LimitEquilibriumResult {
   std::vector<Warning> warnings;
 };
 
-// spencer_not_converged, naming each absent Spencer answer (the one on Bishop's circle only when
-// asked: the summary does not report it) and why; none when all are there or none computed.
-std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, bool with_bishop_circle);
+// What a reader of Spencer's answers must know: spencer_off_bishop_circle when his method has no
+// solution on Bishop's critical circle (his least F is then over other circles, above Bishop's
+// `bishop_factor`), spencer_not_converged naming each absent answer and why; none when neither.
+std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, double bishop_factor);
 
 // One soil (scenario.materials): throws std::invalid_argument for layered ground.
 LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options);

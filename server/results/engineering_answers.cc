@@ -11,7 +11,8 @@ namespace slopesph::results {
 
 namespace {
 
-void add_spencer_answers(const stability::SpencerAnswers& spencer, Summary& summary) {
+void add_spencer_answers(const stability::SpencerAnswers& spencer, double bishop_factor,
+                         Summary& summary) {
   LimitEquilibriumAnswers& answers = summary.limit_equilibrium;
   if (spencer.critical.solution.converged) {
     answers.spencer_factor_of_safety = spencer.critical.solution.factor_of_safety;
@@ -19,7 +20,7 @@ void add_spencer_answers(const stability::SpencerAnswers& spencer, Summary& summ
   }
   if (spencer.yield.solution.converged)
     answers.spencer_yield_coefficient = spencer.yield.solution.seismic_coefficient;
-  for (Warning& warning : stability::spencer_warnings(spencer, false))
+  for (Warning& warning : stability::spencer_warnings(spencer, bishop_factor))
     summary.warnings.push_back(std::move(warning));
 }
 
@@ -44,7 +45,7 @@ void add_engineering_answers(const Scenario& scenario, Summary& summary) noexcep
     answers.yield_coefficient = result.yield_coefficient;
     answers.circle_centre = result.critical.circle.centre;
     answers.circle_radius = result.critical.circle.radius;
-    add_spencer_answers(result.spencer, summary);
+    add_spencer_answers(result.spencer, result.critical.factor_of_safety, summary);
     if (result.yield_coefficient > 0.0) {
       answers.newmark_displacement =
           newmark::scenario_sliding_block(scenario, result.yield_coefficient)

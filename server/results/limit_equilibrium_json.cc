@@ -49,7 +49,8 @@ nlohmann::json spencer_to_json(const stability::SpencerAnswers& a) {
 
 nlohmann::json result_to_json(const stability::LimitEquilibriumResult& r) {
   std::vector<Warning> warnings = r.warnings;
-  for (Warning& w : stability::spencer_warnings(r.spencer, true)) warnings.push_back(std::move(w));
+  for (Warning& w : stability::spencer_warnings(r.spencer, r.critical.factor_of_safety))
+    warnings.push_back(std::move(w));
   nlohmann::json pseudo = nlohmann::json::array();
   for (const stability::PseudoStaticResult& p : r.pseudo_static) {
     pseudo.push_back({{"kh", p.seismic_coefficient},

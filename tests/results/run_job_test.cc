@@ -128,7 +128,8 @@ TEST(EngineeringAnswers, AKyCircleHeldByTheSideWallIsAWarningOfTheSummary) {
   // (tests/stability/default_slope_test.cc): the summary says so beside the figures.
   Summary summary;
   add_engineering_answers(Scenario{}, summary);
-  ASSERT_EQ(summary.warnings.size(), 1u);
+  // Two warnings: this one, and Spencer's (next test).
+  ASSERT_EQ(summary.warnings.size(), 2u);
   EXPECT_EQ(summary.warnings[0].code, "critical_circle_at_domain_edge");
   EXPECT_NE(summary.warnings[0].message.find("k_y"), std::string::npos);
   EXPECT_EQ(summary.warnings[0].message.find("static"), std::string::npos);  // 96.5 m: clear
@@ -136,15 +137,16 @@ TEST(EngineeringAnswers, AKyCircleHeldByTheSideWallIsAWarningOfTheSummary) {
 
 TEST(EngineeringAnswers, SpencersFiguresStandBesideBishops) {
   // The default slope (tests/stability/spencer_test.cc): Spencer's least F 1.6136 at theta
-  // -2.5 degrees, his k_y 0.3296; his absence on Bishop's circle is not a summary figure, so
-  // not a summary warning (the single warning above).
+  // -2.5 degrees, his k_y 0.3296; he has no solution on Bishop's circle, so that figure is over
+  // other circles, and the summary says so.
   Summary summary;
   add_engineering_answers(Scenario{}, summary);
   const LimitEquilibriumAnswers& a = summary.limit_equilibrium;
   EXPECT_NEAR(a.spencer_factor_of_safety, 1.6136, 1e-4);  // the search's convergence
   EXPECT_NEAR(a.spencer_interslice_angle * 180.0 / kPi, -2.47, 0.05);
   EXPECT_NEAR(a.spencer_yield_coefficient, 0.3296, 1e-4);
-  ASSERT_EQ(summary.warnings.size(), 1u);
+  ASSERT_EQ(summary.warnings.size(), 2u);
+  EXPECT_EQ(summary.warnings[1].code, "spencer_off_bishop_circle");
 }
 
 TEST_F(RunJobTest, ReportsEveryStageInOrder) {

@@ -204,14 +204,13 @@ TEST(Spencer, DefaultSlopeBesideBishop) {
   const SpencerAnswers& s = r.spencer;
   ASSERT_TRUE(s.computed);
   EXPECT_FALSE(s.on_bishop_circle.converged);  // the previous test's circle
-  // ... absent, and said so where it is reported (the route and the CLI); not in the summary,
-  // which does not report it.
-  const std::vector<Warning> said = spencer_warnings(s, true);
+  // ... absent, and said so: his least F is then over other circles (below), not a second
+  // opinion on Bishop's mechanism.
+  const std::vector<Warning> said = spencer_warnings(s, r.critical.factor_of_safety);
   ASSERT_EQ(said.size(), 1u);
-  EXPECT_EQ(said[0].code, "spencer_not_converged");
-  EXPECT_NE(said[0].message.find("on Bishop's critical circle: no interslice force angle"),
-            std::string::npos) << said[0].message;
-  EXPECT_TRUE(spencer_warnings(s, false).empty());
+  EXPECT_EQ(said[0].code, "spencer_off_bishop_circle");
+  EXPECT_NE(said[0].message.find("no interslice force angle"), std::string::npos) << said[0].message;
+  EXPECT_NE(said[0].message.find("+3.1 %"), std::string::npos) << said[0].message;
   ASSERT_TRUE(s.critical.solution.converged) << s.critical.solution.failure;
   ASSERT_TRUE(s.yield.solution.converged) << s.yield.solution.failure;
   // The classic observation (Fredlund & Krahn 1977; Duncan & Wright 2014, ch. 6): on a circle,

@@ -46,8 +46,8 @@ def main():
     assert isinstance(spencer["interslice_force_angle_deg"], float), spencer
     assert isinstance(spencer["critical_circle"]["radius_m"], float), spencer
     assert spencer["bishop_circle_factor_of_safety"] is None, spencer
-    absent = [w for w in report["warnings"] if w["code"] == "spencer_not_converged"]
-    assert len(absent) == 1 and "Bishop's critical circle" in absent[0]["message"], report["warnings"]
+    absent = [w for w in report["warnings"] if w["code"] == "spencer_off_bishop_circle"]
+    assert len(absent) == 1 and "no interslice force angle" in absent[0]["message"], report["warnings"]
 
     code, out, err = stability(binary, example, "--kh", "0.25,0.5")
     assert code == 0, (code, out, err)
