@@ -44,7 +44,7 @@ constexpr double kMaximumSideForceAngle = 1.3962634015954636;  // rad, 80 degree
 // Where that fails and `scan`: the force residual at the moment-equilibrium F is scanned over
 // theta in 2-degree steps, a sign change bisected and polished by Newton; with none, there is no
 // solution (on steep cohesive slopes the parallel side forces may balance no theta: docs/
-// validation.md, "Limit equilibrium"), and the failure says how near it came. Searches over
+// validation.md, "Spencer's method"), and the failure says how near it came. Searches over
 // circles leave `scan` off, for speed: a circle that needs it counts as without a solution.
 SpencerSolution spencer_factor_of_safety(const SlipMass& mass, const SlipCircle& circle,
                                          const Strength& strength, double kh, bool scan = true);
