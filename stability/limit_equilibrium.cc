@@ -122,9 +122,9 @@ SpencerCritical spencer_critical(const Problem& problem, const SearchOptions& op
   auto objective_of = [&](const SlipCircle& circle) -> MassObjective {
     return [&, circle](const SlipMass& mass) { return value(solve(mass, circle, false)); };
   };
-  const SearchResult search = find_critical_circle(problem.region, options, [&](const SlipCircle& c) {
-    return most_critical(problem, c, objective_of(c)).value;
-  });
+  const SearchResult search = find_critical_circle(
+      problem.region, options,
+      [&](const SlipCircle& c) { return most_critical(problem, c, objective_of(c)).value; });
   trials += search.trials;
   SpencerCritical result;
   const MassChoice choice = most_critical(problem, search.circle, objective_of(search.circle));

@@ -7,7 +7,8 @@ namespace slopesph::stability {
 std::vector<SliceTerms> slice_terms(const SlipMass& mass, const SlipCircle& circle,
                                     const Strength& strength) {
   double weight_moment = 0.0;
-  for (const Slice& slice : mass.slices) weight_moment += slice.area * (slice.x - circle.centre.x());
+  for (const Slice& slice : mass.slices)
+    weight_moment += slice.area * (slice.x - circle.centre.x());
   const double sense = weight_moment >= 0.0 ? 1.0 : -1.0;
   std::vector<SliceTerms> terms;
   terms.reserve(mass.slices.size());

@@ -114,8 +114,8 @@ Root newton(const Equations& r, const char* unknown, double u, double theta) {
   Root root{false, u, theta, 0, ""};
   std::optional<Point> at = r(u, theta);
   if (!at) {
-    root.failure = "a slice's m_alpha is below 0.2 at the start, " +
-                   describe_point(unknown, u, theta);
+    root.failure =
+        "a slice's m_alpha is below 0.2 at the start, " + describe_point(unknown, u, theta);
     return root;
   }
   for (; root.iterations <= kMaxIterations; ++root.iterations) {
@@ -146,10 +146,10 @@ Root newton(const Equations& r, const char* unknown, double u, double theta) {
     if (!accepted) break;
   }
   char residuals[96];
-  std::snprintf(residuals, sizeof residuals, " (residuals %.2g, %.2g of the weight)",
-                at->value[0], at->value[1]);
-  root.failure = "Newton's iteration stalled at " + describe_point(unknown, root.u, root.theta) +
-                 residuals;
+  std::snprintf(residuals, sizeof residuals, " (residuals %.2g, %.2g of the weight)", at->value[0],
+                at->value[1]);
+  root.failure =
+      "Newton's iteration stalled at " + describe_point(unknown, root.u, root.theta) + residuals;
   return root;
 }
 
@@ -202,9 +202,11 @@ Root scan_angles(const Equations& r, const char* unknown, double u_start) {
     }
   }
   char text[200];
-  std::snprintf(text, sizeof text, "no interslice force angle within +-80 deg balances the forces "
+  std::snprintf(text, sizeof text,
+                "no interslice force angle within +-80 deg balances the forces "
                 "at the moment-equilibrium %s (the force residual keeps its sign; least %.2g of "
-                "the weight, at theta = %.0f deg)", unknown, least, least_at * 180.0 / kPi);
+                "the weight, at theta = %.0f deg)",
+                unknown, least, least_at * 180.0 / kPi);
   return {false, u_start, 0.0, 0, text};
 }
 
@@ -212,8 +214,7 @@ Root solve(const Equations& r, const char* unknown, double u_start, bool scan) {
   const Root root = newton(r, unknown, u_start, 0.0);
   if (root.converged || !scan) return root;
   Root scanned = scan_angles(r, unknown, u_start);
-  if (!scanned.converged && scanned.failure.rfind("Newton", 0) == 0)
-    scanned.failure = root.failure;
+  if (!scanned.converged && scanned.failure.rfind("Newton", 0) == 0) scanned.failure = root.failure;
   return scanned;
 }
 

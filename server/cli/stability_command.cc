@@ -51,7 +51,8 @@ int stability_parsed(const Options& options) {
 Command add_stability_command(CLI::App& slopesph) {
   auto options = std::make_shared<Options>();
   CLI::App* stability = slopesph.add_subcommand(
-      "stability", "limit equilibrium of a scenario's slope (Bishop's and Spencer's methods, circles)");
+      "stability",
+      "limit equilibrium of a scenario's slope (Bishop's and Spencer's methods, circles)");
   stability->add_option("SCENARIO.json", options->path, "the scenario")->type_name("")->required();
   stability
       ->add_option("--kh", options->kh,

@@ -30,7 +30,9 @@ SlipMass only_mass(const Scenario& scenario, const SlipCircle& circle, int slice
 // The slices' geometry, written here from the Slice fields (not slice_terms.h): the slope faces
 // -x in every case below, so alpha = atan(base_slope) drives the mass.
 double alpha_of(const Slice& s) { return std::atan(s.base_slope); }
-double base_length(const Slice& s) { return s.width * std::sqrt(1.0 + s.base_slope * s.base_slope); }
+double base_length(const Slice& s) {
+  return s.width * std::sqrt(1.0 + s.base_slope * s.base_slope);
+}
 
 // phi = 0: F = c L R / sum W (x - xc + kh d), L the length of the slip surface (the chords),
 // d the centre's height above each slice's centre of mass.
@@ -39,7 +41,8 @@ double closed_form_phi0(const SlipMass& mass, const SlipCircle& circle, double c
   double length = 0.0, moment = 0.0;
   for (const Slice& s : mass.slices) {
     length += base_length(s);
-    moment += gamma * s.area * ((s.x - circle.centre.x()) + kh * (circle.centre.y() - s.centroid_y));
+    moment +=
+        gamma * s.area * ((s.x - circle.centre.x()) + kh * (circle.centre.y() - s.centroid_y));
   }
   return c * length * circle.radius / moment;
 }
@@ -54,8 +57,10 @@ TEST(Spencer, WithoutFrictionMomentsAloneFixTheFactorOfSafety) {
   const Scenario scenario = purely_cohesive_slope();
   const Strength strength = strength_of(scenario);
   // Toe circles, a deeper one, two out in the face; with and without kh.
-  const SlipCircle circles[] = {{Vec2(30.0, 85.0), 76.0}, {Vec2(60.0, 75.0), 40.0},
-                                {Vec2(37.4, 77.5), 68.3}, {Vec2(55.0, 70.0), 45.0},
+  const SlipCircle circles[] = {{Vec2(30.0, 85.0), 76.0},
+                                {Vec2(60.0, 75.0), 40.0},
+                                {Vec2(37.4, 77.5), 68.3},
+                                {Vec2(55.0, 70.0), 45.0},
                                 {Vec2(50.0, 60.0), 45.0}};
   int solved = 0;
   for (const SlipCircle& circle : circles) {
@@ -70,8 +75,8 @@ TEST(Spencer, WithoutFrictionMomentsAloneFixTheFactorOfSafety) {
         continue;
       }
       ++solved;
-      const double closed = closed_form_phi0(mass, circle, strength.cohesion,
-                                             strength.unit_weight, kh);
+      const double closed =
+          closed_form_phi0(mass, circle, strength.cohesion, strength.unit_weight, kh);
       // 1e-9: Newton's residuals end below 1e-12 of the weight, F to about 1e-11; Bishop's
       // fixed point is exact in one step with phi = 0.
       EXPECT_NEAR(spencer.factor_of_safety, closed, 1e-9 * closed) << circle.radius << " " << kh;
@@ -142,7 +147,8 @@ Residual slice_equilibrium(const SlipMass& mass, const SlipCircle& circle, const
     const Vec2 normal(-std::sin(a), std::cos(a)), tangent(std::cos(a), std::sin(a));  // up-slope
     // N n + S t - E' e_dir = -(W + kh W + E e_dir), S = (c l + N tan(phi)) / F: two equations
     // in N and E'.
-    const Vec2 known = Vec2(-kh * w, -w) + e * along_e + (st.cohesion * base_length(s) / f) * tangent;
+    const Vec2 known =
+        Vec2(-kh * w, -w) + e * along_e + (st.cohesion * base_length(s) / f) * tangent;
     const Vec2 n_column = normal + (st.tan_phi / f) * tangent;
     const double det = n_column.x() * (-along_e.y()) - (-along_e.x()) * n_column.y();
     const double n = (-known.x() * (-along_e.y()) - (-along_e.x()) * (-known.y())) / det;
@@ -209,7 +215,8 @@ TEST(Spencer, DefaultSlopeBesideBishop) {
   const std::vector<Warning> said = spencer_warnings(s, r.critical.factor_of_safety);
   ASSERT_EQ(said.size(), 1u);
   EXPECT_EQ(said[0].code, "spencer_off_bishop_circle");
-  EXPECT_NE(said[0].message.find("no interslice force angle"), std::string::npos) << said[0].message;
+  EXPECT_NE(said[0].message.find("no interslice force angle"), std::string::npos)
+      << said[0].message;
   EXPECT_NE(said[0].message.find("+3.1 %"), std::string::npos) << said[0].message;
   ASSERT_TRUE(s.critical.solution.converged) << s.critical.solution.failure;
   ASSERT_TRUE(s.yield.solution.converged) << s.yield.solution.failure;
@@ -230,8 +237,9 @@ TEST(Spencer, DefaultSlopeBesideBishop) {
               0.02 * r.yield_coefficient);
   // Spencer's yield circle has F = 1 there by his own method.
   const SlipCircle& yc = s.yield.critical.circle;
-  const SpencerSolution at_ky = spencer_factor_of_safety(
-      only_mass(Scenario{}, yc, 40), yc, strength_of(Scenario{}), s.yield.solution.seismic_coefficient);
+  const SpencerSolution at_ky =
+      spencer_factor_of_safety(only_mass(Scenario{}, yc, 40), yc, strength_of(Scenario{}),
+                               s.yield.solution.seismic_coefficient);
   ASSERT_TRUE(at_ky.converged) << at_ky.failure;
   EXPECT_NEAR(at_ky.factor_of_safety, 1.0, 1e-9);
   EXPECT_NEAR(at_ky.interslice_angle, s.yield.solution.interslice_angle, 1e-6);

@@ -42,12 +42,14 @@ def main():
     spencer = report["spencer"]
     assert spencer["method"] == "spencer", spencer
     assert abs(spencer["factor_of_safety"] - report["factor_of_safety"]) < 0.04 * 1.57, spencer
-    assert abs(spencer["yield_coefficient_kh"] - report["yield_coefficient_kh"]) < 0.02 * 0.33, spencer
+    ky_difference = spencer["yield_coefficient_kh"] - report["yield_coefficient_kh"]
+    assert abs(ky_difference) < 0.02 * 0.33, spencer
     assert isinstance(spencer["interslice_force_angle_deg"], float), spencer
     assert isinstance(spencer["critical_circle"]["radius_m"], float), spencer
     assert spencer["bishop_circle_factor_of_safety"] is None, spencer
     absent = [w for w in report["warnings"] if w["code"] == "spencer_off_bishop_circle"]
-    assert len(absent) == 1 and "no interslice force angle" in absent[0]["message"], report["warnings"]
+    assert len(absent) == 1, report["warnings"]
+    assert "no interslice force angle" in absent[0]["message"], absent
 
     code, out, err = stability(binary, example, "--kh", "0.25,0.5")
     assert code == 0, (code, out, err)
