@@ -11,6 +11,8 @@ add_library(slopesph_api
   sweep.cc
   scenario_binder.cc
   scenario_fields_materials.cc
+  scenario_fields_water.cc
+  water_table_checks.cc
   scenario_fields_model.cc
   scenario_fields_run.cc
   scenario_checks.cc

@@ -132,6 +132,7 @@ class Walker {
 
   // The default that stands in for an absent or wrong value. Tables are valid: no errors here.
   std::optional<json> fallback(const Field& f, const std::string& pointer) {
+    if (f.kind == Kind::object && f.optional_object) return std::nullopt;
     if (f.kind == Kind::object) return object(*f.object, json::object(), pointer);
     if (f.kind == Kind::variant)
       return variant(f, f.default_value.is_null() ? json::object() : f.default_value, pointer);

@@ -80,6 +80,9 @@ struct Field {
   std::string unit;    // unit token; "" when dimensionless
   json default_value;  // in document units; null: none (objects: walked as {})
   bool required = false;
+  // Objects: absent stays absent (no object of defaults is walked in its place), for an object
+  // whose presence means something, as water_table's.
+  bool optional_object = false;
   Range range;                       // numbers, integers, items of number lists
   Size size;                         // strings (characters), lists (items), maps (entries)
   std::string pattern;               // strings, keys of string maps: an anchored ECMAScript regex

@@ -11,6 +11,7 @@
 
 #include "api/material_checks.h"
 #include "api/scenario_json.h"
+#include "api/water_table_checks.h"
 #include "solver/damping.h"
 #include "solver/geometry.h"
 #include "solver/ground_motion.h"
@@ -149,6 +150,7 @@ const std::vector<Rule>& rules() {
         "/material/dilation_angle_deg"},
        check_single_dilation},
       {{"/materials", "/material_zones"}, check_material_list},
+      {{"/water_table", "/geometry", "/material", "/materials"}, check_water_table},
       {{"/discretization"}, check_support},
       {{"/ground_motion"}, check_ground_motion},
       {{"/damping"}, check_rayleigh},

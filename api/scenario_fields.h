@@ -14,6 +14,7 @@ const spec::VariantSpec& geometry_spec();
 const spec::ObjectSpec& material_spec();  // scenario_fields_materials.cc, with the two below
 spec::Field materials_field();
 spec::Field material_zones_field();
+spec::Field water_table_field();  // scenario_fields_water.cc
 const spec::ObjectSpec& discretization_spec();
 const spec::ObjectSpec& gravity_loading_spec();
 const spec::VariantSpec& ground_motion_spec();

@@ -26,7 +26,13 @@ struct SoilField {
 
 const std::vector<SoilField>& soil_fields() {
   static const std::vector<SoilField> fields = {
-      {"density_kg_m3", "kg_m3", 1610, open_closed(0, 1.0e5), "Bulk density.", &Material::density},
+      {"density_kg_m3", "kg_m3", 1610, open_closed(0, 1.0e5),
+       "Bulk density; with a water table, the (dry or moist) density above it.",
+       &Material::density},
+      {"saturated_density_kg_m3", "kg_m3", nullptr, open_closed(0, 1.0e5),
+       "Bulk density below the water table (water_table); density_kg_m3 is then the density "
+       "above it. Not below density_kg_m3. Absent: density_kg_m3.",
+       &Material::saturated_density},
       {"youngs_modulus_pa", "pa", 3.89e8, open_closed(0, 1.0e13), "Young's modulus E.",
        &Material::youngs_modulus},
       {"poisson_ratio", "", 0.466, open(0, 0.5), "Poisson's ratio (plane strain).",

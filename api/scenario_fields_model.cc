@@ -134,6 +134,7 @@ const ObjectSpec& scenario_spec() {
           object("material", material_spec(), "The soil, when there is one."),
           materials_field(),
           material_zones_field(),
+          water_table_field(),
           object("discretization", discretization_spec(), "Particles."),
           object("gravity_loading", gravity_loading_spec(), "Stage 1: gravity loading."),
           variant("ground_motion", ground_motion_spec(), nullptr,

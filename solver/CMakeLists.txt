@@ -21,6 +21,7 @@ add_library(slopesph_solver
   neighbour_search.cc
   observer.cc
   particles.cc
+  pore_pressure.cc
   reference_forces.cc
   simulation_run.cc
   simulation_snapshot.cc

@@ -36,6 +36,7 @@ void update_ghosts(Particles& p) {
     const double offset = p.ghost_offset[g];
     p.density[k] = p.density[s];
     p.mass[k] = p.mass[s];
+    p.pore_pressure[k] = p.pore_pressure[s];
     if (p.mirror_ghosts) {
       p.position[k] = {2.0 * offset - p.position[s].x(), p.position[s].y()};
       p.velocity[k] = {-p.velocity[s].x(), p.velocity[s].y()};
@@ -67,9 +68,12 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
       const double lateral_ratio = soils[p.material[source]].lateral_ratio;
       const double w =
           p.mass[j] / p.density[j] * kernel.value((p.position[b] - p.position[j]).norm());
-      // Equilibrium d(sigma_yy)/dy = -rho b_y, d(sigma_xy)/dy = -rho b_x over the depth below j.
+      // Equilibrium d(sigma_yy)/dy = -rho b_y, d(sigma_xy)/dy = -rho b_x over the depth below j,
+      // of the total stress; the effective stress sigma' = sigma + u I gains the total increment
+      // plus that of the pore pressure (pore_pressure.h), and K0 spreads the effective one.
       const double dy = p.position[b].y() - p.position[j].y();
-      const double d_yy = -p.density[j] * body.y() * dy;
+      const double d_u = p.pore_pressure[b] - p.pore_pressure[j];
+      const double d_yy = -p.density[j] * body.y() * dy + d_u;
       const double d_xy = -p.density[j] * body.x() * dy;
       const Stress& s = p.stress[j];
       const Stress extrapolated{s.xx + lateral_ratio * d_yy, s.yy + d_yy,
@@ -92,12 +96,13 @@ double advance_base_stress(Particles& p, const NeighbourList& list, const CubicS
     const Stress before = p.stress[b];
     p.stress[b] = before + jaumann_rotation(before, spin(L), dt) +
                   hooke_increment(soils[p.material[b]].elastic, strain_increment(L, dt));
-    // V sigma : L at the step's middle, the stress averaged over it.
+    // V sigma : L at the step's middle, the stress averaged over it: the total stress, which the
+    // momentum equation takes (the base's pore pressure is constant while it shakes).
     const Stress& after = p.stress[b];
-    const double sxy = 0.5 * (before.xy + after.xy);
+    const double sxy = 0.5 * (before.xy + after.xy), u = p.pore_pressure[b];
     power[b - p.soil] = p.mass[b] / p.density[b] *
-                        (0.5 * (before.xx + after.xx) * L(0, 0) + sxy * (L(0, 1) + L(1, 0)) +
-                         0.5 * (before.yy + after.yy) * L(1, 1));
+                        ((0.5 * (before.xx + after.xx) - u) * L(0, 0) + sxy * (L(0, 1) + L(1, 0)) +
+                         (0.5 * (before.yy + after.yy) - u) * L(1, 1));
   }
   double total = 0.0;  // in particle order: the same for any thread count
   for (double w : power) total += w;

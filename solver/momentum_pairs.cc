@@ -261,8 +261,9 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 }  // namespace
 
 // Called inside a parallel region, after the columns were sized: the particles [from, real) from
-// their own stress, correction and density, then each ghost from its source's columns (a mirror
-// across a wall, x -> -x, turns S into Q S Q with Q = diag(-1, 1): S_xy and S_yx change sign).
+// their own total stress (effective minus pore pressure), correction and density, then each
+// ghost from its source's columns (a mirror across a wall, x -> -x, turns S into Q S Q with
+// Q = diag(-1, 1): S_xy and S_yx change sign).
 // The tensile flag: whether R_j is not zero (R is zero unless a principal stress is tensile).
 void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
   const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
@@ -270,7 +271,8 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
   for (long q = first; q < real; ++q) {
     const auto j = static_cast<std::size_t>(q);
     const GradientCorrection& k = p.correction[j];
-    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
+    const CorrectedStress<double> s = corrected_stress_of(
+        total_stress_of(p.stress[j], p.pore_pressure[j]), k.xx, k.xy, k.yy, p.density[j]);
     c.density[j] = p.density[j];
     c.sxx[j] = s.xx;
     c.sxy[j] = s.xy;

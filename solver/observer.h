@@ -49,9 +49,11 @@ struct FrameView {
   const std::vector<Vec2>* position = nullptr;      // m
   const std::vector<Vec2>* velocity = nullptr;      // m/s, relative to the base
   const std::vector<Vec2>* displacement = nullptr;  // m, relative to the base, since shaking began
-  const std::vector<Stress>* stress = nullptr;      // Pa, tension positive
+  // Pa, tension positive: the effective stress (particles.h); the total is stress - u I.
+  const std::vector<Stress>* stress = nullptr;
   const std::vector<double>* plastic_strain = nullptr;  // accumulated plastic shear strain, -
   const std::vector<std::uint8_t>* failed = nullptr;    // 1: on residual strength
+  const std::vector<double>* pore_pressure = nullptr;   // Pa, u >= 0; absent: 0 (dry ground)
 };
 
 struct RunSnapshot;  // solver/snapshot.h
@@ -66,7 +68,7 @@ struct MonitorValue {
 // thickness. Stocks (kinetic, strain) are values at the sample's time; every other member is
 // accumulated since shaking began. The balance
 //   kinetic + strain - (kinetic + strain at t = 0)
-//     = gravity_work + base_work + artificial_stress_work + boundary_work
+//     = gravity_work + base_work + artificial_stress_work + boundary_work + pore_pressure_work
 //       - rayleigh - viscosity - plastic
 // holds to the time-integration error (Simulation's energy_balance_error).
 struct Energies {
@@ -84,6 +86,11 @@ struct Energies {
   // base is at rest in its frame and its stress follows its own strain during shaking, so this
   // is elastic energy lent to the base and given back, not work created.
   double boundary_work = 0.0;
+  // Work of the pore water on the soil skeleton, integral of sum V u div(v) dt (solver/
+  // pore_pressure.h): the momentum equation takes the total stress sigma' - u I and the strain
+  // energy is the effective stress's, so a given pore pressure does this work (the buoyancy and
+  // seepage forces of the water); 0 in dry ground.
+  double pore_pressure_work = 0.0;
   double damped() const { return rayleigh + viscosity; }  // the former single damping figure
 };
 

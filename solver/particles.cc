@@ -6,6 +6,7 @@
 #include "solver/domain.h"
 #include "solver/geometry.h"
 #include "solver/materials.h"
+#include "solver/pore_pressure.h"
 
 namespace slopesph {
 
@@ -17,6 +18,7 @@ void resize_state(Particles& p, std::size_t n) {
   p.internal_acceleration.assign(n, Vec2::Zero());
   p.displacement.assign(n, Vec2::Zero());
   p.stress.assign(n, Stress{});
+  p.pore_pressure.assign(n, 0.0);
   p.artificial_stress.assign(n, Stress{});
   p.correction.assign(n, GradientCorrection{});
   p.plastic_strain.assign(n, 0.0);
@@ -58,7 +60,9 @@ Particles build_particles(const Scenario& scenario) {
   p.density.resize(p.real);
   p.mass.resize(p.real);
   for (std::size_t i = 0; i < p.real; ++i) {
-    p.density[i] = scenario.materials[p.material[i]].density;
+    // Saturated below the water table, where the particle starts (pore_pressure.h).
+    p.density[i] =
+        density_at_start(scenario.materials[p.material[i]], scenario.water_table, p.position[i]);
     p.mass[i] = p.density[i] * dp * dp;
     p.correction[i] = uncorrected(p.density[i]);
   }
@@ -95,6 +99,7 @@ void resize_particles(Particles& p, std::size_t n) {
   p.density.resize(n);
   p.mass.resize(n);
   p.stress.resize(n);
+  p.pore_pressure.resize(n);
   p.artificial_stress.resize(n);
   p.correction.resize(n);
   p.plastic_strain.resize(n);

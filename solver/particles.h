@@ -38,7 +38,13 @@ struct Particles {
   std::vector<Vec2> displacement;         // m
   std::vector<double> density;            // kg/m^3
   std::vector<double> mass;               // kg per m of thickness
-  std::vector<Stress> stress;             // Pa
+  // Pa. The effective stress sigma' = sigma + u I (solver/pore_pressure.h), which Hooke's law and
+  // Mohr-Coulomb act on; the total stress, what the momentum equation takes, is sigma' - u I.
+  // Without a water table (u = 0) the two are one.
+  std::vector<Stress> stress;
+  // Pa, u >= 0: the pore pressure at the particle's position (assign_pore_pressures), as of the
+  // last force evaluation; ghosts copy their source's.
+  std::vector<double> pore_pressure;
   std::vector<Stress> artificial_stress;  // R of Gray et al. (2001), Pa m^6/kg^2 (already / rho^2)
   // Of the last stress update (soil; csph.h), I / rho for the base, mirrored for ghosts.
   std::vector<GradientCorrection> correction;

@@ -104,9 +104,13 @@ ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& ke
   out.viscous.resize(p.soil);
   for (std::size_t i = 0; i < p.soil; ++i) {
     Vec2 internal = Vec2::Zero(), viscous = Vec2::Zero();
-    const Eigen::Matrix2d s_i = in_plane(p.stress[i]) * matrix(out.correction[i]) / p.density[i];
+    // The total stress sigma' - u I (pore_pressure.h), as the momentum loop's.
+    auto total = [&p](std::size_t k) {
+      return in_plane(p.stress[k]) - p.pore_pressure[k] * Eigen::Matrix2d::Identity();
+    };
+    const Eigen::Matrix2d s_i = total(i) * matrix(out.correction[i]) / p.density[i];
     for_each_neighbour(p, bins, kernel, i, [&](std::size_t j, const Vec2& xij, double r, const Vec2& g) {
-      const Eigen::Matrix2d s_j = in_plane(p.stress[j]) * matrix(out.correction[j]) / p.density[j];
+      const Eigen::Matrix2d s_j = total(j) * matrix(out.correction[j]) / p.density[j];
       Eigen::Matrix2d pair = s_i + s_j;
       if (m.artificial_stress)
         pair += std::pow(kernel.value(r) / m.kernel_at_spacing, m.artificial_exponent) *

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -39,7 +40,9 @@ struct Geometry {
 // Elastic + Mohr-Coulomb soil with a peak -> residual strength drop (seed eq. 17, Table 1).
 struct Material {
   std::string name = "soil";                           // for zones and results
-  double density = 1610.0;                             // kg/m^3
+  double density = 1610.0;                             // kg/m^3, dry or moist: above the water table
+  // kg/m^3 below the water table (Scenario::water_table); NaN: the same as `density`.
+  double saturated_density = std::numeric_limits<double>::quiet_NaN();
   double youngs_modulus = 3.89e8;                      // Pa
   double poisson_ratio = 0.466;                        // -
   double cohesion_peak = 143300.0;                     // Pa
@@ -53,6 +56,24 @@ struct Material {
   // Plastic shear strain over which c and phi soften linearly from peak to residual; 0: the seed's
   // drop at first yield.
   double softening_plastic_strain = 0.0;
+};
+
+// The density of a material below the water table (kg/m^3).
+inline double saturated_density(const Material& m) {
+  return std::isnan(m.saturated_density) ? m.density : m.saturated_density;
+}
+
+// A water table (phreatic line) and the drained pore pressure below it, a given field
+// (solver/pore_pressure.h): no generation under shaking. Empty `vertices`: dry ground.
+struct WaterTable {
+  // How the pressure head follows from the line: hydrostatic, u = rho_w g (y_line(x) - y)
+  // (exact for a level line, no flow); or parallel_seepage, u = rho_w g (y_line(x) - y) cos^2 t
+  // with t the inclination of the line's segment above the point (steady seepage parallel to a
+  // straight line: the equipotentials are normal to it; Duncan & Wright 2014 sec. 6.11).
+  enum class Head { hydrostatic, parallel_seepage };
+  std::vector<Vec2> vertices;     // m, x strictly increasing; held level beyond either end
+  double water_density = 1000.0;  // kg/m^3
+  Head head = Head::hydrostatic;
 };
 
 // Index of a material in Scenario::materials.
@@ -164,6 +185,7 @@ struct Scenario {
   // the point it starts at (materials.h).
   std::vector<Material> materials = {Material{}};
   std::vector<MaterialZone> material_zones;
+  WaterTable water_table;
   Discretization discretization;
   GravityLoading gravity_loading;
   GroundMotion ground_motion;

@@ -121,6 +121,7 @@ class SimulationImpl {
   LoadBalance stress_balance_;         // the split of the per-particle stress update
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
   std::vector<double> plastic_work_;   // J/m per particle, cumulative
+  std::vector<double> pore_work_;      // J/m per particle, cumulative (a water table only)
   AccelerationParts parts_;
   std::vector<Works> work_chunks_;     // scratch of kick's deterministic sums
   Works works_{};                      // J/m, cumulative since the last reset

@@ -43,7 +43,7 @@ std::vector<std::size_t> monitor_particles(const std::vector<Vec2>& start,
 struct FrameBuffers {
   std::vector<Vec2> position, velocity, displacement;
   std::vector<Stress> stress;
-  std::vector<double> plastic_strain;
+  std::vector<double> plastic_strain, pore_pressure;
   std::vector<std::uint8_t> failed;
 
   FrameView capture(const Particles& p, double time) {
@@ -54,7 +54,9 @@ struct FrameBuffers {
     stress.assign(p.stress.begin(), p.stress.begin() + n);
     plastic_strain.assign(p.plastic_strain.begin(), p.plastic_strain.begin() + n);
     failed.assign(p.failed.begin(), p.failed.begin() + n);
-    return {time, &position, &velocity, &displacement, &stress, &plastic_strain, &failed};
+    pore_pressure.assign(p.pore_pressure.begin(), p.pore_pressure.begin() + n);
+    return {time,    &position,       &velocity, &displacement, &stress, &plastic_strain,
+            &failed, &pore_pressure};
   }
 };
 
@@ -65,6 +67,7 @@ Energies SimulationImpl::energies() const {
     e.kinetic += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
     e.strain += volume * strain_energy_density(soils_[p_.material[i]].elastic, p_.stress[i]);
     e.plastic += plastic_work_[i];
+    e.pore_pressure_work += pore_work_[i];
   }
   e.gravity_work = works_[kGravityWork];
   e.base_work = works_[kBaseWork];
@@ -82,6 +85,7 @@ void SimulationImpl::reset_after_gravity() {
     p_.plastic_strain[i] = 0.0;
     // failed stays: a particle that reached its peak strength during loading keeps the residual.
     plastic_work_[i] = 0.0;
+    pore_work_[i] = 0.0;
   }
   works_ = Works{};
   boundary_work_ = 0.0;

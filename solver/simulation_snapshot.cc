@@ -14,6 +14,7 @@ RunSnapshot SimulationImpl::snapshot() const {
   v.neighbours = list_;
   v.listed_position = listed_position_;
   v.plastic_work = plastic_work_;
+  v.pore_work = pore_work_;
   v.parts = parts_;
   v.works = works_;
   v.boundary_work = boundary_work_;
@@ -34,6 +35,7 @@ void SimulationImpl::restore(const RunSnapshot& s) {
   const Particles& q = v.particles;
   const bool same_particles = q.soil == p_.soil && q.real == p_.real &&
                               v.plastic_work.size() == p_.soil &&
+                              v.pore_work.size() == p_.soil &&
                               v.parts.artificial.size() == p_.soil &&
                               v.listed_position.size() == p_.real &&
                               q.velocity.size() == q.size() && q.stress.size() == q.size();
@@ -45,6 +47,7 @@ void SimulationImpl::restore(const RunSnapshot& s) {
   list_ = v.neighbours;
   listed_position_ = v.listed_position;
   plastic_work_ = v.plastic_work;
+  pore_work_ = v.pore_work;
   parts_ = v.parts;
   works_ = v.works;
   boundary_work_ = v.boundary_work;

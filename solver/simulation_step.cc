@@ -12,6 +12,7 @@
 #include "solver/domain_guard.h"
 #include "solver/geometry.h"
 #include "solver/highest_frequency.h"
+#include "solver/pore_pressure.h"
 #include "solver/simulation_impl.h"
 #include "solver/stress_update.h"
 
@@ -30,6 +31,7 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       scratch_(make_pair_scratch()) {
   momentum_ = momentum_parameters(scenario);
   plastic_work_.assign(p_.soil, 0.0);
+  pore_work_.assign(p_.soil, 0.0);
   for (auto* part : {&parts_.artificial, &parts_.viscous, &parts_.damping})
     part->assign(p_.soil, Vec2::Zero());
   listed_position_.clear();
@@ -127,6 +129,7 @@ void SimulationImpl::update_stress(double dt) {
   prepare_gradient_sums(p_, *scratch_, threads_);
   size_momentum_columns(p_, columns_);
   const StressModel model{soils_, p_.material, scenario_.artificial_stress.coefficient};
+  const bool water = has_water_table(scenario_);
   const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
   long fallbacks = 0;
   stress_balance_.adapt(threads_);
@@ -140,7 +143,8 @@ void SimulationImpl::update_stress(double dt) {
     const auto [first_group, end_group] = stress_balance_.my_range(groups);
     const std::size_t begin = first_group * kStressGroup;
     const std::size_t end = std::min(end_group * kStressGroup, p_.soil);
-    const long mine = update_stresses(p_, *scratch_, columns_, model, dt, begin, end, plastic_work_);
+    const long mine = update_stresses(p_, *scratch_, columns_, model, dt, begin, end,
+                                      plastic_work_, water ? &pore_work_ : nullptr);
     stress_balance_.record(omp_get_wtime() - start);
 #pragma omp atomic
     fallbacks += mine;
@@ -222,6 +226,7 @@ void SimulationImpl::check_stability(long step, double time) const {
 
 void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
+  assign_pore_pressures(p_, scenario_.water_table, -forcing.body.y(), threads_);
   // No stress update precedes the first evaluation: the soil's columns from its current state.
   size_momentum_columns(p_, columns_);
 #pragma omp parallel num_threads(threads_)
@@ -235,6 +240,8 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   check_stability(steps_ + 1, time_ + dt);
   refresh_neighbours(drift(dt));
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
+  // The pore pressure at the new positions, under the gravity of the step's end (body = (., -g)).
+  assign_pore_pressures(p_, scenario_.water_table, -forcing.body.y(), threads_);
   update_stress(dt);
   compute_forces(dt, forcing);
   time_ += dt;

@@ -45,6 +45,7 @@ struct SolverState {
   NeighbourList neighbours;
   std::vector<Vec2> listed_position;
   std::vector<double> plastic_work;
+  std::vector<double> pore_work;  // J/m per soil particle
   AccelerationParts parts;
   Works works{};
   double boundary_work = 0.0;
@@ -109,6 +110,7 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("density", p.density);
   visit("mass", p.mass);
   visit("stress", p.stress);
+  visit("pore_pressure", p.pore_pressure);
   visit("artificial_stress", p.artificial_stress);
   visit("correction", p.correction);
   visit("plastic_strain", p.plastic_strain);
@@ -131,6 +133,7 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   auto& v = s.solver;
   visit("listed_position", v.listed_position);
   visit("plastic_work", v.plastic_work);
+  visit("pore_work", v.pore_work);
   visit("artificial_acceleration", v.parts.artificial);
   visit("viscous_acceleration", v.parts.viscous);
   visit("damping_acceleration", v.parts.damping);

@@ -46,6 +46,7 @@ TrialState capture(const Particles& p, std::vector<Vec2> start) {
   s.stress.assign(p.stress.begin(), p.stress.begin() + n);
   s.plastic_strain.assign(p.plastic_strain.begin(), p.plastic_strain.begin() + n);
   s.failed.assign(p.failed.begin(), p.failed.begin() + n);
+  s.pore_pressure.assign(p.pore_pressure.begin(), p.pore_pressure.begin() + n);
   return s;
 }
 

@@ -44,8 +44,10 @@ struct TrialState {
   std::vector<Stress> stress;                                 // Pa
   std::vector<double> plastic_strain;                         // -
   std::vector<std::uint8_t> failed;
+  std::vector<double> pore_pressure;                          // Pa
   FrameView frame(double time) const {
-    return {time, &position, &velocity, &displacement, &stress, &plastic_strain, &failed};
+    return {time,    &position,       &velocity, &displacement, &stress, &plastic_strain,
+            &failed, &pore_pressure};
   }
 };
 

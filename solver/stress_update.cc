@@ -217,7 +217,8 @@ MaskOf<T> failed_mask(const std::vector<std::uint8_t>& failed, std::size_t i) {
 template <typename T>
 long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                   const SoilModel& soil, double artificial_coefficient, double dt,
-                  std::size_t i, std::vector<double>& plastic_work) {
+                  std::size_t i, std::vector<double>& plastic_work,
+                  std::vector<double>* pore_work) {
   const T old_density = load_column<T>(p.density, i);
   const T per_old_density = 1.0 / old_density;
   const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(scratch, i), per_old_density);
@@ -266,7 +267,14 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
   const StressT<T> artificial =
       artificial_stress_of(stress, final_circle, density, artificial_coefficient);
   scatter_stress<T>(p.artificial_stress, i, artificial);
-  write_momentum_columns<T>(columns, i, stress, artificial, density, correction);
+  // The momentum equation takes the total stress; the stress update acted on the effective one.
+  const T pore_pressure = load_column<T>(p.pore_pressure, i);
+  write_momentum_columns<T>(columns, i, total_stress_of(stress, pore_pressure), artificial, density,
+                            correction);
+  if (pore_work) {
+    const T work = pore_pressure * (L.xx + L.yy) * dt / density;  // u div(v) dt / rho, J/kg
+    for (std::size_t l = 0; l < kWidth<T>; ++l) (*pore_work)[i + l] += lane(work, l) * p.mass[i + l];
+  }
   long fallbacks = 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.inverse.fallback, l) ? 1 : 0;
   return fallbacks;
@@ -276,13 +284,14 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
 
 long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                      const StressModel& model, double dt,
-                     std::size_t begin, std::size_t end, std::vector<double>& plastic_work) {
+                     std::size_t begin, std::size_t end, std::vector<double>& plastic_work,
+                     std::vector<double>* pore_work) {
   long fallbacks = 0;
   const double epsilon = model.artificial_coefficient;
   auto one_by_one = [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k)
       fallbacks += update_group<double>(p, scratch, columns, model.soils[model.material[k]],
-                                        epsilon, dt, k, plastic_work);
+                                        epsilon, dt, k, plastic_work, pore_work);
   };
   std::size_t i = begin;
   for (; i + kStressGroup <= end; i += kStressGroup) {
@@ -292,7 +301,7 @@ long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& 
                                       [first](MaterialIndex k) { return k == first; });
     if (one_soil)
       fallbacks += update_group<Lanes>(p, scratch, columns, model.soils[first], epsilon, dt, i,
-                                       plastic_work);
+                                       plastic_work, pore_work);
     else
       one_by_one(i, i + kStressGroup);
   }

@@ -34,8 +34,11 @@ constexpr std::size_t kStressGroup = 8;
 // size_momentum_columns), the stress stage's product for the momentum loop (forces.h); begin a
 // multiple of kStressGroup. Returns how many of them had a near-singular CSPH moment matrix
 // (fallbacks).
+// pore_work, when given (a water table), gains each particle's work of the pore pressure over
+// the step, V u div(v) dt (J/m; Energies::pore_pressure_work).
 long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                      const StressModel& model, double dt,
-                     std::size_t begin, std::size_t end, std::vector<double>& plastic_work);
+                     std::size_t begin, std::size_t end, std::vector<double>& plastic_work,
+                     std::vector<double>* pore_work = nullptr);
 
 }  // namespace slopesph

@@ -1,5 +1,6 @@
 # Limit equilibrium (Bishop's simplified method over circular slip surfaces): its own small
-# library beside the SPH one, which it uses only for the Scenario and Geometry types.
+# library beside the SPH one, which it uses only for the Scenario and Geometry types and the
+# pore pressure of a water table (one definition for both).
 add_library(slopesph_stability bishop.cc circle_search.cc limit_equilibrium.cc nelder_mead.cc
                                slip_circle.cc)
 target_include_directories(slopesph_stability PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace slopesph::stability {
@@ -21,7 +22,22 @@ struct SliceTerms {
   double weight_lever;    // s (x - xc) / R, -
   double seismic_lever;   // d / R, -
   double cohesive_force;  // N/m, c b
+  double pore_force;      // N/m, u b
 };
+
+// The slice's weight (N/m) and the height of its centre of mass (m): dry or moist above the
+// water table, saturated below it.
+std::pair<double, double> weight_of(const Slice& slice, const Strength& strength) {
+  const double dry_area = slice.area - slice.submerged_area;
+  const double dry = strength.unit_weight * dry_area;
+  const double wet = strength.saturated_unit_weight * slice.submerged_area;
+  if (!(slice.submerged_area > 0.0)) return {dry, slice.centroid_y};
+  const double dry_centroid =
+      dry_area > 0.0 ? (slice.area * slice.centroid_y -
+                        slice.submerged_area * slice.submerged_centroid_y) / dry_area
+                     : 0.0;
+  return {dry + wet, (dry * dry_centroid + wet * slice.submerged_centroid_y) / (dry + wet)};
+}
 
 std::vector<SliceTerms> slice_terms(const SlipMass& mass, const SlipCircle& circle,
                                     const Strength& strength) {
@@ -33,20 +49,23 @@ std::vector<SliceTerms> slice_terms(const SlipMass& mass, const SlipCircle& circ
   const double r = circle.radius;
   for (const Slice& slice : mass.slices) {
     const double secant = std::sqrt(1.0 + slice.base_slope * slice.base_slope);
-    terms.push_back({strength.unit_weight * slice.area, sense * slice.base_slope / secant,
-                     1.0 / secant, sense * (slice.x - circle.centre.x()) / r,
-                     (circle.centre.y() - slice.centroid_y) / r, strength.cohesion * slice.width});
+    const auto [weight, centre_y] = weight_of(slice, strength);
+    terms.push_back({weight, sense * slice.base_slope / secant, 1.0 / secant,
+                     sense * (slice.x - circle.centre.x()) / r, (circle.centre.y() - centre_y) / r,
+                     strength.cohesion * slice.width,
+                     strength.water_unit_weight * slice.base_head * slice.width});
   }
   return terms;
 }
 
-// sum[(c b + W tan(phi)) / m_alpha(F)]; infinity when the m_alpha guard rejects the circle.
+// sum[(c b + (W - u b) tan(phi)) / m_alpha(F)]; infinity when the m_alpha guard rejects the
+// circle.
 double resisting_sum(const std::vector<SliceTerms>& terms, double tan_phi, double f) {
   double sum = 0.0;
   for (const SliceTerms& t : terms) {
     const double m_alpha = t.cos_alpha + t.sin_alpha * tan_phi / f;
     if (t.sin_alpha < 0.0 && m_alpha < kMinimumMAlpha) return kInfinity;
-    sum += (t.cohesive_force + t.weight * tan_phi) / m_alpha;
+    sum += (t.cohesive_force + (t.weight - t.pore_force) * tan_phi) / m_alpha;
   }
   return sum;
 }

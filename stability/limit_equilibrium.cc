@@ -60,11 +60,12 @@ MassObjective yield_coefficient_of(const Problem& problem, const SlipCircle& cir
 
 Problem make_problem(const Scenario& scenario, const LimitEquilibriumOptions& options) {
   Problem problem;
-  problem.section = soil_section(scenario.geometry);
+  problem.section = soil_section(scenario.geometry, scenario.water_table);
   problem.region = search_region(problem.section);
   const Material& soil = scenario.materials[0];
-  problem.strength = {soil.cohesion_peak, std::tan(soil.friction_angle_peak),
-                      soil.density * scenario.gravity_loading.gravity};
+  const double g = scenario.gravity_loading.gravity;
+  problem.strength = {soil.cohesion_peak, std::tan(soil.friction_angle_peak), soil.density * g,
+                      saturated_density(soil) * g, scenario.water_table.water_density * g};
   problem.slices = options.slices;
   problem.minimum_depth = options.minimum_depth_fraction * problem.region.relief;
   return problem;

@@ -1,7 +1,8 @@
 // Limit equilibrium of a scenario's slope over circular slip surfaces: the static factor of
 // safety, the critical circle, pseudo-static factors of safety and the yield coefficient k_y.
-// Pure functions of the scenario's geometry and peak strength (c, phi), unit weight rho g; the
-// SPH solver is not involved. Reference: ../shared/references/validation.md, sections 5, 6, 9.
+// Pure functions of the scenario's geometry and peak strength (c, phi), unit weight rho g and
+// water table (saturated unit weight below it, the pore pressure of the SPH run's definition at
+// each slice's base, solver/pore_pressure.h); the SPH solver is not involved. Reference: ../shared/references/validation.md, sections 5, 6, 9.
 //
 // Circles stay inside the model: a side wall holds the soil in the SPH run (its particles are
 // fixed there), so a circle through it is not a mechanism of the modelled slope, and the

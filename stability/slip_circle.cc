@@ -4,10 +4,12 @@
 #include <cmath>
 #include <optional>
 
+#include "solver/pore_pressure.h"
+
 namespace slopesph::stability {
 
-SoilSection soil_section(const Geometry& geometry) {
-  SoilSection section{soil_polygon(geometry), true, {}};
+SoilSection soil_section(const Geometry& geometry, const WaterTable& water) {
+  SoilSection section{soil_polygon(geometry), true, {}, water};
   section.counter_clockwise = signed_area(section.outline) > 0.0;
   section.box = bounding_box(section.outline);
   return section;
@@ -83,6 +85,14 @@ ColumnAbove column_above(const std::vector<Interval>& column, double y) {
   return above;
 }
 
+// The same for the soil between y and the phreatic height `line` (nothing where line <= y).
+ColumnAbove column_between(const std::vector<Interval>& column, double y, double line) {
+  std::vector<Interval> below;
+  for (const Interval& interval : column)
+    if (interval.bottom < line) below.push_back({interval.bottom, std::min(interval.top, line)});
+  return column_above(below, y);
+}
+
 struct SliceSpan {
   double middle, width;  // m
 };
@@ -142,14 +152,23 @@ std::optional<SlipMass> slice_piece(const SoilSection& section, const SlipCircle
   double deepest = 0.0;
   for (const SliceSpan& span : slice_spans(section.outline, from.x(), to.x(), slice_count)) {
     const ArcSegment arc = arc_segment(circle, span);
-    const ColumnAbove above = column_above(soil_column(section, span.middle), arc.mean_y);
+    const std::vector<Interval> column = soil_column(section, span.middle);
+    const ColumnAbove above = column_above(column, arc.mean_y);
     if (above.length <= 0.0) continue;  // a sliver where the chord runs above the ground
     // Soil above but not around the base: the arc runs in a gap under an overhang, not a
     // surface soil can slide on.
     if (!above.base_in_soil) return std::nullopt;
     deepest = std::max(deepest, above.length);
-    mass.slices.push_back({span.middle, span.width, above.length * span.width, arc.mean_y,
-                           arc.chord_slope, above.moment / above.length});
+    Slice slice{span.middle, span.width, above.length * span.width, arc.mean_y,
+                arc.chord_slope, above.moment / above.length};
+    const ColumnAbove wet =
+        column_between(column, arc.mean_y, phreatic_height(section.water, span.middle));
+    if (wet.length > 0.0) {
+      slice.submerged_area = wet.length * span.width;
+      slice.submerged_centroid_y = wet.moment / wet.length;
+    }
+    slice.base_head = pressure_head(section.water, Vec2(span.middle, arc.mean_y));
+    mass.slices.push_back(slice);
   }
   if (deepest < minimum_depth) return std::nullopt;
   return mass;

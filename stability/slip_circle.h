@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "solver/geometry.h"
+#include "solver/scenario.h"
 
 namespace slopesph::stability {
 
@@ -16,12 +17,14 @@ struct SlipCircle {
 // The soil polygon with what the slicing needs precomputed: its orientation (for the outward
 // normals that tell the ground surface from the rigid base) and its extent (a vertical edge on
 // its left or right side is a side wall of the model; one inside is a vertical cut).
+// The water table, if any, splits each slice into soil above and below it (solver/pore_pressure.h).
 struct SoilSection {
   Polygon outline;
   bool counter_clockwise = true;
   BoundingBox box;
+  WaterTable water;  // no vertices: dry ground
 };
-SoilSection soil_section(const Geometry& geometry);
+SoilSection soil_section(const Geometry& geometry, const WaterTable& water = {});
 
 // The vertical extent of soil on the line x = const, as [bottom, top] intervals, bottom first.
 struct Interval {
@@ -36,7 +39,13 @@ struct Slice {
   double area;        // m^2 per m run: the weight is unit weight times it
   double base_y;      // m, the slip surface's mean height over the slice
   double base_slope;  // -, dy/dx of the base's chord (Duncan & Wright: each base is a chord)
-  double centroid_y;  // m, height of the slice's centre of mass (the pseudo-static force's line)
+  double centroid_y;  // m, height of the centroid of its area
+  // Below the water table (zero in dry ground): the part of the area below the phreatic line at
+  // the slice's middle and the height of its centroid, and the pressure head at the middle of the
+  // base (m of water; pore_pressure.h, the SPH run's definition).
+  double submerged_area = 0.0;        // m^2 per m run
+  double submerged_centroid_y = 0.0;  // m
+  double base_head = 0.0;             // m
 };
 
 struct SlipMass {

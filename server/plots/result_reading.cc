@@ -29,6 +29,7 @@ constexpr EnergyTerm kEnergyTerms[] = {
     {"viscosity", "artificial viscosity"},
     {"artificial_stress_work", "artificial stress work"},
     {"boundary_work", "base boundary work"},
+    {"pore_pressure_work", "pore pressure work"},
 };
 
 bool has_link(hid_t parent, const std::string& name) {

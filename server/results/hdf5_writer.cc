@@ -65,6 +65,7 @@ constexpr EnergyComponent kEnergyComponents[] = {
     {"viscosity", &Energies::viscosity},
     {"artificial_stress_work", &Energies::artificial_stress_work},
     {"boundary_work", &Energies::boundary_work},
+    {"pore_pressure_work", &Energies::pore_pressure_work},
 };
 // A member added to Energies must get its dataset (and its line in docs/results-format.md).
 static_assert(sizeof(Energies) == std::size(kEnergyComponents) * sizeof(double),
@@ -343,6 +344,11 @@ void Hdf5ResultWriter::on_frame(const FrameView& frame) {
   }
   h5::write_dataset(g, "plastic_strain", plastic_strain, Shape{n, 0}, "1");
   h5::write_dataset(g, "failed", failed, Shape{n, 0}, "1");
+  // Written for every run, zero without a water table, so that a reader needs no case.
+  const std::vector<double> dry(frame.pore_pressure ? 0 : n, 0.0);
+  h5::write_dataset(g, "pore_pressure",
+                    frame.pore_pressure ? require(frame.pore_pressure, n, "pore_pressure") : dry,
+                    Shape{n, 0}, "Pa");
   frames_.push_back({"/frames/" + name, frame.time});
 }
 

@@ -89,6 +89,7 @@ class GridWriter {
     }
     attribute("plastic_strain", "Scalar", f + "/plastic_strain", 0, kFloat64);
     attribute("failed", "Scalar", f + "/failed", 0, kUInt8);
+    attribute("pore_pressure", "Scalar", f + "/pore_pressure", 0, kFloat64);
     attribute("kind", "Scalar", "/particles/kind", 0, kUInt8);
     attribute("material", "Scalar", "/particles/material", 0, kInt32);
     out_ << "      </Grid>\n";

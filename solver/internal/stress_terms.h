@@ -79,6 +79,16 @@ CorrectedStress<T> corrected_stress_of(const S& s, T cxx, T cxy, T cyy, T densit
           (s.xy * cxx + s.yy * cxy) * per_rho, (s.xy * cxy + s.yy * cyy) * per_rho};
 }
 
+// The total stress sigma' - u I of an effective stress sigma' under pore pressure u
+// (pore_pressure.h): what the momentum equation takes.
+template <typename S, typename T>
+S total_stress_of(S effective, T u) {
+  effective.xx = effective.xx - u;
+  effective.yy = effective.yy - u;
+  effective.zz = effective.zz - u;
+  return effective;
+}
+
 // Whether R is not zero (it is zero unless a principal stress is tensile): nonzero, or a mask
 // per lane.
 template <typename S>

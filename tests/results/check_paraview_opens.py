@@ -17,7 +17,8 @@ from vtk.numpy_interface import dataset_adapter
 
 VERTEX_CELLS = {1, 2}  # VTK_VERTEX, VTK_POLY_VERTEX
 FIELDS = {"velocity": 3, "displacement": 3, "stress_xx": 1, "stress_yy": 1, "stress_zz": 1,
-          "stress_xy": 1, "plastic_strain": 1, "failed": 1, "kind": 1, "material": 1}
+          "stress_xy": 1, "plastic_strain": 1, "failed": 1, "pore_pressure": 1, "kind": 1,
+          "material": 1}
 
 failures = []
 

@@ -34,12 +34,12 @@ from published_files import published_files
 UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "Pa",
          "stress_zz": "Pa", "stress_xy": "Pa", "displacement": "m", "displacement_xyz": "m", "velocity": "m/s",
          "velocity_xyz": "m/s", "acceleration": "m/s^2", "stress": "Pa", "plastic_strain": "1",
-         "failed": "1", "kind": "1", "material": "1", "time_s": "s", "warnings": "1",
+         "failed": "1", "pore_pressure": "Pa", "kind": "1", "material": "1", "time_s": "s", "warnings": "1",
          "slip_surface": "m"}
 # The /energy series, in the order of the members of Energies (solver/observer.h), then the sum
 # kept from format 1.0.
 ENERGY_SERIES = ("kinetic", "strain", "gravity_work", "base_work", "plastic", "rayleigh",
-                 "viscosity", "artificial_stress_work", "boundary_work")
+                 "viscosity", "artificial_stress_work", "boundary_work", "pore_pressure_work")
 UNITS.update({name: "J/m" for name in ENERGY_SERIES + ("damped",)})
 # summary.json's keys between its warnings and its numbers (server/results/summary_fields.cc).
 IDENTITY = ["job_id", "scenario_name", "tags", "code_version", "format_version"]
@@ -314,6 +314,7 @@ def check_solver_physics(folder):
             check(stress[soil, 1].mean() < 0.0, f"{name}: soil in vertical compression (tension +)")
             check(np.all(frame["plastic_strain"][:] >= 0.0), f"{name}: plastic strain >= 0")
             check(set(np.unique(frame["failed"][:])) <= {0, 1}, f"{name}: failed is 0 or 1")
+            check(np.all(frame["pore_pressure"][:] >= 0.0), f"{name}: pore pressure >= 0")
         times = f["energy/time_s"][:]
         check(np.all(np.diff(times) > 0), "samples in time order")
         check(np.array_equal(times, f["input_motion/time_s"][:]), "one sample clock")

@@ -66,6 +66,7 @@ const EnergySeries kEnergySeries[] = {
     {"viscosity", [](const Energies& e) { return e.viscosity; }},
     {"artificial_stress_work", [](const Energies& e) { return e.artificial_stress_work; }},
     {"boundary_work", [](const Energies& e) { return e.boundary_work; }},
+    {"pore_pressure_work", [](const Energies& e) { return e.pore_pressure_work; }},
     {"damped", [](const Energies& e) { return e.rayleigh + e.viscosity; }},
 };
 
@@ -90,6 +91,7 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
     }
     EXPECT_EQ(file.shape(f + "/plastic_strain"), (Shape{n}));
     EXPECT_EQ(file.shape(f + "/failed"), (Shape{n}));
+    EXPECT_EQ(file.shape(f + "/pore_pressure"), (Shape{n}));
     EXPECT_TRUE(file.has_attribute(f, "time_s"));
   }
   EXPECT_FALSE(file.exists("/frames/000003"));

@@ -1,5 +1,6 @@
 #include "tests/results/synthetic_run.h"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -69,7 +70,8 @@ Energies synthetic_energies(std::size_t sample) {
           .rayleigh = 6.0 + t,
           .viscosity = 7.0 + t,
           .artificial_stress_work = 8.0 + t,
-          .boundary_work = 9.0 + t};
+          .boundary_work = 9.0 + t,
+          .pore_pressure_work = 10.0 + t};
 }
 
 namespace {
@@ -77,7 +79,7 @@ namespace {
 struct FrameData {
   std::vector<Vec2> position, velocity, displacement;
   std::vector<Stress> stress;
-  std::vector<double> plastic_strain;
+  std::vector<double> plastic_strain, pore_pressure;
   std::vector<std::uint8_t> failed;
 };
 
@@ -90,6 +92,7 @@ FrameData synthetic_frame(std::size_t frame, std::size_t particles) {
     data.displacement.emplace_back(v(4), v(5));
     data.stress.push_back({v(6), v(7), v(8), v(9)});
     data.plastic_strain.push_back(v(10));
+    data.pore_pressure.push_back(std::abs(v(11)));
     data.failed.push_back(static_cast<std::uint8_t>((frame + i) % 2));
   }
   return data;
@@ -128,7 +131,8 @@ void feed_synthetic_run(Observer& observer, const Scenario& scenario, SyntheticS
     if (frame < size.frames && (s % samples_per_frame == 0 || s >= size.samples)) {
       const FrameData data = synthetic_frame(frame, size.particles);
       observer.on_frame({synthetic_frame_time(frame), &data.position, &data.velocity,
-                         &data.displacement, &data.stress, &data.plastic_strain, &data.failed});
+                         &data.displacement, &data.stress, &data.plastic_strain, &data.failed,
+                         &data.pore_pressure});
       ++frame;
     }
   }

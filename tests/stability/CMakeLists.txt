@@ -8,3 +8,6 @@ add_test(NAME stability_cli
          COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli_test.py
                  $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(stability_cli PROPERTIES LABELS unit TIMEOUT 60)
+# Issue 17 item 2: effective-stress Bishop against the infinite slope with a water table.
+slopesph_add_gtest(verification_stability_water_table verification water_table_test.cc
+                   LIBS slopesph_stability)

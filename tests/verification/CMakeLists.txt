@@ -20,3 +20,5 @@ target_compile_definitions(verification_newmark_properties PRIVATE
 # Issue 15, item 2: the factor of safety by SPH strength reduction against Bishop (stability/).
 slopesph_add_gtest(verification_strength_reduction verification strength_reduction_test.cc
                    LIBS slopesph_stability)
+# Issue 17 item 2: a level deposit with a water table (total weight, effective K0).
+slopesph_add_gtest(verification_water_table verification water_table_test.cc LIBS slopesph_solver)
