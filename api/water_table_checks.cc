@@ -31,18 +31,19 @@ double ground_height(const Polygon& outline, double x) {
   return top;
 }
 
-void check_line_shape(const WaterTable& w, const BoundingBox& box, std::vector<FieldError>& errors) {
+void check_line_shape(const WaterTable& w, const BoundingBox& box,
+                      std::vector<FieldError>& errors) {
   for (std::size_t k = 1; k < w.vertices.size(); ++k)
     if (!(w.vertices[k].x() > w.vertices[k - 1].x()))
       errors.push_back({"/water_table/vertices_m/" + std::to_string(k),
                         "x must increase along the line: " + format(w.vertices[k].x()) +
                             " m follows " + format(w.vertices[k - 1].x()) + " m"});
   if (w.vertices.front().x() > box.min.x() || w.vertices.back().x() < box.max.x())
-    errors.push_back({"/water_table/vertices_m",
-                      "must span the soil, from x = " + format(box.min.x()) + " m to x = " +
-                          format(box.max.x()) + " m; it runs from " +
-                          format(w.vertices.front().x()) + " m to " +
-                          format(w.vertices.back().x()) + " m"});
+    errors.push_back(
+        {"/water_table/vertices_m", "must span the soil, from x = " + format(box.min.x()) +
+                                        " m to x = " + format(box.max.x()) + " m; it runs from " +
+                                        format(w.vertices.front().x()) + " m to " +
+                                        format(w.vertices.back().x()) + " m"});
 }
 
 // Both are piecewise linear: comparing them just beside every vertex of either covers every x.
@@ -58,10 +59,10 @@ void check_below_ground(const WaterTable& w, const Polygon& outline, const Bound
       if (x <= box.min.x() || x >= box.max.x()) continue;
       const double line = phreatic_height(w, x), ground = ground_height(outline, x);
       if (line <= ground + tolerance) continue;
-      errors.push_back({"/water_table/vertices_m",
-                        "rises above the ground surface near x = " + format(vertex) +
-                            " m (line at y = " + format(line) + " m, ground at " + format(ground) +
-                            " m): ponded water is not modelled"});
+      errors.push_back(
+          {"/water_table/vertices_m", "rises above the ground surface near x = " + format(vertex) +
+                                          " m (line at y = " + format(line) + " m, ground at " +
+                                          format(ground) + " m): ponded water is not modelled"});
       return;
     }
   }

@@ -64,7 +64,7 @@ Particles build_particles(const Scenario& scenario) {
     p.density[i] =
         density_at_start(scenario.materials[p.material[i]], scenario.water_table, p.position[i]);
     p.mass[i] = p.density[i] * dp * dp;
-    p.correction[i] = uncorrected(p.density[i]);
+    p.correction[i] = uncorrected();
   }
 
   // The lattice column next to each side wall keeps its horizontal displacement fixed: the first

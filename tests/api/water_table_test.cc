@@ -41,7 +41,8 @@ TEST(WaterTableContract, LineDensitiesAndHeadBindInSi) {
 }
 
 TEST(WaterTableContract, TodaysDocumentsStayDryAndUnchanged) {
-  const ParsedScenario parsed = parse_scenario(json::parse(R"({"material": {"density_kg_m3": 1700}})"));
+  const ParsedScenario parsed =
+      parse_scenario(json::parse(R"({"material": {"density_kg_m3": 1700}})"));
   ASSERT_TRUE(parsed.scenario) << describe(parsed);
   EXPECT_TRUE(parsed.scenario->water_table.vertices.empty());
   EXPECT_FALSE(parsed.normalized.contains("water_table")) << "no defaults walked in";
@@ -52,7 +53,8 @@ TEST(WaterTableContract, TodaysDocumentsStayDryAndUnchanged) {
 
 TEST(WaterTableContract, BadLinesAreNamedByPointer) {
   // Not increasing in x.
-  ParsedScenario p = parse_scenario(with_water({{"vertices_m", {{-1, 5}, {30, 6}, {30, 7}, {61, 7}}}}));
+  ParsedScenario p =
+      parse_scenario(with_water({{"vertices_m", {{-1, 5}, {30, 6}, {30, 7}, {61, 7}}}}));
   EXPECT_NE(message_at(p, "/water_table/vertices_m/2").find("x must increase"), std::string::npos)
       << describe(p);
   // Short of the soil's right edge (x = 60).
@@ -73,14 +75,15 @@ TEST(WaterTableContract, BadLinesAreNamedByPointer) {
             std::string::npos)
       << describe(p);
   EXPECT_FALSE(message_at(p, "/water_table/depth_m").empty()) << describe(p);
-  p = parse_scenario(with_water({{"vertices_m", {{0, 5}, {60, 5}}}, {"pore_pressure", "artesian"}}));
+  p = parse_scenario(
+      with_water({{"vertices_m", {{0, 5}, {60, 5}}}, {"pore_pressure", "artesian"}}));
   EXPECT_FALSE(message_at(p, "/water_table/pore_pressure").empty()) << describe(p);
 }
 
 TEST(WaterTableContract, SaturatedDensityIsNotBelowTheDensity) {
-  ParsedScenario p = parse_scenario(
-      with_water({{"vertices_m", {{0, 5}, {60, 5}}}},
-                 {{"density_kg_m3", 1900}, {"saturated_density_kg_m3", 1800}}));
+  ParsedScenario p =
+      parse_scenario(with_water({{"vertices_m", {{0, 5}, {60, 5}}}},
+                                {{"density_kg_m3", 1900}, {"saturated_density_kg_m3", 1800}}));
   EXPECT_NE(message_at(p, "/material/saturated_density_kg_m3").find("must not be below"),
             std::string::npos)
       << describe(p);

@@ -73,9 +73,10 @@ TEST(WaterTableStability, BishopSlicesOnAPlaneAreTheInfiniteSlope) {
   const double seepage = bishop_on_plane(slope, WaterTable::Head::parallel_seepage);
   const double hydrostatic_exact = closed_form(slope, gamma_w * slope.h);
   const double seepage_exact = closed_form(slope, gamma_w * slope.h * cos2);
-  std::printf("[validation] infinite slope, Bishop slices: hydrostatic F %.6f (closed form "
-              "%.6f), parallel seepage F %.6f (%.6f), dry %.6f\n",
-              hydrostatic, hydrostatic_exact, seepage, seepage_exact, closed_form(slope, 0.0));
+  std::printf(
+      "[validation] infinite slope, Bishop slices: hydrostatic F %.6f (closed form "
+      "%.6f), parallel seepage F %.6f (%.6f), dry %.6f\n",
+      hydrostatic, hydrostatic_exact, seepage, seepage_exact, closed_form(slope, 0.0));
   // 1e-5: the levers of a 1e7 m circle over a 100 m mass (L / R); the rest is the iteration's
   // 1e-9.
   EXPECT_NEAR(hydrostatic / hydrostatic_exact, 1.0, 1e-5);
@@ -120,10 +121,11 @@ TEST(WaterTableStability, CircleSearchOnASaturatedFaceFindsTheInfiniteSlope) {
   ASSERT_TRUE(seepage.found);
   const double f_h = hydrostatic.critical.factor_of_safety;
   const double f_s = seepage.critical.factor_of_safety;
-  std::printf("[validation] saturated 20-degree face, circle search: hydrostatic F %.4f (infinite "
-              "slope %.4f, %+.2f %%), parallel seepage F %.4f (%.4f, %+.2f %%)\n",
-              f_h, hydrostatic_exact, 100 * (f_h / hydrostatic_exact - 1), f_s, seepage_exact,
-              100 * (f_s / seepage_exact - 1));
+  std::printf(
+      "[validation] saturated 20-degree face, circle search: hydrostatic F %.4f (infinite "
+      "slope %.4f, %+.2f %%), parallel seepage F %.4f (%.4f, %+.2f %%)\n",
+      f_h, hydrostatic_exact, 100 * (f_h / hydrostatic_exact - 1), f_s, seepage_exact,
+      100 * (f_s / seepage_exact - 1));
   // A circle is not a plane: the shallowest admissible one (1 % of the relief deep) bends
   // through the face, and the toe and crest platforms around it add resistance, so F lies
   // above the infinite slope's, within 2 %.

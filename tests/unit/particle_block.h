@@ -31,8 +31,9 @@ inline Particles particle_block(int columns, int rows, double jitter, unsigned s
   p.density.assign(p.real, kBlockDensity);
   p.mass.assign(p.real, kBlockDensity * kBlockSpacing * kBlockSpacing);
   p.stress.assign(p.real, Stress{});
+  p.pore_pressure.assign(p.real, 0.0);  // dry
   p.artificial_stress.assign(p.real, Stress{});
-  p.correction.assign(p.real, uncorrected(kBlockDensity));  // the plain gradient until a CSPH pass
+  p.correction.assign(p.real, uncorrected());  // the plain gradient until a CSPH pass
   return p;
 }
 
@@ -44,8 +45,9 @@ inline void add_particles(Particles& p, std::initializer_list<Vec2> positions) {
   p.density.resize(p.real, kBlockDensity);
   p.mass.resize(p.real, kBlockDensity * kBlockSpacing * kBlockSpacing);
   p.stress.resize(p.real, Stress{});
+  p.pore_pressure.resize(p.real, 0.0);
   p.artificial_stress.resize(p.real, Stress{});
-  p.correction.resize(p.real, uncorrected(kBlockDensity));
+  p.correction.resize(p.real, uncorrected());
 }
 
 struct Pairs {

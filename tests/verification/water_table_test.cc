@@ -50,9 +50,9 @@ double overburden(const Deposit& d, double y) {
 }
 
 struct DepositErrors {
-  double total_pair = 0.0;      // worst two-row mean of total sigma_yy against the overburden
-  double effective_k0 = 0.0;    // worst sigma'_xx / sigma'_yy against K0
-  double pore_pressure = 0.0;   // worst u against rho_w g (y_w - y), relative to the base's u
+  double total_pair = 0.0;       // worst two-row mean of total sigma_yy against the overburden
+  double effective_k0 = 0.0;     // worst sigma'_xx / sigma'_yy against K0
+  double pore_pressure = 0.0;    // worst u against rho_w g (y_w - y), relative to the base's u
   double total_ratio_max = 0.0;  // the largest total sigma_xx / sigma_yy / K0 - 1
   double kinetic_energy_ratio = 0.0;
   int below = 0, above = 0;
@@ -71,9 +71,9 @@ DepositErrors measure(const Deposit& d) {
   for (std::size_t i = 0; i < p.soil; ++i) {
     const double y = p.position[i].y();
     const double u = p.pore_pressure[i];
-    e.pore_pressure = std::max(
-        e.pore_pressure,
-        std::abs(u - kWater * kStandardGravity * std::max(0.0, kWaterTable - y)) / base_u);
+    e.pore_pressure =
+        std::max(e.pore_pressure,
+                 std::abs(u - kWater * kStandardGravity * std::max(0.0, kWaterTable - y)) / base_u);
     if (y > kHeight - 2.0 * spacing) continue;  // the top two rows (geostatic_test.cc)
     const Stress& effective = p.stress[i];
     (y < kWaterTable ? e.below : e.above) += 1;
@@ -90,11 +90,12 @@ DepositErrors measure(const Deposit& d) {
       e.total_pair = std::max(e.total_pair, std::abs(mean / expected - 1.0));
     }
   }
-  std::printf("[validation] level deposit with a water table (dry %.0f, saturated %.0f kg/m^3): "
-              "total sigma_yy two-row error %.2f %%, effective K0 error %.2f %%, u error %.1e, "
-              "total ratio / K0 - 1 up to %.2f, KE ratio %.1e\n",
-              d.dry, d.saturated, 100 * e.total_pair, 100 * e.effective_k0, e.pore_pressure,
-              e.total_ratio_max, e.kinetic_energy_ratio);
+  std::printf(
+      "[validation] level deposit with a water table (dry %.0f, saturated %.0f kg/m^3): "
+      "total sigma_yy two-row error %.2f %%, effective K0 error %.2f %%, u error %.1e, "
+      "total ratio / K0 - 1 up to %.2f, KE ratio %.1e\n",
+      d.dry, d.saturated, 100 * e.total_pair, 100 * e.effective_k0, e.pore_pressure,
+      e.total_ratio_max, e.kinetic_energy_ratio);
   return e;
 }
 
@@ -116,6 +117,12 @@ void expect_closed_forms(const DepositErrors& e) {
 
 TEST(WaterTable, LevelDepositOfOneDensityCarriesItsWeightAndEffectiveK0) {
   expect_closed_forms(measure({1800.0, 1800.0}));
+}
+
+// Moist soil over saturated soil: the density jumps at the line (the pair sums are volume
+// weighted, so a uniform stress gives no force across the jump: tests/unit/conjugate_test.cc).
+TEST(WaterTable, MoistOverSaturatedDepositCarriesItsWeightAndEffectiveK0) {
+  expect_closed_forms(measure({1700.0, 2000.0}));
 }
 
 }  // namespace
