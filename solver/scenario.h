@@ -40,7 +40,7 @@ struct Geometry {
 // Elastic + Mohr-Coulomb soil with a peak -> residual strength drop (seed eq. 17, Table 1).
 struct Material {
   std::string name = "soil";                           // for zones and results
-  double density = 1610.0;                             // kg/m^3, dry or moist: above the water table
+  double density = 1610.0;                             // kg/m^3 (above a water table: dry or moist)
   // kg/m^3 below the water table (Scenario::water_table); NaN: the same as `density`.
   double saturated_density = std::numeric_limits<double>::quiet_NaN();
   double youngs_modulus = 3.89e8;                      // Pa

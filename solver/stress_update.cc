@@ -269,7 +269,8 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
                             load_column<T>(p.mass, i), correction);
   if (pore_work) {
     const T work = pore_pressure * (L.xx + L.yy) * dt / density;  // u div(v) dt / rho, J/kg
-    for (std::size_t l = 0; l < kWidth<T>; ++l) (*pore_work)[i + l] += lane(work, l) * p.mass[i + l];
+    for (std::size_t l = 0; l < kWidth<T>; ++l)
+      (*pore_work)[i + l] += lane(work, l) * p.mass[i + l];
   }
   long fallbacks = 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) fallbacks += lane_true(L.inverse.fallback, l) ? 1 : 0;

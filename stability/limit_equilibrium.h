@@ -2,7 +2,8 @@
 // safety, the critical circle, pseudo-static factors of safety and the yield coefficient k_y.
 // Pure functions of the scenario's geometry and peak strength (c, phi), unit weight rho g and
 // water table (saturated unit weight below it, the pore pressure of the SPH run's definition at
-// each slice's base, solver/pore_pressure.h); the SPH solver is not involved. Reference: ../shared/references/validation.md, sections 5, 6, 9.
+// each slice's base, solver/pore_pressure.h); the SPH solver is not involved. Reference:
+// ../shared/references/validation.md, sections 5, 6, 9.
 //
 // Circles stay inside the model: a side wall holds the soil in the SPH run (its particles are
 // fixed there), so a circle through it is not a mechanism of the modelled slope, and the

@@ -2,6 +2,7 @@
 // artificial stress, plasticity) must give bitwise the same particle state with 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "solver/damping.h"
@@ -10,8 +11,12 @@
 namespace slopesph::testing {
 namespace {
 
-Particles run_small_slope(int threads) {
+Particles run_small_slope(int threads, bool water_table = false) {
   Scenario s;
+  if (water_table) {  // pore pressures and a density contrast (solver/pore_pressure.h)
+    s.water_table.vertices = {{0.0, 8.0}, {30.0, 8.0}, {70.0, 40.0}, {100.0, 40.0}};
+    s.materials[0].saturated_density = 2000.0;
+  }
   s.discretization.particle_spacing = 4.0;
   s.gravity_loading.duration = 1.0;
   s.ground_motion.type = GroundMotion::Type::sine;
@@ -40,6 +45,17 @@ TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   EXPECT_TRUE(same_bytes(one.stress, two.stress));
   EXPECT_TRUE(same_bytes(one.plastic_strain, two.plastic_strain));
   EXPECT_TRUE(same_bytes(one.density, two.density));
+}
+
+TEST(ThreadDeterminism, AWaterTableKeepsOneAndTwoThreadsBitwiseIdentical) {
+  const Particles one = run_small_slope(1, true), two = run_small_slope(2, true);
+  EXPECT_TRUE(same_bytes(one.position, two.position));
+  EXPECT_TRUE(same_bytes(one.stress, two.stress));
+  EXPECT_TRUE(same_bytes(one.pore_pressure, two.pore_pressure));
+  EXPECT_TRUE(same_bytes(one.density, two.density));
+  double largest = 0.0;
+  for (double u : one.pore_pressure) largest = std::max(largest, u);
+  EXPECT_GT(largest, 1e5) << "Pa: the case must carry pore pressures";
 }
 
 }  // namespace
