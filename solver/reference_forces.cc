@@ -108,7 +108,8 @@ ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& ke
     // a_i = (1 / rho_i) sum_j V_j (T_i + T_j) g_ij, T = sigma C with the total stress
     // sigma = sigma' - u I (pore_pressure.h); the artificial stress and the viscosity as
     // m_j (R_i + R_j) and m_j Pi_ij (forces.h).
-    auto total = [&p](std::size_t k) {
+    // A Matrix2d, not an Eigen expression: that would refer to the temporaries of the lambda.
+    auto total = [&p](std::size_t k) -> Eigen::Matrix2d {
       return in_plane(p.stress[k]) - p.pore_pressure[k] * Eigen::Matrix2d::Identity();
     };
     const Eigen::Matrix2d t_i = total(i) * matrix(out.correction[i]);
