@@ -105,11 +105,16 @@ ReferenceForces reference_forces(const Particles& p, const CubicSplineKernel& ke
   out.viscous.resize(p.soil);
   for (std::size_t i = 0; i < p.soil; ++i) {
     Vec2 internal = Vec2::Zero(), viscous = Vec2::Zero();
-    // a_i = (1 / rho_i) sum_j V_j (T_i + T_j) g_ij, T = sigma C; the artificial stress and the
-    // viscosity as m_j (R_i + R_j) and m_j Pi_ij (forces.h).
-    const Eigen::Matrix2d t_i = in_plane(p.stress[i]) * matrix(out.correction[i]);
+    // a_i = (1 / rho_i) sum_j V_j (T_i + T_j) g_ij, T = sigma C with the total stress
+    // sigma = sigma' - u I (pore_pressure.h); the artificial stress and the viscosity as
+    // m_j (R_i + R_j) and m_j Pi_ij (forces.h).
+    // A Matrix2d, not an Eigen expression: that would refer to the temporaries of the lambda.
+    auto total = [&p](std::size_t k) -> Eigen::Matrix2d {
+      return in_plane(p.stress[k]) - p.pore_pressure[k] * Eigen::Matrix2d::Identity();
+    };
+    const Eigen::Matrix2d t_i = total(i) * matrix(out.correction[i]);
     for_each_neighbour(p, bins, kernel, i, [&](std::size_t j, const Vec2& xij, double r, const Vec2& g) {
-      const Eigen::Matrix2d t_j = in_plane(p.stress[j]) * matrix(out.correction[j]);
+      const Eigen::Matrix2d t_j = total(j) * matrix(out.correction[j]);
       internal += p.mass[j] / p.density[j] / p.density[i] * (t_i + t_j) * g;
       if (m.artificial_stress)
         internal += p.mass[j] * std::pow(kernel.value(r) / m.kernel_at_spacing, m.artificial_exponent) *

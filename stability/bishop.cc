@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "stability/slice_terms.h"
@@ -12,13 +13,14 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// sum[(c b + W tan(phi)) / m_alpha(F)]; infinity when the m_alpha guard rejects the circle.
+// sum[(c b + (W - u b) tan(phi)) / m_alpha(F)]; infinity when the m_alpha guard rejects the
+// circle.
 double resisting_sum(const std::vector<SliceTerms>& terms, double tan_phi, double f) {
   double sum = 0.0;
   for (const SliceTerms& t : terms) {
     const double m_alpha = t.cos_alpha + t.sin_alpha * tan_phi / f;
     if (t.sin_alpha < 0.0 && m_alpha < kMinimumMAlpha) return kInfinity;
-    sum += (t.cohesive_force + t.weight * tan_phi) / m_alpha;
+    sum += (t.cohesive_force + (t.weight - t.pore_force) * tan_phi) / m_alpha;
   }
   return sum;
 }

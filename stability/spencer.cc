@@ -51,8 +51,10 @@ class SpencerEquations {
       const double m = cos_at + sin_at * tp / f;
       if (!(m > 0.0) || (sin_at < 0.0 && m < kMinimumMAlpha)) return std::nullopt;
       const double cohesion = t.cohesive_force / t.cos_alpha;  // N/m, c l
+      const double pore = t.pore_force / t.cos_alpha;          // N/m, u l
       const double w = t.weight;
-      const double held = cohesion + w * (t.cos_alpha - kh * t.sin_alpha) * tp;  // F S without Q
+      // F S without Q: c l + (N - u l) tan(phi) with N's part from the weight.
+      const double held = cohesion + (w * (t.cos_alpha - kh * t.sin_alpha) - pore) * tp;
       const double numerator = w * (t.sin_alpha + kh * t.cos_alpha) - held / f;
       const double q = numerator / m;
       const double normal = w * (t.cos_alpha - kh * t.sin_alpha) + q * sin_at;
@@ -63,9 +65,10 @@ class SpencerEquations {
       const double n_f = q_f * sin_at, n_k = -w * t.sin_alpha + q_k * sin_at;
       const double n_t = q_t * sin_at - q * cos_at;
       e.value[0] += q;
-      e.value[1] += (cohesion + normal * tp) / f - w * (t.weight_lever + kh * t.seismic_lever);
+      const double resisting = cohesion + (normal - pore) * tp;  // F S: effective normal N - u l
+      e.value[1] += resisting / f - w * (t.weight_lever + kh * t.seismic_lever);
       e.by_factor[0] += q_f;
-      e.by_factor[1] += -(cohesion + normal * tp) / (f * f) + n_f * tp / f;
+      e.by_factor[1] += -resisting / (f * f) + n_f * tp / f;
       e.by_seismic[0] += q_k;
       e.by_seismic[1] += n_k * tp / f - w * t.seismic_lever;
       e.by_angle[0] += q_t;

@@ -2,14 +2,15 @@
 // assuming parallel inter-slice forces", Geotechnique 17(1), 11-26; Duncan & Wright 2014, ch. 6,
 // Spencer's procedure): the interslice forces of every slice boundary lean at one angle theta,
 // and the factor of safety F and theta satisfy force equilibrium of every slice and moment
-// equilibrium of the whole mass. Dry soil, no tension crack, strength c + sigma' tan(phi), the
-// pseudo-static force kh W at each slice's centre of mass, towards the face (as bishop.h).
+// equilibrium of the whole mass. No tension crack; strength c' + (sigma - u) tan(phi') in
+// effective stress, u the pore pressure of a water table at the slice's base (zero in dry ground,
+// as bishop.h); the pseudo-static force kh W at each slice's centre of mass, towards the face.
 //
 // In the frame of slice_terms.h (alpha positive where the base drives the mass), with Q the net
 // interslice force on a slice (the push of its neighbour towards the toe less that of its
 // neighbour towards the crest), taken at theta above the horizontal and positive up the slope:
-// equilibrium normal and parallel to the base, with S = (c l + N tan(phi)) / F, gives
-//   Q = [W sin(a) + kh W cos(a) - (c l + (W cos(a) - kh W sin(a)) tan(phi)) / F]
+// equilibrium normal and parallel to the base, with S = (c l + (N - u l) tan(phi)) / F, gives
+//   Q = [W sin(a) + kh W cos(a) - (c l + (W cos(a) - kh W sin(a) - u l) tan(phi)) / F]
 //       / [cos(a - theta) + sin(a - theta) tan(phi) / F],
 //   N = W cos(a) - kh W sin(a) + Q sin(a - theta).
 // No end forces, so force equilibrium of the mass is  sum Q = 0  (the side forces are parallel:

@@ -10,3 +10,6 @@ add_test(NAME stability_cli
 set_tests_properties(stability_cli PROPERTIES LABELS unit TIMEOUT 60)
 slopesph_add_gtest(verification_stability_spencer verification spencer_test.cc
                    LIBS slopesph_stability)
+# Issue 17 item 2: effective-stress Bishop against the infinite slope with a water table.
+slopesph_add_gtest(verification_stability_water_table verification water_table_test.cc
+                   LIBS slopesph_stability)

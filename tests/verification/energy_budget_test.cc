@@ -153,6 +153,29 @@ TEST(EnergyBudget, SeedFailureCaseClosesToThreePercent) {
   EXPECT_FALSE(has_warning(r.summary, "energy_balance"));
 }
 
+// A water table (solver/pore_pressure.h): the forces take the total stress, the strain energy is
+// the effective stress's, and the pore water's work on the skeleton closes the account.
+TEST(EnergyBudget, SlopeWithAWaterTableClosesWithThePoreWatersWork) {
+  Scenario s = shaken(600.0, Soil::seed, true);
+  s.materials[0].saturated_density = 2000.0;
+  // Below the toe platform (y = 10 m), rising under the face to 10 m below the crest (y = 50 m).
+  s.water_table.vertices = {{0.0, 8.0}, {30.0, 8.0}, {70.0, 40.0}, {100.0, 40.0}};
+  const BudgetRun r = run_budget("seed soil with a water table, Rayleigh, 600 gal", s);
+  std::printf("[validation] water table: pore pressure work %.4g J/m\n", r.end.pore_pressure_work);
+  EXPECT_NE(r.end.pore_pressure_work, 0.0);
+  EXPECT_LE(r.summary.energy.balance_error, 0.03);  // the seed failure case's target
+  EXPECT_FALSE(has_warning(r.summary, "energy_balance"));
+  // Left out, the same samples miss by more (the check can fail).
+  BalanceTracker dry(r.recorder.samples.front());
+  for (Energies e : r.recorder.samples) {
+    e.pore_pressure_work = 0.0;
+    dry.add(e);
+  }
+  std::printf("[validation] water table, balance error with the pore water's work left out: "
+              "%.3g %%\n", 100.0 * dry.error());
+  EXPECT_GT(dry.error(), 2.0 * r.summary.energy.balance_error);
+}
+
 TEST(EnergyBudget, ARunWhoseBudgetMissesIsWarned) {
   Summary s;
   s.energy.work_in = 100.0;  // J/m
