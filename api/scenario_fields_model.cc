@@ -86,12 +86,17 @@ const ObjectSpec& discretization_spec() {
               "Rows of fixed particles that form the rigid base; together at least as thick "
               "as the kernel support 2h.",
               [](Scenario& s, long v) { s.discretization.boundary_layers = static_cast<int>(v); }),
-          choice("side_boundary", "roller", {"roller", "periodic"},
-                 "Side walls: \"roller\" (seed Figure 2: no horizontal displacement) or "
-                 "\"periodic\" (the model repeats sideways, for level-ground checks).",
+          choice("side_boundary", "roller", {"roller", "periodic", "free_field"},
+                 "Side walls: \"roller\" (seed Figure 2: no horizontal displacement), "
+                 "\"periodic\" (the model repeats sideways, for level-ground checks) or "
+                 "\"free_field\" (rollers during gravity loading; while shaking, the ground "
+                 "beside the slope responds as a level site: a 1D free-field soil column at "
+                 "each side, tied to the side columns by dashpots and by its stress and motion).",
                  [](Scenario& s, const std::string& v) {
                    s.discretization.side_boundary =
-                       v == "periodic" ? SideBoundary::periodic : SideBoundary::roller;
+                       v == "periodic"     ? SideBoundary::periodic
+                       : v == "free_field" ? SideBoundary::free_field
+                                           : SideBoundary::roller;
                  }),
       }};
   return spec;

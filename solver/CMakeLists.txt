@@ -11,6 +11,8 @@ add_library(slopesph_solver
   domain_guard.cc
   estimate.cc
   forces.cc
+  free_field.cc
+  free_field_column.cc
   geometry.cc
   ground_motion.cc
   highest_frequency.cc

@@ -21,6 +21,8 @@ enum WorkTerm : std::size_t {
   kDampingWork,     // gravity-loading damping (seed eq. 19) or Rayleigh damping (seed eqs. 8-11)
   kGravityWork,     // gravity, the body force (0, -g)
   kBaseWork,        // the base motion's inertial force (-a_g, 0) in the base frame
+  kSideDashpotWork,  // the free-field sides' dashpots (free_field.h)
+  kSideStressWork,   // the free-field ghosts' stress and motion (kick and strain-power parts)
   kWorkTerms
 };
 using Works = std::array<double, kWorkTerms>;

@@ -264,25 +264,35 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
 // their own stress, correction and density, then each ghost from its source's columns (a mirror
 // across a wall, x -> -x, turns S into Q S Q with Q = diag(-1, 1): S_xy and S_yx change sign).
 // The tensile flag: whether R_j is not zero (R is zero unless a principal stress is tensile).
+namespace {
+
+// Particle j's columns from its own stress, correction and density.
+void pack_own_state(const Particles& p, MomentumColumns& c, std::size_t j) {
+  const GradientCorrection& k = p.correction[j];
+  const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
+  c.density[j] = p.density[j];
+  c.sxx[j] = s.xx;
+  c.sxy[j] = s.xy;
+  c.syx[j] = s.yx;
+  c.syy[j] = s.yy;
+  c.tensile[j] = is_tensile(p.artificial_stress[j]) != 0;
+}
+
+}  // namespace
+
 void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
   const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
 #pragma omp for schedule(static)
-  for (long q = first; q < real; ++q) {
-    const auto j = static_cast<std::size_t>(q);
-    const GradientCorrection& k = p.correction[j];
-    const CorrectedStress<double> s = corrected_stress_of(p.stress[j], k.xx, k.xy, k.yy, p.density[j]);
-    c.density[j] = p.density[j];
-    c.sxx[j] = s.xx;
-    c.sxy[j] = s.xy;
-    c.syx[j] = s.yx;
-    c.syy[j] = s.yy;
-    c.tensile[j] = is_tensile(p.artificial_stress[j]) != 0;
-  }
+  for (long q = first; q < real; ++q) pack_own_state(p, c, static_cast<std::size_t>(q));
   const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
   const auto ghosts = static_cast<long>(p.ghost_source.size());
 #pragma omp for schedule(static)
   for (long g = 0; g < ghosts; ++g) {
     const std::size_t j = p.real + static_cast<std::size_t>(g);
+    if (p.free_field_ghosts) {  // the free field's state, not the source's (free_field.h)
+      pack_own_state(p, c, j);
+      continue;
+    }
     const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
     c.density[j] = c.density[source];
     c.sxx[j] = c.sxx[source];

@@ -67,7 +67,7 @@ struct MonitorValue {
 // accumulated since shaking began. The balance
 //   kinetic + strain - (kinetic + strain at t = 0)
 //     = gravity_work + base_work + artificial_stress_work + boundary_work
-//       - rayleigh - viscosity - plastic
+//       + side_dashpot_work + side_stress_work - rayleigh - viscosity - plastic
 // holds to the time-integration error (Simulation's energy_balance_error).
 struct Energies {
   double kinetic = 0.0;  // relative motion, 1/2 m |v|^2
@@ -84,6 +84,12 @@ struct Energies {
   // base is at rest in its frame and its stress follows its own strain during shaking, so this
   // is elastic energy lent to the base and given back, not work created.
   double boundary_work = 0.0;
+  // Free-field sides (solver/free_field.h; 0 with roller or periodic sides): the work of the
+  // dashpots that tie the side columns to the free field (negative: what they absorb), and of the
+  // free field's stress and motion through the ghosts beyond the walls (the shaking the ground
+  // beside the slope feeds in).
+  double side_dashpot_work = 0.0;
+  double side_stress_work = 0.0;
   double damped() const { return rayleigh + viscosity; }  // the former single damping figure
 };
 

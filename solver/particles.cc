@@ -65,7 +65,8 @@ Particles build_particles(const Scenario& scenario) {
 
   // The lattice column next to each side wall keeps its horizontal displacement fixed: the first
   // and last columns of the lattice, whose outer edges the walls are (domain.h).
-  p.mirror_ghosts = scenario.discretization.side_boundary == SideBoundary::roller;
+  // Free-field sides are rollers until shaking begins (free_field.h).
+  p.mirror_ghosts = scenario.discretization.side_boundary != SideBoundary::periodic;
   if (!p.mirror_ghosts) return p;  // periodic sides constrain nothing
   const ModelDomain domain = model_domain(polygon, dp);
   for (std::size_t i = 0; i < p.soil; ++i)

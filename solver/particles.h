@@ -55,6 +55,10 @@ struct Particles {
   std::vector<std::uint32_t> ghost_source;
   std::vector<double> ghost_offset;
   bool mirror_ghosts = true;
+  // Free-field sides while shaking (free_field.h): the ghosts beyond a free-field wall carry the
+  // free field's velocity and stress rather than their source's mirrored, so the momentum loop
+  // reads each ghost's own state.
+  bool free_field_ghosts = false;
 
   std::size_t size() const { return position.size(); }
   bool is_soil(std::size_t i) const { return i < soil; }

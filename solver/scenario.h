@@ -69,7 +69,10 @@ struct MaterialZone {
 
 // Side boundaries. roller (seed Figure 2): horizontal displacement fixed, walls mirror the soil.
 // periodic: the model repeats sideways (a laterally infinite layer, for level-ground checks).
-enum class SideBoundary { roller, periodic };
+// free_field: rollers during gravity loading, then during shaking the ground beside the slope
+// responds as a level site: a 1D free-field column at each side, coupled by dashpots and by
+// ghosts that carry its motion and stress (solver/free_field.h).
+enum class SideBoundary { roller, periodic, free_field };
 
 struct Discretization {
   double particle_spacing = 0.5;        // m

@@ -11,6 +11,7 @@
 #include "solver/elasticity.h"
 #include "solver/energy_account.h"
 #include "solver/forces.h"
+#include "solver/free_field.h"
 #include "solver/kernel.h"
 #include "solver/load_balance.h"
 #include "solver/materials.h"
@@ -70,6 +71,10 @@ class SimulationImpl {
   const Particles& particles() const { return p_; }
   const Scenario& scenario() const { return scenario_; }
   const NeighbourList& neighbours() const { return list_; }
+  const FreeFieldSides& free_field() const { return free_field_; }
+  // Free-field sides (discretization.side_boundary free_field): the switch from rollers that
+  // begins the shaking (begin_shaking calls it; tests that drive steps call it themselves).
+  void start_free_field();
   long steps() const { return steps_; }
   long csph_fallbacks() const { return csph_fallbacks_; }
   long neighbour_rebuilds() const { return rebuilds_; }
@@ -95,6 +100,8 @@ class SimulationImpl {
   void apply_boundaries(double dt, const Forcing& forcing);
   double drift(double dt);
   void refresh_neighbours(double moved2);
+  // The ghosts after any change of their sources: mirrors, then the free field's (free_field.h).
+  void refresh_ghosts();
   // The velocity gradient and the stress update; writes the soil's momentum columns.
   void update_stress(double dt);
   // The boundary stage, the rest of the momentum columns and the accelerations; the soil's
@@ -125,6 +132,7 @@ class SimulationImpl {
   std::vector<Works> work_chunks_;     // scratch of kick's deterministic sums
   Works works_{};                      // J/m, cumulative since the last reset
   double boundary_work_ = 0.0;         // J/m, work of the base's stress on the soil, cumulative
+  FreeFieldSides free_field_;          // active while shaking with free-field sides
 
   long steps_ = 0;
   long csph_fallbacks_ = 0;

@@ -72,6 +72,8 @@ Energies SimulationImpl::energies() const {
   e.rayleigh = -works_[kDampingWork];  // shaking: the only damping after the reset
   e.artificial_stress_work = works_[kArtificialWork];
   e.boundary_work = boundary_work_;
+  e.side_dashpot_work = works_[kSideDashpotWork];
+  e.side_stress_work = works_[kSideStressWork];
   return e;
 }
 
@@ -134,6 +136,7 @@ void SimulationImpl::begin_shaking() {
   equilibrium.steps = steps_;
   equilibrium.damping_dissipated = -works_[kDampingWork];
   reset_after_gravity();
+  start_free_field();
   measure_highest_frequency(kFirstFrequencyIterations);
   run_.shaking_start.assign(p_.position.begin(), p_.position.begin() + static_cast<long>(p_.soil));
   run_.balance = BalanceTracker(energies()).state();

@@ -25,6 +25,7 @@ RunSnapshot SimulationImpl::snapshot() const {
   v.time = time_;
   v.highest_frequency = highest_frequency_;
   v.frequency_mode = frequency_mode_;
+  v.free_field = free_field_.state();
   return s;
 }
 
@@ -56,6 +57,7 @@ void SimulationImpl::restore(const RunSnapshot& s) {
   time_ = v.time;
   highest_frequency_ = v.highest_frequency;
   frequency_mode_ = v.frequency_mode;
+  free_field_.restore(scenario_, domain_, p_, list_, v.free_field);
   resumed_ = true;
 }
 

@@ -38,7 +38,25 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
 
 double SimulationImpl::stable_step(bool rayleigh_active) const {
   // 0 until measured: stable_time_step then takes the lattice bound.
-  return stable_time_step(scenario_, max_speed_, rayleigh_active, highest_frequency_);
+  double omega = highest_frequency_;
+  if (free_field_.active()) {  // the free-field columns are part of the step too
+    const double model = omega > 0.0 ? omega : max_lattice_frequency(scenario_);
+    omega = std::max(model, free_field_.highest_frequency());
+  }
+  return stable_time_step(scenario_, max_speed_, rayleigh_active, omega);
+}
+
+void SimulationImpl::start_free_field() {
+  if (scenario_.discretization.side_boundary != SideBoundary::free_field) return;
+  free_field_.start(scenario_, domain_, p_);
+  p_.free_field_ghosts = true;
+  refresh_ghosts();
+  free_field_.on_rebuild(p_, list_);
+}
+
+void SimulationImpl::refresh_ghosts() {
+  update_ghosts(p_);
+  if (free_field_.active()) free_field_.write_ghosts(p_);
 }
 
 void SimulationImpl::measure_highest_frequency(int iterations) {
@@ -61,6 +79,11 @@ double SimulationImpl::kick(double dt) {
   const std::size_t chunks = (p_.soil + kWorkChunk - 1) / kWorkChunk;
   work_chunks_.assign(chunks, Works{});
   const auto chunk_count = static_cast<long>(chunks);
+  if (free_field_.active()) {
+    // Before the velocities change: the kick's mean velocity is v + a dt / 2.
+    free_field_.add_kick_work(p_, dt, works_[kSideDashpotWork], works_[kSideStressWork]);
+    free_field_.kick(dt);
+  }
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(max         \
                                                                           : fastest2) \
     reduction(|                                                                       \
@@ -104,20 +127,27 @@ double SimulationImpl::drift(double dt) {
     if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
   }
   // The base does not move relative to its own frame.
-  return listed ? moved2 : std::numeric_limits<double>::infinity();
+  if (free_field_.active()) free_field_.drift(dt);
+  if (!listed) return std::numeric_limits<double>::infinity();
+  if (!free_field_.active()) return moved2;
+  // A free-field ghost moves with the free field too (free_field.h): its drift counts.
+  const double moved = std::sqrt(moved2) + free_field_.ghost_drift();
+  return moved * moved;
 }
 
 // Verlet list: rebuilt only when some particle moved more than half the skin since the last build.
 void SimulationImpl::refresh_neighbours(double moved2) {
   if (moved2 < 0.25 * skin_ * skin_) {
-    update_ghosts(p_);
+    refresh_ghosts();
     return;
   }
   const double radius = kernel_.support_radius() + skin_;
   make_ghosts(p_, walls_, radius);
+  if (free_field_.active()) free_field_.write_ghosts(p_);
   // Half lists for soil (pair loops visit each pair once), full for the base (its stress).
   list_ = find_neighbours(p_.position, p_.real, radius, threads_, p_.soil);
   listed_position_.assign(p_.position.begin(), p_.position.begin() + static_cast<long>(p_.real));
+  if (free_field_.active()) free_field_.on_rebuild(p_, list_);
   ++rebuilds_;
 }
 
@@ -158,12 +188,13 @@ void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);
-  update_ghosts(p_);
+  refresh_ghosts();
 }
 
 // The boundary stage, then the momentum sums and, in the same parallel region, each particle's
 // acceleration with damping (seed eqs. 8-11 or 19, damping.h) and the side walls held.
 void SimulationImpl::compute_forces(double dt, const Forcing& f) {
+  if (free_field_.active()) free_field_.accelerate(f.body.x(), scenario_.damping, f.rayleigh, dt);
   apply_boundaries(dt, f);
   const RayleighDamping& rd = scenario_.damping;
   double max_speed2 = 0.0;  // the largest squared speed, as in kick()
@@ -195,6 +226,10 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   }
   max_speed_ = std::sqrt(max_speed2);
   accelerations_finite_ = finite;
+  if (free_field_.active()) {
+    free_field_.add_dashpots(p_);
+    free_field_.measure_ghost_forces(p_, list_, kernel_);
+  }
 }
 
 void SimulationImpl::check_stability(long step, double time) const {
@@ -235,12 +270,16 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   check_stability(steps_ + 1, time_ + dt);
   refresh_neighbours(drift(dt));
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
+  if (free_field_.active()) free_field_.keep_stress_before(p_);
   update_stress(dt);
   compute_forces(dt, forcing);
+  if (free_field_.active())
+    works_[kSideStressWork] += free_field_.strain_work(p_, list_, kernel_, dt);
   time_ += dt;
   ++steps_;
   check_stability(steps_, time_);
-  check_particles_inside(p_, domain_, steps_, time_, threads_);
+  check_particles_inside(p_, free_field_.active() ? free_field_.moving_domain(domain_) : domain_,
+                         steps_, time_, threads_);
 }
 
 }  // namespace slopesph

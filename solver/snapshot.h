@@ -54,6 +54,7 @@ struct SolverState {
   double time = 0.0;
   double highest_frequency = 0.0;
   std::vector<Vec2> frequency_mode;
+  std::vector<double> free_field;  // FreeFieldSides::state()
 };
 
 struct RunSnapshot {
@@ -118,6 +119,7 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("ghost_source", p.ghost_source);
   visit("ghost_offset", p.ghost_offset);
   visit("mirror_ghosts", p.mirror_ghosts);
+  visit("free_field_ghosts", p.free_field_ghosts);
 
   auto& n = s.solver.neighbours;
   visit("neighbour_offsets", n.offsets);
@@ -145,6 +147,7 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("time", v.time);
   visit("highest_frequency", v.highest_frequency);
   visit("frequency_mode", v.frequency_mode);
+  visit("free_field", v.free_field);
 }
 
 }  // namespace slopesph

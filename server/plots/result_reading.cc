@@ -29,6 +29,8 @@ constexpr EnergyTerm kEnergyTerms[] = {
     {"viscosity", "artificial viscosity"},
     {"artificial_stress_work", "artificial stress work"},
     {"boundary_work", "base boundary work"},
+    {"side_dashpot_work", "free-field dashpots"},
+    {"side_stress_work", "free-field stress work"},
 };
 
 bool has_link(hid_t parent, const std::string& name) {

@@ -65,6 +65,8 @@ constexpr EnergyComponent kEnergyComponents[] = {
     {"viscosity", &Energies::viscosity},
     {"artificial_stress_work", &Energies::artificial_stress_work},
     {"boundary_work", &Energies::boundary_work},
+    {"side_dashpot_work", &Energies::side_dashpot_work},
+    {"side_stress_work", &Energies::side_stress_work},
 };
 // A member added to Energies must get its dataset (and its line in docs/results-format.md).
 static_assert(sizeof(Energies) == std::size(kEnergyComponents) * sizeof(double),

@@ -66,6 +66,8 @@ const EnergySeries kEnergySeries[] = {
     {"viscosity", [](const Energies& e) { return e.viscosity; }},
     {"artificial_stress_work", [](const Energies& e) { return e.artificial_stress_work; }},
     {"boundary_work", [](const Energies& e) { return e.boundary_work; }},
+    {"side_dashpot_work", [](const Energies& e) { return e.side_dashpot_work; }},
+    {"side_stress_work", [](const Energies& e) { return e.side_stress_work; }},
     {"damped", [](const Energies& e) { return e.rayleigh + e.viscosity; }},
 };
 

@@ -20,3 +20,5 @@ target_compile_definitions(verification_newmark_properties PRIVATE
 # Issue 15, item 2: the factor of safety by SPH strength reduction against Bishop (stability/).
 slopesph_add_gtest(verification_strength_reduction verification strength_reduction_test.cc
                    LIBS slopesph_stability)
+# Issue 17, item 3: free-field side boundaries (level layer at any width, the seed slope's sides).
+slopesph_add_gtest(verification_free_field verification free_field_test.cc LIBS slopesph_solver)
