@@ -62,8 +62,10 @@ void append(std::vector<double>& out, const std::vector<double>& values) {
 std::vector<double> take(const std::vector<double>& s, std::size_t& at) {
   if (at >= s.size()) throw std::invalid_argument("the snapshot's free-field state is truncated");
   const auto n = static_cast<std::size_t>(s[at++]);
-  if (at + n > s.size()) throw std::invalid_argument("the snapshot's free-field state is truncated");
-  std::vector<double> values(s.begin() + static_cast<long>(at), s.begin() + static_cast<long>(at + n));
+  if (at + n > s.size())
+    throw std::invalid_argument("the snapshot's free-field state is truncated");
+  std::vector<double> values(s.begin() + static_cast<long>(at),
+                             s.begin() + static_cast<long>(at + n));
   at += n;
   return values;
 }
@@ -91,13 +93,14 @@ void FreeFieldSides::build_column(const Scenario& scenario, const ModelDomain& d
   for (std::size_t c = 0; c < n; ++c) {
     const double y = bottom + (static_cast<double>(c) + 0.5) * dz;
     // Below the soil (the base's half row) the lowest soil's material, as the base takes it.
-    const Material& m = scenario.materials[material_at(
-        scenario, Vec2(x, std::max(y, domain.base_top_y + 0.5 * dp)))];
+    const Material& m =
+        scenario
+            .materials[material_at(scenario, Vec2(x, std::max(y, domain.base_top_y + 0.5 * dp)))];
     const Stress s = side.static_stress_at(y);
-    cells[c] = {m.density, elastic_constants(m).shear, s.xy,
-                mohr_coulomb_shear_limit(s.xx, s.yy, m.cohesion_peak, m.friction_angle_peak),
-                mohr_coulomb_shear_limit(s.xx, s.yy, m.cohesion_residual,
-                                         m.friction_angle_residual)};
+    cells[c] = {
+        m.density, elastic_constants(m).shear, s.xy,
+        mohr_coulomb_shear_limit(s.xx, s.yy, m.cohesion_peak, m.friction_angle_peak),
+        mohr_coulomb_shear_limit(s.xx, s.yy, m.cohesion_residual, m.friction_angle_residual)};
   }
   side.column = FreeFieldColumn(bottom, top, std::move(cells));
   side.listed_displacement.assign(n + 1, 0.0);
@@ -111,8 +114,8 @@ void FreeFieldSides::start(const Scenario& scenario, const ModelDomain& domain, 
     FreeFieldSide& side = sides_[s];
     for (std::uint32_t i = 0; i < p.soil; ++i) {
       const double x = p.position[i].x();
-      const bool outer = s == 0 ? x - domain.walls.left < domain.spacing
-                                : domain.walls.right - x < domain.spacing;
+      const bool outer =
+          s == 0 ? x - domain.walls.left < domain.spacing : domain.walls.right - x < domain.spacing;
       if (outer && p.side_fixed[i]) side.dashpots.push_back(i);
     }
     if (side.dashpots.empty()) continue;  // no soil at this wall: it stays a roller
@@ -127,8 +130,7 @@ void FreeFieldSides::start(const Scenario& scenario, const ModelDomain& domain, 
     build_column(scenario, domain, side, side.profile_y.back() + 0.5 * domain.spacing);
     for (std::uint32_t i : side.dashpots) p.side_fixed[i] = 0;
   }
-  dashpot_acceleration_.assign(sides_[0].dashpots.size() + sides_[1].dashpots.size(),
-                               Vec2::Zero());
+  dashpot_acceleration_.assign(sides_[0].dashpots.size() + sides_[1].dashpots.size(), Vec2::Zero());
   set_dashpot_rates(scenario, p, domain.spacing);
 }
 
@@ -189,9 +191,7 @@ void FreeFieldSides::measure_ghost_forces(const Particles& p, const NeighbourLis
 
 void FreeFieldSides::add_kick_work(const Particles& p, double dt, double& dashpot_work,
                                    double& stress_work) const {
-  auto mean_velocity = [&](std::size_t i) {
-    return p.velocity[i] + 0.5 * dt * p.acceleration[i];
-  };
+  auto mean_velocity = [&](std::size_t i) { return p.velocity[i] + 0.5 * dt * p.acceleration[i]; };
   std::size_t d = 0;
   for (const FreeFieldSide& side : sides_)
     for (std::uint32_t i : side.dashpots)

@@ -45,8 +45,8 @@ namespace slopesph {
 struct FreeFieldSide {
   double wall = 0.0;  // m, x of the wall
   FreeFieldColumn column;
-  std::vector<double> profile_y;   // m, heights of the static profile, ascending
-  std::vector<Stress> profile;     // Pa, the mirror ghosts' stress there at the start of shaking
+  std::vector<double> profile_y;  // m, heights of the static profile, ascending
+  std::vector<Stress> profile;    // Pa, the mirror ghosts' stress there at the start of shaking
   std::vector<std::uint32_t> dashpots;      // soil particles of the outer lattice column
   std::vector<double> listed_displacement;  // m, the column's u at the last neighbour rebuild
 
@@ -85,8 +85,8 @@ class FreeFieldSides {
   // Around the stress stage: keep the receivers' stress before it, then the ghosts' share of
   // the strain power over the step with the stress at mid-step (J/m, the stress part).
   void keep_stress_before(const Particles& p);
-  double strain_work(const Particles& p, const NeighbourList& list,
-                     const CubicSplineKernel& kernel, double dt) const;
+  double strain_work(const Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
+                     double dt) const;
 
   // At a neighbour rebuild: which real particles have ghost partners, and the columns' u then.
   void on_rebuild(const Particles& p, const NeighbourList& list);
@@ -112,9 +112,9 @@ class FreeFieldSides {
   void find_receivers(const Particles& p, const NeighbourList& list);
 
   bool active_ = false;
-  FreeFieldSide sides_[2];  // left, right
-  std::vector<std::uint32_t> receivers_;  // real particles with ghost partners (last rebuild)
-  std::vector<Vec2> ghost_acceleration_;  // per soil receiver, m/s^2 (kick part)
+  FreeFieldSide sides_[2];                  // left, right
+  std::vector<std::uint32_t> receivers_;    // real particles with ghost partners (last rebuild)
+  std::vector<Vec2> ghost_acceleration_;    // per soil receiver, m/s^2 (kick part)
   std::vector<Vec2> dashpot_acceleration_;  // per dashpot particle of both sides, m/s^2
   std::vector<Vec2> dashpot_rate_;          // (c_p / dp, c_s / dp) per dashpot particle, 1/s
   std::vector<Stress> stress_before_;       // per receiver, Pa

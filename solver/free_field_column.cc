@@ -87,7 +87,8 @@ double FreeFieldColumn::largest_displacement() const {
 
 double FreeFieldColumn::highest_frequency() const {
   double fastest = 0.0;
-  for (const ColumnCell& c : cells_) fastest = std::max(fastest, std::sqrt(c.shear_modulus / c.density));
+  for (const ColumnCell& c : cells_)
+    fastest = std::max(fastest, std::sqrt(c.shear_modulus / c.density));
   return dz_ > 0.0 ? 2.0 * fastest / dz_ : 0.0;
 }
 

@@ -26,11 +26,11 @@ namespace slopesph {
 
 // What a cell of the column is made of and how strong it is under its static stress.
 struct ColumnCell {
-  double density = 0.0;           // kg/m^3
-  double shear_modulus = 0.0;     // G, Pa
-  double static_shear = 0.0;      // tau_static, Pa
-  double peak_limit = 0.0;        // tau_f at peak strength, Pa
-  double residual_limit = 0.0;    // tau_f at residual strength, Pa
+  double density = 0.0;         // kg/m^3
+  double shear_modulus = 0.0;   // G, Pa
+  double static_shear = 0.0;    // tau_static, Pa
+  double peak_limit = 0.0;      // tau_f at peak strength, Pa
+  double residual_limit = 0.0;  // tau_f at residual strength, Pa
 };
 
 // The shear a Mohr circle of static normal stresses sxx, syy (Pa, tension positive) can add
@@ -51,10 +51,10 @@ class FreeFieldColumn {
 
   // At height y (m), linear between nodes (velocity, displacement) or cell centres (shear, which
   // falls to 0 at the free surface); held at the ends.
-  double velocity_at(double y) const;      // m/s
-  double displacement_at(double y) const;  // m
-  double dynamic_shear_at(double y) const; // tau (the static part excluded), Pa
-  double largest_displacement() const;     // max |u|, m
+  double velocity_at(double y) const;       // m/s
+  double displacement_at(double y) const;   // m
+  double dynamic_shear_at(double y) const;  // tau (the static part excluded), Pa
+  double largest_displacement() const;      // max |u|, m
   double node_displacement(std::size_t j) const { return u_[j]; }  // m, node j = 0..N
 
   double bottom() const { return bottom_; }

@@ -150,6 +150,17 @@ TEST(ScenarioBinding, RayleighFromRatioOrCoefficients) {
   EXPECT_FALSE(mixed.scenario);
 }
 
+TEST(ScenarioBinding, FreeFieldSides) {
+  const ParsedScenario p = parse_scenario(
+      json::parse(R"({"discretization": {"particle_spacing_m": 2, "side_boundary": "free_field"}})"));
+  ASSERT_TRUE(p.scenario) << describe(p);
+  EXPECT_EQ(p.scenario->discretization.side_boundary, SideBoundary::free_field);
+  // A document without the key keeps today's rollers.
+  const ParsedScenario q = parse_scenario(json::parse(R"({"discretization": {}})"));
+  ASSERT_TRUE(q.scenario) << describe(q);
+  EXPECT_EQ(q.scenario->discretization.side_boundary, SideBoundary::roller);
+}
+
 TEST(ScenarioBinding, PolygonPeriodicAndTags) {
   const ParsedScenario p = parse_scenario(json::parse(R"({
       "tags": {"site": "A-3", "owner": "geo"},

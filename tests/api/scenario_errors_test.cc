@@ -103,7 +103,7 @@ TEST(ScenarioErrors, UnknownKeyOfAnotherGroundMotionForm) {
 TEST(ScenarioErrors, SideBoundaryIsAClosedSet) {
   const ParsedScenario p = parse(R"({"discretization": {"side_boundary": "open"}})");
   EXPECT_EQ(message_at(p, "/discretization/side_boundary"),
-            "must be one of 'roller', 'periodic', got \"open\"");
+            "must be one of 'roller', 'periodic', 'free_field', got \"open\"");
 }
 
 TEST(ScenarioErrors, AnalysisIsAClosedSet) {

@@ -124,8 +124,9 @@ double record_difference(const std::vector<double>& a, const std::vector<double>
 void expect_same_record(const char* name, const std::vector<double>& ours,
                         const std::vector<double>& reference, double tolerance) {
   const double difference = record_difference(ours, reference);
-  std::printf("[validation] %s: max difference %.3f %% of the reference's peak, tolerance %.1f %%\n",
-              name, 100.0 * difference, 100.0 * tolerance);
+  std::printf(
+      "[validation] %s: max difference %.3f %% of the reference's peak, tolerance %.1f %%\n", name,
+      100.0 * difference, 100.0 * tolerance);
   EXPECT_LE(difference, tolerance) << name;
 }
 
@@ -145,11 +146,12 @@ TEST(FreeFieldSides, LevelLayerRespondsAsTheColumnInANarrowAndAWideDomain) {
   // layer is a shear beam dp / 2 taller (docs/validation.md), and so is the free-field column.
   const std::vector<double> beam =
       shear_beam_surface(kHeight + 0.5 * kSpacing, narrow.dt, narrow.surface.size());
-  std::printf("[validation] level layer, peak surface displacement: shear beam %.5g m, free-field "
-              "4 m %.5g m, 40 m %.5g m, the free-field column %.5g m, periodic %.5g m, rollers "
-              "4 m %.5g m\n",
-              peak(beam), peak(narrow.surface), peak(wide.surface), peak(narrow.column),
-              peak(periodic.surface), peak(rollers.surface));
+  std::printf(
+      "[validation] level layer, peak surface displacement: shear beam %.5g m, free-field "
+      "4 m %.5g m, 40 m %.5g m, the free-field column %.5g m, periodic %.5g m, rollers "
+      "4 m %.5g m\n",
+      peak(beam), peak(narrow.surface), peak(wide.surface), peak(narrow.column),
+      peak(periodic.surface), peak(rollers.surface));
   // The 2 %: the same surface record whatever the width, and the 1D column's. Measured
   // 1.0 % between the widths (the narrow model's particles all see both walls' ghosts).
   expect_same_record("free-field narrow (4 m) against wide (40 m)", narrow.surface, wide.surface,
@@ -171,10 +173,11 @@ TEST(FreeFieldSides, LevelLayerRespondsAsTheColumnInANarrowAndAWideDomain) {
   // The budget closes with the sides' work in it (the layer's budget is elastic with Rayleigh:
   // the 2 % target of the energy-budget checks).
   for (const auto& [name, r] : {std::pair{"4 m", narrow}, std::pair{"40 m", wide}})
-    std::printf("[validation] free-field layer %s: balance error %.3g %% (%.3g %% with the sides' "
-                "work left out), dashpots %.4g J/m, free-field stress %.4g J/m, base %.4g J/m\n",
-                name, 100.0 * r.balance_error, 100.0 * r.balance_error_without_sides,
-                r.end.side_dashpot_work, r.end.side_stress_work, r.end.base_work);
+    std::printf(
+        "[validation] free-field layer %s: balance error %.3g %% (%.3g %% with the sides' "
+        "work left out), dashpots %.4g J/m, free-field stress %.4g J/m, base %.4g J/m\n",
+        name, 100.0 * r.balance_error, 100.0 * r.balance_error_without_sides,
+        r.end.side_dashpot_work, r.end.side_stress_work, r.end.base_work);
   for (const LayerResponse* r : {&narrow, &wide}) {
     EXPECT_LE(r->balance_error, 0.02);  // the target of an elastic run with Rayleigh damping
     // The check with teeth, as energy_budget_test's: a correct account closes to a few 0.1 %
@@ -223,7 +226,7 @@ TEST(FreeFieldSides, ARunResumedFromASnapshotTakesTheSameSteps) {
 // columns, the soil's own shear there; and the largest settlement of the right wall column.
 struct WallSlide {
   double left = 0.0, right = 0.0, left_inner = 0.0, right_inner = 0.0;  // m
-  double right_settlement = 0.0;                                         // m
+  double right_settlement = 0.0;                                        // m
   Summary summary;
 };
 
@@ -236,10 +239,10 @@ WallSlide shake_seed_slope(SideBoundary sides) {
   s.ground_motion.ramp = 1.5;
   s.damping = rayleigh_from_ratio(0.05, 1.0, 10.0);
   s.output.frame_interval = 100.0;  // frames are not looked at
-  SimulationImpl sim(s, {1});  // one thread: the results do not depend on it
-  const std::vector<Vec2> start(sim.particles().position.begin(),
-                                sim.particles().position.begin() +
-                                    static_cast<long>(sim.particles().soil));
+  SimulationImpl sim(s, {1});       // one thread: the results do not depend on it
+  const std::vector<Vec2> start(
+      sim.particles().position.begin(),
+      sim.particles().position.begin() + static_cast<long>(sim.particles().soil));
   Observer quiet;
   WallSlide out;
   out.summary = sim.run(quiet, CancelToken{});
@@ -279,11 +282,12 @@ TEST(FreeFieldSides, SeedSlopeWallColumnsNoLongerSlideDownTheirWalls) {
   const WallSlide rollers = shake_seed_slope(SideBoundary::roller);
   const WallSlide free_field = shake_seed_slope(SideBoundary::free_field);
   for (const auto& [name, r] : {std::pair{"rollers", rollers}, std::pair{"free field", free_field}})
-    std::printf("[validation] seed slope 2 m, 6 s of 600 gal, %s: wall column against its "
-                "neighbour %.3f m (left), %.3f m (right); next two columns %.3f m, %.3f m; right "
-                "wall column settles %.3f m; crest %.3f m; balance error %.3g %%\n",
-                name, r.left, r.right, r.left_inner, r.right_inner, r.right_settlement,
-                r.summary.crest_displacement, 100.0 * r.summary.energy.balance_error);
+    std::printf(
+        "[validation] seed slope 2 m, 6 s of 600 gal, %s: wall column against its "
+        "neighbour %.3f m (left), %.3f m (right); next two columns %.3f m, %.3f m; right "
+        "wall column settles %.3f m; crest %.3f m; balance error %.3g %%\n",
+        name, r.left, r.right, r.left_inner, r.right_inner, r.right_settlement,
+        r.summary.crest_displacement, 100.0 * r.summary.energy.balance_error);
   // The wall column moves with the ground beside the slope: it slips against its neighbour by no
   // more than the soil one column inward shears (measured 0.50 against 0.54 m at the right wall,
   // where the soil under the crest yields in the free field too, docs/validation.md), and by
