@@ -1,5 +1,6 @@
 #include "server/plots/result_reading.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -18,6 +19,7 @@ namespace h5 = results::h5;
 struct EnergyTerm {
   const char* dataset;
   const char* label;
+  bool only_when_used = false;  // drawn only when not all zero (the free-field sides' terms)
 };
 constexpr EnergyTerm kEnergyTerms[] = {
     {"kinetic", "kinetic (stock)"},
@@ -29,8 +31,8 @@ constexpr EnergyTerm kEnergyTerms[] = {
     {"viscosity", "artificial viscosity"},
     {"artificial_stress_work", "artificial stress work"},
     {"boundary_work", "base boundary work"},
-    {"side_dashpot_work", "free-field dashpots"},
-    {"side_stress_work", "free-field stress work"},
+    {"side_dashpot_work", "free-field dashpots", true},
+    {"side_stress_work", "free-field stress work", true},
 };
 
 bool has_link(hid_t parent, const std::string& name) {
@@ -135,8 +137,11 @@ void read_series(hid_t file, RunOverview& overview) {
   h5::Handle energy = h5::open_group(file, "energy");
   overview.energy_time_s = read_doubles(energy.id(), "time_s");
   for (const EnergyTerm& term : kEnergyTerms) {
-    if (has_link(energy.id(), term.dataset))
-      overview.energy_terms_j_per_m.push_back({term.label, read_doubles(energy.id(), term.dataset)});
+    if (!has_link(energy.id(), term.dataset)) continue;
+    std::vector<double> values = read_doubles(energy.id(), term.dataset);
+    const bool used = std::any_of(values.begin(), values.end(), [](double v) { return v != 0.0; });
+    if (term.only_when_used && !used) continue;  // a roller or periodic run's picture as before
+    overview.energy_terms_j_per_m.push_back({term.label, std::move(values)});
   }
 }
 
