@@ -10,8 +10,10 @@
 // Staggered central differences, integrated by the same leapfrog as the SPH model (kick, drift,
 // stresses, accelerations): nodes y_j = bottom + j dz, j = 0..N, with v = 0 at node 0 (the
 // rigid base) and the free surface at node N (half a cell of mass, tau = 0 above it); stresses at
-// the cell centres. Node spacing dz <= dp: the column's highest frequency 2 Vs / dz stays below
-// the SPH lattice's (the step's stability, highest_frequency()).
+// the cell centres. Node spacing dz <= dp, as close to dp as the height allows: the CFL limit
+// dz / Vs is then far above the model's step, and the damped limit of stiffness-proportional
+// Rayleigh damping takes the column's highest frequency 2 Vs / dz too (highest_frequency(),
+// SimulationImpl::stable_step).
 // Strength: per cell |tau_static + tau| <= tau_f, tau_f = sqrt(R_f^2 - ((s_xx - s_yy) / 2)^2),
 // R_f = c cos(phi) - (s_xx + s_yy) / 2 sin(phi) (seed eq. 17 on the in-plane Mohr circle, tension
 // positive), with the static normal stresses, peak strength until the cell first reaches it and
