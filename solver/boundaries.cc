@@ -2,6 +2,7 @@
 
 #include "solver/csph.h"
 #include "solver/kinematics.h"
+#include "solver/pore_pressure.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +91,8 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
 }
 
 std::vector<Stress> overburden_per_gravity(const Particles& p, double spacing,
-                                           const std::vector<SoilModel>& soils) {
+                                           const std::vector<SoilModel>& soils,
+                                           const WaterTable& water) {
   // Columns by lattice index: the base lattice shares the soil's columns (geometry.h).
   std::map<long, double> weight;  // kg/m^2 of soil above, per column
   std::map<long, std::size_t> lowest;
@@ -107,7 +109,8 @@ std::vector<Stress> overburden_per_gravity(const Particles& p, double spacing,
     if (it == lowest.end()) continue;  // no soil above: as a Shepard average of nothing
     const std::size_t j = it->second;
     const double below = p.position[j].y() - 0.5 * spacing - p.position[b].y();
-    const double yy = -(weight[it->first] + p.density[j] * below);
+    const double u = pore_pressure_at(water, 1.0, p.position[b]);  // per unit gravity
+    const double yy = u - (weight[it->first] + p.density[j] * below);
     const double lateral = soils[p.material[j]].lateral_ratio * yy;
     out[b] = {lateral, yy, lateral, 0.0};
   }

@@ -40,10 +40,13 @@ void assign_base_stress(Particles& p, const NeighbourList& list, const CubicSpli
 // The geostatic stress of each base particle per unit gravity (Pa per m/s^2, indexed by particle;
 // zero for soil): the weight of the soil lattice column above it, sum_j rho_j dp over the soil
 // particles of its lattice column, and of that soil continued down to the base particle (rho of
-// the lowest): sigma_yy = -g times that, sigma_xx = sigma_zz = K0 sigma_yy with the lowest soil's
-// K0, no shear. A function of the lattice alone (the starting positions).
+// the lowest): the total sigma_yy = -g times that; the base carries the effective stress
+// (pore_pressure.h), sigma'_yy = sigma_yy + u with the water table's u at the base particle, and
+// sigma'_xx = sigma'_zz = K0 sigma'_yy with the lowest soil's K0, no shear. A function of the
+// lattice and the water table alone (the starting positions).
 std::vector<Stress> overburden_per_gravity(const Particles& p, double spacing,
-                                           const std::vector<SoilModel>& soils);
+                                           const std::vector<SoilModel>& soils,
+                                           const WaterTable& water);
 
 // Gravity loading's base: each base particle's stress takes the increment of its overburden at
 // once, sigma_b += O_b dg (dg the step's change of gravity, O_b of overburden_per_gravity), and

@@ -67,6 +67,8 @@ const EnergySeries kEnergySeries[] = {
     {"artificial_stress_work", [](const Energies& e) { return e.artificial_stress_work; }},
     {"boundary_work", [](const Energies& e) { return e.boundary_work; }},
     {"pore_pressure_work", [](const Energies& e) { return e.pore_pressure_work; }},
+    {"side_dashpot_work", [](const Energies& e) { return e.side_dashpot_work; }},
+    {"side_stress_work", [](const Energies& e) { return e.side_stress_work; }},
     {"damped", [](const Energies& e) { return e.rayleigh + e.viscosity; }},
 };
 
@@ -115,9 +117,9 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
 TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   H5Reader file(write_synthetic({5, 2, 4}));
   const std::vector<std::string> paths = file.dataset_paths();
-  // 4 particle + 2 frames x 13 + 2 monitors x 4 + 2 input motion + 12 energy datasets, and
+  // 4 particle + 2 frames x 13 + 2 monitors x 4 + 2 input motion + 14 energy datasets, and
   // /summary/warnings and /summary/slip_surface.
-  EXPECT_EQ(paths.size(), 54u);
+  EXPECT_EQ(paths.size(), 56u);
   const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
   for (const std::string& path : paths) {
     ASSERT_TRUE(file.has_attribute(path, "units")) << path;

@@ -22,3 +22,5 @@ slopesph_add_gtest(verification_strength_reduction verification strength_reducti
                    LIBS slopesph_stability)
 # Issue 17 item 2: a level deposit with a water table (total weight, effective K0).
 slopesph_add_gtest(verification_water_table verification water_table_test.cc LIBS slopesph_solver)
+# Issue 17, item 3: free-field side boundaries (level layer at any width, the seed slope's sides).
+slopesph_add_gtest(verification_free_field verification free_field_test.cc LIBS slopesph_solver)
