@@ -13,6 +13,7 @@ add_library(slopesph_api
   scenario_fields_materials.cc
   scenario_fields_model.cc
   scenario_fields_run.cc
+  scenario_fields_base.cc
   scenario_checks.cc
   scenario_json.cc
 )

@@ -11,6 +11,7 @@
 
 #include "api/material_checks.h"
 #include "api/scenario_json.h"
+#include "solver/compliant_base.h"
 #include "solver/damping.h"
 #include "solver/geometry.h"
 #include "solver/ground_motion.h"
@@ -103,6 +104,25 @@ void check_ground_motion(const Scenario& s, const json& walked, std::vector<Fiel
         {"/ground_motion/scale_to_pga_gal", "cannot scale a record whose values are all zero"});
 }
 
+// A compliant base takes the incident wave from an outcrop motion (solver/compliant_base.h).
+void check_compliant_base(const Scenario& s, const json&, std::vector<FieldError>& errors) {
+  if (s.base.type != BaseBoundary::Type::compliant) return;
+  if (s.ground_motion.type != GroundMotion::Type::none &&
+      s.ground_motion.motion_at == GroundMotion::RecordedAt::within)
+    errors.push_back({"/ground_motion/motion_at",
+                      "a compliant base needs an outcrop motion: a within motion (the total "
+                      "motion at the base's depth) would need deconvolution through the model; "
+                      "give an outcrop motion or use base type \"rigid\""});
+  for (const Material& soil : s.materials) {
+    if (stable_under(s.base, soil)) continue;
+    errors.push_back({"/base", "the half-space of a compliant base must not be softer than the "
+                               "soil on it: its impedances rho c_s and rho c_p must be at least "
+                               "those of material \"" + soil.name + "\" (the dashpot balance "
+                               "is explicit and unstable under a softer half-space)"});
+    return;
+  }
+}
+
 void check_rayleigh(const Scenario&, const json& walked, std::vector<FieldError>& errors) {
   const json& rayleigh = walked.at("damping").at("rayleigh");
   if (!rayleigh.contains("frequencies_hz")) return;
@@ -152,6 +172,7 @@ const std::vector<Rule>& rules() {
       {{"/discretization"}, check_support},
       {{"/ground_motion"}, check_ground_motion},
       {{"/damping"}, check_rayleigh},
+      {{"/base", "/ground_motion"}, check_compliant_base},
       {{"/output/monitors", "/geometry", "/discretization/particle_spacing_m"}, check_monitors},
       {{"/strength_reduction"}, check_strength_reduction},
   };

@@ -8,13 +8,15 @@ namespace slopesph::api {
 
 const spec::ObjectSpec& scenario_spec();  // the whole document
 
-// Its parts, declared in scenario_fields_model.cc, scenario_fields_materials.cc and
-// scenario_fields_run.cc.
+// Its parts, declared in scenario_fields_model.cc, scenario_fields_materials.cc,
+// scenario_fields_base.cc and scenario_fields_run.cc.
 const spec::VariantSpec& geometry_spec();
 const spec::ObjectSpec& material_spec();  // scenario_fields_materials.cc, with the two below
 spec::Field materials_field();
 spec::Field material_zones_field();
 const spec::ObjectSpec& discretization_spec();
+const spec::ObjectSpec& base_spec();  // scenario_fields_base.cc, with motion_at_field()
+spec::Field motion_at_field();        // ground_motion.motion_at, in the sine and record forms
 const spec::ObjectSpec& gravity_loading_spec();
 const spec::VariantSpec& ground_motion_spec();
 const spec::ObjectSpec& damping_spec();

@@ -135,6 +135,7 @@ const ObjectSpec& scenario_spec() {
           materials_field(),
           material_zones_field(),
           object("discretization", discretization_spec(), "Particles."),
+          object("base", base_spec(), "The base during shaking: rigid or compliant."),
           object("gravity_loading", gravity_loading_spec(), "Stage 1: gravity loading."),
           variant("ground_motion", ground_motion_spec(), nullptr,
                   "Stage 2: horizontal acceleration of the rigid base."),

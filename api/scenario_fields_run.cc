@@ -78,6 +78,7 @@ const VariantSpec& ground_motion_spec() {
                                            "the "
                                            "duration.",
                                            [](Scenario& s, double v) { s.ground_motion.ramp = v; }),
+                                       motion_at_field(),
                                    }},
                     .select = [](Scenario& s) { s.ground_motion.type = GroundMotion::Type::sine; }},
                    {.name = "record",
@@ -91,7 +92,8 @@ const VariantSpec& ground_motion_spec() {
                                     number("scale_to_pga_gal", "gal", nullptr,
                                            open_closed(0, 1.0e4),
                                            "Scale the record so that its peak |a| is this value; "
-                                           "omitted: used as given.")},
+                                           "omitted: used as given."),
+                                    motion_at_field()},
                          .exactly_one_of = {{"acceleration_gal", "acceleration_g",
                                              "acceleration_m_s2"}},
                          .finish = bind_record},

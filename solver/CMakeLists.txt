@@ -5,6 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 add_library(slopesph_solver
   boundaries.cc
+  compliant_base.cc
   csph.cc
   damping.cc
   domain.cc

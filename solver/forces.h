@@ -106,6 +106,16 @@ struct MomentumAccelerations {
 MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
                                              bool artificial_stress);
 
+// The model's pair forces on each base particle b (N/m, index b - p.soil), from b's full
+// neighbour list with the momentum loop's pair terms: F_b = m_b sum_j m_j (P g - Pi g + R term),
+// the stress part, the artificial viscosity's and the artificial stress's apart. A compliant base
+// balances them with its dashpots (compliant_base.h). Reads the packed columns of every particle.
+struct BaseForces {
+  std::vector<Vec2> stress, viscous, artificial;
+};
+void base_pair_forces(const Particles& p, const NeighbourList& list, const MomentumColumns& columns,
+                      const MomentumParameters& parameters, BaseForces& forces, int threads);
+
 // Fills, for soil particles, internal (stress + artificial stress) and viscous accelerations,
 // packing every column from the particles' current state.
 void compute_stress_accelerations(const Particles& p, const NeighbourList& list,

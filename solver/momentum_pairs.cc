@@ -258,7 +258,56 @@ void momentum_half_pairs(const Particles& p, const NeighbourList& list, const Pa
       });
 }
 
+// Base particle b's forces over its full list (each pair from b's side; forces.h).
+template <bool kArtificial, bool kFourth>
+void base_particle_forces(const MomentumInputs& in, const NeighbourList& list, std::size_t b,
+                          std::size_t k, BaseForces& out) {
+  const PairState<double> a = state_of<double>(in, b);
+  const ArtificialState<double> ra = artificial_of<double>(in, b);
+  Terms<double> sum{};
+  for (std::uint32_t e = list.offsets[b]; e < list.offsets[b + 1]; ++e) {
+    const std::uint32_t j = list.indices[e];
+    const PairState<double> s = state_of<double>(in, j);
+    const ArtificialState<double> rj = artificial_of<double>(in, j);
+    const Terms<double> t = pair_terms<kArtificial, kFourth>(a, s, &ra, &rj, in);
+    sum.internal_x += s.mass * t.internal_x;
+    sum.internal_y += s.mass * t.internal_y;
+    sum.viscous_x += s.mass * t.viscous_x;
+    sum.viscous_y += s.mass * t.viscous_y;
+    sum.artificial_x += s.mass * t.artificial_x;
+    sum.artificial_y += s.mass * t.artificial_y;
+  }
+  out.stress[k] = a.mass * Vec2(sum.internal_x, sum.internal_y);
+  out.viscous[k] = a.mass * Vec2(sum.viscous_x, sum.viscous_y);
+  out.artificial[k] = a.mass * Vec2(sum.artificial_x, sum.artificial_y);
+}
+
+template <bool kArtificial, bool kFourth>
+void base_forces_of(const Particles& p, const NeighbourList& list, const MomentumColumns& columns,
+                    const MomentumParameters& m, BaseForces& out, int threads) {
+  const MomentumInputs in(p, columns, m);
+  const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long q = first; q < last; ++q) {
+    const auto b = static_cast<std::size_t>(q);
+    base_particle_forces<kArtificial, kFourth>(in, list, b, b - p.soil, out);
+  }
+}
+
 }  // namespace
+
+void base_pair_forces(const Particles& p, const NeighbourList& list, const MomentumColumns& columns,
+                      const MomentumParameters& m, BaseForces& forces, int threads) {
+  const std::size_t count = p.real - p.soil;
+  for (auto* part : {&forces.stress, &forces.viscous, &forces.artificial})
+    part->assign(count, Vec2::Zero());
+  if (!m.artificial_stress)
+    base_forces_of<false, false>(p, list, columns, m, forces, threads);
+  else if (m.artificial_exponent == 4.0)
+    base_forces_of<true, true>(p, list, columns, m, forces, threads);
+  else
+    base_forces_of<true, false>(p, list, columns, m, forces, threads);
+}
 
 // Called inside a parallel region, after the columns were sized: the particles [from, real) from
 // their own stress, correction and density, then each ghost from its source's columns (a mirror

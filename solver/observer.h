@@ -66,7 +66,7 @@ struct MonitorValue {
 // thickness. Stocks (kinetic, strain) are values at the sample's time; every other member is
 // accumulated since shaking began. The balance
 //   kinetic + strain - (kinetic + strain at t = 0)
-//     = gravity_work + base_work + artificial_stress_work + boundary_work
+//     = gravity_work + base_work + artificial_stress_work + boundary_work + base_dashpot_work
 //       - rayleigh - viscosity - plastic
 // holds to the time-integration error (Simulation's energy_balance_error).
 struct Energies {
@@ -84,6 +84,10 @@ struct Energies {
   // base is at rest in its frame and its stress follows its own strain during shaking, so this
   // is elastic energy lent to the base and given back, not work created.
   double boundary_work = 0.0;
+  // Work of a compliant base's dashpots and static reactions on the model (compliant_base.h), in
+  // the frame of the outcrop motion: minus the energy radiated into the half-space; 0 on a rigid
+  // base.
+  double base_dashpot_work = 0.0;
   double damped() const { return rayleigh + viscosity; }  // the former single damping figure
 };
 

@@ -71,6 +71,20 @@ struct MaterialZone {
 // periodic: the model repeats sideways (a laterally infinite layer, for level-ground checks).
 enum class SideBoundary { roller, periodic };
 
+// The base under the soil during shaking. Gravity loading always stands on the rigid base (static
+// equilibrium on a fixed base); a compliant base then replaces it for the shaking stage with
+// Lysmer & Kuhlemeyer (1969) dashpots of the elastic half-space below, which carry the static
+// reactions and let the waves coming down leave the model (solver/compliant_base.h).
+struct BaseBoundary {
+  enum class Type { rigid, compliant };
+  Type type = Type::rigid;
+  // The half-space of a compliant base; NaN: the soil of the base particles of each column (the
+  // soil above it).
+  double density = std::numeric_limits<double>::quiet_NaN();         // kg/m^3
+  double youngs_modulus = std::numeric_limits<double>::quiet_NaN();  // Pa
+  double poisson_ratio = std::numeric_limits<double>::quiet_NaN();   // -
+};
+
 struct Discretization {
   double particle_spacing = 0.5;        // m
   double smoothing_length_ratio = 1.2;  // h / spacing
@@ -89,6 +103,13 @@ struct GravityLoading {
 struct GroundMotion {
   enum class Type { none, sine, record };
   Type type = Type::sine;
+  // Where the motion was recorded (energy-and-boundaries.md section 4): at the surface of
+  // outcropping rock (twice the upward incident wave, by free-surface doubling) or within the
+  // ground at the base's depth (incident plus the waves coming down from the model). A rigid base
+  // takes either as its own motion (exact for a within motion, the rigid-rock idealisation for an
+  // outcrop one); a compliant base needs an outcrop motion (compliant_base.h).
+  enum class RecordedAt { outcrop, within };
+  RecordedAt motion_at = RecordedAt::outcrop;
   // sine
   double frequency = 1.2;  // Hz
   double amplitude = 6.0;  // m/s^2 (600 gal)
@@ -165,6 +186,7 @@ struct Scenario {
   std::vector<Material> materials = {Material{}};
   std::vector<MaterialZone> material_zones;
   Discretization discretization;
+  BaseBoundary base;
   GravityLoading gravity_loading;
   GroundMotion ground_motion;
   RayleighDamping damping;

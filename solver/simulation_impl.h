@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "solver/boundaries.h"
+#include "solver/compliant_base.h"
 #include "solver/domain.h"
 #include "solver/elasticity.h"
 #include "solver/energy_account.h"
@@ -30,6 +31,8 @@ struct Forcing {
   // The base's stress: extrapolated from the soil (gravity loading, which builds the geostatic
   // state), or advanced from its own strain rate (shaking: no spurious work, boundaries.h).
   bool elastic_base = false;
+  // The base columns balanced by dashpots (shaking on a compliant base, compliant_base.h).
+  bool compliant_base = false;
 };
 
 struct FrameBuffers;  // simulation_run.cc
@@ -125,6 +128,9 @@ class SimulationImpl {
   std::vector<Works> work_chunks_;     // scratch of kick's deterministic sums
   Works works_{};                      // J/m, cumulative since the last reset
   double boundary_work_ = 0.0;         // J/m, work of the base's stress on the soil, cumulative
+  CompliantBase compliant_;            // inactive on a rigid base
+  BaseForces base_forces_;             // scratch of the compliant base's balance
+  double dashpot_work_ = 0.0;          // J/m, of a compliant base's dashpots, cumulative
 
   long steps_ = 0;
   long csph_fallbacks_ = 0;

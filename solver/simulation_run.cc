@@ -72,6 +72,7 @@ Energies SimulationImpl::energies() const {
   e.rayleigh = -works_[kDampingWork];  // shaking: the only damping after the reset
   e.artificial_stress_work = works_[kArtificialWork];
   e.boundary_work = boundary_work_;
+  e.base_dashpot_work = dashpot_work_;
   return e;
 }
 
@@ -85,6 +86,7 @@ void SimulationImpl::reset_after_gravity() {
   }
   works_ = Works{};
   boundary_work_ = 0.0;
+  dashpot_work_ = 0.0;
 }
 
 void SimulationImpl::pause_point(Observer& observer, const CancelToken& cancel) {
@@ -165,8 +167,8 @@ void SimulationImpl::observe_shaking(Observer& observer, double time,
   }
 }
 
-// Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on, the base's stress
-// advanced from its own strain rate.
+// Shaking: body force -a_g(t) in the frame of the base (of the outcrop motion on a compliant base,
+// compliant_base.h), Rayleigh damping on, the base's stress advanced from its own strain rate.
 void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progress& progress,
                            bool starting) {
   const double shaking = shaking_duration(scenario_.ground_motion);
@@ -182,10 +184,13 @@ void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progre
   FrameBuffers buffers;
   const double g = scenario_.gravity_loading.gravity;
   auto forcing = [&](double time) {
-    return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true};
+    return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true,
+                   compliant_.active()};
   };
   if (starting) {
     evaluate(stable_step(true), forcing(0.0));
+    // The geostatic forces on a compliant base's columns become its static reactions.
+    if (compliant_.active()) compliant_.hold_reactions();
     observe_shaking(observer, 0.0, monitors, buffers);
   }
   while (ts < shaking) {

@@ -17,6 +17,8 @@ RunSnapshot SimulationImpl::snapshot() const {
   v.parts = parts_;
   v.works = works_;
   v.boundary_work = boundary_work_;
+  v.compliant_base = compliant_.state();
+  v.dashpot_work = dashpot_work_;
   v.steps = steps_;
   v.csph_fallbacks = csph_fallbacks_;
   v.rebuilds = rebuilds_;
@@ -38,6 +40,12 @@ void SimulationImpl::restore(const RunSnapshot& s) {
                               v.listed_position.size() == p_.real &&
                               q.velocity.size() == q.size() && q.stress.size() == q.size();
   if (!same_particles) throw std::invalid_argument("the snapshot is not of this scenario's particles");
+  const std::size_t columns = compliant_.impedance().size();
+  const CompliantBaseState& c = v.compliant_base;
+  const bool same_base = c.force.size() == columns && c.viscous_force.size() == columns &&
+                         c.artificial_force.size() == columns &&
+                         (c.reaction.empty() || c.reaction.size() == columns);
+  if (!same_base) throw std::invalid_argument("the snapshot is not of this scenario's base");
   if (s.run.stage != Stage::gravity && s.run.stage != Stage::shaking)
     throw std::invalid_argument("the snapshot is not of a running stage");
   run_ = s.run;
@@ -48,6 +56,8 @@ void SimulationImpl::restore(const RunSnapshot& s) {
   parts_ = v.parts;
   works_ = v.works;
   boundary_work_ = v.boundary_work;
+  compliant_.state() = c;
+  dashpot_work_ = v.dashpot_work;
   steps_ = v.steps;
   csph_fallbacks_ = v.csph_fallbacks;
   rebuilds_ = v.rebuilds;

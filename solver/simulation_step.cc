@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "solver/csph.h"
 #include "solver/damping.h"
@@ -27,7 +28,11 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       walls_(domain_.walls),
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)),
-      scratch_(make_pair_scratch()) {
+      scratch_(make_pair_scratch()),
+      compliant_(scenario, p_) {
+  if (compliant_.active() && scenario.ground_motion.motion_at == GroundMotion::RecordedAt::within)
+    throw std::invalid_argument(
+        "a compliant base needs an outcrop motion: a within motion would need deconvolution");
   momentum_ = momentum_parameters(scenario);
   plastic_work_.assign(p_.soil, 0.0);
   for (auto* part : {&parts_.artificial, &parts_.viscous, &parts_.damping})
@@ -87,6 +92,7 @@ double SimulationImpl::kick(double dt) {
   }
   const Works kicked = sum_chunks(work_chunks_);
   for (std::size_t k = 0; k < kWorkTerms; ++k) works_[k] += kicked[k];
+  dashpot_work_ += compliant_.kick(p_, dt, works_);
   return nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
 }
 
@@ -103,7 +109,14 @@ double SimulationImpl::drift(double dt) {
     p_.displacement[i] += p_.velocity[i] * dt;
     if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
   }
-  // The base does not move relative to its own frame.
+  // A rigid base does not move relative to its own frame; a compliant one moves with its columns.
+  if (compliant_.moving()) {
+    for (std::size_t b = p_.soil; b < p_.real; ++b) {
+      p_.position[b] += p_.velocity[b] * dt;
+      p_.displacement[b] += p_.velocity[b] * dt;
+      if (listed) moved2 = std::max(moved2, (p_.position[b] - listed_position_[b]).squaredNorm());
+    }
+  }
   return listed ? moved2 : std::numeric_limits<double>::infinity();
 }
 
@@ -195,6 +208,10 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   }
   max_speed_ = std::sqrt(max_speed2);
   accelerations_finite_ = finite;
+  if (f.compliant_base && compliant_.active()) {
+    base_pair_forces(p_, list_, columns_, momentum_, base_forces_, threads_);
+    compliant_.gather(base_forces_);
+  }
 }
 
 void SimulationImpl::check_stability(long step, double time) const {

@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "solver/compliant_base.h"
 #include "solver/energy_account.h"
 #include "solver/neighbour_search.h"
 #include "solver/observer.h"
@@ -48,6 +49,8 @@ struct SolverState {
   AccelerationParts parts;
   Works works{};
   double boundary_work = 0.0;
+  CompliantBaseState compliant_base;  // empty on a rigid base
+  double dashpot_work = 0.0;
   long steps = 0, csph_fallbacks = 0, rebuilds = 0;
   double max_speed = 0.0;
   bool accelerations_finite = true;
@@ -137,6 +140,11 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("body_acceleration", v.parts.body);
   visit("works", v.works);
   visit("boundary_work", v.boundary_work);
+  visit("compliant_base_force", v.compliant_base.force);
+  visit("compliant_base_viscous_force", v.compliant_base.viscous_force);
+  visit("compliant_base_artificial_force", v.compliant_base.artificial_force);
+  visit("compliant_base_reaction", v.compliant_base.reaction);
+  visit("dashpot_work", v.dashpot_work);
   visit("steps", v.steps);
   visit("csph_fallbacks", v.csph_fallbacks);
   visit("neighbour_rebuilds", v.rebuilds);

@@ -26,8 +26,11 @@ struct Warning {
 
 // The energy budget over the shaking stage (observer.h Energies), J/m.
 struct EnergyBudget {
-  double work_in = 0.0;       // gravity + base + artificial stress + boundary work
+  double work_in = 0.0;  // gravity + base + artificial stress + boundary + base dashpot work
   double artificial_stress_work = 0.0;  // the artificial stress's part of work_in
+  // a compliant base's part of work_in (observer.h Energies::base_dashpot_work): minus the energy
+  // radiated into the half-space; 0 on a rigid base
+  double base_dashpot_work = 0.0;
   double stored = 0.0;        // change of kinetic + strain energy
   double dissipated = 0.0;    // Rayleigh + viscosity + plastic
   // the largest |work_in - (stored + dissipated)| over the shaking / the largest energy that

@@ -11,8 +11,10 @@ namespace slopesph {
 EnergyBudget energy_budget(const Energies& start, const Energies& now, double loading_damping) {
   EnergyBudget b;
   b.artificial_stress_work = now.artificial_stress_work - start.artificial_stress_work;
+  b.base_dashpot_work = now.base_dashpot_work - start.base_dashpot_work;
   b.work_in = (now.gravity_work - start.gravity_work) + (now.base_work - start.base_work) +
-              b.artificial_stress_work + (now.boundary_work - start.boundary_work);
+              b.artificial_stress_work + (now.boundary_work - start.boundary_work) +
+              b.base_dashpot_work;
   b.stored = (now.kinetic + now.strain) - (start.kinetic + start.strain);
   b.dissipated = (now.rayleigh - start.rayleigh) + (now.viscosity - start.viscosity) +
                  (now.plastic - start.plastic);

@@ -22,7 +22,7 @@ constexpr double kFallbackShare = 1e-4;
 constexpr double kEquilibriumRatio = 1e-3;
 
 // The shaking stage's budget from the energies at its start and at time t (observer.h):
-//   work in = gravity + base + artificial stress + boundary work,
+//   work in = gravity + base + artificial stress + boundary + base dashpot work,
 //   stored = change of kinetic + strain energy, dissipated = Rayleigh + viscosity + plastic,
 //   residual = work in - stored - dissipated.
 EnergyBudget energy_budget(const Energies& start, const Energies& now, double loading_damping);

@@ -29,6 +29,7 @@ constexpr EnergyTerm kEnergyTerms[] = {
     {"viscosity", "artificial viscosity"},
     {"artificial_stress_work", "artificial stress work"},
     {"boundary_work", "base boundary work"},
+    {"base_dashpot_work", "base dashpot work"},
 };
 
 bool has_link(hid_t parent, const std::string& name) {

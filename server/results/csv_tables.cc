@@ -66,14 +66,14 @@ std::string energy_table(const RecordedSeries& series) {
       "time_s",          "kinetic_J_per_m",   "strain_J_per_m",
       "gravity_work_J_per_m", "base_work_J_per_m", "plastic_J_per_m",
       "rayleigh_J_per_m", "viscosity_J_per_m", "artificial_stress_work_J_per_m",
-      "boundary_work_J_per_m", "damped_J_per_m"};
+      "boundary_work_J_per_m", "base_dashpot_work_J_per_m", "damped_J_per_m"};
   return table(header, series.time.size(), [&](std::size_t i) {
     const Energies& e = series.energies[i];
     return std::vector<std::string>{
         number(series.time[i]), number(e.kinetic),     number(e.strain),
         number(e.gravity_work), number(e.base_work),   number(e.plastic),
         number(e.rayleigh),     number(e.viscosity),   number(e.artificial_stress_work),
-        number(e.boundary_work), number(e.damped())};
+        number(e.boundary_work), number(e.base_dashpot_work), number(e.damped())};
   });
 }
 

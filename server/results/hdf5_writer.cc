@@ -65,6 +65,7 @@ constexpr EnergyComponent kEnergyComponents[] = {
     {"viscosity", &Energies::viscosity},
     {"artificial_stress_work", &Energies::artificial_stress_work},
     {"boundary_work", &Energies::boundary_work},
+    {"base_dashpot_work", &Energies::base_dashpot_work},
 };
 // A member added to Energies must get its dataset (and its line in docs/results-format.md).
 static_assert(sizeof(Energies) == std::size(kEnergyComponents) * sizeof(double),

@@ -12,7 +12,7 @@ namespace slopesph::results {
 
 // Version of the layout documented in docs/results-format.md. Minor: additions only; major:
 // anything a reader of the previous version would misread.
-inline constexpr const char* kFormatVersion = "1.5";
+inline constexpr const char* kFormatVersion = "1.6";
 
 // The git commit the code was built from.
 const char* code_version();

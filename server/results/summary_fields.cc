@@ -144,9 +144,13 @@ std::vector<SummaryField> dynamic_fields(const Summary& s) {
        "highest frequency of the elastic operator, last measured; sets the damped step limit "
        "(0: not measured, without stiffness damping)"},
       {"energy_work_in_j_per_m", s.energy.work_in,
-       "work done on the soil during shaking: gravity, base motion, artificial stress, boundary"},
+       "work done on the soil during shaking: gravity, base motion, artificial stress, boundary, "
+       "base dashpots"},
       {"energy_artificial_stress_work_j_per_m", s.energy.artificial_stress_work,
        "the artificial stress's part of the work in (a numerical device, 0 when it is off)"},
+      {"energy_base_dashpot_work_j_per_m", s.energy.base_dashpot_work,
+       "a compliant base's part of the work in: minus the energy radiated into the half-space "
+       "(0 on a rigid base)"},
       {"energy_stored_j_per_m", s.energy.stored,
        "change of the soil's kinetic + elastic strain energy during shaking"},
       {"energy_dissipated_j_per_m", s.energy.dissipated,

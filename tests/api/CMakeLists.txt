@@ -14,6 +14,7 @@ add_test(NAME api_validate_cli
 set_tests_properties(api_examples_schema api_validate_cli PROPERTIES LABELS unit TIMEOUT 120)
 slopesph_add_gtest(api_landmarks unit landmarks_test.cc LIBS slopesph_api)
 slopesph_add_gtest(api_materials unit materials_test.cc scenario_test_support.cc LIBS slopesph_api)
+slopesph_add_gtest(api_base_contract unit base_contract_test.cc scenario_test_support.cc LIBS slopesph_api)
 slopesph_add_gtest(api_scenario_robustness unit scenario_robustness_test.cc
                    scenario_test_support.cc LIBS slopesph_api)
 add_test(NAME api_kobe_example

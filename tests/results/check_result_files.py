@@ -39,7 +39,7 @@ UNITS = {"position": "m", "vertex_index": "1", "stress_xx": "Pa", "stress_yy": "
 # The /energy series, in the order of the members of Energies (solver/observer.h), then the sum
 # kept from format 1.0.
 ENERGY_SERIES = ("kinetic", "strain", "gravity_work", "base_work", "plastic", "rayleigh",
-                 "viscosity", "artificial_stress_work", "boundary_work")
+                 "viscosity", "artificial_stress_work", "boundary_work", "base_dashpot_work")
 UNITS.update({name: "J/m" for name in ENERGY_SERIES + ("damped",)})
 # summary.json's keys between its warnings and its numbers (server/results/summary_fields.cc).
 IDENTITY = ["job_id", "scenario_name", "tags", "code_version", "format_version"]
@@ -238,9 +238,9 @@ def check_balance_error(folder):
     error = None if np.isnan(error) else error
     if len(e["time_s"]) == 0 or error is None:
         return
-    work = (e["gravity_work"] + e["base_work"] + e["artificial_stress_work"] + e["boundary_work"]
-            - (e["gravity_work"][0] + e["base_work"][0] + e["artificial_stress_work"][0]
-               + e["boundary_work"][0]))
+    inputs = ("gravity_work", "base_work", "artificial_stress_work", "boundary_work",
+              "base_dashpot_work")
+    work = sum(e[name] - e[name][0] for name in inputs)
     stock = e["kinetic"] + e["strain"]
     kept = stock - stock[0]
     lost = (e["rayleigh"] + e["viscosity"] + e["plastic"]

@@ -66,6 +66,7 @@ const EnergySeries kEnergySeries[] = {
     {"viscosity", [](const Energies& e) { return e.viscosity; }},
     {"artificial_stress_work", [](const Energies& e) { return e.artificial_stress_work; }},
     {"boundary_work", [](const Energies& e) { return e.boundary_work; }},
+    {"base_dashpot_work", [](const Energies& e) { return e.base_dashpot_work; }},
     {"damped", [](const Energies& e) { return e.rayleigh + e.viscosity; }},
 };
 

@@ -69,7 +69,8 @@ Energies synthetic_energies(std::size_t sample) {
           .rayleigh = 6.0 + t,
           .viscosity = 7.0 + t,
           .artificial_stress_work = 8.0 + t,
-          .boundary_work = 9.0 + t};
+          .boundary_work = 9.0 + t,
+          .base_dashpot_work = 10.0 + t};
 }
 
 namespace {

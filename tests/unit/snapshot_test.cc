@@ -113,8 +113,7 @@ void expect_same_summary(const Summary& a, const Summary& b) {
   EXPECT_EQ(a.warnings.size(), b.warnings.size());
 }
 
-TEST(Snapshot, ResumedRunEqualsTheUninterruptedOneBitwise) {
-  const Scenario scenario = testing::tiny_slope_scenario();
+void expect_resumed_run_equals_the_uninterrupted_one(const Scenario& scenario) {
   const RunOptions options{2};
   SimulationImpl whole(scenario, options);
   Recording uninterrupted(700);
@@ -146,6 +145,17 @@ TEST(Snapshot, ResumedRunEqualsTheUninterruptedOneBitwise) {
     EXPECT_TRUE(continued.samples == later_samples);
     expect_same_summary(expected.summary, got.summary);
   }
+}
+
+TEST(Snapshot, ResumedRunEqualsTheUninterruptedOneBitwise) {
+  expect_resumed_run_equals_the_uninterrupted_one(testing::tiny_slope_scenario());
+}
+
+// A compliant base's columns carry their forces and static reactions from step to step.
+TEST(Snapshot, ResumedRunOnACompliantBaseEqualsTheUninterruptedOneBitwise) {
+  Scenario scenario = testing::tiny_slope_scenario();
+  scenario.base.type = BaseBoundary::Type::compliant;
+  expect_resumed_run_equals_the_uninterrupted_one(scenario);
 }
 
 TEST(Snapshot, TakingOneChangesNothing) {

@@ -4,6 +4,8 @@ slopesph_add_gtest(verification_waves verification wave_speed_test.cc LIBS slope
 slopesph_add_gtest(verification_layer_modes verification layer_modes_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_layered_ground verification layered_ground_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_site_response verification site_response_test.cc LIBS slopesph_solver)
+# Issue 17 item 4: the compliant base (an S pulse leaves; a layer on a half-space amplifies by 1/alpha).
+slopesph_add_gtest(verification_absorbing_base verification absorbing_base_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_thread_determinism verification thread_determinism_test.cc LIBS slopesph_solver)
 # The model's extent over slopes that are not multiples of the spacing (construction only).
 slopesph_add_gtest(verification_domain_sweep verification domain_sweep_test.cc LIBS slopesph_solver)

@@ -1,0 +1,75 @@
+// The base of the contract (`base`, `ground_motion.motion_at`; issue 17 item 4): a rigid base by
+// default, a compliant one with its half-space, and the combinations refused.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/api/scenario_test_support.h"
+
+namespace slopesph::api {
+namespace {
+
+using nlohmann::json;
+using testing::describe;
+using testing::message_at;
+
+TEST(BaseContract, ADocumentWithoutABaseKeepsTheRigidBaseAndAnOutcropMotion) {
+  const ParsedScenario parsed = parse_scenario(json::object());
+  ASSERT_TRUE(parsed.scenario) << describe(parsed);
+  EXPECT_EQ(parsed.scenario->base.type, BaseBoundary::Type::rigid);
+  EXPECT_TRUE(std::isnan(parsed.scenario->base.youngs_modulus));  // absent: the soil's
+  EXPECT_EQ(parsed.scenario->ground_motion.motion_at, GroundMotion::RecordedAt::outcrop);
+}
+
+TEST(BaseContract, ACompliantBaseBindsItsHalfSpaceInSi) {
+  const ParsedScenario parsed = parse_scenario(json::parse(R"({
+    "base": {"type": "compliant", "density_kg_m3": 2200, "youngs_modulus_pa": 4e9,
+             "poisson_ratio": 0.3},
+    "ground_motion": {"type": "record", "time_step_s": 0.01, "acceleration_gal": [0, 10, 0],
+                      "motion_at": "outcrop"}
+  })"));
+  ASSERT_TRUE(parsed.scenario) << describe(parsed);
+  const BaseBoundary& b = parsed.scenario->base;
+  EXPECT_EQ(b.type, BaseBoundary::Type::compliant);
+  EXPECT_DOUBLE_EQ(b.density, 2200.0);
+  EXPECT_DOUBLE_EQ(b.youngs_modulus, 4e9);
+  EXPECT_DOUBLE_EQ(b.poisson_ratio, 0.3);
+}
+
+TEST(BaseContract, ARigidBaseTakesAWithinMotion) {
+  const ParsedScenario parsed =
+      parse_scenario(json::parse(R"({"ground_motion": {"type": "sine", "motion_at": "within"}})"));
+  ASSERT_TRUE(parsed.scenario) << describe(parsed);
+  EXPECT_EQ(parsed.scenario->ground_motion.motion_at, GroundMotion::RecordedAt::within);
+}
+
+TEST(BaseContract, ACompliantBaseRefusesAWithinMotion) {
+  const ParsedScenario parsed = parse_scenario(json::parse(
+      R"({"base": {"type": "compliant"}, "ground_motion": {"type": "sine", "motion_at": "within"}})"));
+  EXPECT_FALSE(parsed.scenario);
+  EXPECT_NE(message_at(parsed, "/ground_motion/motion_at").find("deconvolution"),
+            std::string::npos)
+      << describe(parsed);
+}
+
+TEST(BaseContract, ACompliantBaseRefusesAHalfSpaceSofterThanTheSoil) {
+  // The seed soil's E is 3.89e8 Pa: a half-space of the same density with a tenth of it.
+  const ParsedScenario parsed = parse_scenario(
+      json::parse(R"({"base": {"type": "compliant", "youngs_modulus_pa": 3.89e7}})"));
+  EXPECT_FALSE(parsed.scenario);
+  EXPECT_NE(message_at(parsed, "/base").find("softer"), std::string::npos) << describe(parsed);
+}
+
+TEST(BaseContract, BadBaseValuesAreReportedAtTheirPointers) {
+  const ParsedScenario parsed = parse_scenario(json::parse(R"({
+    "base": {"type": "elastic", "density_kg_m3": -1, "poisson_ratio": 0.5, "shear_wave_speed": 3},
+    "ground_motion": {"type": "sine", "motion_at": "bedrock"}
+  })"));
+  EXPECT_FALSE(parsed.scenario);
+  for (const char* pointer : {"/base/type", "/base/density_kg_m3", "/base/poisson_ratio",
+                              "/base/shear_wave_speed", "/ground_motion/motion_at"})
+    EXPECT_NE(message_at(parsed, pointer), "") << pointer << ": " << describe(parsed);
+}
+
+}  // namespace
+}  // namespace slopesph::api
