@@ -67,7 +67,16 @@ void CompliantBase::gather(const BaseForces& forces) {
   }
 }
 
-void CompliantBase::hold_reactions() { state_.reaction = state_.force; }
+void CompliantBase::hold_reactions(double weight) {
+  state_.reaction.resize(state_.force.size());
+  double total = 0.0;
+  for (std::size_t c = 0; c < state_.force.size(); ++c) {
+    state_.reaction[c] = -state_.force[c];
+    total += state_.reaction[c].y();
+  }
+  const double share = (weight - total) / static_cast<double>(state_.force.size());
+  for (Vec2& r : state_.reaction) r.y() += share;
+}
 
 double CompliantBase::kick(Particles& p, double dt, Works& works) const {
   if (!moving()) return 0.0;
@@ -75,7 +84,7 @@ double CompliantBase::kick(Particles& p, double dt, Works& works) const {
   for (std::size_t k = 0; k < column_of_.size(); ++k) before[column_of_[k]] = p.velocity[p.soil + k];
   double dashpot_work = 0.0;
   for (std::size_t c = 0; c < impedance_.size(); ++c) {
-    const Vec2 unbalanced = state_.force[c] - state_.reaction[c];  // F_c + R_c, N/m
+    const Vec2 unbalanced = state_.force[c] + state_.reaction[c];  // N/m
     after[c] = unbalanced.cwiseQuotient(impedance_[c]);
     if (held_x_[c]) after[c].x() = 0.0;
     const Vec2 moved = 0.5 * (before[c] + after[c]) * dt;  // m, over the kick

@@ -18,9 +18,10 @@
 // Columns. Each lattice column of base particles (the boundary_layers rows, one spacing wide)
 // moves as one massless strip: the model's pair forces on its particles (the momentum equation's
 // terms, forces.h base_pair_forces) F_c, the static reaction R_c = -F_c(0) (the forces when
-// shaking begins, from the geostatic state) and the dashpot balance,
+// shaking begins, from the geostatic state) and the dashpot are in balance,
 //   F_c(t) + R_c - Z_c v_c = 0,   Z_c = dp (rho_b c_s, rho_b c_p)   (N s/m per m),
-// so each column takes v_c(t + dt/2) = (F_c(t) - F_c(0)) / Z_c from the forces of the last
+// with R_c's vertical parts summing to the soil's weight (hold_reactions),
+// so each column takes v_c(t + dt/2) = (F_c(t) + R_c) / Z_c from the forces of the last
 // evaluation, the leapfrog's kick. Explicit: a column relaxes against the soil at the rate
 // k / Z ~ (rho_s Vs^2 / dp) / (rho_b c_b), so the soil's CFL step keeps it stable where the
 // half-space is not softer than the soil (stable_under). The base
@@ -50,7 +51,7 @@ bool stable_under(const BaseBoundary& base, const Material& soil);
 // columns' forces at the last evaluation and their static reactions, N/m.
 struct CompliantBaseState {
   std::vector<Vec2> force, viscous_force, artificial_force;  // total, and its two numerical parts
-  std::vector<Vec2> reaction;  // -F_c(0); empty until the shaking's first evaluation
+  std::vector<Vec2> reaction;  // R_c (hold_reactions); empty until the shaking's first evaluation
 };
 
 class CompliantBase {
@@ -65,8 +66,12 @@ class CompliantBase {
 
   // Sums the base particles' forces (forces.h, index b - p.soil) into their columns'.
   void gather(const BaseForces& forces);
-  // Holds the columns' current forces as the static reactions: the columns start to move.
-  void hold_reactions();
+  // Holds the columns' current forces as the static reactions, R_c = -F_c: the columns start to
+  // move. Their vertical sum is then set to `weight` (N/m, the soil's weight, which frictionless
+  // side walls do not share) by the same share on every column: gravity loading ends close to
+  // equilibrium, not at it, and a dashpot base has no stiffness, so a total that missed the weight
+  // would sink or lift the whole model at a steady speed (measured: 1.3 mm/s on a 10 m layer).
+  void hold_reactions(double weight);
   // The kick of the columns: each column's particles take v_c(t + dt/2) from the forces at t.
   // Adds to `works` the work of the pair forces' viscous and artificial parts on the base
   // particles over the kick (their share of those terms) and returns the work of the dashpots

@@ -190,7 +190,11 @@ void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progre
   if (starting) {
     evaluate(stable_step(true), forcing(0.0));
     // The geostatic forces on a compliant base's columns become its static reactions.
-    if (compliant_.active()) compliant_.hold_reactions();
+    if (compliant_.active()) {
+      double weight = 0.0;  // N/m
+      for (std::size_t i = 0; i < p_.soil; ++i) weight += p_.mass[i] * g;
+      compliant_.hold_reactions(weight);
+    }
     observe_shaking(observer, 0.0, monitors, buffers);
   }
   while (ts < shaking) {

@@ -7,8 +7,8 @@ Writes the scenario documents into OUT, runs each with `SLOPESPH run DOC --out O
 and draws what the verification test (tests/verification/absorbing_base_test.cc) checks, here with
 gravity loading in front (the static reactions of a loaded layer):
   - an S pulse through a 20 m level layer (Vs = 100 m/s, one cycle of outcrop acceleration in 0.1 s):
-    the layer's wave energy (K + U less its value when the shaking starts) against time, on the
-    rigid and on the compliant base;
+    the layer's wave energy (K + U + potential energy, less its value when the shaking starts)
+    against time, on the rigid and on the compliant base, under a weak gravity;
   - a 10 m layer on a half-space of Vr = 200 and 400 m/s (impedance ratio alpha = 0.5, 0.25): the
     steady-state surface / outcrop acceleration ratio of ramped sines against Kramer's (1996)
     |A| = 1 / sqrt(cos^2 kH + alpha^2 sin^2 kH).
@@ -31,7 +31,7 @@ def modulus(vs):
     return 2.0 * RHO * vs * vs * (1.0 + NU)  # E = 2 rho Vs^2 (1 + nu), Pa
 
 
-def layer(height, base, motion, sample_interval):
+def layer(height, base, motion, sample_interval, gravity=9.80665):
     return {
         "name": "absorbing-base check",
         "geometry": {"type": "polygon", "vertices_m": [[0, 0], [4 * DP, 0], [4 * DP, height],
@@ -40,7 +40,7 @@ def layer(height, base, motion, sample_interval):
                      "cohesion_peak_pa": 1e9, "cohesion_residual_pa": 1e9},
         "discretization": {"particle_spacing_m": DP, "side_boundary": "periodic"},
         "base": base,
-        "gravity_loading": {"duration_s": 2.0, "damping_ratio": 0.05},
+        "gravity_loading": {"duration_s": 2.0, "damping_ratio": 0.05, "gravity_m_s2": gravity},
         "ground_motion": motion,
         "artificial_viscosity": {"alpha": 0, "beta": 0},
         "output": {"frame_interval_s": 100, "sample_interval_s": sample_interval,
@@ -64,11 +64,13 @@ def pulse(slopesph, out, compliant):
     motion = {"type": "record", "time_step_s": step, "acceleration_m_s2": list(a),
               "motion_at": "outcrop"}
     base = {"type": "compliant"} if compliant else {"type": "rigid"}
-    h5 = run(slopesph, out, "pulse-" + base["type"], layer(20.0, base, motion, 0.002))
+    # A weak gravity (0.01 m/s^2): the columns still take static reactions, and what is left of
+    # gravity loading's settling (at full gravity some 10^3 J/m against the pulse's 1 J/m) drops out.
+    h5 = run(slopesph, out, "pulse-" + base["type"], layer(20.0, base, motion, 0.002, 0.01))
     with h5py.File(h5, "r") as f:
         e = f["energy"]
-        stock = e["kinetic"][:] + e["strain"][:]
-        return e["time_s"][:], stock - stock[0]
+        total = e["kinetic"][:] + e["strain"][:] - e["gravity_work"][:]  # K + U + potential
+        return e["time_s"][:], total - total[0]
 
 
 def amplification(slopesph, out, vr, f_hz):

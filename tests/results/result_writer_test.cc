@@ -114,9 +114,9 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
 TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   H5Reader file(write_synthetic({5, 2, 4}));
   const std::vector<std::string> paths = file.dataset_paths();
-  // 4 particle + 2 frames x 12 + 2 monitors x 4 + 2 input motion + 11 energy datasets, and
+  // 4 particle + 2 frames x 12 + 2 monitors x 4 + 2 input motion + 12 energy datasets, and
   // /summary/warnings and /summary/slip_surface.
-  EXPECT_EQ(paths.size(), 51u);
+  EXPECT_EQ(paths.size(), 52u);
   const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
   for (const std::string& path : paths) {
     ASSERT_TRUE(file.has_attribute(path, "units")) << path;

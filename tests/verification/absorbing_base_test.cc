@@ -168,12 +168,33 @@ TEST(AbsorbingBase, LayerOnHalfSpaceAmplifiesByOneOverImpedanceRatio) {
   }
 }
 
-// The seed slope at 2 m on a compliant base (the half-space the soil's own: no impedance
+// A dashpot base has no stiffness: static reactions whose total missed the weight would sink the
+// model at a steady speed (8.5 mm in 6.4 s on this layer, before hold_reactions set the total to
+// the weight). A 10 m layer, gravity loading of 2 s, then 3 s at rest on the compliant base.
+TEST(AbsorbingBase, AtRestUnderGravityTheCompliantBaseStaysPut) {
+  Scenario s = level_layer(10.0, 0.5, true, kVs);
+  s.gravity_loading = GravityLoading{2.0, 0.05, kStandardGravity};
+  s.ground_motion.duration = 3.0;
+  SimulationImpl sim(s, {1});
+  Recorder recorder;
+  sim.run(recorder, CancelToken{});
+  const Particles& p = sim.particles();
+  Vec2 mean = Vec2::Zero();
+  for (std::size_t b = p.soil; b < p.real; ++b) mean += p.displacement[b];
+  mean /= static_cast<double>(p.real - p.soil);
+  std::printf("[validation] layer at rest on a compliant base, 3 s: base displacement (%.3g, %.3g) m\n",
+              mean.x(), mean.y());
+  // Measured 1e-8 m; the surface settles 1e-4 m as the end of gravity loading finds equilibrium,
+  // and a total that missed the weight by 0.1 % would move the base by about 2e-3 m in 3 s.
+  EXPECT_LT(mean.norm(), 1e-6);
+}
+
+// The seed slope at 4 m (coarse: a property of the account, not a response) on a compliant base (the half-space the soil's own: no impedance
 // contrast), elastic and undamped, 300 gal at 1.2 Hz for 3 s with roller sides: the budget closes
 // with the dashpots' work, which is what the rigid base's account lacks.
 TEST(AbsorbingBase, SlopeBudgetClosesWithTheDashpotsWork) {
   Scenario s;
-  s.discretization.particle_spacing = 2.0;
+  s.discretization.particle_spacing = 4.0;
   s.base.type = BaseBoundary::Type::compliant;
   s.ground_motion.amplitude = 300.0 * kGal;
   s.ground_motion.duration = 3.0;
@@ -192,11 +213,13 @@ TEST(AbsorbingBase, SlopeBudgetClosesWithTheDashpotsWork) {
   }
   BalanceTracker missing(without_dashpots.front());
   for (const Energies& e : without_dashpots) missing.add(e);
+  const Energies end = sim.energies();
   std::printf("[validation] seed slope on a compliant base, 300 gal: work in %.4g J/m (base motion "
-              "%.4g, dashpots %.4g), stored %.4g J/m, balance error %.3g %%, without the "
-              "dashpots' work %.3g %%\n",
-              b.work_in, sim.energies().base_work, b.base_dashpot_work, b.stored,
-              100.0 * b.balance_error, 100.0 * missing.error());
+              "%.4g, dashpots %.4g, gravity %.4g, base particles' stress %.4g), stored %.4g J/m "
+              "(kinetic at the end %.4g), balance error %.3g %%, without the dashpots' work "
+              "%.3g %%\n",
+              b.work_in, end.base_work, b.base_dashpot_work, end.gravity_work, end.boundary_work,
+              b.stored, end.kinetic, 100.0 * b.balance_error, 100.0 * missing.error());
   // The dashpots only take energy out (a dashpot's power is -Z v^2; the static reactions'
   // share is small on an elastic slope that returns to its place).
   EXPECT_LT(b.base_dashpot_work, 0.0);
