@@ -15,6 +15,7 @@ add_library(slopesph_api
   water_table_checks.cc
   scenario_fields_model.cc
   scenario_fields_run.cc
+  scenario_fields_base.cc
   scenario_checks.cc
   scenario_json.cc
 )

@@ -69,7 +69,7 @@ struct MonitorValue {
 // accumulated since shaking began. The balance
 //   kinetic + strain - (kinetic + strain at t = 0)
 //     = gravity_work + base_work + artificial_stress_work + boundary_work + pore_pressure_work
-//       + side_dashpot_work + side_stress_work - rayleigh - viscosity - plastic
+//       + side_dashpot_work + side_stress_work + base_dashpot_work - rayleigh - viscosity - plastic
 // holds to the time-integration error (Simulation's energy_balance_error).
 struct Energies {
   double kinetic = 0.0;  // relative motion, 1/2 m |v|^2
@@ -97,6 +97,10 @@ struct Energies {
   // beside the slope feeds in).
   double side_dashpot_work = 0.0;
   double side_stress_work = 0.0;
+  // Work of a compliant base's dashpots and static reactions on the model (compliant_base.h), in
+  // the frame of the outcrop motion: minus the energy radiated into the half-space; 0 on a rigid
+  // base.
+  double base_dashpot_work = 0.0;
   double damped() const { return rayleigh + viscosity; }  // the former single damping figure
 };
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "solver/boundaries.h"
+#include "solver/compliant_base.h"
 #include "solver/domain.h"
 #include "solver/elasticity.h"
 #include "solver/energy_account.h"
@@ -36,6 +37,8 @@ struct Forcing {
   // (relax_base_stress, boundaries.h); 0: it is the extrapolation.
   double base_relaxation = 0.0;
   double gravity_increment = 0.0;
+  // The base columns balanced by dashpots (shaking on a compliant base, compliant_base.h).
+  bool compliant_base = false;
 };
 
 // The base's relaxation time in gravity loading (boundaries.h, relax_base_stress): long against
@@ -152,6 +155,9 @@ class SimulationImpl {
   Works works_{};                      // J/m, cumulative since the last reset
   double boundary_work_ = 0.0;         // J/m, work of the base's stress on the soil, cumulative
   FreeFieldSides free_field_;          // active while shaking with free-field sides
+  CompliantBase compliant_;            // inactive on a rigid base
+  BaseForces base_forces_;             // scratch of the compliant base's balance
+  double dashpot_work_ = 0.0;          // J/m, of a compliant base's dashpots, cumulative
 
   long steps_ = 0;
   long csph_fallbacks_ = 0;

@@ -77,6 +77,7 @@ Energies SimulationImpl::energies() const {
   e.boundary_work = boundary_work_;
   e.side_dashpot_work = works_[kSideDashpotWork];
   e.side_stress_work = works_[kSideStressWork];
+  e.base_dashpot_work = dashpot_work_;
   return e;
 }
 
@@ -91,6 +92,7 @@ void SimulationImpl::reset_after_gravity() {
   }
   works_ = Works{};
   boundary_work_ = 0.0;
+  dashpot_work_ = 0.0;
 }
 
 void SimulationImpl::pause_point(Observer& observer, const CancelToken& cancel) {
@@ -178,8 +180,8 @@ void SimulationImpl::observe_shaking(Observer& observer, double time,
   }
 }
 
-// Shaking: body force -a_g(t) in the frame of the base, Rayleigh damping on, the base's stress
-// advanced from its own strain rate.
+// Shaking: body force -a_g(t) in the frame of the base (of the outcrop motion on a compliant base,
+// compliant_base.h), Rayleigh damping on, the base's stress advanced from its own strain rate.
 void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progress& progress,
                            bool starting) {
   const double shaking = shaking_duration(scenario_.ground_motion);
@@ -195,10 +197,17 @@ void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progre
   FrameBuffers buffers;
   const double g = scenario_.gravity_loading.gravity;
   auto forcing = [&](double time) {
-    return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true};
+    return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true,
+                   compliant_.active()};
   };
   if (starting) {
     evaluate(stable_step(true), forcing(0.0));
+    // The geostatic forces on a compliant base's columns become its static reactions.
+    if (compliant_.active()) {
+      double weight = 0.0;  // N/m
+      for (std::size_t i = 0; i < p_.soil; ++i) weight += p_.mass[i] * g;
+      compliant_.hold_reactions(weight);
+    }
     observe_shaking(observer, 0.0, monitors, buffers);
   }
   while (ts < shaking) {

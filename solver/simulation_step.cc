@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "solver/csph.h"
 #include "solver/damping.h"
@@ -28,7 +29,11 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       walls_(domain_.walls),
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)),
-      scratch_(make_pair_scratch()) {
+      scratch_(make_pair_scratch()),
+      compliant_(scenario, p_) {
+  if (compliant_.active() && scenario.ground_motion.motion_at == GroundMotion::RecordedAt::within)
+    throw std::invalid_argument(
+        "a compliant base needs an outcrop motion: a within motion would need deconvolution");
   momentum_ = momentum_parameters(scenario);
   overburden_ = overburden_per_gravity(p_, scenario.discretization.particle_spacing, soils_,
                                        scenario.water_table);
@@ -114,6 +119,7 @@ double SimulationImpl::kick(double dt) {
   }
   const Works kicked = sum_chunks(work_chunks_);
   for (std::size_t k = 0; k < kWorkTerms; ++k) works_[k] += kicked[k];
+  dashpot_work_ += compliant_.kick(p_, dt, works_);
   return nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
 }
 
@@ -130,7 +136,14 @@ double SimulationImpl::drift(double dt) {
     p_.displacement[i] += p_.velocity[i] * dt;
     if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
   }
-  // The base does not move relative to its own frame.
+  // A rigid base does not move relative to its own frame; a compliant one moves with its columns.
+  if (compliant_.moving()) {
+    for (std::size_t b = p_.soil; b < p_.real; ++b) {
+      p_.position[b] += p_.velocity[b] * dt;
+      p_.displacement[b] += p_.velocity[b] * dt;
+      if (listed) moved2 = std::max(moved2, (p_.position[b] - listed_position_[b]).squaredNorm());
+    }
+  }
   if (free_field_.active()) free_field_.drift(dt);
   if (!listed) return std::numeric_limits<double>::infinity();
   if (!free_field_.active()) return moved2;
@@ -239,6 +252,10 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   if (free_field_.active()) {
     free_field_.add_dashpots(p_);
     free_field_.measure_ghost_forces(p_, list_, kernel_);
+  }
+  if (f.compliant_base && compliant_.active()) {
+    base_pair_forces(p_, list_, columns_, momentum_, base_forces_, threads_);
+    compliant_.gather(base_forces_);
   }
 }
 

@@ -34,6 +34,7 @@ constexpr EnergyTerm kEnergyTerms[] = {
     {"pore_pressure_work", "pore pressure work"},
     {"side_dashpot_work", "free-field dashpots", true},
     {"side_stress_work", "free-field stress work", true},
+    {"base_dashpot_work", "base dashpot work"},
 };
 
 bool has_link(hid_t parent, const std::string& name) {

@@ -68,6 +68,7 @@ constexpr EnergyComponent kEnergyComponents[] = {
     {"pore_pressure_work", &Energies::pore_pressure_work},
     {"side_dashpot_work", &Energies::side_dashpot_work},
     {"side_stress_work", &Energies::side_stress_work},
+    {"base_dashpot_work", &Energies::base_dashpot_work},
 };
 // A member added to Energies must get its dataset (and its line in docs/results-format.md).
 static_assert(sizeof(Energies) == std::size(kEnergyComponents) * sizeof(double),

@@ -69,6 +69,7 @@ const EnergySeries kEnergySeries[] = {
     {"pore_pressure_work", [](const Energies& e) { return e.pore_pressure_work; }},
     {"side_dashpot_work", [](const Energies& e) { return e.side_dashpot_work; }},
     {"side_stress_work", [](const Energies& e) { return e.side_stress_work; }},
+    {"base_dashpot_work", [](const Energies& e) { return e.base_dashpot_work; }},
     {"damped", [](const Energies& e) { return e.rayleigh + e.viscosity; }},
 };
 
@@ -117,9 +118,9 @@ TEST_F(ResultWriterTest, WritesEveryDocumentedPathWithItsShape) {
 TEST_F(ResultWriterTest, EveryDatasetHasAKnownUnitsAttribute) {
   H5Reader file(write_synthetic({5, 2, 4}));
   const std::vector<std::string> paths = file.dataset_paths();
-  // 4 particle + 2 frames x 13 + 2 monitors x 4 + 2 input motion + 14 energy datasets, and
+  // 4 particle + 2 frames x 13 + 2 monitors x 4 + 2 input motion + 15 energy datasets, and
   // /summary/warnings and /summary/slip_surface.
-  EXPECT_EQ(paths.size(), 56u);
+  EXPECT_EQ(paths.size(), 57u);
   const std::vector<std::string> known = {"m", "m/s", "Pa", "1", "s", "m/s^2", "J/m"};
   for (const std::string& path : paths) {
     ASSERT_TRUE(file.has_attribute(path, "units")) << path;

@@ -73,7 +73,8 @@ Energies synthetic_energies(std::size_t sample) {
           .boundary_work = 9.0 + t,
           .pore_pressure_work = 10.0 + t,
           .side_dashpot_work = 11.0 + t,
-          .side_stress_work = 12.0 + t};
+          .side_stress_work = 12.0 + t,
+          .base_dashpot_work = 13.0 + t};
 }
 
 namespace {
