@@ -274,16 +274,16 @@ void base_particle_forces(const MomentumInputs& in, const NeighbourList& list, s
     const PairState<double> s = state_of<double>(in, j);
     const ArtificialState<double> rj = artificial_of<double>(in, j);
     const Terms<double> t = pair_terms<kArtificial, kFourth>(a, s, &ra, &rj, in);
-    sum.internal_x += s.mass * t.internal_x;
-    sum.internal_y += s.mass * t.internal_y;
-    sum.viscous_x += s.mass * t.viscous_x;
-    sum.viscous_y += s.mass * t.viscous_y;
-    sum.artificial_x += s.mass * t.artificial_x;
-    sum.artificial_y += s.mass * t.artificial_y;
+    sum.internal_x += s.volume * t.internal_x;
+    sum.internal_y += s.volume * t.internal_y;
+    sum.viscous_x += s.volume * t.viscous_x;
+    sum.viscous_y += s.volume * t.viscous_y;
+    sum.artificial_x += s.volume * t.artificial_x;
+    sum.artificial_y += s.volume * t.artificial_y;
   }
-  out.stress[k] = a.mass * Vec2(sum.internal_x, sum.internal_y);
-  out.viscous[k] = a.mass * Vec2(sum.viscous_x, sum.viscous_y);
-  out.artificial[k] = a.mass * Vec2(sum.artificial_x, sum.artificial_y);
+  out.stress[k] = a.volume * Vec2(sum.internal_x, sum.internal_y);
+  out.viscous[k] = a.volume * Vec2(sum.viscous_x, sum.viscous_y);
+  out.artificial[k] = a.volume * Vec2(sum.artificial_x, sum.artificial_y);
 }
 
 template <bool kArtificial, bool kFourth>

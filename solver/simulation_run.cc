@@ -198,7 +198,7 @@ void SimulationImpl::shake(Observer& observer, const CancelToken& cancel, Progre
   const double g = scenario_.gravity_loading.gravity;
   auto forcing = [&](double time) {
     return Forcing{Vec2(-base_acceleration(scenario_.ground_motion, time), -g), 0.0, true, true,
-                   compliant_.active()};
+                   0.0, 0.0, compliant_.active()};
   };
   if (starting) {
     evaluate(stable_step(true), forcing(0.0));
