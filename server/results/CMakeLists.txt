@@ -21,6 +21,7 @@ add_library(slopesph_results
   limit_equilibrium_json.cc
   result_metadata.cc
   run_job.cc
+  strength_reduction_comparison.cc
   summary_fields.cc
   xdmf_writer.cc
 )

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "newmark/scenario_motion.h"
+#include "server/results/strength_reduction_comparison.h"
 #include "stability/limit_equilibrium.h"
 
 namespace slopesph::results {
@@ -46,6 +47,7 @@ void add_engineering_answers(const Scenario& scenario, Summary& summary) noexcep
     answers.circle_centre = result.critical.circle.centre;
     answers.circle_radius = result.critical.circle.radius;
     add_spencer_answers(result.spencer, result.critical.factor_of_safety, summary);
+    compare_strength_reduction(scenario, result.critical.factor_of_safety, summary);
     if (result.yield_coefficient > 0.0) {
       answers.newmark_displacement =
           newmark::scenario_sliding_block(scenario, result.yield_coefficient)

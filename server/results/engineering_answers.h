@@ -1,7 +1,8 @@
 // The closed-form answers written beside every SPH result: the limit-equilibrium factor of
 // safety, critical circle and yield coefficient (stability/, Bishop's simplified method; and
 // Spencer's factor of safety, interslice force angle and yield coefficient) and the
-// Newmark (1965) rigid-block displacement at that yield coefficient (newmark/).
+// Newmark (1965) rigid-block displacement at that yield coefficient (newmark/); for a
+// strength-reduction run, why its factor of safety and Bishop's differ where they do.
 #pragma once
 
 #include "solver/scenario.h"

@@ -8,6 +8,8 @@ target_link_libraries(slopesph_results_testing PUBLIC slopesph_results PRIVATE s
 slopesph_add_gtest(results_writer_test unit result_writer_test.cc
                    LIBS slopesph_results_testing nlohmann_json::nlohmann_json)
 slopesph_add_gtest(results_progress_meter_test unit progress_meter_test.cc LIBS slopesph_results)
+slopesph_add_gtest(results_strength_reduction_comparison unit strength_reduction_comparison_test.cc
+                   LIBS slopesph_results slopesph_stability)
 slopesph_add_gtest(results_run_job_test regression run_job_test.cc
                    LIBS slopesph_results_testing nlohmann_json::nlohmann_json)
 
