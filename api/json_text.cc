@@ -1,5 +1,7 @@
 #include "api/json_text.h"
 
+#include <string>
+
 namespace slopesph::api {
 namespace {
 
@@ -31,6 +33,33 @@ std::size_t sequence_length(const std::string& text, std::size_t i) {
   return length;
 }
 
+// Where `text` first nests arrays and objects deeper than kMaxJsonDepth, as the parser's errors
+// say it ("at line L, column C: ..."); empty when it never does. Why before parsing: the parser
+// builds any depth, but copying or destroying a value recurses once per level, and tens of
+// thousands of levels overflow the stack. Brackets inside strings do not count.
+std::string nesting_error(const std::string& text) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  std::size_t line = 1, column = 0;
+  for (const char c : text) {
+    ++column;
+    if (c == '\n') line += 1, column = 0;
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == ']' || c == '}') --depth;
+    else if ((c == '[' || c == '{') && ++depth > kMaxJsonDepth)
+      return "nesting error at line " + std::to_string(line) + ", column " +
+             std::to_string(column) + ": arrays and objects nest deeper than " +
+             std::to_string(kMaxJsonDepth) + " levels; a scenario or sweep needs fewer than 10";
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string valid_utf8(const std::string& text) {
@@ -58,6 +87,8 @@ std::string utf8_prefix(const std::string& text, std::size_t bytes) {
 
 ParsedText parse_json_text(const std::string& text) {
   ParsedText parsed;
+  parsed.error = nesting_error(text);
+  if (!parsed.error.empty()) return parsed;
   try {
     parsed.document = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {

@@ -1,6 +1,6 @@
 // JSON text from outside (a request body, a file): parsed into a document, or one sentence saying
 // why not, for every way the text can be wrong (syntax, ill-formed UTF-8, a number beyond a
-// double's range), and safe to put into a JSON reply whatever bytes the text held.
+// double's range, nesting beyond kMaxJsonDepth), and safe to put into a JSON reply whatever bytes the text held.
 #pragma once
 
 #include <optional>
@@ -14,6 +14,10 @@ struct ParsedText {
   std::optional<nlohmann::json> document;  // empty when `error` is set
   std::string error;  // e.g. "parse error at line 1, column 9: syntax error ..."; valid UTF-8
 };
+
+// The deepest nesting of arrays and objects accepted: scenarios and sweeps (and a process
+// execution wrapping either) nest fewer than 10 levels.
+inline constexpr int kMaxJsonDepth = 64;
 
 ParsedText parse_json_text(const std::string& text);
 

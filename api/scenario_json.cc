@@ -35,6 +35,15 @@ void fill_default_monitors(Scenario& scenario, json& normalized) {
       {{{"name", crest.name}, {"x_m", crest.position.x()}, {"y_m", crest.position.y()}}});
 }
 
+// The walker fills in every object's defaults, `material` among them; a document of several soils
+// gives `materials` instead, so its normalized form must not gain a `material`, or it would be
+// refused when read again (material_checks.h: one form or the other), as the service does with
+// a job's normalized scenario and a checkpoint does on resume.
+void drop_default_material(const json& document, json& normalized) {
+  if (document.is_object() && document.contains("materials") && !document.contains("material"))
+    normalized.erase("material");
+}
+
 std::map<std::string, std::string> read_tags(const json& normalized) {
   std::map<std::string, std::string> tags;
   const auto given = normalized.find("tags");
@@ -51,6 +60,7 @@ ParsedScenario parse_scenario(const json& document, const Limits& limits) {
   try {
     parsed.normalized = walk_document(scenario_spec(), document, parsed.errors);
     check_material_forms(document, parsed.errors);
+    drop_default_material(document, parsed.normalized);
     Scenario scenario;
     bind_document(scenario_spec(), parsed.normalized, scenario);
     fill_default_monitors(scenario, parsed.normalized);

@@ -38,6 +38,36 @@ TEST(JsonText, NumbersBeyondADoubleAreAnErrorNotAnException) {
   }
 }
 
+std::string nested(int depth, const std::string& inside = "") {
+  return std::string(static_cast<std::size_t>(depth), '[') + inside +
+         std::string(static_cast<std::size_t>(depth), ']');
+}
+
+TEST(JsonText, NestingUpToTheLimitParses) {
+  const ParsedText parsed = parse_json_text("{\"a\": " + nested(kMaxJsonDepth - 1, "1") + "}");
+  ASSERT_TRUE(parsed.document) << parsed.error;
+}
+
+TEST(JsonText, DeeperNestingIsAnErrorWhereItPassesTheLimit) {
+  // 70,000 levels once overflowed the stack when the document was walked (copied level by level).
+  for (const int depth : {kMaxJsonDepth + 1, 70000}) {
+    const ParsedText parsed = parse_json_text("{\"a\":\n " + nested(depth - 1) + "}");
+    EXPECT_FALSE(parsed.document) << depth;
+    // The brace on line 1 opens level 1; line 2 is a space and then the brackets, so the
+    // bracket in column c opens level c, and the first one refused is in column limit + 1.
+    EXPECT_EQ(parsed.error.rfind("nesting error at line 2, column " +
+                                     std::to_string(kMaxJsonDepth + 1) + ":", 0), 0u)
+        << parsed.error;
+  }
+}
+
+TEST(JsonText, BracketsInsideStringsAreNotNesting) {
+  const std::string brackets(200, '[');
+  const ParsedText parsed = parse_json_text("{\"a\": \"" + brackets + "\\\"{\"}");
+  ASSERT_TRUE(parsed.document) << parsed.error;
+  EXPECT_EQ(parsed.document->at("a").get<std::string>(), brackets + "\"{");
+}
+
 TEST(JsonText, IllFormedUtf8IsAnErrorInValidUtf8) {
   const std::vector<std::string> texts = {"{\"n\": \"\xff\"}", "{\"n\": \"\xc0\xaf\"}",
                                           "{\"n\": \"\xed\xa0\x80\"}", "\xfe\xff{}"};

@@ -104,6 +104,24 @@ TEST(ScenarioBinding, NormalizedDocumentHasEveryDefaultAndParsesToItself) {
   EXPECT_EQ(again.normalized, n);
 }
 
+// The service stores a job's normalized document and runs it, and a checkpoint carries it: a
+// document of several soils must read again as itself, without a default `material` beside its
+// `materials` (which material_checks.h refuses).
+TEST(ScenarioBinding, NormalizedDocumentOfSeveralSoilsParsesToItself) {
+  const ParsedScenario p = parse_scenario(example("seed-600gal-2m-weak-layer.json"));
+  ASSERT_TRUE(p.errors.empty()) << describe(p);
+  EXPECT_FALSE(p.normalized.contains("material"));
+  const ParsedScenario again = parse_scenario(p.normalized);
+  EXPECT_TRUE(again.errors.empty()) << describe(again);
+  EXPECT_EQ(again.normalized, p.normalized);
+  ASSERT_TRUE(again.scenario.has_value());
+  ASSERT_EQ(again.scenario->materials.size(), p.scenario->materials.size());
+  for (std::size_t i = 0; i < p.scenario->materials.size(); ++i) {
+    EXPECT_EQ(again.scenario->materials[i].name, p.scenario->materials[i].name);
+    EXPECT_EQ(again.scenario->materials[i].cohesion_peak, p.scenario->materials[i].cohesion_peak);
+  }
+}
+
 TEST(ScenarioBinding, RecordInGalIsScaledToTheTargetPeak) {
   const Scenario s = parse_valid(json::parse(R"({"ground_motion": {"type": "record",
       "time_step_s": 0.01, "acceleration_gal": [0, 100, -200, 50], "scale_to_pga_gal": 300}})"));

@@ -33,6 +33,16 @@ class Hostile(service_client.ServerCase):
                 problem = self.assertRefused(self.post(text), 400)
                 self.assertIn("overflow", problem["detail"])
 
+    def test_deep_nesting_is_400(self):
+        # 70,000 levels once overflowed the stack in the scenario walker (a crash of the service);
+        # 65 is the first depth refused (api/json_text.h).
+        for depth in (65, 70000):
+            for where in ('{"tags": %s}', '{"geometry": {"type": "polygon", "vertices_m": %s}}'):
+                body = where % ("[" * depth + "]" * depth)
+                with self.subTest(depth=depth, where=where[:12]):
+                    problem = self.assertRefused(self.post(body), 400)
+                    self.assertIn("nest deeper than 64", problem["detail"])
+
     def test_ill_formed_utf8_is_400(self):
         bodies = {
             "lone continuation byte": b'{"name": "\xff"}',
