@@ -152,12 +152,28 @@ void check_monitors(const Scenario& s, const json&, std::vector<FieldError>& err
   }
 }
 
+// A search range that holds a bisection, and no boundary that acts only while shaking (a
+// strength-reduction run loads by gravity and holds: it would be silently ignored).
 void check_strength_reduction(const Scenario& s, const json&, std::vector<FieldError>& errors) {
   const StrengthReduction& r = s.strength_reduction;
   if (!(r.lowest_factor < r.highest_factor))
     errors.push_back({"/strength_reduction/highest_factor",
                       "must be above lowest_factor (" + format(r.lowest_factor) + "), got " +
                           format(r.highest_factor)});
+  else if (!(r.factor_tolerance < r.highest_factor - r.lowest_factor))
+    errors.push_back({"/strength_reduction/factor_tolerance",
+                      "must be below highest_factor - lowest_factor (" +
+                          format(r.highest_factor - r.lowest_factor) + "), got " +
+                          format(r.factor_tolerance) + ": no trial would lie between them"});
+  if (s.analysis != Analysis::strength_reduction) return;
+  const std::string no_shaking = ", and a strength-reduction run has no shaking";
+  if (s.base.type == BaseBoundary::Type::compliant)
+    errors.push_back({"/base/type", "a compliant base acts only while shaking" + no_shaking +
+                                        ": give \"rigid\" or leave `base` out"});
+  if (s.discretization.side_boundary == SideBoundary::free_field)
+    errors.push_back({"/discretization/side_boundary",
+                      "free-field sides act only while shaking (rollers before)" + no_shaking +
+                          ": give \"roller\""});
 }
 
 const std::vector<Rule>& rules() {

@@ -284,9 +284,11 @@ const ObjectSpec& strength_reduction_spec() {
           number("highest_factor", "", 3.0, open_closed(0, 100),
                  "F of the second trial, which should fail.",
                  [](Scenario& s, double v) { s.strength_reduction.highest_factor = v; }),
-          number("factor_tolerance", "", 0.02, open_closed(0, 1),
+          number("factor_tolerance", "", 0.02, closed(1e-4, 1),
                  "The bisection stops when the failing and the standing F are at most this "
-                 "apart; the factor of safety is their midpoint.",
+                 "apart; the factor of safety is their midpoint. At least 1e-4: the failure "
+                 "criterion itself moves F by more (docs/validation.md), and the bisection "
+                 "needs a tolerance a double can halve down to.",
                  [](Scenario& s, double v) { s.strength_reduction.factor_tolerance = v; }),
           number("hold_s", "s", 1.0, open_closed(0, 1000),
                  "Time at full gravity after the gravity ramp, over which the crest's "

@@ -234,8 +234,12 @@ StrengthReductionResult run_strength_reduction(const Scenario& scenario, const R
   // The range must bracket the factor: the lowest stands and the highest fails.
   if (!next(settings.lowest_factor) && next(settings.highest_factor)) {
     answer.bracketed = true;
-    while (answer.failed_factor - answer.stable_factor > settings.factor_tolerance)
-      next(0.5 * (answer.stable_factor + answer.failed_factor));
+    // The midpoint test ends the search should the bracket ever stop narrowing in doubles.
+    for (double middle = 0.5 * (answer.stable_factor + answer.failed_factor);
+         answer.failed_factor - answer.stable_factor > settings.factor_tolerance &&
+         middle > answer.stable_factor && middle < answer.failed_factor;
+         middle = 0.5 * (answer.stable_factor + answer.failed_factor))
+      next(middle);
     answer.factor_of_safety = 0.5 * (answer.stable_factor + answer.failed_factor);
   }
   finish(result, settings);

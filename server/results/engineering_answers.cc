@@ -48,7 +48,8 @@ void add_engineering_answers(const Scenario& scenario, Summary& summary) noexcep
     answers.circle_radius = result.critical.circle.radius;
     add_spencer_answers(result.spencer, result.critical.factor_of_safety, summary);
     compare_strength_reduction(scenario, result.critical.factor_of_safety, summary);
-    if (result.yield_coefficient > 0.0) {
+    // A strength-reduction run applies no ground motion: no displacement under one.
+    if (result.yield_coefficient > 0.0 && !summary.strength_reduction.present) {
       answers.newmark_displacement =
           newmark::scenario_sliding_block(scenario, result.yield_coefficient)
               .permanent_displacement_m;

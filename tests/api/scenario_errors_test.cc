@@ -119,6 +119,30 @@ TEST(ScenarioErrors, StrengthReductionRangeMustRise) {
             "must be above lowest_factor (2), got 1.5");
 }
 
+// A tolerance below what doubles can halve to once made the bisection loop for ever.
+TEST(ScenarioErrors, StrengthReductionToleranceFitsTheRange) {
+  const ParsedScenario tiny = parse(R"({"analysis": "strength_reduction",
+      "strength_reduction": {"factor_tolerance": 1e-300}})");
+  EXPECT_EQ(message_at(tiny, "/strength_reduction/factor_tolerance"),
+            "must be in [0.0001, 1], got 1e-300");
+  const ParsedScenario wide = parse(R"({"analysis": "strength_reduction",
+      "strength_reduction": {"lowest_factor": 1, "highest_factor": 1.01,
+                             "factor_tolerance": 0.5}})");
+  EXPECT_EQ(message_at(wide, "/strength_reduction/factor_tolerance"),
+            "must be below highest_factor - lowest_factor (0.01), got 0.5: no trial would lie "
+            "between them");
+}
+
+TEST(ScenarioErrors, StrengthReductionRefusesBoundariesThatActOnlyWhileShaking) {
+  const ParsedScenario p = parse(R"({"analysis": "strength_reduction",
+      "base": {"type": "compliant"}, "discretization": {"side_boundary": "free_field"}})");
+  EXPECT_THAT(message_at(p, "/base/type"), HasSubstr("has no shaking"));
+  EXPECT_THAT(message_at(p, "/discretization/side_boundary"), HasSubstr("has no shaking"));
+  const ParsedScenario dynamic =
+      parse(R"({"base": {"type": "compliant"}, "discretization": {"side_boundary": "free_field"}})");
+  EXPECT_TRUE(dynamic.errors.empty()) << describe(dynamic);
+}
+
 TEST(ScenarioErrors, CrossingPolygonIsNotSimple) {
   const ParsedScenario p = parse(R"({"geometry": {"type": "polygon",
                                      "vertices_m": [[0, 0], [40, 20], [40, 0], [0, 20]]}})");
