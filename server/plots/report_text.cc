@@ -37,25 +37,52 @@ std::string text_of(const json& value) {
   return value.is_string() ? value.get<std::string>() : "?";
 }
 
-std::string geometry_words(const json& geometry) {
+// What the soil stands on during shaking (gravity loading always stands on the rigid base).
+std::string base_words(const json& scenario) {
+  const json& base = field(scenario, "base");
+  if (text_of(field(base, "type")) != "compliant") return "a rigid base";
+  const json& modulus = field(base, "youngs_modulus_pa");
+  return "a compliant base (an elastic half-space behind Lysmer-Kuhlemeyer dashpots, " +
+         (modulus.is_number() ? "E " + number(modulus, 1e-6) + " MPa"
+                              : std::string("the constants of the soil above it")) +
+         ")";
+}
+
+std::string geometry_words(const json& scenario) {
+  const json& geometry = field(scenario, "geometry");
   const std::string type = text_of(field(geometry, "type"));
   if (type == "slope") {
     return "slope face " + number(field(geometry, "height_m")) + " m high at " +
            number(field(geometry, "angle_deg")) + " deg, crest platform " +
            number(field(geometry, "crest_width_m")) + " m, toe platform " +
            number(field(geometry, "toe_width_m")) + " m, over " +
-           number(field(geometry, "foundation_depth_m")) + " m of soil on a rigid base";
+           number(field(geometry, "foundation_depth_m")) + " m of soil on " +
+           base_words(scenario);
   }
   if (type == "polygon") {
     const json& vertices = field(geometry, "vertices_m");
     return "soil outline of " + std::to_string(vertices.is_array() ? vertices.size() : 0) +
-           " vertices on a rigid base";
+           " vertices on " + base_words(scenario);
   }
   return type;
 }
 
+std::string groundwater_words(const json& scenario) {
+  const json& table = field(scenario, "water_table");
+  if (!table.is_object()) return "none (dry ground)";
+  const json& vertices = field(table, "vertices_m");
+  const bool seepage = text_of(field(table, "pore_pressure")) == "parallel_seepage";
+  return "phreatic line of " + std::to_string(vertices.is_array() ? vertices.size() : 0) +
+         " vertices, " +
+         (seepage ? "pore pressure of seepage parallel to it" : "hydrostatic pore pressure") +
+         " below it; drained: no pore-pressure generation under shaking";
+}
+
 std::string soil_words(const json& m) {
-  return number(field(m, "density_kg_m3")) + " kg/m3, E " +
+  const json& saturated = field(m, "saturated_density_kg_m3");
+  const std::string below_water =
+      saturated.is_number() ? " (" + number(saturated) + " saturated)" : std::string();
+  return number(field(m, "density_kg_m3")) + " kg/m3" + below_water + ", E " +
          number(field(m, "youngs_modulus_pa"), 1e-6) + " MPa, nu " +
          number(field(m, "poisson_ratio")) + "; peak c " +
          number(field(m, "cohesion_peak_pa"), 1e-3) + " kPa, phi " +
@@ -124,12 +151,32 @@ std::string particle_words(const json& d) {
          text_of(field(d, "side_boundary")) + " side walls";
 }
 
+bool is_strength_reduction(const json& scenario) {
+  return text_of(field(scenario, "analysis")) == "strength_reduction";
+}
+
+// A strength-reduction run's search, in place of the motion it does not apply.
+std::string search_words(const json& search) {
+  return "none: strength reduction, trial factors F from " +
+         number(field(search, "lowest_factor")) + " to " +
+         number(field(search, "highest_factor")) + " bisected to " +
+         number(field(search, "factor_tolerance")) + ", each gravity loading then " +
+         number(field(search, "hold_s")) +
+         " s held; a trial fails when the crest moves more than " +
+         number(field(search, "failure_displacement_m")) + " m in the hold";
+}
+
 std::vector<ReportRow> scenario_rows(const json& scenario) {
   const json& gravity = field(scenario, "gravity_loading");
+  const ReportRow motion =
+      is_strength_reduction(scenario)
+          ? ReportRow{"base motion", search_words(field(scenario, "strength_reduction"))}
+          : ReportRow{"base motion", motion_words(field(scenario, "ground_motion"))};
   return {
-      {"geometry", geometry_words(field(scenario, "geometry"))},
+      {"geometry", geometry_words(scenario)},
       {"soil", soils_words(scenario)},
-      {"base motion", motion_words(field(scenario, "ground_motion"))},
+      {"groundwater", groundwater_words(scenario)},
+      motion,
       {"damping", damping_words(scenario)},
       {"particles", particle_words(field(scenario, "discretization"))},
       {"gravity loading", number(field(gravity, "duration_s")) + " s, damping ratio " +
@@ -145,7 +192,13 @@ std::string pair(const std::string& a, const std::string& b) {
 }
 
 std::vector<ReportRow> answer_rows(const json& s) {
-  return {
+  std::vector<ReportRow> rows;
+  if (s.is_object() && s.contains("strength_reduction_factor_of_safety"))
+    rows.push_back({"factor of safety (SPH strength reduction)",
+                    figure(s, "strength_reduction_factor_of_safety") + " (stood " +
+                        figure(s, "strength_reduction_stable_factor") + ", failed " +
+                        figure(s, "strength_reduction_failed_factor") + ")"});
+  const std::vector<ReportRow> every_run = {
       {"static factor of safety (Bishop, limit equilibrium)",
        figure(s, "limit_equilibrium_factor_of_safety")},
       {"critical circle: centre (x, y), radius",
@@ -164,6 +217,8 @@ std::vector<ReportRow> answer_rows(const json& s) {
       {"SPH slip surface formed", figure(s, "slip_surface_formed")},
       {"SPH soil sheared over 10 %", figure(s, "sheared_area_10pct_m2") + " m2"},
   };
+  rows.insert(rows.end(), every_run.begin(), every_run.end());
+  return rows;
 }
 
 std::vector<ReportRow> run_rows(const json& s, const ReportProvenance& p) {
@@ -171,7 +226,9 @@ std::vector<ReportRow> run_rows(const json& s, const ReportProvenance& p) {
   if (p.wall_time_s) std::snprintf(wall, sizeof wall, "%.1f s", *p.wall_time_s);
   return {
       {"steps (gravity loading, all)", figure(s, "gravity_steps") + ", " + figure(s, "steps")},
-      {"shaking simulated", figure(s, "simulated_time_s") + " s"},
+      s.is_object() && s.contains("strength_reduction_trial_count")
+          ? ReportRow{"strength-reduction trials", figure(s, "strength_reduction_trial_count")}
+          : ReportRow{"shaking simulated", figure(s, "simulated_time_s") + " s"},
       {"energy balance error", figure(s, "energy_balance_error")},
       {"run started (UTC)", p.created_utc.empty() ? "?" : p.created_utc},
       {"wall time", wall},

@@ -20,7 +20,8 @@ struct ReportRow {
 
 struct ReportText {
   std::string title;                  // "SlopeSPH screening report: NAME"
-  std::vector<ReportRow> scenario;    // geometry, soil, motion, damping, particles, gravity loading
+  std::vector<ReportRow> scenario;    // geometry, soil, groundwater, motion (or the strength-
+                                      // reduction search), damping, particles, gravity loading
   std::vector<ReportRow> answers;     // limit equilibrium, k_y, Newmark beside SPH
   std::vector<ReportRow> run;         // steps, simulated time, energy balance, versions, times
   std::vector<std::string> warnings;  // "[code] message"; empty: none

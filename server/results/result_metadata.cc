@@ -45,8 +45,12 @@ void write_model_choices(hid_t group, const Scenario& scenario) {
   set_attribute(group, "gravity_damping_ratio", scenario.gravity_loading.damping_ratio);
   set_attribute(group, "gravity_m_s2", scenario.gravity_loading.gravity);
   set_attribute(group, "base_motion",
-                "body force -a_g(t) in the frame of the rigid base; accelerations recorded "
-                "absolute");
+                scenario.base.type == BaseBoundary::Type::compliant
+                    ? "body force -a_g(t) in a frame moving with the outcrop motion; a compliant "
+                      "base, Lysmer-Kuhlemeyer dashpots on the relative velocity "
+                      "(solver/compliant_base.h); accelerations recorded absolute"
+                    : "body force -a_g(t) in the frame of the rigid base; accelerations recorded "
+                      "absolute");
   set_attribute(group, "time_integration", "leapfrog");
   set_attribute(group, "cfl", scenario.time_integration.cfl);
 }
