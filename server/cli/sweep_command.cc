@@ -151,9 +151,6 @@ void write_table(const api::ParsedSweep& sweep, const std::vector<std::string>& 
                  const fs::path& out) {
   sweeps::SweepColumns columns;
   for (const api::VariedField& field : sweep.varied) columns.varied.push_back(field.pointer);
-  for (const results::SummaryField& field : results::summary_fields(Summary{})) {
-    columns.summary.push_back(field.name);
-  }
   std::vector<sweeps::SweepRow> rows;
   for (const api::SweepMember& member : sweep.members) {
     const std::string& status = statuses[static_cast<std::size_t>(member.index)];
@@ -161,6 +158,8 @@ void write_table(const api::ParsedSweep& sweep, const std::vector<std::string>& 
                     status == "successful" ? read_summary(member_dir(out, member.index))
                                            : nlohmann::ordered_json()});
   }
+  columns.summary = results::summary_field_names(
+      sweeps::any_summary_has(rows, results::kStrengthReductionFactorName));
   results::write_text_file_atomically(out / "summary.csv", sweeps::sweep_csv(columns, rows));
   results::write_text_file_atomically(out / "summary.json",
                                       sweeps::sweep_table_json(columns, rows).dump(2) + "\n");

@@ -62,7 +62,7 @@ namespace {
 std::vector<SummaryField> strength_reduction_fields(const StrengthReductionAnswer& a) {
   using I = std::int64_t;
   return {
-      {"strength_reduction_factor_of_safety", a.factor_of_safety,
+      {kStrengthReductionFactorName, a.factor_of_safety,
        "factor of safety by SPH strength reduction: the midpoint of the last bracket of a "
        "standing and a failing trial (NaN when the range did not bracket it)"},
       {"strength_reduction_stable_factor", a.stable_factor,
@@ -181,6 +181,14 @@ std::vector<SummaryField> summary_fields(const Summary& s) {
       fields.push_back(std::move(field));
   }
   return fields;
+}
+
+std::vector<std::string> summary_field_names(bool strength_reduction) {
+  Summary summary;
+  summary.strength_reduction.present = strength_reduction;
+  std::vector<std::string> names;
+  for (const SummaryField& field : summary_fields(summary)) names.push_back(field.name);
+  return names;
 }
 
 namespace {

@@ -20,6 +20,14 @@ struct SummaryField {
 
 std::vector<SummaryField> summary_fields(const Summary& summary);
 
+// The names of summary_fields: a dynamic run's and, with `strength_reduction`, a
+// strength-reduction run's (its own values after the others). The columns of a sweep's table.
+std::vector<std::string> summary_field_names(bool strength_reduction);
+
+// The value that only a strength-reduction run's summary has: a sweep whose members' summaries
+// have it tabulates the strength-reduction values too.
+inline constexpr const char* kStrengthReductionFactorName = "strength_reduction_factor_of_safety";
+
 // The warnings are a list, not a value of the table: summary.json's first key (an array of
 // objects with these members) and /summary/warnings in result.h5 (one record per warning, a
 // string member per entry here).

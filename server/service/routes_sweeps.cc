@@ -152,12 +152,13 @@ SweepTable sweep_table(ServiceContext& context, const SweepRecord& sweep) {
   SweepTable table;
   for (const nlohmann::json& field : sweep.varied)
     table.columns.varied.push_back(field.value("pointer", ""));
-  if (context.contract.summary_columns) table.columns.summary = context.contract.summary_columns();
   for (const JobRecord& job : context.store.sweep_members(sweep.id)) {
     table.rows.push_back({job.sweep ? job.sweep->index : 0, job.id, status_name(job.status),
                           job.sweep ? job.sweep->varied : nlohmann::json::object(),
                           member_summary(context, job)});
   }
+  if (context.contract.summary_columns)
+    table.columns.summary = context.contract.summary_columns(table.rows);
   return table;
 }
 

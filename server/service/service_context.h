@@ -18,6 +18,7 @@
 #include "server/service/job_store.h"
 #include "server/service/result_store.h"
 #include "server/service/executor.h"
+#include "server/sweeps/sweep_table.h"
 
 namespace slopesph::service {
 
@@ -27,8 +28,9 @@ struct ScenarioContract {
   std::function<api::ParsedScenario(const nlohmann::json&, const api::Limits&)> parse;
   std::function<nlohmann::json(const Estimate&)> estimate_json;
   std::function<const nlohmann::json&()> schema;
-  // The numbers of a member's summary.json, unit-suffixed, in the sweep table's column order.
-  std::function<std::vector<std::string>()> summary_columns;
+  // The numbers of the members' summary.json, unit-suffixed, in the sweep table's column order
+  // (a strength-reduction run's values too where the members' summaries have them).
+  std::function<std::vector<std::string>(const std::vector<sweeps::SweepRow>&)> summary_columns;
   // POST /analyses/limit-equilibrium's answer for a valid scenario (stability/, through
   // results/limit_equilibrium_json.h); unset where the service has no analysis (a 503).
   std::function<nlohmann::json(const Scenario&)> limit_equilibrium;

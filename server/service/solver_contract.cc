@@ -12,12 +12,9 @@ ScenarioContract solver_contract() {
           .estimate_json = [](const Estimate& estimate) { return api::estimate_to_json(estimate); },
           .schema = []() -> const nlohmann::json& { return api::scenario_schema(); },
           .summary_columns =
-              [] {
-                std::vector<std::string> names;
-                for (const results::SummaryField& field : results::summary_fields(Summary{})) {
-                  names.push_back(field.name);
-                }
-                return names;
+              [](const std::vector<sweeps::SweepRow>& rows) {
+                return results::summary_field_names(
+                    sweeps::any_summary_has(rows, results::kStrengthReductionFactorName));
               },
           .limit_equilibrium =
               [](const Scenario& scenario) {

@@ -40,6 +40,12 @@ void append_line(std::string& csv, const std::vector<std::string>& fields) {
 
 }  // namespace
 
+bool any_summary_has(const std::vector<SweepRow>& rows, const std::string& name) {
+  for (const SweepRow& row : rows)
+    if (row.summary.is_object() && row.summary.contains(name)) return true;
+  return false;
+}
+
 std::string sweep_csv(const SweepColumns& columns, const std::vector<SweepRow>& rows) {
   std::vector<std::string> header = {"member", "job_id", "status"};
   header.insert(header.end(), columns.varied.begin(), columns.varied.end());

@@ -18,6 +18,9 @@ struct SweepRow {
   nlohmann::ordered_json summary;  // the member's summary.json; null while it has none
 };
 
+// Whether any member's summary has the value `name` (a strength-reduction run's values, say).
+bool any_summary_has(const std::vector<SweepRow>& rows, const std::string& name);
+
 struct SweepColumns {
   std::vector<std::string> varied;   // the pointers, in the sweep's order
   std::vector<std::string> summary;  // summary.json's numbers, unit-suffixed (summary_fields.h)

@@ -11,6 +11,8 @@ slopesph_add_gtest(results_progress_meter_test unit progress_meter_test.cc LIBS 
 slopesph_add_gtest(results_strength_reduction_comparison unit strength_reduction_comparison_test.cc
                    LIBS slopesph_results slopesph_stability)
 slopesph_add_gtest(results_report_text unit report_text_test.cc LIBS slopesph_plots)
+slopesph_add_gtest(results_sweep_columns unit sweep_columns_test.cc
+                   LIBS slopesph_results slopesph_sweep_table)
 slopesph_add_gtest(results_run_job_test regression run_job_test.cc
                    LIBS slopesph_results_testing nlohmann_json::nlohmann_json)
 

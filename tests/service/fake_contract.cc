@@ -62,7 +62,10 @@ ScenarioContract fake_contract() {
               },
           .schema = fake_schema,
           // The fake runner's summary.json is its scenario: these are its numbers.
-          .summary_columns = [] { return std::vector<std::string>{"steps", "step_ms"}; },
+          .summary_columns =
+              [](const std::vector<sweeps::SweepRow>&) {
+                return std::vector<std::string>{"steps", "step_ms"};
+              },
           // No limit equilibrium in the stand-in: POST /analyses/limit-equilibrium is a 503 here.
           .limit_equilibrium = {}};
 }
