@@ -34,8 +34,17 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/api/scenario_json.cc AND EXISTS ${PROJECT_SOURCE
              COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py $<TARGET_FILE:slopesph> serve)
     set_tests_properties(service_${script} PROPERTIES LABELS service TIMEOUT 300)
   endforeach()
-  # The Slurm executor against a throwaway slurmctld + slurmd (slurm_cluster.py); skipped where
-  # Slurm is not installed (deploy/install-deps.sh installs it).
+  # One set of executor behaviour tests, against the local workers and against a throwaway
+  # slurmctld + slurmd (slurm_cluster.py); the Slurm ones are skipped where Slurm is not installed
+  # (deploy/install-deps.sh installs it). slurm_executor_test.py: what only the Slurm executor does.
+  foreach(executor local slurm)
+    add_test(NAME service_executor_${executor}_test
+             COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/executor_behaviour_test.py
+                     $<TARGET_FILE:slopesph> ${executor})
+    set_tests_properties(service_executor_${executor}_test PROPERTIES LABELS service TIMEOUT 300
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+  set_tests_properties(service_executor_slurm_test PROPERTIES RUN_SERIAL TRUE)
   add_test(NAME service_slurm_executor_test
            COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm_executor_test.py
                    $<TARGET_FILE:slopesph>)

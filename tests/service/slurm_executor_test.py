@@ -1,15 +1,14 @@
-"""`slopesph serve --executor slurm` against a real single-node Slurm (slurm_cluster.py): a job is an
-sbatch named slopesph-JOBID whose progress the service shows and whose result is bitwise the one
-of a local `slopesph run` with the same thread count; DELETE is scancel; a failing run, a job
-cancelled in Slurm, a bad executable and Slurm's time limit each end the job failed with their
-reason and retryable flag; a service stopped mid-run finds its Slurm job again on restart and
-submits nothing twice. `slopesph sweep --slurm` sends a sweep as job arrays, split where the
-cluster's MaxArraySize (2 here) is smaller than the sweep, and `--collect` gives the local sweep's
-table. Exit 77 (skipped) when Slurm cannot be started here.
+"""What only the Slurm executor does, against a real single-node Slurm (slurm_cluster.py); what
+both executors do (a job's result and progress, DELETE, a failing run, a restart, a sweep) is
+executor_behaviour_test.py's, run against each. Here: a job cancelled in Slurm, a bad executable,
+a bad partition and Slurm's time limit each end the job failed with their reason and retryable
+flag; a Slurm job whose id the store missed (a stop between sbatch and storing it) is found by
+its name on restart and submitted nothing twice. `slopesph sweep --slurm` sends a sweep as job
+arrays, split where the cluster's MaxArraySize (2 here) is smaller than the sweep, and
+`--collect` gives the local sweep's table. Exit 77 (skipped) when Slurm cannot be started here.
 
 Usage: slurm_executor_test.py SLOPESPH
 """
-import copy
 import json
 import os
 import shutil
@@ -17,7 +16,6 @@ import sqlite3
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 import service_client
@@ -86,54 +84,6 @@ class SlurmExecutor(unittest.TestCase):
                           "job %s to end" % job_id, limit_s=limit_s)
         return server.job(job_id)
 
-    def test_a_job_runs_in_slurm_with_progress_and_the_local_answer(self):
-        document = scenario(shaking_s=2.0)
-        job_id = self.server.request("POST", "/jobs", document).json()["jobID"]
-        seen = []
-        self.server.wait_until(lambda: seen.append(self.server.job(job_id)) or
-                               seen[-1]["status"] != "running" or seen[-1]["step"] > 0,
-                               "progress from the Slurm job")
-        self.assertEqual(len(slurm_jobs(job_id)), 1)  # named for the job, submitted once
-        done = self.finish(self.server, job_id)
-        self.assertEqual(done["status"], "successful", done)
-        running = [s for s in seen if s["status"] == "running" and s["step"] > 0]
-        self.assertTrue(running, "no progress seen while the job ran: %s" % seen[-3:])
-        self.assertIn(running[-1]["stage"], ("gravity", "shaking", "writing"))
-        self.assertGreater(running[-1]["simulated_time_s"], 0)
-        self.assertEqual(self.server.request("GET", "/jobs/%s/results" % job_id).status, 200)
-        published = os.path.join(self.server.data_dir, "jobs", job_id)
-        self.assertEqual(sorted(os.listdir(published)),
-                         sorted(service_client.published_files()))
-        with open(os.path.join(published, "summary.json")) as stream:
-            self.assertEqual(json.load(stream)["job_id"], job_id)
-
-        # The same answer: a local `slopesph run` with the same thread count.
-        local = tempfile.mkdtemp(prefix="slopesph-local-run-")
-        try:
-            path = os.path.join(local, "scenario.json")
-            with open(path, "w") as stream:
-                json.dump(document, stream)
-            subprocess.run([SLOPESPH, "run", path, "--out", os.path.join(local, "out"),
-                            "--threads", "1"], check=True, capture_output=True)
-            differences, datasets = result_compare.compare_results(
-                os.path.join(local, "out"), published, ignore_summary_keys=("job_id",))
-            self.assertGreater(datasets, 50)
-            self.assertEqual(differences, [])
-        finally:
-            shutil.rmtree(local, ignore_errors=True)
-
-    def test_delete_is_scancel(self):
-        job_id = self.server.request("POST", "/jobs", long_scenario(200.0)).json()["jobID"]
-        self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "the run to start")
-        self.assertEqual(self.server.request("DELETE", "/jobs/" + job_id).status, 200)
-        self.assertEqual(self.server.job(job_id)["status"], "dismissed")
-        self.server.wait_until(lambda: all(s == "CANCELLED" for _, s in slurm_jobs(job_id)),
-                               "Slurm to cancel it")
-        self.server.wait_until(lambda: self.server.result_files(job_id) == [] and not
-                               os.path.exists(os.path.join(self.server.data_dir, "slurm", job_id)),
-                               "its files to go")
-        self.assertEqual(self.server.job(job_id)["status"], "dismissed")
-
     def test_cancelled_outside_the_service_fails_not_retryable(self):
         job_id = self.server.request("POST", "/jobs", long_scenario(200.0)).json()["jobID"]
         self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "the run to start")
@@ -166,14 +116,8 @@ class SlurmExecutor(unittest.TestCase):
         finally:
             bad.close()
 
-    def test_a_restarted_service_follows_its_slurm_job_again(self):
-        self.restart_mid_run(forget_slurm_id=False)
-
     def test_a_slurm_job_the_store_missed_is_found_by_its_name(self):
         # As if the service had stopped between sbatch and storing the Slurm job's id.
-        self.restart_mid_run(forget_slurm_id=True)
-
-    def restart_mid_run(self, forget_slurm_id):
         server = slurm_server()
         try:
             server.start()
@@ -181,16 +125,15 @@ class SlurmExecutor(unittest.TestCase):
             server.wait_until(lambda: server.job(job_id)["step"] > 0, "the run to start")
             self.assertEqual(server.stop(), 0)
             self.assertEqual([s for _, s in slurm_jobs(job_id)], ["RUNNING"])  # left alone
-            if forget_slurm_id:
-                with sqlite3.connect(os.path.join(server.data_dir, "jobs.sqlite3")) as db:
-                    db.execute("UPDATE jobs SET slurm_job_id = NULL WHERE id = ?", (job_id,))
+            with sqlite3.connect(os.path.join(server.data_dir, "jobs.sqlite3")) as db:
+                db.execute("UPDATE jobs SET slurm_job_id = NULL WHERE id = ?", (job_id,))
             server.start()
             done = self.finish(server, job_id)
             self.assertEqual(done["status"], "successful", done)
             self.assertEqual(done["attempt"], 1)
             self.assertEqual(len(slurm_jobs(job_id)), 1)
             self.assertEqual(len(log_events(server, job_id, "submitted")), 1)
-            self.assertEqual(len(log_events(server, job_id, "adopted")), int(forget_slurm_id))
+            self.assertEqual(len(log_events(server, job_id, "adopted")), 1)
         finally:
             server.close()
 
@@ -235,29 +178,6 @@ class SlurmExecutor(unittest.TestCase):
                 self.assertEqual(differences, [], member)
         finally:
             shutil.rmtree(work, ignore_errors=True)
-
-    def test_a_service_sweep_is_job_arrays(self):
-        document = {"scenario": scenario(), "name": "arrays",
-                    "vary": {"/ground_motion/amplitude_gal": [300, 450, 600]}}
-        created = self.server.request("POST", "/sweeps", document)
-        self.assertEqual(created.status, 201, created.body)
-        sweep_id = created.json()["sweepID"]
-        self.server.wait_until(
-            lambda: self.server.request("GET", "/sweeps/" + sweep_id).json()["status"]
-            not in ("accepted", "running"), "the sweep to end", limit_s=120)
-        done = self.server.request("GET", "/sweeps/" + sweep_id).json()
-        self.assertEqual(done["counts"]["successful"], 3, done)
-        tasks = CLUSTER.run("squeue", "-h", "-r", "-t", "all", "--name",
-                            "slopesph-sweep-" + sweep_id, "-o", "%F %K").split()
-        arrays = set(tasks[0::2])
-        self.assertEqual(len(arrays), 2, tasks)  # MaxArraySize 2: members 0-1, then 2
-        self.assertEqual(sorted(tasks[1::2]), ["0", "0", "1"])
-        for member in done["members"]:
-            submitted = log_events(self.server, member["jobID"], "submitted")
-            self.assertEqual(len(submitted), 1)
-            self.assertIn(submitted[0]["slurm_job_id"].split("_")[0], arrays)
-        table = self.server.request("GET", "/sweeps/%s/summary" % sweep_id).json()
-        self.assertEqual([row["status"] for row in table["members"]], ["successful"] * 3)
 
     def test_z_slurms_time_limit_fails_the_job_with_timeout(self):
         done = self.finish(self.limited, self.limited_id, limit_s=150)

@@ -1,6 +1,7 @@
 """`slopesph serve` with the real solver over loopback: submit -> poll -> download -> read the HDF5
-with h5py, on both submit routes; real progress; validation errors with pointers; a running solver
-stopped by DELETE; kill -9 mid-run, restart, the job re-queued and finished."""
+with h5py, on both submit routes; real progress; validation errors with pointers; kill -9 mid-run,
+restart, the job re-queued and finished. (DELETE of a running job, a graceful restart and a
+failing run are executor_behaviour_test.py's, for both executors.)"""
 import json
 import os
 import signal
@@ -86,13 +87,6 @@ class SolverService(unittest.TestCase):
         self.assertEqual(status["total_time_s"], 65.0)
         self.assertEqual(status["progress"], int(100 * status["simulated_time_s"] / 65.0))
         self.server.request("DELETE", "/jobs/" + job_id)
-
-    def test_delete_stops_the_solver(self):
-        job_id = self.server.request("POST", "/jobs", scenario("long-2m")).json()["jobID"]
-        self.server.wait_until(lambda: self.server.job(job_id)["step"] > 0, "the run to start")
-        stopped = self.server.request("DELETE", "/jobs/" + job_id)
-        self.assertEqual(stopped.json()["status"], "dismissed")
-        service_client.assert_stopped_after_dismissal(self, self.server, job_id)
 
     def test_invalid_scenario_is_422_with_pointers(self):
         bad = scenario("tiny-2m")
