@@ -222,10 +222,16 @@ Submission JobStore::insert_once(const NewJob& job, const std::string& key, int 
   return {Submission::Outcome::created, std::move(record)};
 }
 
-std::optional<JobRecord> JobStore::insert_in(WriteTransaction&, const NewJob& job, int max_queued) {
-  auto queued = db_.prepare("SELECT count(*) FROM jobs WHERE status = 'accepted'");
+std::int64_t JobStore::waiting_jobs() const {
+  auto queued = db_.prepare(running_waits_
+                                ? "SELECT count(*) FROM jobs WHERE status IN ('accepted', 'running')"
+                                : "SELECT count(*) FROM jobs WHERE status = 'accepted'");
   queued.step();
-  if (queued.integer(0) >= max_queued) return std::nullopt;
+  return queued.integer(0);
+}
+
+std::optional<JobRecord> JobStore::insert_in(WriteTransaction&, const NewJob& job, int max_queued) {
+  if (waiting_jobs() >= max_queued) return std::nullopt;
   const std::string now = rfc3339_now();
   auto insert = db_.prepare(
       std::string("INSERT INTO jobs (id, owner, status, message, scenario, tags, created, updated, "

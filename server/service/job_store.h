@@ -151,6 +151,9 @@ class JobStore {
   std::optional<std::string> slurm_job_of(const std::string& id) const;
 
   std::map<JobStatus, std::int64_t> count_by_status() const;
+  // Whether running jobs count against `max_queued` as the accepted ones do (the Slurm
+  // executor's: every job not ended waits in Slurm's queue). Set once, before any insert.
+  void count_running_as_waiting(bool yes) { running_waits_ = yes; }
 
   // Inserts the sweep and all its members, or nothing: when the queue has no room for every
   // member, or (with an Idempotency-Key `key`) when the key already stands for a sweep.
@@ -189,7 +192,10 @@ class JobStore {
   // The deliveries of `event` for the job, inside the caller's transaction.
   void queue_callbacks(const std::string& job_id, CallbackEvent event);
   void migrate();
+  // The jobs that count against `max_queued`, for a caller that holds the lock.
+  std::int64_t waiting_jobs() const;
 
+  bool running_waits_ = false;
   mutable std::mutex mutex_;
   mutable Database db_;
 };

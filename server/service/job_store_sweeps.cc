@@ -70,9 +70,7 @@ SweepSubmission JobStore::insert_sweep(const NewSweep& sweep, const std::vector<
               std::move(earlier)};
     }
   }
-  auto queued = db_.prepare("SELECT count(*) FROM jobs WHERE status = 'accepted'");
-  queued.step();
-  const std::int64_t waiting = queued.integer(0);
+  const std::int64_t waiting = waiting_jobs();
   if (waiting + static_cast<std::int64_t>(members.size()) > max_queued) {
     return {Submission::Outcome::queue_full, std::nullopt, waiting};
   }

@@ -58,13 +58,19 @@ void add_job_options(CLI::App& serve, ServeOptions& options) {
   serve.add_option("--data", options.data_dir, "the folder of the job store and result files")
       ->type_name("DIR")
       ->default_str(options.data_dir.string());
-  serve.add_option("--workers", options.workers, "jobs run at the same time")
+  serve
+      .add_option("--workers", options.workers,
+                  "jobs run at the same time; with --executor slurm, the most jobs in Slurm at "
+                  "once (default: no limit)")
       ->check(CLI::Range(1, 256))
+      ->each([&options](const std::string&) { options.workers_given = true; })
       ->capture_default_str();
   serve.add_option("--threads-per-job", options.threads_per_job, "solver threads of each job")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  serve.add_option("--max-queued", options.max_queued, "queued jobs before a submission gets 503")
+  serve.add_option("--max-queued", options.max_queued,
+                   "queued jobs before a submission gets 503; with --executor slurm, the jobs "
+                   "queued or in Slurm")
       ->check(CLI::Range(0, 1'000'000))
       ->capture_default_str();
   serve

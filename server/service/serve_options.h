@@ -18,6 +18,9 @@ struct ServeOptions {
   int port = 8080;  // 0: any free port (printed on start-up)
   std::filesystem::path data_dir = "data";
   int workers = 1;
+  // Whether --workers was given: with the Slurm executor it then bounds the jobs in Slurm at once,
+  // and without it nothing does (Slurm queues them).
+  bool workers_given = false;
   int threads_per_job = 1;
   int max_queued = 100;
   std::size_t max_sweep_members = 500;

@@ -75,6 +75,7 @@ std::unique_ptr<Executor> make_executor(const ServeOptions& options, JobStore& s
                      .poll_s = options.slurm_poll_s,
                      .slopesph = options.slurm_slopesph,
                      .threads_per_job = options.threads_per_job,
+                     .max_in_slurm = options.workers_given ? options.workers : 0,
                      .checkpoint_interval_s = options.checkpoint_interval_s};
   return std::make_unique<SlurmExecutor>(store, results, events, options.data_dir,
                                          std::move(slurm));
@@ -133,6 +134,9 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   const sigset_t stop_signals = block_stop_signals();  // before any thread starts
   std::filesystem::create_directories(options.data_dir);
   JobStore store(options.data_dir / "jobs.sqlite3");
+  // In Slurm's queue, a job submitted waits as one held back does: both count against
+  // --max-queued.
+  store.count_running_as_waiting(options.executor == "slurm");
   EventLog events(options.data_dir / "logs");
   ResultStore results(options.data_dir / "jobs");
   const std::unique_ptr<Executor> executor =
@@ -148,7 +152,9 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
       .log = events,
       .tokens = options.token_file ? TokenTable::load(*options.token_file) : TokenTable{},
       .requests = {},
-      .workers = options.workers};
+      .workers = options.executor != "slurm" ? options.workers
+                 : options.workers_given      ? options.workers
+                                              : 0};
   HttpServer http(context, {.threads = options.http_threads});
   const int port = http.bind(options.host, options.port);
   if (port < 0)

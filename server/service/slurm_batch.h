@@ -20,6 +20,9 @@ struct SlurmOptions {
   // `slopesph` as the compute nodes find it; "" : this executable's own path.
   std::filesystem::path slopesph;
   int threads_per_job = 1;  // --cpus-per-task, and the run's --threads
+  // The most jobs in Slurm at once (pending or running there), the rest held queued in the store;
+  // 0: no limit.
+  int max_in_slurm = 0;
   double checkpoint_interval_s = 300.0;
 };
 

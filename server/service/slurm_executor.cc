@@ -146,11 +146,22 @@ void SlurmExecutor::loop() {
 
 void SlurmExecutor::submit_queued() {
   // Claimed first, then submitted: a sweep's members (inserted together, so claimed together)
-  // go as job arrays. At most kClaimBatch a pass, so that scenarios stay few in memory.
+  // go as job arrays. At most kClaimBatch a pass, so that scenarios stay few in memory, and at
+  // most the room --workers leaves in Slurm.
   constexpr std::size_t kClaimBatch = 1000;
+  std::size_t room = kClaimBatch;
+  if (options_.max_in_slurm > 0) {
+    std::size_t in_slurm = store_.slurm_jobs().size();
+    {
+      std::lock_guard lock(mutex_);
+      in_slurm += cancelling_.size();  // dismissed, but Slurm has not ended them yet
+    }
+    const auto limit = static_cast<std::size_t>(options_.max_in_slurm);
+    room = std::min(room, limit > in_slurm ? limit - in_slurm : 0);
+  }
   std::vector<JobRecord> alone;
   std::map<std::string, std::vector<JobRecord>> sweeps;
-  for (std::size_t claimed = 0; claimed < kClaimBatch; ++claimed) {
+  for (std::size_t claimed = 0; claimed < room; ++claimed) {
     {
       std::lock_guard lock(mutex_);
       if (stopping_) break;

@@ -89,6 +89,13 @@ class Local:
     def check_sweep(self, case, server, sweep_id, done):
         pass
 
+    def queue_capacity(self, workers, max_queued):
+        # --max-queued counts the jobs waiting for a worker; the running ones are the workers'.
+        return workers + max_queued
+
+    def assert_held(self, case, job_id):
+        pass
+
 
 class Slurm:
     """One sbatch per job, polled with squeue."""
@@ -144,6 +151,13 @@ class Slurm:
             submitted = log_events(server, member["jobID"], "submitted")
             case.assertEqual(len(submitted), 1)
             case.assertIn(submitted[0]["slurm_job_id"].split("_")[0], arrays)
+
+    def queue_capacity(self, workers, max_queued):
+        # Every job not ended waits in Slurm's queue or in the store's: all count.
+        return max_queued
+
+    def assert_held(self, case, job_id):
+        case.assertEqual(self.jobs(job_id), [])  # held in the store, not handed to Slurm
 
 
 def serve(*extra):
@@ -245,6 +259,35 @@ class ExecutorBehaviour(unittest.TestCase):
             self.assertEqual(sorted(os.listdir(os.path.join(server.data_dir, "jobs", job_id))),
                              sorted(service_client.published_files()))
             EXECUTOR.assert_ran_once(self, server, job_id, before["step"])
+        finally:
+            server.close()
+
+    def test_max_queued_refuses_with_503_and_workers_bounds_what_runs(self):
+        server = serve("--workers", "1", "--max-queued", "2")
+        try:
+            server.start()
+            post = lambda: server.request("POST", "/jobs", long_scenario(200.0))  # noqa: E731
+            first = post().json()["jobID"]
+            server.wait_until(lambda: server.job(first)["step"] > 0, "the first run to start")
+            waiting = [post() for _ in range(EXECUTOR.queue_capacity(1, 2) - 1)]
+            self.assertEqual([r.status for r in waiting], [201] * len(waiting))
+            refused = post()
+            self.assertEqual(refused.status, 503, refused.body)
+            self.assertEqual(refused.json()["type"], "/problems/queue-full")
+            self.assertIsNotNone(refused.header("Retry-After"))
+            # --workers 1: the second job waits while the first runs.
+            second = waiting[0].json()["jobID"]
+            held = server.job(second)
+            self.assertEqual((held["status"], held["message"]), ("accepted", "queued"))
+            EXECUTOR.assert_held(self, second)
+
+            server.request("DELETE", "/jobs/" + first)
+            server.wait_until(lambda: server.job(second)["step"] > 0, "the second to start")
+            again = post()
+            self.assertEqual(again.status, 201, again.body)  # room again
+            for job_id in [r.json()["jobID"] for r in waiting + [again]]:
+                server.request("DELETE", "/jobs/" + job_id)
+            EXECUTOR.assert_stopped(self, server, second)
         finally:
             server.close()
 

@@ -72,5 +72,21 @@ TEST_F(JobStoreSlurmTest, TheLocalExecutorsRecoveryQueuesThemAllAndForgetsTheirS
   EXPECT_EQ(store.slurm_job_of("a"), std::nullopt);
 }
 
+TEST_F(JobStoreSlurmTest, WithSlurmTheRunningJobsCountAgainstTheQueueLimit) {
+  JobStore local(directory_ / "local.sqlite3");
+  JobStore slurm(database());
+  slurm.count_running_as_waiting(true);
+  for (JobStore* store : {&local, &slurm}) {
+    ASSERT_TRUE(store->insert_accepted(job("a"), 2));
+    store->claim_next();
+    ASSERT_TRUE(store->insert_accepted(job("b"), 2));
+  }
+  EXPECT_TRUE(local.insert_accepted(job("c"), 2));  // b waits, a has its worker
+  EXPECT_FALSE(slurm.insert_accepted(job("c"), 2));  // a and b both wait in Slurm's queue
+  EXPECT_EQ(slurm.insert_once(job("c"), "key", 2).outcome, Submission::Outcome::queue_full);
+  ASSERT_TRUE(slurm.mark_successful("a", "finished"));
+  EXPECT_TRUE(slurm.insert_accepted(job("c"), 2));
+}
+
 }  // namespace
 }  // namespace slopesph::service
