@@ -295,23 +295,24 @@ JobPage JobStore::list(const JobQuery& query) const {
   return page;
 }
 
-std::optional<JobRecord> JobStore::claim_next() {
+std::optional<JobRecord> JobStore::claim_next(Claim why) {
   std::lock_guard lock(mutex_);
   auto claim = db_.prepare(
-      std::string("UPDATE jobs SET status = 'running', message = 'starting', started = ?1, "
+      std::string("UPDATE jobs SET status = 'running', message = ?2, started = ?1, "
                   "updated = ?1 WHERE sequence = (SELECT sequence FROM jobs WHERE status IN ") +
       sql_status_list(allowed_sources(JobStatus::running)) +
-      " ORDER BY sequence LIMIT 1) RETURNING " + kColumns);
+      " AND slurm_job_id IS NULL ORDER BY sequence LIMIT 1) RETURNING " + kColumns);
+  const std::string message = why == Claim::to_run ? "starting" : "submitting to Slurm";
   for (;;) {
     // The claim and, for a row that cannot be run, its failure commit together: a store error
     // between them cannot leave the job `running` with no worker.
     WriteTransaction transaction(db_);
-    claim.bind(1, rfc3339_now());
+    claim.bind(1, rfc3339_now()).bind(2, message);
     if (!claim.step()) return std::nullopt;
     JobRecord record = read_record(claim);
     claim.run();
     if (record.unreadable.empty()) {
-      queue_callbacks(record.id, CallbackEvent::in_progress);
+      if (why == Claim::to_run) queue_callbacks(record.id, CallbackEvent::in_progress);
       transaction.commit();
       return record;
     }
@@ -460,7 +461,8 @@ RecoveryReport JobStore::recover_interrupted(int max_attempts, bool keep_slurm_j
       ++report.failed;
     }
   }
-  db_.execute("UPDATE jobs SET slurm_job_id = NULL WHERE status = 'accepted'");
+  // Queued again, or (the local executor's) left to Slurm's pending ones: no Slurm job to follow.
+  if (!keep_slurm_jobs) db_.execute("UPDATE jobs SET slurm_job_id = NULL WHERE status = 'accepted'");
   transaction.commit();
   return report;
 }

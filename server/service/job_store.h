@@ -103,6 +103,18 @@ struct RecoveryReport {
   int failed = 0;
 };
 
+// A job handed to Slurm: `started` once Slurm has started it (running), before that pending
+// (accepted, its status says so).
+struct SlurmJob {
+  std::string id, slurm_job_id;
+  bool started = false;
+  bool operator==(const SlurmJob&) const = default;
+};
+
+// Why a job is claimed: to run it now (its start's callbacks go out), or to hand it to Slurm,
+// which starts it later (SlurmJobs' start is the job's).
+enum class Claim { to_run, to_submit };
+
 class JobStore {
  public:
   static constexpr int kSchemaVersion = 7;
@@ -121,8 +133,9 @@ class JobStore {
                                 const std::optional<std::string>& owner) const;
   JobPage list(const JobQuery& query) const;
 
-  // accepted -> running for the oldest accepted job, atomically; nullopt when none waits.
-  std::optional<JobRecord> claim_next();
+  // accepted -> running for the oldest accepted job not in Slurm, atomically; nullopt when none
+  // waits.
+  std::optional<JobRecord> claim_next(Claim claim = Claim::to_run);
   // Progress of a running job; ignored once the job is no longer running. `message` is the
   // status's message while it runs ("": the stage; a strength-reduction run's trial and factor).
   void record_progress(const std::string& id, const JobProgress& progress,
@@ -140,11 +153,17 @@ class JobStore {
   // (the Slurm executor finds them again); a job queued again forgets its Slurm job.
   RecoveryReport recover_interrupted(int max_attempts, bool keep_slurm_jobs = false);
 
-  // The Slurm executor's (job_store_slurm.cc). Notes the Slurm job of a running job; false when
-  // the job is no longer running (dismissed meanwhile).
+  // The Slurm executor's (job_store_slurm.cc). After sbatch: the claimed (running) job is
+  // accepted again, pending in Slurm as `slurm_job_id`, until Slurm starts it; false when the job
+  // is no longer running (dismissed meanwhile).
   bool attach_slurm_job(const std::string& id, const std::string& slurm_job_id);
-  // Running jobs handed to Slurm: {job id, Slurm job id}, oldest first.
-  std::vector<std::pair<std::string, std::string>> slurm_jobs() const;
+  // Jobs handed to Slurm, pending there (accepted) or started (running), oldest first.
+  std::vector<SlurmJob> slurm_jobs() const;
+  // A pending job's message (squeue's reason in it); written only when it changes.
+  void note_slurm_pending(const std::string& id, const std::string& message);
+  // accepted -> running: Slurm started the job (its start's callbacks queued); false when it is
+  // no longer pending in Slurm.
+  bool mark_slurm_started(const std::string& id, const std::string& message);
   // Running jobs with no Slurm job stored (claimed, perhaps submitted, when the service stopped).
   std::vector<std::string> running_without_slurm_job() const;
   // The Slurm job of a job, whatever its status; nullopt when it has none.

@@ -63,6 +63,13 @@ fs::path own_executable() {
 
 constexpr int kExitCodeGracePolls = 3;
 
+// A pending job's status message: its Slurm id and squeue's reason (none just after sbatch).
+std::string pending_message(const std::string& slurm_id, const std::string& reason) {
+  std::string message = "pending in Slurm as job " + slurm_id;
+  if (!reason.empty() && reason != "None") message += " (reason " + reason + ")";
+  return message;
+}
+
 }  // namespace
 
 SlurmExecutor::SlurmExecutor(JobStore& store, ResultStore& results, EventLog& log,
@@ -166,7 +173,7 @@ void SlurmExecutor::submit_queued() {
       std::lock_guard lock(mutex_);
       if (stopping_) break;
     }
-    std::optional<JobRecord> job = store_.claim_next();
+    std::optional<JobRecord> job = store_.claim_next(Claim::to_submit);
     if (!job) break;
     if (job->sweep) {
       sweeps[job->sweep->sweep_id].push_back(std::move(*job));
@@ -278,7 +285,7 @@ void SlurmExecutor::follow() {
     cancelling = cancelling_;
   }
   std::vector<std::string> ids;
-  for (const auto& [id, slurm_id] : followed) ids.push_back(slurm_id);
+  for (const SlurmJob& job : followed) ids.push_back(job.slurm_job_id);
   for (const auto& [id, slurm_id] : cancelling) ids.push_back(slurm_id);
   std::map<std::string, SlurmJobState> states;
   try {
@@ -289,15 +296,24 @@ void SlurmExecutor::follow() {
   }
   int running = 0;
   double steps_per_second = 0.0;
-  for (const auto& [id, slurm_id] : followed) {
+  for (const SlurmJob& job : followed) {
+    const std::string& id = job.id;
+    const std::string& slurm_id = job.slurm_job_id;
     const auto state = states.find(slurm_id);
     if (state != states.end() && !is_finished(state->second.state)) {
+      if (!job.started && state->second.state == "PENDING") {
+        store_.note_slurm_pending(id, pending_message(slurm_id, state->second.reason));
+        continue;
+      }
+      if (!job.started) note_started(job);
       if (state->second.state == "RUNNING") {
         ++running;
         steps_per_second += record_progress(id);
       }
       continue;
     }
+    // Ended between two polls, or cancelled while pending: started first, so that it may end.
+    if (!job.started) note_started(job);
     const std::string ended = state == states.end() ? "" : state->second.state;
     // On a shared filesystem the script's exit code may reach this host after Slurm's news of
     // the end: a few polls' grace before a job without one counts as failed.
@@ -316,6 +332,11 @@ void SlurmExecutor::follow() {
   std::lock_guard lock(mutex_);
   statistics_.running = running;
   statistics_.solver_steps_per_second = steps_per_second;
+}
+
+void SlurmExecutor::note_started(const SlurmJob& job) {
+  if (store_.mark_slurm_started(job.id, "running in Slurm as job " + job.slurm_job_id))
+    log_.job(job.id, "started", {{"slurm_job_id", job.slurm_job_id}});
 }
 
 double SlurmExecutor::record_progress(const std::string& id) {
@@ -398,20 +419,21 @@ void SlurmExecutor::forget_cancelled(const std::map<std::string, std::string>& e
 std::optional<JobStatus> SlurmExecutor::dismiss(const std::string& id) {
   const auto before = store_.dismiss(id, "dismissed by DELETE /jobs/" + id);
   if (!before) return before;
-  if (*before != JobStatus::running) {
-    results_.remove(id);
+  const bool unfinished = *before == JobStatus::running || *before == JobStatus::accepted;
+  const auto slurm_id = unfinished ? store_.slurm_job_of(id) : std::nullopt;
+  if (!slurm_id) {
+    // Ended, or queued in the store; or claimed but not yet submitted (no Slurm job yet), and
+    // then attach() sees the dismissal.
+    if (*before != JobStatus::running) results_.remove(id);
     return before;
   }
-  // A job claimed but not yet submitted has no Slurm job yet: submit() sees the dismissal.
-  if (const auto slurm_id = store_.slurm_job_of(id)) {
-    try {
-      scancel(*slurm_id);
-    } catch (const std::exception& error) {
-      log_.job(id, "slurm error", {{"while", "cancelling"}, {"detail", error.what()}});
-    }
-    std::lock_guard lock(mutex_);
-    cancelling_[id] = *slurm_id;
+  try {  // pending or running in Slurm
+    scancel(*slurm_id);
+  } catch (const std::exception& error) {
+    log_.job(id, "slurm error", {{"while", "cancelling"}, {"detail", error.what()}});
   }
+  std::lock_guard lock(mutex_);
+  cancelling_[id] = *slurm_id;
   return before;
 }
 

@@ -55,6 +55,8 @@ class SlurmExecutor : public Executor {
   void attach(const JobRecord& job, const std::string& slurm_id);
   void fail_submission(const JobRecord& job, const std::string& why);
   void follow();
+  // Slurm has started a pending job: it is running from now.
+  void note_started(const SlurmJob& job);
   // Stores what the run's progress file says, when it is new; returns its steps per second.
   double record_progress(const std::string& id);
   void settle(const std::string& id, const std::string& slurm_id, const std::string& state,

@@ -1,11 +1,13 @@
 """What only the Slurm executor does, against a real single-node Slurm (slurm_cluster.py); what
 both executors do (a job's result and progress, DELETE, a failing run, a restart, a sweep) is
-executor_behaviour_test.py's, run against each. Here: a job cancelled in Slurm, a bad executable,
-a bad partition and Slurm's time limit each end the job failed with their reason and retryable
-flag; a Slurm job whose id the store missed (a stop between sbatch and storing it) is found by
-its name on restart and submitted nothing twice. `slopesph sweep --slurm` sends a sweep as job
-arrays, split where the cluster's MaxArraySize (2 here) is smaller than the sweep, and
-`--collect` gives the local sweep's table. Exit 77 (skipped) when Slurm cannot be started here.
+executor_behaviour_test.py's, run against each. Here: a job Slurm keeps pending is `accepted`
+with squeue's reason in its message, running once Slurm starts it, and DELETE cancels it in
+Slurm; a job cancelled in Slurm, a bad executable, a bad partition and Slurm's time limit each
+end the job failed with their reason and retryable flag; a Slurm job whose id the store missed (a
+stop between sbatch and storing it) is found by its name on restart and submitted nothing twice.
+`slopesph sweep --slurm` sends a sweep as job arrays, split where the cluster's MaxArraySize (2
+here) is smaller than the sweep, and `--collect` gives the local sweep's table. Exit 77 (skipped)
+when Slurm cannot be started here.
 
 Usage: slurm_executor_test.py SLOPESPH
 """
@@ -83,6 +85,42 @@ class SlurmExecutor(unittest.TestCase):
         server.wait_until(lambda: server.job(job_id)["status"] in ("successful", "failed"),
                           "job %s to end" % job_id, limit_s=limit_s)
         return server.job(job_id)
+
+    def test_a_job_pending_in_slurm_is_accepted_until_slurm_starts_it(self):
+        held = slurm_server("--slurm-extra=--hold").start()  # pending until released
+        try:
+            job_id, dismissed = (held.request("POST", "/jobs", scenario()).json()["jobID"]
+                                 for _ in range(2))
+            for each in (job_id, dismissed):
+                held.wait_until(lambda: "reason" in held.job(each)["message"], "squeue's reason")
+            (slurm_id, state), = slurm_jobs(job_id)
+            self.assertEqual(state, "PENDING")
+            pending = held.job(job_id)
+            self.assertEqual(pending["status"], "accepted")
+            self.assertEqual(pending["message"],
+                             "pending in Slurm as job %s (reason JobHeldUser)" % slurm_id)
+            self.assertNotIn("started", pending)
+            listed = held.request("GET", "/jobs?status=accepted").json()["jobs"]
+            self.assertEqual(sorted(j["jobID"] for j in listed), sorted([job_id, dismissed]))
+
+            # DELETE of a pending job is scancel too.
+            self.assertEqual(held.request("DELETE", "/jobs/" + dismissed).status, 200)
+            held.wait_until(lambda: [s for _, s in slurm_jobs(dismissed)] == ["CANCELLED"],
+                            "Slurm to cancel the pending job")
+            held.wait_until(lambda: held.result_files(dismissed) == [], "its files to go")
+            self.assertEqual(held.job(dismissed)["status"], "dismissed")
+
+            CLUSTER.run("scontrol", "release", slurm_id)
+            seen = []
+            held.wait_until(lambda: seen.append(held.job(job_id)) or
+                            seen[-1]["status"] in ("successful", "failed"), "the job to end")
+            self.assertEqual(seen[-1]["status"], "successful", seen[-1])
+            self.assertIn("started", seen[-1])
+            self.assertTrue(any(s["status"] == "running" for s in seen), seen[-1])
+            self.assertEqual(len(log_events(held, job_id, "started")), 1)
+            self.assertEqual(len(log_events(held, job_id, "submitted")), 1)
+        finally:
+            held.close()
 
     def test_cancelled_outside_the_service_fails_not_retryable(self):
         job_id = self.server.request("POST", "/jobs", long_scenario(200.0)).json()["jobID"]
