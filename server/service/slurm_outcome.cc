@@ -11,16 +11,28 @@ std::string with_error(std::string text, const FinishedRun& run) {
   return run.last_error.empty() ? text : text + ": " + run.last_error;
 }
 
+Failure memory_limit(const std::string& job) {
+  return Failure{FailureReason::out_of_memory,
+                 job +
+                     " exceeded its memory limit; a larger particle_spacing_m needs less, "
+                     "or the service's --slurm-extra can ask for more (--mem)"};
+}
+
+// What slurmstepd writes into the job's output when Slurm's accounting poll
+// (JobAcctGatherParams=OverMemoryKill, a cluster without memory cgroups) kills a step past its
+// --mem: "error: StepId=N.batch exceeded memory limit (X > Y), being killed", then "error:
+// Exceeded job memory limit". The job then ends FAILED, with no exit code from the script.
+bool killed_for_memory(const std::string& last_line) {
+  return last_line.find("exceeded memory limit") != std::string::npos ||
+         last_line.find("Exceeded job memory limit") != std::string::npos;
+}
+
 // The failures Slurm itself caused, whatever the script managed to write before it was killed.
 std::optional<Failure> slurm_ended(const FinishedRun& run) {
   const std::string job = "Slurm job " + run.slurm_job_id;
   if (run.state == "TIMEOUT" || run.state == "DEADLINE")
     return Failure{FailureReason::timeout, job + " reached its time limit (" + run.state + ")"};
-  if (run.state == "OUT_OF_MEMORY")
-    return Failure{FailureReason::out_of_memory,
-                   job +
-                       " exceeded its memory limit; a larger particle_spacing_m needs less, "
-                       "or the service's --slurm-extra can ask for more (--mem)"};
+  if (run.state == "OUT_OF_MEMORY") return memory_limit(job);
   if (run.state == "CANCELLED")
     return Failure{FailureReason::cancelled, job + " was cancelled in Slurm, not by the service"};
   if (run.state == "NODE_FAIL" || run.state == "BOOT_FAIL" || run.state == "PREEMPTED" ||
@@ -44,6 +56,7 @@ std::optional<Failure> failure_of(const FinishedRun& run) {
     if (run.state.empty())
       return Failure{FailureReason::interrupted,
                      job + " ended while nobody watched and Slurm no longer knows it"};
+    if (killed_for_memory(run.last_error)) return memory_limit(job);
     return Failure{FailureReason::internal,
                    with_error(job + " ended " + run.state + " before the run finished", run)};
   }

@@ -2,8 +2,9 @@
 both executors do (a job's result and progress, DELETE, a failing run, a restart, a sweep) is
 executor_behaviour_test.py's, run against each. Here: a job Slurm keeps pending is `accepted`
 with squeue's reason in its message, running once Slurm starts it, and DELETE cancels it in
-Slurm; a job cancelled in Slurm, a bad executable, a bad partition and Slurm's time limit each
-end the job failed with their reason and retryable flag; a Slurm job whose id the store missed (a
+Slurm; a job cancelled in Slurm, a bad executable, a bad partition, Slurm's time limit and (where
+the host lets Slurm enforce --mem) its memory limit each end the job failed with their reason and
+retryable flag; a Slurm job whose id the store missed (a
 stop between sbatch and storing it) is found by its name on restart and submitted nothing twice.
 `slopesph sweep --slurm` sends a sweep as job arrays, split where the cluster's MaxArraySize (2
 here) is smaller than the sweep, and `--collect` gives the local sweep's table. Exit 77 (skipped)
@@ -121,6 +122,26 @@ class SlurmExecutor(unittest.TestCase):
             self.assertEqual(len(log_events(held, job_id, "submitted")), 1)
         finally:
             held.close()
+
+    def test_slurms_memory_limit_fails_the_job_out_of_memory(self):
+        if not CLUSTER.enforces_memory:
+            self.skipTest("Slurm cannot enforce --mem here (no writable cgroup v1 memory "
+                          "controller): see slurm_cluster.py")
+        # The tiny run's cgroup charge is 10-14 MB (its own memory; the shared libraries' pages
+        # are charged to whoever read them first): with --mem=10M the kernel killed it, with 14M
+        # it finished. 8 MB leaves the batch shell room to write the exit code.
+        small = slurm_server("--slurm-extra=--mem=8M").start()
+        try:
+            job_id = small.request("POST", "/jobs", scenario()).json()["jobID"]
+            done = self.finish(small, job_id)
+            self.assertEqual(done["status"], "failed")
+            self.assertEqual(done["failure"]["reason"], "out_of_memory", done)
+            self.assertFalse(done["failure"]["retryable"])  # the same run needs the same memory
+            self.assertIn("exceeded its memory limit", done["failure"]["detail"])
+            self.assertEqual([s for _, s in slurm_jobs(job_id)], ["OUT_OF_MEMORY"])
+            self.assertEqual(small.result_files(job_id), [])
+        finally:
+            small.close()
 
     def test_cancelled_outside_the_service_fails_not_retryable(self):
         job_id = self.server.request("POST", "/jobs", long_scenario(200.0)).json()["jobID"]

@@ -43,6 +43,22 @@ TEST(SlurmOutcome, SlurmsOwnEndsWinOverTheSignalledRunsCode) {
   EXPECT_EQ(failed({"7", std::nullopt, "PREEMPTED", "", ""}).reason, FailureReason::interrupted);
 }
 
+TEST(SlurmOutcome, AStepKilledByTheAccountingPollForItsMemoryIsOutOfMemory) {
+  // As Slurm 22.05 ended it with JobAcctGatherParams=OverMemoryKill and no cgroups: FAILED,
+  // ExitCode 0:9, no exit code from the script, slurmstepd's lines last in the output.
+  EXPECT_EQ(failed({"7", std::nullopt, "FAILED", "JobLaunchFailure",
+                    "slurmstepd-node1: error: Exceeded job memory limit"})
+                .reason,
+            FailureReason::out_of_memory);
+  EXPECT_EQ(failed({"7", std::nullopt, "FAILED", "",
+                    "slurmstepd-node1: error: StepId=7.batch exceeded memory limit (56025088 > "
+                    "52428800), being killed"})
+                .reason,
+            FailureReason::out_of_memory);
+  EXPECT_EQ(failed({"7", std::nullopt, "FAILED", "", "Segmentation fault"}).reason,
+            FailureReason::internal);
+}
+
 TEST(SlurmOutcome, RetryableOnlyWhereTheScenarioIsNotAtFault) {
   EXPECT_TRUE(is_retryable(failed({"7", std::nullopt, "NODE_FAIL", "", ""}).reason));
   EXPECT_TRUE(is_retryable(failed({"7", std::nullopt, "", "", ""}).reason));  // lost
