@@ -112,7 +112,7 @@ struct SlurmJob {
 };
 
 // Why a job is claimed: to run it now (its start's callbacks go out), or to hand it to Slurm,
-// which starts it later (SlurmJobs' start is the job's).
+// which starts it later (mark_slurm_started sends them then).
 enum class Claim { to_run, to_submit };
 
 class JobStore {

@@ -7,8 +7,8 @@ reports the test as skipped then.
 
 Where the host has a writable cgroup v1 memory controller, the cluster enforces `--mem` as a real
 one does (task/cgroup, ConstrainRAMSpace, memory a consumable resource): a job past its limit is
-killed by the kernel's out-of-memory handler and ends OUT_OF_MEMORY. Elsewhere (cgroup v2 without
-systemd, a read-only /sys/fs/cgroup), or when slurmd will not start that way, it runs without
+killed by the kernel's out-of-memory handler and ends OUT_OF_MEMORY. Elsewhere (cgroup v2 only, a
+read-only /sys/fs/cgroup), or when slurmd will not start that way, it runs without
 (`enforces_memory` False) and jobs may use any memory.
 """
 import os
