@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "solver/domain.h"
+#include "solver/ground_motion.h"
+#include "solver/pore_pressure.h"
 
 namespace slopesph {
 
@@ -95,6 +97,34 @@ std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
          "wall is (docs/validation.md, walls and the mechanism)";
 }
 
+// Whether the base moves at all during the shaking stage (a stage of no motion, as the
+// at-rest checks run, is no shaking).
+bool shakes(const GroundMotion& m) {
+  if (!(shaking_duration(m) > 0.0)) return false;
+  switch (m.type) {
+    case GroundMotion::Type::none:
+      return false;
+    case GroundMotion::Type::sine:
+      return m.amplitude != 0.0;
+    case GroundMotion::Type::record:
+      return std::any_of(m.acceleration.begin(), m.acceleration.end(),
+                         [](double a) { return a != 0.0; });
+  }
+  return false;
+}
+
+// The pore pressure below a water table is a given drained field (pore_pressure.h): shaking
+// generates no excess pore pressure, so the effective stress of a loose saturated soil, and its
+// strength, do not fall as they would (cyclic mobility, liquefaction).
+std::string drained_under_shaking() {
+  return "the pore pressures below the water table stay the drained (hydrostatic or seepage) "
+         "field under shaking: no excess pore pressure is generated, so where the saturated "
+         "soil is loose or contractive (it would lose strength as the pore pressure builds up, "
+         "up to liquefaction) the displacements are underestimated; the run holds for dense "
+         "or dilative soils and for drained strength parameters (docs/validation.md, "
+         "groundwater)";
+}
+
 }  // namespace
 
 std::vector<Warning> trust_warnings(const Summary& s, const Scenario& scenario,
@@ -134,6 +164,8 @@ std::vector<Warning> trust_warnings(const Summary& s, const Scenario& scenario,
   const double dp = scenario.discretization.particle_spacing;
   if (!s.slip_surface.empty() && s.slip_surface_wall_clearance < kWallClearanceSpacings * dp)
     warnings.push_back({"slip_surface_at_wall", slip_surface_at_wall(s, scenario)});
+  if (has_water_table(scenario) && shakes(scenario.ground_motion))
+    warnings.push_back({"pore_pressure_drained", drained_under_shaking()});
   return warnings;
 }
 

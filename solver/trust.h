@@ -50,7 +50,8 @@ class BalanceTracker {
 };
 
 // The warnings a finished run's summary calls for (codes: energy_balance, artificial_stress_work,
-// csph_fallbacks, gravity_equilibrium, slip_surface_at_wall).
+// csph_fallbacks, gravity_equilibrium, slip_surface_at_wall, pore_pressure_drained: a water
+// table under shaking, whose pore pressures stay drained).
 std::vector<Warning> trust_warnings(const Summary& summary, const Scenario& scenario,
                                     std::size_t soil_particles);
 

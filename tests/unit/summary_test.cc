@@ -293,5 +293,29 @@ TEST(SlipSurface, WallClearanceIsTheNearestVertexToEitherWall) {
   EXPECT_TRUE(std::isnan(wall_clearance({}, walls)));
 }
 
+TEST(PorePressureWarning, AWaterTableUnderShakingWarnsThatThePorePressuresStayDrained) {
+  // The pore pressures are a given drained field (solver/pore_pressure.h): under shaking nothing
+  // raises them, which a loose saturated soil would do.
+  Scenario scenario;
+  const Summary s;
+  EXPECT_FALSE(warns(trust_warnings(s, scenario, 100), "pore_pressure_drained"));  // dry
+  scenario.water_table.vertices = {{0.0, 5.0}, {100.0, 20.0}};
+  const std::vector<Warning> wet = trust_warnings(s, scenario, 100);
+  ASSERT_TRUE(warns(wet, "pore_pressure_drained"));
+  EXPECT_NE(wet.back().message.find("underestimated"), std::string::npos) << wet.back().message;
+  // No shaking, no warning: a water table at rest, a motion of no amplitude, a record of zeros.
+  Scenario at_rest = scenario;
+  at_rest.ground_motion.type = GroundMotion::Type::none;
+  EXPECT_FALSE(warns(trust_warnings(s, at_rest, 100), "pore_pressure_drained"));
+  at_rest = scenario;
+  at_rest.ground_motion.amplitude = 0.0;
+  EXPECT_FALSE(warns(trust_warnings(s, at_rest, 100), "pore_pressure_drained"));
+  at_rest.ground_motion.type = GroundMotion::Type::record;
+  at_rest.ground_motion.acceleration = {0.0, 0.0, 0.0};
+  EXPECT_FALSE(warns(trust_warnings(s, at_rest, 100), "pore_pressure_drained"));
+  at_rest.ground_motion.acceleration = {0.0, 0.5, 0.0};  // a record that moves warns
+  EXPECT_TRUE(warns(trust_warnings(s, at_rest, 100), "pore_pressure_drained"));
+}
+
 }  // namespace
 }  // namespace slopesph
