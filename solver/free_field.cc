@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "solver/compliant_base.h"
 #include "solver/elasticity.h"
 #include "solver/internal/stress_terms.h"
 #include "solver/materials.h"
@@ -35,9 +36,11 @@ Eigen::Matrix2d corrected(const Particles& p, std::size_t i, const Stress& stres
 
 double volume(const Particles& p, std::size_t i) { return p.mass[i] / p.density[i]; }
 
-// The side (0 left, 1 right) a ghost belongs to, -1 when it is not a free-field ghost of soil.
-int free_field_side(const Particles& p, std::size_t g, const FreeFieldSide (&sides)[2]) {
-  if (p.ghost_source[g] >= p.soil) return -1;
+// The side (0 left, 1 right) a ghost belongs to, -1 when it is not a free-field ghost: of soil,
+// or of the base when `base` (a compliant base, whose columns move).
+int free_field_side(const Particles& p, std::size_t g, const FreeFieldSide (&sides)[2],
+                    bool base) {
+  if (p.ghost_source[g] >= p.soil && !base) return -1;
   for (int s = 0; s < 2; ++s)
     if (sides[s].active() && p.ghost_offset[g] == sides[s].wall) return s;
   return -1;
@@ -74,6 +77,27 @@ std::vector<double> take(const std::vector<double>& s, std::size_t& at) {
   return values;
 }
 
+// How far below the soil the column's base node sits, in spacings: where the SPH base moves the
+// lattice layer. The rigid base pins it at its first row, dp / 2 below the soil (the lattice
+// layer is a shear beam dp / 2 taller, docs/validation.md). A compliant base's columns move as
+// strips that meet the soil through their first two rows (dp / 2 and 3 dp / 2 below it, within
+// the lowest soil row's kernel support 2h): the node sits midway, 1 dp below the soil. Measured
+// on a level layer (free_field_absorbing_test): narrow and wide domains differ by 0.6 % with it,
+// by 2.7 % with the node at the first row, by 1.3 % at 1.25 dp.
+double base_node_depth(const Scenario& scenario) {
+  return scenario.base.type == BaseBoundary::Type::compliant ? 1.0 : 0.5;
+}
+
+// rho_b c_s of a compliant base's half-space under the column at x (Pa s/m; compliant_base.h,
+// the base particles' material is the lowest soil's there), 0 on the rigid base.
+double base_impedance(const Scenario& scenario, double x, const ModelDomain& domain) {
+  if (scenario.base.type != BaseBoundary::Type::compliant) return 0.0;
+  const Material& soil =
+      scenario.materials[material_at(scenario, Vec2(x, domain.base_top_y + 0.5 * domain.spacing))];
+  const Material m = half_space(scenario.base, soil);
+  return m.density * shear_wave_speed(m);
+}
+
 }  // namespace
 
 Stress FreeFieldSide::static_stress_at(double y) const {
@@ -89,7 +113,7 @@ Stress FreeFieldSide::static_stress_at(double y) const {
 void FreeFieldSides::build_column(const Scenario& scenario, const ModelDomain& domain,
                                   FreeFieldSide& side, double top) {
   const double dp = domain.spacing;
-  const double bottom = domain.base_top_y - 0.5 * dp;  // the base's first row
+  const double bottom = domain.base_top_y - base_node_depth(scenario) * dp;
   const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((top - bottom) / dp - 1e-9)));
   const double dz = (top - bottom) / static_cast<double>(n);
   const double x = side.wall + (side.wall == domain.walls.left ? 0.5 : -0.5) * dp;
@@ -106,12 +130,13 @@ void FreeFieldSides::build_column(const Scenario& scenario, const ModelDomain& d
         mohr_coulomb_shear_limit(s.xx, s.yy, m.cohesion_peak, m.friction_angle_peak),
         mohr_coulomb_shear_limit(s.xx, s.yy, m.cohesion_residual, m.friction_angle_residual)};
   }
-  side.column = FreeFieldColumn(bottom, top, std::move(cells));
+  side.column = FreeFieldColumn(bottom, top, std::move(cells), base_impedance(scenario, x, domain));
   side.listed_displacement.assign(n + 1, 0.0);
 }
 
 void FreeFieldSides::start(const Scenario& scenario, const ModelDomain& domain, Particles& p) {
   active_ = true;
+  compliant_base_ = scenario.base.type == BaseBoundary::Type::compliant;
   sides_[0].wall = domain.walls.left;
   sides_[1].wall = domain.walls.right;
   for (int s = 0; s < 2; ++s) {
@@ -151,7 +176,7 @@ void FreeFieldSides::accelerate(double body_x, const RayleighDamping& damping, b
 
 void FreeFieldSides::write_ghosts(Particles& p) const {
   for (std::size_t g = 0; g < p.ghost_source.size(); ++g) {
-    const int s = free_field_side(p, g, sides_);
+    const int s = free_field_side(p, g, sides_, compliant_base_);
     if (s < 0) continue;
     const FreeFieldSide& side = sides_[s];
     const std::size_t k = p.real + g;
@@ -159,6 +184,9 @@ void FreeFieldSides::write_ghosts(Particles& p) const {
     const double y = source.y();
     p.position[k] = {2.0 * (side.wall + side.column.displacement_at(y)) - source.x(), y};
     p.velocity[k] = {side.column.velocity_at(y), 0.0};
+    // A base ghost moves with the column's base node (below its bottom) and keeps the base's
+    // mirrored stress.
+    if (p.ghost_source[g] >= p.soil) continue;
     Stress stress = side.static_stress_at(y);
     stress.xy += side.column.dynamic_shear_at(y);
     p.stress[k] = stress;
@@ -183,7 +211,7 @@ void FreeFieldSides::measure_ghost_forces(const Particles& p, const NeighbourLis
   ghost_acceleration_.assign(receivers_.size(), Vec2::Zero());
   for (std::size_t r = 0; r < receivers_.size(); ++r) {
     const std::size_t i = receivers_[r];
-    if (i >= p.soil) continue;  // the base has no momentum equation
+    if (i >= p.soil && !compliant_base_) continue;  // a rigid base does not move: no work
     const Eigen::Matrix2d s_i = corrected(p, i, p.stress[i]);
     Vec2 a = Vec2::Zero();
     for_each_ghost_partner(p, list, kernel, i, [&](std::size_t g, const Vec2& xig, double dist) {
@@ -206,6 +234,22 @@ void FreeFieldSides::add_kick_work(const Particles& p, double dt, double& dashpo
   }
 }
 
+void FreeFieldSides::keep_base_velocities(const Particles& p) {
+  base_before_.resize(receivers_.size());
+  for (std::size_t r = 0; r < receivers_.size(); ++r)
+    base_before_[r] = receivers_[r] >= p.soil ? p.velocity[receivers_[r]] : Vec2::Zero();
+}
+
+void FreeFieldSides::add_base_kick_work(const Particles& p, double dt, double& stress_work) const {
+  if (!compliant_base_) return;
+  for (std::size_t r = 0; r < receivers_.size(); ++r) {
+    const std::size_t b = receivers_[r];
+    if (b < p.soil) continue;
+    const Vec2 mean = 0.5 * (base_before_[r] + p.velocity[b]);  // the column's, over its kick
+    stress_work += p.mass[b] * dt * mean.dot(ghost_acceleration_[r]);
+  }
+}
+
 void FreeFieldSides::keep_stress_before(const Particles& p) {
   stress_before_.resize(receivers_.size());
   for (std::size_t r = 0; r < receivers_.size(); ++r) stress_before_[r] = p.stress[receivers_[r]];
@@ -216,10 +260,11 @@ double FreeFieldSides::strain_work(const Particles& p, const NeighbourList& list
   double work = 0.0;
   for (std::size_t r = 0; r < receivers_.size(); ++r) {
     const std::size_t i = receivers_[r];
-    // V_i V_g (v_g - v_i) . T_i g_ig, T_i at mid-step; v_i = 0 for the base, C_b = I.
+    // V_i V_g (v_g - v_i) . T_i g_ig, T_i at mid-step; C_b = I, v_b = 0 on a rigid base and
+    // the column's velocity on a compliant one.
     const Stress mid = 0.5 * (stress_before_[r] + p.stress[i]);
     const Eigen::Matrix2d s_i = corrected(p, i, mid);
-    const Vec2 v_i = i < p.soil ? p.velocity[i] : Vec2::Zero();
+    const Vec2& v_i = p.velocity[i];
     for_each_ghost_partner(p, list, kernel, i, [&](std::size_t g, const Vec2& xig, double dist) {
       work += volume(p, i) * volume(p, g) *
               (p.velocity[g] - v_i).dot(s_i * kernel.gradient(xig, dist));
@@ -293,6 +338,7 @@ void FreeFieldSides::restore(const Scenario& scenario, const ModelDomain& domain
   *this = FreeFieldSides();
   if (s.empty() || s[0] == 0.0) return;
   active_ = true;
+  compliant_base_ = scenario.base.type == BaseBoundary::Type::compliant;
   sides_[0].wall = domain.walls.left;
   sides_[1].wall = domain.walls.right;
   std::size_t at = 1;

@@ -12,8 +12,9 @@ double mohr_coulomb_shear_limit(double sxx, double syy, double cohesion, double 
   return std::sqrt(std::max(0.0, radius * radius - half_difference * half_difference));
 }
 
-FreeFieldColumn::FreeFieldColumn(double bottom, double top, std::vector<ColumnCell> cells)
-    : bottom_(bottom), top_(top), cells_(std::move(cells)) {
+FreeFieldColumn::FreeFieldColumn(double bottom, double top, std::vector<ColumnCell> cells,
+                                 double base_impedance)
+    : bottom_(bottom), top_(top), base_impedance_(base_impedance), cells_(std::move(cells)) {
   const std::size_t n = cells_.size();
   dz_ = n > 0 ? (top_ - bottom_) / static_cast<double>(n) : 0.0;
   u_.assign(n + 1, 0.0);
@@ -25,11 +26,13 @@ FreeFieldColumn::FreeFieldColumn(double bottom, double top, std::vector<ColumnCe
 }
 
 void FreeFieldColumn::kick(double dt) {
-  for (std::size_t j = 1; j < v_.size(); ++j) v_[j] += a_[j] * dt;  // node 0: the rigid base
+  for (std::size_t j = 1; j < v_.size(); ++j) v_[j] += a_[j] * dt;
+  // Node 0: at rest on the rigid base; on a compliant one the dashpot balances the lowest cell.
+  if (base_impedance_ > 0.0 && !tau_.empty()) v_[0] = tau_[0] / base_impedance_;
 }
 
 void FreeFieldColumn::drift(double dt) {
-  for (std::size_t j = 1; j < u_.size(); ++j) u_[j] += v_[j] * dt;
+  for (std::size_t j = 0; j < u_.size(); ++j) u_[j] += v_[j] * dt;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const ColumnCell& cell = cells_[c];
     const double trial = tau_[c] + cell.shear_modulus * (v_[c + 1] - v_[c]) / dz_ * dt;

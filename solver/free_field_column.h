@@ -8,16 +8,21 @@
 // horizontal planes. Gravity is static in it: the column carries the shaking's shear only; its
 // static stress is given (the SPH model's side column at the start of shaking, free_field.h).
 // Staggered central differences, integrated by the same leapfrog as the SPH model (kick, drift,
-// stresses, accelerations): nodes y_j = bottom + j dz, j = 0..N, with v = 0 at node 0 (the
-// rigid base) and the free surface at node N (half a cell of mass, tau = 0 above it); stresses at
-// the cell centres. Node spacing dz <= dp, as close to dp as the height allows: the CFL limit
-// dz / Vs is then far above the model's step, and the damped limit of stiffness-proportional
-// Rayleigh damping takes the column's highest frequency 2 Vs / dz too (highest_frequency(),
-// SimulationImpl::stable_step).
+// stresses, accelerations): nodes y_j = bottom + j dz, j = 0..N, with v = 0 at node 0 (the rigid
+// base; on a compliant base, below) and the free surface at node N (half a cell of mass, tau = 0
+// above it); stresses at the cell centres. Node spacing dz <= dp, as close to dp as the height
+// allows: the CFL limit dz / Vs is then far above the model's step, and the damped limit of
+// stiffness-proportional Rayleigh damping takes the column's highest frequency 2 Vs / dz too
+// (highest_frequency(), SimulationImpl::stable_step).
 // Strength: per cell |tau_static + tau| <= tau_f, tau_f = sqrt(R_f^2 - ((s_xx - s_yy) / 2)^2),
 // R_f = c cos(phi) - (s_xx + s_yy) / 2 sin(phi) (seed eq. 17 on the in-plane Mohr circle, tension
 // positive), with the static normal stresses, peak strength until the cell first reaches it and
 // the residual strength after (the seed's drop; softening over a plastic strain is not followed).
+// On a compliant base (compliant_base.h) node 0 is massless and held by the Lysmer & Kuhlemeyer
+// (1969) dashpot Z = rho_b c_s of the half-space, in the frame of the outcrop motion as the SPH
+// model's base columns: tau_0 - Z v_0 = 0, so v_0(t + dt/2) = tau_0(t) / Z at the kick, from the
+// stress of the last evaluation. The free field is then the layer on that half-space, as the
+// ground beside the model is.
 #pragma once
 
 #include <vector>
@@ -42,8 +47,10 @@ double mohr_coulomb_shear_limit(double sxx, double syy, double cohesion, double 
 class FreeFieldColumn {
  public:
   FreeFieldColumn() = default;
-  // `cells` from bottom to top, one per dz = (top - bottom) / cells.size().
-  FreeFieldColumn(double bottom, double top, std::vector<ColumnCell> cells);
+  // `cells` from bottom to top, one per dz = (top - bottom) / cells.size(); `base_impedance`
+  // rho_b c_s of a compliant base's half-space (Pa s/m), 0 for the rigid base.
+  FreeFieldColumn(double bottom, double top, std::vector<ColumnCell> cells,
+                  double base_impedance = 0.0);
 
   void kick(double dt);   // v += a dt
   void drift(double dt);  // u += v dt, tau += G dv/dy dt (capped)
@@ -74,6 +81,7 @@ class FreeFieldColumn {
   double interpolate_nodes(const std::vector<double>& values, double y) const;
 
   double bottom_ = 0.0, top_ = 0.0, dz_ = 0.0;
+  double base_impedance_ = 0.0;  // Pa s/m; 0: node 0 is the rigid base
   std::vector<ColumnCell> cells_;
   // Nodes 0..N: displacement, velocity, acceleration, stress part of the acceleration.
   std::vector<double> u_, v_, a_, internal_;

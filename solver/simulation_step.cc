@@ -119,7 +119,9 @@ double SimulationImpl::kick(double dt) {
   }
   const Works kicked = sum_chunks(work_chunks_);
   for (std::size_t k = 0; k < kWorkTerms; ++k) works_[k] += kicked[k];
+  if (free_field_.active()) free_field_.keep_base_velocities(p_);
   dashpot_work_ += compliant_.kick(p_, dt, works_);
+  if (free_field_.active()) free_field_.add_base_kick_work(p_, dt, works_[kSideStressWork]);
   return nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
 }
 

@@ -26,3 +26,6 @@ slopesph_add_gtest(verification_strength_reduction verification strength_reducti
 slopesph_add_gtest(verification_water_table verification water_table_test.cc LIBS slopesph_solver)
 # Issue 17, item 3: free-field side boundaries (level layer at any width, the seed slope's sides).
 slopesph_add_gtest(verification_free_field verification free_field_test.cc LIBS slopesph_solver)
+# Issue 17 items 3 and 4 together: free-field sides on a compliant base (a level layer at any width).
+slopesph_add_gtest(verification_free_field_absorbing verification free_field_absorbing_test.cc
+                   LIBS slopesph_solver)
