@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ inline std::size_t problem_count(const std::vector<FieldError>& errors) {
   std::size_t count = 0;
   for (const FieldError& error : errors) count += error.unlisted > 0 ? error.unlisted : 1;
   return count;
+}
+
+// A number as the error messages write it (the stream's default: 6 significant digits).
+inline std::string format_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 }  // namespace slopesph::api

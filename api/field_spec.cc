@@ -1,8 +1,9 @@
 #include "api/field_spec.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "api/field_error.h"  // format_number
 
 namespace slopesph::api::spec {
 
@@ -56,16 +57,6 @@ bool Range::contains(double value) const {
   if (max && (max_exclusive ? value >= *max : value > *max)) return false;
   return true;
 }
-
-namespace {
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-}  // namespace
 
 std::string Range::describe() const {
   if (min && max) {

@@ -2,19 +2,12 @@
 
 #include <limits>
 #include <set>
-#include <sstream>
 
 #include "solver/geometry.h"
 
 namespace slopesph::api {
 
 namespace {
-
-std::string format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 double degrees(double radians) { return radians * 180.0 / kPi; }
 
@@ -26,8 +19,8 @@ void check_zones(const Scenario& s, std::vector<FieldError>& errors) {
       errors.push_back({pointer + "/material", "names no material of `materials`"});
     if (zone.vertices.empty() && !(zone.bottom < zone.top))
       errors.push_back({pointer + "/elevation_range_m",
-                        "must be [bottom, top] with bottom < top, got [" + format(zone.bottom) +
-                            ", " + format(zone.top) + "]"});
+                        "must be [bottom, top] with bottom < top, got [" + format_number(zone.bottom) +
+                            ", " + format_number(zone.top) + "]"});
     if (!zone.vertices.empty() && !is_simple_polygon(zone.vertices))
       errors.push_back({pointer + "/vertices_m",
                         "is not a simple polygon: two edges cross or touch, or the area is zero"});
@@ -40,12 +33,12 @@ void check_strength_drop(const Material& m, const std::string& pointer,
                          std::vector<FieldError>& errors) {
   if (m.cohesion_residual > m.cohesion_peak)
     errors.push_back({pointer + "/cohesion_residual_pa",
-                      "must not exceed cohesion_peak_pa (" + format(m.cohesion_peak) +
+                      "must not exceed cohesion_peak_pa (" + format_number(m.cohesion_peak) +
                           " Pa): the strength drops from peak to residual"});
   if (m.friction_angle_residual > m.friction_angle_peak + 1e-12)
     errors.push_back({pointer + "/friction_angle_residual_deg",
                       "must not exceed friction_angle_peak_deg (" +
-                          format(degrees(m.friction_angle_peak)) +
+                          format_number(degrees(m.friction_angle_peak)) +
                           " deg): the strength drops from peak to residual"});
 }
 
@@ -53,7 +46,7 @@ void check_dilation(const Material& m, const std::string& pointer, std::vector<F
   const double friction = std::min(m.friction_angle_peak, m.friction_angle_residual);
   if (m.dilation_angle > friction + 1e-12)
     errors.push_back({pointer + "/dilation_angle_deg",
-                      "must not exceed the friction angles (" + format(degrees(friction)) +
+                      "must not exceed the friction angles (" + format_number(degrees(friction)) +
                           " deg here): a dilation above friction creates energy"});
 }
 

@@ -6,7 +6,6 @@
 #include <limits>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "api/material_checks.h"
@@ -25,12 +24,6 @@ using nlohmann::json;
 
 // An estimate enumerates lattice cells times polygon edges: bound the work of `validate`.
 constexpr double kMaxLatticeWork = 1.0e9;
-
-std::string format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 
 bool has_error_under(const std::vector<FieldError>& errors, const std::string& prefix) {
@@ -87,17 +80,17 @@ void check_support(const Scenario& s, const json&, std::vector<FieldError>& erro
   const double needed = 2.0 * d.smoothing_length_ratio;  // kernel support 2h, in spacings
   if (static_cast<double>(d.boundary_layers) + 1e-9 < needed)
     errors.push_back({"/discretization/boundary_layers",
-                      "must be at least " + format(std::ceil(needed - 1e-9)) +
+                      "must be at least " + format_number(std::ceil(needed - 1e-9)) +
                           ": the rigid base must be as thick as the kernel support 2h = " +
-                          format(needed) + " particle spacings"});
+                          format_number(needed) + " particle spacings"});
 }
 
 void check_ground_motion(const Scenario& s, const json& walked, std::vector<FieldError>& errors) {
   const GroundMotion& g = s.ground_motion;
   if (g.type == GroundMotion::Type::sine && 2.0 * g.ramp > g.duration)
     errors.push_back({"/ground_motion/ramp_s", "must be at most half of duration_s (" +
-                                                   format(g.duration) + " s), got " +
-                                                   format(g.ramp)});
+                                                   format_number(g.duration) + " s), got " +
+                                                   format_number(g.ramp)});
   if (g.type == GroundMotion::Type::record &&
       walked.at("ground_motion").contains("scale_to_pga_gal") &&
       std::all_of(g.acceleration.begin(), g.acceleration.end(), [](double a) { return a == 0; }))
@@ -146,8 +139,8 @@ void check_monitors(const Scenario& s, const json&, std::vector<FieldError>& err
     const bool near = point_in_polygon(m.position, outline) ||
                       distance_to_outline(m.position, outline) <= tolerance;
     if (!near)
-      errors.push_back({pointer, "lies outside the soil: (" + format(m.position.x()) + ", " +
-                                     format(m.position.y()) +
+      errors.push_back({pointer, "lies outside the soil: (" + format_number(m.position.x()) + ", " +
+                                     format_number(m.position.y()) +
                                      ") m is more than one particle spacing from the outline"});
   }
 }
@@ -156,8 +149,8 @@ void check_strength_reduction(const Scenario& s, const json&, std::vector<FieldE
   const StrengthReduction& r = s.strength_reduction;
   if (!(r.lowest_factor < r.highest_factor))
     errors.push_back({"/strength_reduction/highest_factor",
-                      "must be above lowest_factor (" + format(r.lowest_factor) + "), got " +
-                          format(r.highest_factor)});
+                      "must be above lowest_factor (" + format_number(r.lowest_factor) + "), got " +
+                          format_number(r.highest_factor)});
 }
 
 const std::vector<Rule>& rules() {
@@ -200,7 +193,7 @@ namespace {
 std::string about(double count) {
   if (!std::isfinite(count)) return "more than 1e+308";
   if (count < 1.0e15) return "about " + std::to_string(std::llround(count));
-  return "about " + format(count);
+  return "about " + format_number(count);
 }
 
 void particles_over_budget(double particles, const std::string& detail, const Limits& limits,
@@ -267,7 +260,7 @@ Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<Fiel
   if (rough.soil_particles <= 4.0e6 && rough.lattice_work > kMaxLatticeWork) {
     errors.push_back({"/discretization/particle_spacing_m",
                       "the model is too large to estimate: counting its particles means " +
-                          format(rough.lattice_work) + " lattice tests at this spacing"});
+                          format_number(rough.lattice_work) + " lattice tests at this spacing"});
     return {};
   }
   const Estimate e = estimate(s);
@@ -282,7 +275,7 @@ Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<Fiel
     steps_over_budget(static_cast<double>(steps),
                       " (" + std::to_string(e.gravity_steps) + " gravity loading + " +
                           std::to_string(e.shaking_steps) +
-                          " shaking at dt = " + format(e.time_step) + " s)",
+                          " shaking at dt = " + format_number(e.time_step) + " s)",
                       limits, errors);
   return e;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include "solver/geometry.h"
@@ -12,12 +11,6 @@
 namespace slopesph::api {
 
 namespace {
-
-std::string format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // The highest point of the soil on the vertical line at x (m), -infinity where there is none.
 double ground_height(const Polygon& outline, double x) {
@@ -36,14 +29,14 @@ void check_line_shape(const WaterTable& w, const BoundingBox& box,
   for (std::size_t k = 1; k < w.vertices.size(); ++k)
     if (!(w.vertices[k].x() > w.vertices[k - 1].x()))
       errors.push_back({"/water_table/vertices_m/" + std::to_string(k),
-                        "x must increase along the line: " + format(w.vertices[k].x()) +
-                            " m follows " + format(w.vertices[k - 1].x()) + " m"});
+                        "x must increase along the line: " + format_number(w.vertices[k].x()) +
+                            " m follows " + format_number(w.vertices[k - 1].x()) + " m"});
   if (w.vertices.front().x() > box.min.x() || w.vertices.back().x() < box.max.x())
     errors.push_back(
-        {"/water_table/vertices_m", "must span the soil, from x = " + format(box.min.x()) +
-                                        " m to x = " + format(box.max.x()) + " m; it runs from " +
-                                        format(w.vertices.front().x()) + " m to " +
-                                        format(w.vertices.back().x()) + " m"});
+        {"/water_table/vertices_m", "must span the soil, from x = " + format_number(box.min.x()) +
+                                        " m to x = " + format_number(box.max.x()) + " m; it runs from " +
+                                        format_number(w.vertices.front().x()) + " m to " +
+                                        format_number(w.vertices.back().x()) + " m"});
 }
 
 // Both are piecewise linear: comparing them just beside every vertex of either covers every x.
@@ -60,9 +53,9 @@ void check_below_ground(const WaterTable& w, const Polygon& outline, const Bound
       const double line = phreatic_height(w, x), ground = ground_height(outline, x);
       if (line <= ground + tolerance) continue;
       errors.push_back(
-          {"/water_table/vertices_m", "rises above the ground surface near x = " + format(vertex) +
-                                          " m (line at y = " + format(line) + " m, ground at " +
-                                          format(ground) + " m): ponded water is not modelled"});
+          {"/water_table/vertices_m", "rises above the ground surface near x = " + format_number(vertex) +
+                                          " m (line at y = " + format_number(line) + " m, ground at " +
+                                          format_number(ground) + " m): ponded water is not modelled"});
       return;
     }
   }
@@ -77,7 +70,7 @@ void check_saturated_densities(const Scenario& s, const nlohmann::json& walked,
         (listed ? "/materials/" + std::to_string(i) : std::string("/material")) +
         "/saturated_density_kg_m3";
     if (saturated_density(m) < m.density)
-      errors.push_back({pointer, "must not be below density_kg_m3 (" + format(m.density) +
+      errors.push_back({pointer, "must not be below density_kg_m3 (" + format_number(m.density) +
                                      " kg/m^3): water fills the pores below the line"});
   }
 }

@@ -1,6 +1,7 @@
 #include "solver/boundaries.h"
 
 #include "solver/csph.h"
+#include "solver/internal/tensor_forms.h"
 #include "solver/kinematics.h"
 #include "solver/pore_pressure.h"
 
@@ -9,13 +10,6 @@
 #include <map>
 
 namespace slopesph {
-
-namespace {
-
-Stress mirrored(const Stress& s) { return {s.xx, s.yy, s.zz, -s.xy}; }
-GradientCorrection mirrored(const GradientCorrection& c) { return {c.xx, -c.xy, c.yy}; }
-
-}  // namespace
 
 void make_ghosts(Particles& p, const SideWalls& walls, double range) {
   p.ghost_source.clear();

@@ -8,30 +8,17 @@
 #include "solver/compliant_base.h"
 #include "solver/elasticity.h"
 #include "solver/internal/stress_terms.h"
+#include "solver/internal/tensor_forms.h"
 #include "solver/materials.h"
 
 namespace slopesph {
 
 namespace {
 
-Stress mirrored(const Stress& s) { return {s.xx, s.yy, s.zz, -s.xy}; }
-
-Eigen::Matrix2d in_plane(const Stress& s) {
-  Eigen::Matrix2d m;
-  m << s.xx, s.xy, s.xy, s.yy;
-  return m;
-}
-
-Eigen::Matrix2d matrix(const GradientCorrection& c) {
-  Eigen::Matrix2d m;
-  m << c.xx, c.xy, c.xy, c.yy;
-  return m;
-}
-
 // T = sigma C of particle i (forces.h), sigma the total stress of the effective one given
 // (pore_pressure.h).
 Eigen::Matrix2d corrected(const Particles& p, std::size_t i, const Stress& stress) {
-  return in_plane(total_stress_of(stress, p.pore_pressure[i])) * matrix(p.correction[i]);
+  return total_stress_of(stress, p.pore_pressure[i]).in_plane() * matrix(p.correction[i]);
 }
 
 double volume(const Particles& p, std::size_t i) { return p.mass[i] / p.density[i]; }

@@ -131,16 +131,6 @@ double amplification(const LayerRecord& r) {
   return std::hypot((ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det) / kAmplitude;
 }
 
-// max |a - b| over the record, relative to max |b|.
-double record_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double difference = 0.0, scale = 0.0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-    difference = std::max(difference, std::abs(a[k] - b[k]));
-    scale = std::max(scale, std::abs(b[k]));
-  }
-  return difference / scale;
-}
-
 TEST(FreeFieldOnCompliantBase, LevelLayerAmplifiesAsOnTheHalfSpaceInANarrowAndAWideDomain) {
   const LayerRecord narrow = shake(4.0 * kSpacing, SideBoundary::free_field);
   const LayerRecord wide = shake(80.0 * kSpacing, SideBoundary::free_field);

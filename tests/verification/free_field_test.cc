@@ -111,16 +111,6 @@ std::vector<double> shear_beam_surface(double height, double dt, std::size_t sam
   return surface;
 }
 
-// max |a - b| over the record, relative to max |b|.
-double record_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double difference = 0.0, scale = 0.0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-    difference = std::max(difference, std::abs(a[k] - b[k]));
-    scale = std::max(scale, std::abs(b[k]));
-  }
-  return difference / scale;
-}
-
 void expect_same_record(const char* name, const std::vector<double>& ours,
                         const std::vector<double>& reference, double tolerance) {
   const double difference = record_difference(ours, reference);

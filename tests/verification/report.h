@@ -2,9 +2,11 @@
 // quoted in docs/validation.md can be regenerated with `ctest -L verification -V`.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,16 @@ namespace slopesph::testing {
 
 inline double relative_error(double measured, double reference) {
   return std::abs(measured / reference - 1.0);
+}
+
+// Two records of the same samples: max |a - b| over them, relative to max |b|.
+inline double record_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double difference = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    difference = std::max(difference, std::abs(a[k] - b[k]));
+    scale = std::max(scale, std::abs(b[k]));
+  }
+  return difference / scale;
 }
 
 // Expects |measured / reference - 1| <= tolerance and records the figure.
