@@ -23,9 +23,24 @@ double max_lattice_frequency(const Scenario& scenario);
 
 // Stable explicit step: the CFL limit cfl h / (Vp + |v|max) and, when stiffness-proportional
 // damping is active, the damped central-difference limit 0.8 (2 / w_max)(sqrt(1 + xi^2) - xi),
-// xi = beta w_max / 2, w_max in rad/s (max_lattice_frequency when it is not positive and finite).
+// xi = beta w_max / 2, w_max in rad/s (max_lattice_frequency when it is not positive and finite):
+// the limit of the two-frequency form below with w_damping = w_elastic = w_max.
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active,
                         double w_max);
+// The same where the damping operator is not the elastic one: K (the elastic operator, highest
+// frequency w_elastic) and beta K_d (the damping stress's, K_d's highest eigenvalue w_damping^2;
+// rayleigh_damping below). Symplectic Euler with a velocity term, v' = v - dt (K x + beta K_d v),
+// x' = x + dt v', is stable when dt^2 K + 2 dt beta K_d < 4 (positive definite): for one mode
+// that is the Jury condition 4 - w^2 dt^2 - 2 beta w^2 dt > 0, whose root is the formula above,
+// and for two symmetric operators that need not commute it holds with their largest eigenvalues,
+// dt^2 w_elastic^2 + 2 dt beta w_damping^2 <= 4 (docs/performance.md). The 0.8 margin on top.
+double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active,
+                        double w_elastic, double w_damping);
+
+// The stiffness-proportional damping stress weights beta_i (internal/damping_terms.h) bound
+// a particle's correction C to this largest eigenvalue, that of a flat free surface's (M_yy ~ 0.5).
+constexpr double kDampingCorrectionBound = 2.0;
+
 // The damping acceleration of seed eq. 19 during gravity loading, -(xi / dt) v (m/s^2), v the
 // velocity relative to the base.
 inline Vec2 loading_damping(double xi, double dt, const Vec2& v) { return -(xi / dt) * v; }
@@ -33,13 +48,16 @@ inline Vec2 loading_damping(double xi, double dt, const Vec2& v) { return -(xi /
 // The Rayleigh damping acceleration of seed eq. 11 (from eqs. 8-10) during shaking (m/s^2), the
 // damping force c_R u_dot divided by rho and applied against the motion: the mass part
 // -alpha_R v on the velocity relative to the base (validation.md section 4), and the stiffness
-// part -beta_R K v read through seed eqs. 9-10 as beta_R times the rate of the internal force over
-// the last step, (a_int(t) - a_int(t - dt)) / dt, a_int = div(sigma) / rho; with a_int = -K u that
-// is -beta_R K v. Sign convention: tension positive, a_int the stress part of the momentum
-// equation (forces.h).
-inline Vec2 rayleigh_damping(const RayleighDamping& d, double dt, const Vec2& v,
-                             const Vec2& internal, const Vec2& previous_internal) {
-  return -d.alpha * v + (d.beta / dt) * (internal - previous_internal);
+// part -beta_R K v read through seed eqs. 9-10 as the divergence of a damping stress,
+// sigma_d = beta_i (d sigma / dt), each particle's constitutive stress rate of the step (Hooke's
+// increment and the Mohr-Coulomb return, without the Jaumann rotation) times its weight beta_i
+// (= beta_R with full support, internal/damping_terms.h), through the same energy-conjugate
+// divergence as the stress (forces.h): `stiffness` = div(sigma_d) / rho. In the elastic range
+// that is -beta_R K v with K the elastic operator where C is bounded, and its power
+// -sum_i V_i sigma_d,i : L_i = -sum_i V_i beta_i L_i : D : L_i <= 0 (dissipative to round-off).
+// Sign convention: tension positive.
+inline Vec2 rayleigh_damping(const RayleighDamping& d, const Vec2& v, const Vec2& stiffness) {
+  return -d.alpha * v + stiffness;
 }
 
 // The same with w_max = max_lattice_frequency(scenario).

@@ -97,6 +97,13 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 void size_momentum_columns(const Particles& p, MomentumColumns& columns);
 void pack_momentum_columns(const Particles& p, MomentumColumns& columns, std::size_t from);
 void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads);
+// The stiffness-proportional damping stress's columns (stress_update.h DampingStress) of the base
+// and the ghosts, inside the region after pack_momentum_columns (an orphaned loop): base particle
+// b carries base_damping[b - p.soil] (beta times its stress rate; rho and V from `columns`), a
+// mirror ghost its source's T_d mirrored, a free-field ghost none. accumulate_momentum_sums over
+// them, with the viscosity and the artificial stress off, gives the damping stress's divergence.
+void pack_damping_columns(const Particles& p, const MomentumColumns& columns,
+                          const std::vector<Stress>& base_damping, MomentumColumns& damping);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& parameters,
                               PairScratch& scratch);

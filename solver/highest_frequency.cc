@@ -8,6 +8,7 @@
 #include "solver/csph.h"
 #include "solver/elasticity.h"
 #include "solver/forces.h"
+#include "solver/internal/damping_terms.h"
 #include "solver/internal/pair_scratch.h"
 #include "solver/kinematics.h"
 
@@ -43,8 +44,10 @@ std::vector<Vec2> start_vector(const std::vector<Vec2>& previous, std::size_t so
 class ElasticOperator {
  public:
   ElasticOperator(const Scenario& s, Particles& particles, const NeighbourList& list,
-                  PairCache& cache, int threads)
-      : p_(particles),
+                  PairCache& cache, int threads, FrequencyOperator kind)
+      : kind_(kind),
+        beta_(s.damping.beta),
+        p_(particles),
         list_(list),
         cache_(cache),
         kernel_(s.discretization.particle_spacing * s.discretization.smoothing_length_ratio),
@@ -69,10 +72,19 @@ class ElasticOperator {
     for (std::size_t b = p_.soil; b < p_.real; ++b) p_.velocity[b].setZero();
     update_ghosts(p_);
     compute_velocity_gradients(p_, list_, cache_, scratch_, gradient_, threads_);
-    for (std::size_t i = 0; i < p_.soil; ++i)
+    for (std::size_t i = 0; i < p_.soil; ++i) {
       p_.stress[i] =
           hooke_increment(soils_[p_.material[i]].elastic, strain_increment(gradient_[i], 1.0));
-    assign_base_stress(p_, list_, kernel_, Vec2::Zero(), soils_, threads_);
+      if (kind_ == FrequencyOperator::damping) {
+        const GradientCorrection& c = p_.correction[i];
+        p_.stress[i] = (damping_weight(beta_, c.xx, c.xy, c.yy) / beta_) * p_.stress[i];
+      }
+    }
+    if (kind_ == FrequencyOperator::damping) {
+      for (std::size_t b = p_.soil; b < p_.real; ++b) p_.stress[b] = Stress{};
+    } else {
+      assign_base_stress(p_, list_, kernel_, Vec2::Zero(), soils_, threads_);
+    }
     update_ghosts(p_);
     compute_stress_accelerations(p_, list_, cache_, momentum_, scratch_, columns_, ku, viscous_,
                                  threads_);
@@ -81,6 +93,8 @@ class ElasticOperator {
   }
 
  private:
+  FrequencyOperator kind_;
+  double beta_;  // s, the scenario's stiffness-proportional coefficient
   Particles& p_;
   const NeighbourList& list_;
   PairCache& cache_;
@@ -124,10 +138,11 @@ double power_step(ElasticOperator& k, std::vector<Vec2>& u, std::vector<Vec2>& k
 FrequencyEstimate highest_elastic_frequency(const Scenario& scenario, Particles& particles,
                                             const NeighbourList& list, PairCache& cache,
                                             const std::vector<Vec2>& start, int iterations,
-                                            int threads) {
+                                            int threads, FrequencyOperator kind) {
   FrequencyEstimate e;
   if (particles.soil == 0) return e;
-  ElasticOperator k(scenario, particles, list, cache, threads);
+  if (kind == FrequencyOperator::damping && !(scenario.damping.beta > 0.0)) return e;
+  ElasticOperator k(scenario, particles, list, cache, threads, kind);
   std::vector<Vec2> u = start_vector(start, particles.soil), ku(particles.soil);
   for (std::size_t i = 0; i < u.size(); ++i)
     if (particles.side_fixed[i]) u[i].x() = 0.0;

@@ -7,6 +7,9 @@
 // (seed eq. 7), with the base held, the side columns on rollers and the ghosts mirrored. Its
 // modes satisfy K u = -w^2 u; the iteration converges to the largest |w^2|, which on the seed
 // slope is a mode at the crest corner with w ~ 0.56 (2 Vp / dp) (docs/performance.md).
+// The damping operator K_d is the same with each particle's stress weighted by beta_i / beta
+// (damping.h, the stiffness-proportional damping stress) and no base stress (the damping stress
+// has none); beta K_d's highest eigenvalue beta w_d^2 sets the damped step limit.
 #pragma once
 
 #include <vector>
@@ -21,6 +24,8 @@ namespace slopesph {
 
 // |K u / |K u| + u / |u|| below which u is an eigenvector and w exact to round-off.
 constexpr double kFrequencyConverged = 1e-6;
+
+enum class FrequencyOperator { elastic, damping };
 
 struct FrequencyEstimate {
   double omega = 0.0;      // rad/s, sqrt(|K u| / |u|) at the last iteration
@@ -41,6 +46,7 @@ struct FrequencyEstimate {
 FrequencyEstimate highest_elastic_frequency(const Scenario& scenario, Particles& particles,
                                             const NeighbourList& list, PairCache& cache,
                                             const std::vector<Vec2>& start, int iterations,
-                                            int threads);
+                                            int threads,
+                                            FrequencyOperator kind = FrequencyOperator::elastic);
 
 }  // namespace slopesph

@@ -360,6 +360,48 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
   }
 }
 
+void pack_damping_columns(const Particles& p, const MomentumColumns& columns,
+                          const std::vector<Stress>& base_damping, MomentumColumns& d) {
+  auto none = [&](std::size_t j) {
+    d.density[j] = columns.density[j];
+    d.volume[j] = columns.volume[j];
+    d.sxx[j] = d.sxy[j] = d.syx[j] = d.syy[j] = 0.0;
+    d.tensile[j] = 0;
+  };
+  const auto first = static_cast<long>(p.soil), real = static_cast<long>(p.real);
+#pragma omp for schedule(static)
+  for (long q = first; q < real; ++q) {
+    const auto b = static_cast<std::size_t>(q);
+    const GradientCorrection& k = p.correction[b];
+    const CorrectedStress<double> s = corrected_stress_of(base_damping[b - p.soil], k.xx, k.xy, k.yy);
+    d.density[b] = columns.density[b];
+    d.volume[b] = columns.volume[b];
+    d.sxx[b] = s.xx;
+    d.sxy[b] = s.xy;
+    d.syx[b] = s.yx;
+    d.syy[b] = s.yy;
+    d.tensile[b] = 0;
+  }
+  const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
+  const auto ghosts = static_cast<long>(p.ghost_source.size());
+#pragma omp for schedule(static)
+  for (long g = 0; g < ghosts; ++g) {
+    const std::size_t j = p.real + static_cast<std::size_t>(g);
+    if (p.free_field_ghosts) {
+      none(j);
+      continue;
+    }
+    const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
+    d.density[j] = d.density[source];
+    d.volume[j] = d.volume[source];
+    d.sxx[j] = d.sxx[source];
+    d.sxy[j] = shear_sign * d.sxy[source];
+    d.syx[j] = shear_sign * d.syx[source];
+    d.syy[j] = d.syy[source];
+    d.tensile[j] = 0;
+  }
+}
+
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& m,
                               PairScratch& scratch) {

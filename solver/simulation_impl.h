@@ -73,12 +73,14 @@ class SimulationImpl {
   const RunRecord& run_record() const { return run_; }
 
   double stable_step(bool rayleigh_active) const;
-  // Measures the highest frequency of the elastic operator on the current particles (warm
-  // started from the last measurement) for stable_step(true); until the first call that uses
-  // max_lattice_frequency. Does nothing without stiffness-proportional damping (beta = 0),
-  // whose step limit is the only one that needs it.
+  // Measures the highest frequencies of the elastic operator and of the damping stress's
+  // operator on the current particles (each warm started from its last measurement) for
+  // stable_step(true); until the first call that uses max_lattice_frequency. Does nothing
+  // without stiffness-proportional damping (beta = 0), whose step limit is the only one that
+  // needs them.
   void measure_highest_frequency(int iterations);
   double highest_frequency() const { return highest_frequency_; }
+  double damping_frequency() const { return damping_frequency_; }
   // The budget's stocks (kinetic, strain) now and its integrals since the last reset.
   Energies energies() const;
   // Work and dissipation integrals since the start of the run (gravity loading included): the
@@ -146,6 +148,15 @@ class SimulationImpl {
   PairCache cache_;
   PairScratchPtr scratch_;             // the pair loops' working memory
   MomentumColumns columns_;            // the stress stage's product for the momentum loop
+  // The stiffness-proportional damping stress (damping.h): its columns, written by the stress
+  // update while `damping_stress_` (a shaking step with Rayleigh damping and beta > 0), and the
+  // momentum loop's second pass over them (viscosity and artificial stress off).
+  bool damping_stress_ = false;
+  MomentumColumns damping_columns_;
+  std::vector<Stress> base_before_;   // the base's stress before the boundary stage
+  std::vector<Stress> base_damping_;  // the base's damping stress, beta (sigma - before) / dt
+  PairScratchPtr damping_scratch_;
+  MomentumParameters damping_parameters_;
   LoadBalance stress_balance_;         // the split of the per-particle stress update
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
   std::vector<double> plastic_work_;   // J/m per particle, cumulative
@@ -167,6 +178,8 @@ class SimulationImpl {
   double time_ = 0.0;                 // s since the start of the run
   double highest_frequency_ = 0.0;    // rad/s, 0 until measured
   std::vector<Vec2> frequency_mode_;  // the mode of the last measurement (warm start)
+  double damping_frequency_ = 0.0;    // rad/s, of the damping operator (highest_frequency.h)
+  std::vector<Vec2> damping_mode_;
 
   RunRecord run_;        // where run()'s stages stand
   bool resumed_ = false;  // restored from a snapshot: run() continues instead of starting

@@ -28,6 +28,8 @@ RunSnapshot SimulationImpl::snapshot() const {
   v.time = time_;
   v.highest_frequency = highest_frequency_;
   v.frequency_mode = frequency_mode_;
+  v.damping_frequency = damping_frequency_;
+  v.damping_mode = damping_mode_;
   v.free_field = free_field_.state();
   return s;
 }
@@ -70,6 +72,8 @@ void SimulationImpl::restore(const RunSnapshot& s) {
   time_ = v.time;
   highest_frequency_ = v.highest_frequency;
   frequency_mode_ = v.frequency_mode;
+  damping_frequency_ = v.damping_frequency;
+  damping_mode_ = v.damping_mode;
   free_field_.restore(scenario_, domain_, p_, list_, v.free_field);
   resumed_ = true;
 }

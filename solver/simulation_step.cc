@@ -30,11 +30,15 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)),
       scratch_(make_pair_scratch()),
+      damping_scratch_(make_pair_scratch()),
       compliant_(scenario, p_) {
   if (compliant_.active() && scenario.ground_motion.motion_at == GroundMotion::RecordedAt::within)
     throw std::invalid_argument(
         "a compliant base needs an outcrop motion: a within motion would need deconvolution");
   momentum_ = momentum_parameters(scenario);
+  damping_parameters_ = momentum_;
+  damping_parameters_.viscosity_alpha = damping_parameters_.viscosity_beta = 0.0;
+  damping_parameters_.artificial_stress = false;
   overburden_ = overburden_per_gravity(p_, scenario.discretization.particle_spacing, soils_,
                                        scenario.water_table);
   plastic_work_.assign(p_.soil, 0.0);
@@ -47,12 +51,14 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
 
 double SimulationImpl::stable_step(bool rayleigh_active) const {
   // 0 until measured: stable_time_step then takes the lattice bound.
-  double omega = highest_frequency_;
+  double omega = highest_frequency_, damping = damping_frequency_;
   if (free_field_.active()) {  // the free-field columns are part of the step too
-    const double model = omega > 0.0 ? omega : max_lattice_frequency(scenario_);
-    omega = std::max(model, free_field_.highest_frequency());
+    const double bound = max_lattice_frequency(scenario_);
+    const double column = free_field_.highest_frequency();
+    omega = std::max(omega > 0.0 ? omega : bound, column);
+    damping = std::max(damping > 0.0 ? damping : bound, column);
   }
-  return stable_time_step(scenario_, max_speed_, rayleigh_active, omega);
+  return stable_time_step(scenario_, max_speed_, rayleigh_active, omega, damping);
 }
 
 void SimulationImpl::start_free_field() {
@@ -68,15 +74,26 @@ void SimulationImpl::refresh_ghosts() {
   if (free_field_.active()) free_field_.write_ghosts(p_);
 }
 
+namespace {
+
+// The iteration approaches w from below: a lower value counts only once converged.
+void keep_estimate(FrequencyEstimate e, double& omega, std::vector<Vec2>& mode) {
+  if (!(e.omega > 0.0)) return;  // no stiffness (no soil): keep what there was
+  const bool converged = e.residual < kFrequencyConverged;
+  if (converged || e.omega > omega) omega = e.omega;
+  mode = std::move(e.mode);
+}
+
+}  // namespace
+
 void SimulationImpl::measure_highest_frequency(int iterations) {
   if (!(scenario_.damping.beta > 0.0)) return;  // only the stiffness damping's limit needs it
-  FrequencyEstimate e = highest_elastic_frequency(scenario_, p_, list_, cache_, frequency_mode_,
-                                                  iterations, threads_);
-  if (!(e.omega > 0.0)) return;  // no stiffness (no soil): keep what there was
-  // The iteration approaches w from below: a lower value counts only once converged.
-  const bool converged = e.residual < kFrequencyConverged;
-  if (converged || e.omega > highest_frequency_) highest_frequency_ = e.omega;
-  frequency_mode_ = std::move(e.mode);
+  keep_estimate(highest_elastic_frequency(scenario_, p_, list_, cache_, frequency_mode_,
+                                          iterations, threads_),
+                highest_frequency_, frequency_mode_);
+  keep_estimate(highest_elastic_frequency(scenario_, p_, list_, cache_, damping_mode_, iterations,
+                                          threads_, FrequencyOperator::damping),
+                damping_frequency_, damping_mode_);
 }
 
 // v += a dt, with the side columns held; returns the largest soil speed (NaN when any is NaN).
@@ -173,6 +190,8 @@ void SimulationImpl::refresh_neighbours(double moved2) {
 void SimulationImpl::update_stress(double dt) {
   prepare_gradient_sums(p_, *scratch_, threads_);
   size_momentum_columns(p_, columns_);
+  if (damping_stress_) size_momentum_columns(p_, damping_columns_);
+  const DampingStress damping{scenario_.damping.beta, damping_columns_};
   const StressModel model{soils_, p_.material, scenario_.artificial_stress.coefficient};
   const bool water = has_water_table(scenario_);
   const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
@@ -189,7 +208,8 @@ void SimulationImpl::update_stress(double dt) {
     const std::size_t begin = first_group * kStressGroup;
     const std::size_t end = std::min(end_group * kStressGroup, p_.soil);
     const long mine = update_stresses(p_, *scratch_, columns_, model, dt, begin, end,
-                                      plastic_work_, water ? &pore_work_ : nullptr);
+                                      plastic_work_, water ? &pore_work_ : nullptr,
+                                      damping_stress_ ? &damping : nullptr);
     stress_balance_.record(omp_get_wtime() - start);
 #pragma omp atomic
     fallbacks += mine;
@@ -198,6 +218,9 @@ void SimulationImpl::update_stress(double dt) {
 }
 
 void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
+  const bool damping = damping_stress_ && f.rayleigh;
+  if (damping) base_before_.assign(p_.stress.begin() + static_cast<long>(p_.soil),
+                                   p_.stress.begin() + static_cast<long>(p_.real));
   if (f.elastic_base) {
     // The soil's work on the base's stress is minus the base's stress power (forces.h).
     boundary_work_ -= advance_base_stress(p_, list_, kernel_, soils_, dt, threads_) * dt;
@@ -210,6 +233,15 @@ void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);
+  if (damping) {  // the base's damping stress: beta times its stress rate (damping.h)
+    base_damping_.resize(base_before_.size());
+    const double w = scenario_.damping.beta / dt;
+    for (std::size_t k = 0; k < base_before_.size(); ++k) {
+      const Stress &now = p_.stress[p_.soil + k], &before = base_before_[k];
+      base_damping_[k] = {w * (now.xx - before.xx), w * (now.yy - before.yy),
+                          w * (now.zz - before.zz), w * (now.xy - before.xy)};
+    }
+  }
   refresh_ghosts();
 }
 
@@ -223,11 +255,18 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
   parts_.body = f.body;
+  const bool damping_stress = damping_stress_ && f.rayleigh;
   prepare_momentum_sums(p_, *scratch_, threads_);
+  if (damping_stress) prepare_momentum_sums(p_, *damping_scratch_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
     pack_momentum_columns(p_, columns_, p_.soil);  // base and ghosts, after the boundary stage
     accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_);
+    if (damping_stress) {
+      pack_damping_columns(p_, columns_, base_damping_, damping_columns_);
+      accumulate_momentum_sums(p_, list_, cache_, damping_columns_, damping_parameters_,
+                               *damping_scratch_);
+    }
 #pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
@@ -235,8 +274,13 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
           momentum_accelerations(*scratch_, i, p_.density[i], momentum_.artificial_stress);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = loading_damping(f.loading_damping, dt, v);
-      if (f.rayleigh)
-        damping += rayleigh_damping(rd, dt, v, a.stress, p_.internal_acceleration[i]);
+      if (f.rayleigh) {
+        const Vec2 stiffness =
+            damping_stress
+                ? momentum_accelerations(*damping_scratch_, i, p_.density[i], false).stress
+                : Vec2::Zero();
+        damping += rayleigh_damping(rd, v, stiffness);
+      }
       p_.internal_acceleration[i] = a.stress;
       parts_.artificial[i] = a.artificial;
       parts_.viscous[i] = a.viscous;
@@ -283,6 +327,8 @@ void SimulationImpl::check_stability(long step, double time) const {
 }
 
 void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
+  // No stress update precedes it, so no stress rate: no stiffness damping in this evaluation.
+  damping_stress_ = false;
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
   assign_pore_pressures(p_, scenario_.water_table, -forcing.body.y(), threads_);
   // No stress update precedes the first evaluation: the soil's columns from its current state.
@@ -301,6 +347,7 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   // The pore pressure at the new positions, under the gravity of the step's end (body = (., -g)).
   assign_pore_pressures(p_, scenario_.water_table, -forcing.body.y(), threads_);
   if (free_field_.active()) free_field_.keep_stress_before(p_);
+  damping_stress_ = forcing.rayleigh && scenario_.damping.beta > 0.0;
   update_stress(dt);
   compute_forces(dt, forcing);
   if (free_field_.active())

@@ -58,6 +58,8 @@ struct SolverState {
   double time = 0.0;
   double highest_frequency = 0.0;
   std::vector<Vec2> frequency_mode;
+  double damping_frequency = 0.0;  // of the damping stress's operator (highest_frequency.h)
+  std::vector<Vec2> damping_mode;
   std::vector<double> free_field;  // FreeFieldSides::state()
 };
 
@@ -158,6 +160,8 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("time", v.time);
   visit("highest_frequency", v.highest_frequency);
   visit("frequency_mode", v.frequency_mode);
+  visit("damping_frequency", v.damping_frequency);
+  visit("damping_mode", v.damping_mode);
   visit("free_field", v.free_field);
 }
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "solver/internal/csph_terms.h"
+#include "solver/internal/damping_terms.h"
 #include "solver/internal/pair_scratch.h"
 #include "solver/kinematics.h"
 #include "solver/internal/stress_terms.h"
@@ -144,6 +145,29 @@ void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>&
   for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = lane_true(tensile, l) ? 1 : 0;
 }
 
+// The damping stress sigma_d = beta_i (sigma_new - sigma_rotated) / dt (damping.h) of these
+// particles as momentum columns: rho, V and T_d = sigma_d C; never tensile (no artificial stress).
+template <typename T>
+void write_damping_columns(const DampingStress& d, std::size_t i, const StressT<T>& rotated,
+                           const StressT<T>& stress, const T& density, const T& mass,
+                           const CsphInverse<T>& correction, double dt) {
+  const T w = damping_weight<T>(d.beta, correction.xx, correction.xy, correction.yy) * (1.0 / dt);
+  StressT<T> rate = stress;
+  rate.xx = w * (stress.xx - rotated.xx);
+  rate.yy = w * (stress.yy - rotated.yy);
+  rate.zz = w * (stress.zz - rotated.zz);
+  rate.xy = w * (stress.xy - rotated.xy);
+  const CorrectedStress<T> s = corrected_stress_of(rate, correction.xx, correction.xy, correction.yy);
+  MomentumColumns& c = d.columns;
+  store(c.density.data() + i, density);
+  store(c.volume.data() + i, mass / density);
+  store(c.sxx.data() + i, s.xx);
+  store(c.sxy.data() + i, s.xy);
+  store(c.syx.data() + i, s.yx);
+  store(c.syy.data() + i, s.yy);
+  for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = 0;
+}
+
 // The CSPH loop's sums (csph.cc): moment matrix M (xx, xy = yx, yy) and raw gradient.
 template <typename T>
 struct GradientSums {
@@ -217,7 +241,7 @@ template <typename T>
 long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                   const SoilModel& soil, double artificial_coefficient, double dt,
                   std::size_t i, std::vector<double>& plastic_work,
-                  std::vector<double>* pore_work) {
+                  std::vector<double>* pore_work, const DampingStress* damping) {
   const T old_density = load_column<T>(p.density, i);
   const Gradient<T> L = corrected_gradient_of(gradient_sums<T>(scratch, i));
   // C = M^-1: L_i = sum_j V_j (v_j - v_i) (x) C_i g_ij.
@@ -267,6 +291,9 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
   const T pore_pressure = load_column<T>(p.pore_pressure, i);
   write_momentum_columns<T>(columns, i, total_stress_of(stress, pore_pressure), artificial, density,
                             load_column<T>(p.mass, i), correction);
+  if (damping)
+    write_damping_columns<T>(*damping, i, rotated, stress, density, load_column<T>(p.mass, i),
+                             correction, dt);
   if (pore_work) {
     const T work = pore_pressure * (L.xx + L.yy) * dt / density;  // u div(v) dt / rho, J/kg
     for (std::size_t l = 0; l < kWidth<T>; ++l)
@@ -282,13 +309,13 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
 long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                      const StressModel& model, double dt,
                      std::size_t begin, std::size_t end, std::vector<double>& plastic_work,
-                     std::vector<double>* pore_work) {
+                     std::vector<double>* pore_work, const DampingStress* damping) {
   long fallbacks = 0;
   const double epsilon = model.artificial_coefficient;
   auto one_by_one = [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k)
       fallbacks += update_group<double>(p, scratch, columns, model.soils[model.material[k]],
-                                        epsilon, dt, k, plastic_work, pore_work);
+                                        epsilon, dt, k, plastic_work, pore_work, damping);
   };
   std::size_t i = begin;
   for (; i + kStressGroup <= end; i += kStressGroup) {
@@ -298,7 +325,7 @@ long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& 
                                       [first](MaterialIndex k) { return k == first; });
     if (one_soil)
       fallbacks += update_group<Lanes>(p, scratch, columns, model.soils[first], epsilon, dt, i,
-                                       plastic_work, pore_work);
+                                       plastic_work, pore_work, damping);
     else
       one_by_one(i, i + kStressGroup);
   }

@@ -23,6 +23,14 @@ struct StressModel {
   double artificial_coefficient;  // epsilon of Gray et al. (2001), -
 };
 
+// The stiffness-proportional damping stress of the shaking (damping.h): each particle's
+// constitutive stress rate of the step times its weight beta_i (internal/damping_terms.h),
+// written as momentum columns (T_d = sigma_d C) for a second pass of the momentum loop.
+struct DampingStress {
+  double beta;               // s, the scenario's stiffness-proportional coefficient
+  MomentumColumns& columns;  // sized by size_momentum_columns
+};
+
 // Particles per group of the update. A caller splitting the soil between threads cuts it at
 // multiples of this, so that which particles form a group, and so every result, depends on the
 // particle order alone.
@@ -35,10 +43,12 @@ constexpr std::size_t kStressGroup = 8;
 // multiple of kStressGroup. Returns how many of them had a near-singular CSPH moment matrix
 // (fallbacks).
 // pore_work, when given (a water table), gains each particle's work of the pore pressure over
-// the step, V u div(v) dt (J/m; Energies::pore_pressure_work).
+// the step, V u div(v) dt (J/m; Energies::pore_pressure_work). damping, when given, gains the
+// soil's damping-stress columns.
 long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                      const StressModel& model, double dt,
                      std::size_t begin, std::size_t end, std::vector<double>& plastic_work,
-                     std::vector<double>* pore_work = nullptr);
+                     std::vector<double>* pore_work = nullptr,
+                     const DampingStress* damping = nullptr);
 
 }  // namespace slopesph

@@ -23,16 +23,18 @@ Scenario damped_square() {
 }
 
 FrequencyEstimate estimate(const Scenario& s, int iterations, int threads,
-                           const std::vector<Vec2>& start = {}) {
+                           const std::vector<Vec2>& start = {},
+                           FrequencyOperator kind = FrequencyOperator::elastic) {
   SimulationImpl sim(s, RunOptions{threads});
   PairCache cache;
   return highest_elastic_frequency(s, sim.particles(), sim.neighbours(), cache, start, iterations,
-                                   threads);
+                                   threads, kind);
 }
 
-double damped_limit(double omega) {
-  const double xi = kBeta * omega / 2.0;
-  return (2.0 / omega) * (std::sqrt(1.0 + xi * xi) - xi);
+// The limit of dt^2 w_e^2 + 2 dt beta w_d^2 <= 4 (damping.h), without the solver's 0.8 margin.
+double damped_limit(double w_elastic, double w_damping) {
+  const double c = kBeta * w_damping * w_damping;
+  return 4.0 / (c + std::sqrt(c * c + 4.0 * w_elastic * w_elastic));
 }
 
 TEST(HighestFrequency, ConvergesToAModeBelowTheLatticeBound) {
@@ -76,13 +78,16 @@ TEST(HighestFrequency, SetsTheDampedStepOfTheSimulationOnlyWithStiffnessDamping)
   EXPECT_EQ(sim.stable_step(true), lattice_step);  // before any measurement: the lattice bound
   sim.measure_highest_frequency(300);
   EXPECT_GT(sim.highest_frequency(), 0.0);
-  EXPECT_EQ(sim.stable_step(true), stable_time_step(s, 0.0, true, sim.highest_frequency()));
+  EXPECT_GT(sim.damping_frequency(), 0.0);
+  EXPECT_EQ(sim.stable_step(true), stable_time_step(s, 0.0, true, sim.highest_frequency(),
+                                                    sim.damping_frequency()));
   EXPECT_GT(sim.stable_step(true), 2.0 * lattice_step);  // w ~ 0.54 of the bound, dt ~ 1/w^2
   Scenario undamped = s;
   undamped.damping = {0.5, 0.0};  // mass-proportional only: no damped limit, nothing to measure
   SimulationImpl plain(undamped, RunOptions{});
   plain.measure_highest_frequency(300);
   EXPECT_EQ(plain.highest_frequency(), 0.0);
+  EXPECT_EQ(plain.damping_frequency(), 0.0);
 }
 
 TEST(HighestFrequency, ARunGoesOnBitwiseAsWithoutTheMeasurement) {
@@ -112,6 +117,20 @@ TEST(HighestFrequency, ARunGoesOnBitwiseAsWithoutTheMeasurement) {
   }
 }
 
+TEST(HighestFrequency, TheDampingOperatorIsBoundedByTheElasticOne) {
+  // K_d weights each particle's stress by beta_i / beta <= 1 and drops the base's: its highest
+  // eigenvalue cannot exceed K's by much (equal where every weight is 1 and the base carries
+  // little), and on the square at rest, where only the corners' C exceed the bound, it is close.
+  const Scenario s = damped_square();
+  const FrequencyEstimate elastic = estimate(s, 300, 1);
+  const FrequencyEstimate damping = estimate(s, 300, 1, {}, FrequencyOperator::damping);
+  EXPECT_LT(damping.residual, 1e-3);
+  EXPECT_GT(damping.omega, 0.5 * elastic.omega);
+  EXPECT_LT(damping.omega, 1.01 * elastic.omega);
+  EXPECT_EQ(estimate(s, 60, 2, {}, FrequencyOperator::damping).omega,
+            estimate(s, 60, 1, {}, FrequencyOperator::damping).omega);  // bitwise
+}
+
 TEST(HighestFrequency, StopsOnceConverged) {
   const FrequencyEstimate e = estimate(damped_square(), 5000, 1);
   EXPECT_LT(e.iterations, 5000);  // measured ~1000 on this square
@@ -137,13 +156,14 @@ TEST(HighestFrequency, AWarmStartFindsTheSameModeInFewIterations) {
 bool blows_up_at(double factor) {
   const Scenario s = damped_square();
   const FrequencyEstimate e = estimate(s, 300, 1);
+  const FrequencyEstimate d = estimate(s, 300, 1, {}, FrequencyOperator::damping);
   SimulationImpl sim(s, RunOptions{});
   Particles& p = sim.particles();
   const double amplitude = 1e-3 * std::sqrt(static_cast<double>(p.soil));  // m/s per particle
   for (std::size_t i = 0; i < p.soil; ++i) p.velocity[i] = amplitude * e.mode[i];
   Forcing shaking;
   shaking.rayleigh = true;
-  const double dt = factor * damped_limit(e.omega);
+  const double dt = factor * damped_limit(e.omega, d.omega);
   EXPECT_LT(dt, stable_time_step(s, 0.0, false));  // the damped limit binds, not the CFL one
   sim.evaluate(dt, shaking);
   try {
@@ -155,11 +175,11 @@ bool blows_up_at(double factor) {
 }
 
 TEST(HighestFrequency, GivesTheDampedStabilityLimitOfTheStep) {
-  // The central-difference limit of a damped oscillator, with the measured w, separates stable
-  // from unstable steps of the whole solver. Bracket 0.95-1.2: the solver's stiffness damping is
-  // the backward difference of the internal force (seed eq. 11), not the oscillator's exact
-  // velocity term, so its limit differs from the formula by some per cent (measured: stable at
-  // 1.05, unstable at 1.2). The solver runs at 0.8 of the formula.
+  // The limit dt^2 w_e^2 + 2 dt beta w_d^2 = 4 (damping.h), with the measured w_e and w_d,
+  // separates stable from unstable steps of the whole solver. Bracket 0.95-1.2: the bound is
+  // sufficient for two operators that do not commute, and the stiffness damping is the
+  // constitutive stress rate of the step, not the oscillator's exact velocity term, so the
+  // solver's limit lies some per cent above it. The solver runs at 0.8 of the formula.
   EXPECT_FALSE(blows_up_at(0.95));
   EXPECT_TRUE(blows_up_at(1.2));
 }
