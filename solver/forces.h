@@ -100,22 +100,26 @@ void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads
 // The stiffness-proportional damping stress's columns (stress_update.h DampingStress) of the base
 // and the ghosts, inside the region after pack_momentum_columns (an orphaned loop): base particle
 // b carries base_damping[b - p.soil] (beta times its stress rate; rho and V from `columns`), a
-// mirror ghost its source's T_d mirrored, a free-field ghost none. accumulate_momentum_sums over
-// them, with the viscosity and the artificial stress off, gives the damping stress's divergence.
+// mirror ghost its source's T_d mirrored, a free-field ghost none. accumulate_momentum_sums sums
+// their divergence beside the stress's.
 void pack_damping_columns(const Particles& p, const MomentumColumns& columns,
                           const std::vector<Stress>& base_damping, MomentumColumns& damping);
+// With `damping` (pack_damping_columns), the same loop also sums the damping stress's divergence
+// (the conjugate form of the stress term, on T_d).
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& parameters,
-                              PairScratch& scratch);
+                              PairScratch& scratch, const MomentumColumns* damping = nullptr);
 
 // Soil particle i's accelerations after accumulate_momentum_sums, m/s^2: from the stresses (seed
-// eq. 7), the artificial viscosity and the artificial stress (zero when it is off).
+// eq. 7), the artificial viscosity, the artificial stress (zero when it is off) and the damping
+// stress (zero unless `damping`: the sums were taken with its columns).
 struct MomentumAccelerations {
-  Vec2 stress, viscous, artificial;
+  Vec2 stress, viscous, artificial, damping;
   Vec2 internal() const { return stress + artificial; }  // what the stresses and R exert
 };
 MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
-                                             double density, bool artificial_stress);
+                                             double density, bool artificial_stress,
+                                             bool damping = false);
 
 // The model's pair forces on each base particle b (N/m, index b - p.soil), from b's full
 // neighbour list with the momentum loop's pair terms: F_b = m_b sum_j m_j (P g - Pi g + R term),

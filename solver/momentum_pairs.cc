@@ -22,6 +22,7 @@ namespace {
 // What a pair reads: the packed columns, positions and velocities (x, y interleaved), volumes, R.
 struct MomentumInputs {
   const double *x, *u, *volume, *density, *sxx, *sxy, *syx, *syy;
+  const double *dxx, *dxy, *dyx, *dyy;  // T_d, the damping stress's columns (or null)
   const Stress* r;
   const std::uint8_t* tensile;
   SplinePair spline;
@@ -29,7 +30,8 @@ struct MomentumInputs {
   double per_kernel_at_spacing;  // m^2
   MomentumParameters parameters;
 
-  MomentumInputs(const Particles& p, const MomentumColumns& c, const MomentumParameters& m)
+  MomentumInputs(const Particles& p, const MomentumColumns& c, const MomentumParameters& m,
+                 const MomentumColumns* d = nullptr)
       : x(p.position.data()->data()),
         u(p.velocity.data()->data()),
         volume(c.volume.data()),
@@ -38,6 +40,10 @@ struct MomentumInputs {
         sxy(c.sxy.data()),
         syx(c.syx.data()),
         syy(c.syy.data()),
+        dxx(d ? d->sxx.data() : nullptr),
+        dxy(d ? d->sxy.data() : nullptr),
+        dyx(d ? d->syx.data() : nullptr),
+        dyy(d ? d->syy.data() : nullptr),
         r(p.artificial_stress.data()),
         tensile(c.tensile.data()),
         spline(CubicSplineKernel(m.smoothing_length)),
@@ -51,14 +57,18 @@ struct MomentumInputs {
 template <typename T>
 struct PairState {
   T x, y, u, v, volume, density, sxx, sxy, syx, syy;
+  T dxx{}, dxy{}, dyx{}, dyy{};  // T_d (kDamping only)
 };
 
-// Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes).
-template <typename T>
+// Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes); with
+// kDamping its damping stress's too.
+template <typename T, bool kDamping = false>
 PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
   if constexpr (std::is_same_v<T, double>) {
-    return {in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.volume[j],
-            in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
+    PairState<double> s{in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.volume[j],
+                        in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
+    if constexpr (kDamping) s.dxx = in.dxx[j], s.dxy = in.dxy[j], s.dyx = in.dyx[j], s.dyy = in.dyy[j];
+    return s;
   } else {
     PairState<Lanes> s;
     load_pairs(in.x + 2 * j, s.x, s.y);
@@ -69,6 +79,12 @@ PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
     s.sxy = load(in.sxy + j);
     s.syx = load(in.syx + j);
     s.syy = load(in.syy + j);
+    if constexpr (kDamping) {
+      s.dxx = load(in.dxx + j);
+      s.dxy = load(in.dxy + j);
+      s.dyx = load(in.dyx + j);
+      s.dyy = load(in.dyy + j);
+    }
     return s;
   }
 }
@@ -99,6 +115,7 @@ ArtificialState<T> artificial_of(const MomentumInputs& in, std::size_t j) {
 template <typename T>
 struct Terms {
   T internal_x, internal_y, viscous_x, viscous_y, artificial_x, artificial_y;
+  T damping_x{}, damping_y{};  // the damping stress's, (T_d,i + T_d,j) g (kDamping only)
 };
 
 // Seed eq. 7 (eq. 14 with the viscosity) for one pair. The seed writes -m_j (sigma_i / rho_i^2 +
@@ -111,7 +128,7 @@ struct Terms {
 // a few vector operations, cheaper than loading it. With R_i + R_j = 0 (compression, most of a
 // slope) the artificial term is exactly zero, so running it for a pair that does not need it
 // changes nothing.
-template <bool kArtificial, bool kFourth, typename T>
+template <bool kArtificial, bool kFourth, typename T, bool kDamping = false>
 [[gnu::always_inline]] inline Terms<T> pair_terms(const PairState<T>& a, const PairState<T>& b,
                                                   const ArtificialState<T>* ra,
                                                   const ArtificialState<T>* rb,
@@ -135,34 +152,40 @@ template <bool kArtificial, bool kFourth, typename T>
     t.artificial_x = gx * rxx + gy * rxy;
     t.artificial_y = gx * rxy + gy * ryy;
   }
+  if constexpr (kDamping) {  // the same conjugate form as the stress term
+    t.damping_x = gx * (a.dxx + b.dxx) + gy * (a.dxy + b.dxy);
+    t.damping_y = gx * (a.dyx + b.dyx) + gy * (a.dyy + b.dyy);
+  }
   return t;
 }
 
-// The sums' lanes (PairSum): stress 0-1, viscosity 2-3, artificial stress 4-5 (kMomentumLanes).
+// The sums' lanes (PairSum): stress 0-1, viscosity 2-3, artificial stress 4-5, damping stress
+// 6-7 (momentum_accelerations).
 inline Lanes as_lanes(const Terms<double>& t) {
-  return Lanes{t.internal_x, t.internal_y, t.viscous_x, t.viscous_y, t.artificial_x, t.artificial_y};
+  return Lanes{t.internal_x,   t.internal_y,   t.viscous_x, t.viscous_y,
+               t.artificial_x, t.artificial_y, t.damping_x, t.damping_y};
 }
 
 // One receiver's pairs. Pair (j, i): P is the same, grad_j W = -grad_i W, Pi_ji = Pi_ij. The
 // base and ghosts carry no momentum equation.
-template <bool kArtificial, bool kFourth>
+template <bool kArtificial, bool kFourth, bool kDamping>
 void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std::size_t i,
                     std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
                     PairSum& own) {
-  const PairState<double> a = state_of<double>(in, i);
+  const PairState<double> a = state_of<double, kDamping>(in, i);
   const ArtificialState<double> ra = artificial_of<double>(in, i);
   const bool tensile_i = in.tensile[i] != 0;
   Lanes sum = own.v;
   for (std::uint32_t k = begin; k < end; ++k) {
     const std::uint32_t j = indices[k];
-    const PairState<double> b = state_of<double>(in, j);
+    const PairState<double> b = state_of<double, kDamping>(in, j);
     Terms<double> t;
     // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
     if (kArtificial && (tensile_i || in.tensile[j] != 0)) {
       const ArtificialState<double> rb = artificial_of<double>(in, j);
-      t = pair_terms<true, kFourth>(a, b, &ra, &rb, in);
+      t = pair_terms<true, kFourth, double, kDamping>(a, b, &ra, &rb, in);
     } else {
-      t = pair_terms<false, kFourth, double>(a, b, nullptr, nullptr, in);
+      t = pair_terms<false, kFourth, double, kDamping>(a, b, nullptr, nullptr, in);
     }
     const Lanes terms = as_lanes(t);
     sum += b.volume * terms;
@@ -172,13 +195,14 @@ void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std:
 }
 
 // The lane vectors of a group entry as the eight particles' sums (lane l -> sums[l]). Without the
-// artificial stress: the four values in lanes 0-3, repeated in lanes 4-7 (which nothing reads
-// then); with it, an 8 x 8 transpose puts the artificial terms in lanes 4-5.
-template <bool kArtificial>
+// artificial and the damping stress: the four values in lanes 0-3, repeated in lanes 4-7 (which
+// nothing reads then); with either, an 8 x 8 transpose puts the artificial terms in lanes 4-5
+// and the damping terms in 6-7 (zero where off).
+template <bool kArtificial, bool kDamping>
 void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
-  if constexpr (kArtificial) {
+  if constexpr (kArtificial || kDamping) {
     const Lanes rows[kGroup] = {t.internal_x,   t.internal_y,   t.viscous_x, t.viscous_y,
-                                t.artificial_x, t.artificial_y, Lanes{},     Lanes{}};
+                                t.artificial_x, t.artificial_y, t.damping_x, t.damping_y};
     transpose8(rows, sums);
     return;
   }
@@ -197,10 +221,10 @@ void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
 
 // A regular group: receivers i .. i + 7, entry q of receiver i + l being (i + l, j0 + l), all
 // eight pairs of an entry as one vector per quantity.
-template <bool kArtificial, bool kFourth>
+template <bool kArtificial, bool kFourth, bool kDamping>
 void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const std::uint32_t* upper,
                  std::size_t i, std::uint32_t count, const PartnerSums& partners, PairSum* own) {
-  const PairState<Lanes> a = state_of<Lanes>(in, i);
+  const PairState<Lanes> a = state_of<Lanes, kDamping>(in, i);
   std::uint64_t flags_i;  // the eight receivers' tensile flags at once
   std::memcpy(&flags_i, in.tensile + i, sizeof flags_i);
   const bool tensile_i = flags_i != 0;
@@ -209,16 +233,16 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
   Terms<Lanes> sum{};
   for (std::uint32_t q = 0; q < count; ++q) {
     const std::size_t j0 = indices[upper[i] + q];
-    const PairState<Lanes> b = state_of<Lanes>(in, j0);
+    const PairState<Lanes> b = state_of<Lanes, kDamping>(in, j0);
     std::uint64_t flags;  // the eight partners' tensile flags at once
     std::memcpy(&flags, in.tensile + j0, sizeof flags);
     const bool tensile = tensile_i || flags != 0;
     Terms<Lanes> t;
     if (kArtificial && tensile) {
       const ArtificialState<Lanes> rb = artificial_of<Lanes>(in, j0);
-      t = pair_terms<true, kFourth>(a, b, &ra, &rb, in);
+      t = pair_terms<true, kFourth, Lanes, kDamping>(a, b, &ra, &rb, in);
     } else {
-      t = pair_terms<false, kFourth, Lanes>(a, b, nullptr, nullptr, in);
+      t = pair_terms<false, kFourth, Lanes, kDamping>(a, b, nullptr, nullptr, in);
     }
     sum.internal_x += b.volume * t.internal_x;
     sum.internal_y += b.volume * t.internal_y;
@@ -228,37 +252,42 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
       sum.artificial_x += b.volume * t.artificial_x;
       sum.artificial_y += b.volume * t.artificial_y;
     }
+    if constexpr (kDamping) {
+      sum.damping_x += b.volume * t.damping_x;
+      sum.damping_y += b.volume * t.damping_y;
+    }
     PairSum* partner = partners.of(static_cast<std::uint32_t>(j0));
     if (!partner) continue;
     const Terms<Lanes> scaled = {a.volume * t.internal_x,   a.volume * t.internal_y,
                                  a.volume * t.viscous_x,    a.volume * t.viscous_y,
-                                 a.volume * t.artificial_x, a.volume * t.artificial_y};
+                                 a.volume * t.artificial_x, a.volume * t.artificial_y,
+                                 a.volume * t.damping_x,    a.volume * t.damping_y};
     // One cache line per partner sum: consecutive entries' partner runs overlap by whole lines,
     // so a store reaches the next entry's load (with half lines it could not be forwarded).
     Lanes pairs[kGroup];
-    transpose<kArtificial>(scaled, pairs);
+    transpose<kArtificial, kDamping>(scaled, pairs);
     for (std::size_t l = 0; l < kGroup; ++l) partner[l].v = partner[l].v - pairs[l];
   }
   Lanes pairs[kGroup];
-  transpose<kArtificial>(sum, pairs);
+  transpose<kArtificial, kDamping>(sum, pairs);
   for (std::size_t l = 0; l < kGroup; ++l) own[l].v = pairs[l];
 }
 
-template <bool kArtificial, bool kFourth>
+template <bool kArtificial, bool kFourth, bool kDamping>
 void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
                          const MomentumColumns& columns, const MomentumParameters& m,
-                         PairScratch& scratch) {
-  const MomentumInputs in(p, columns, m);
+                         PairScratch& scratch, const MomentumColumns* damping) {
+  const MomentumInputs in(p, columns, m, damping);
   const std::uint32_t* indices = list.indices.data();
   const std::uint32_t* upper = list.upper.data();
   for_each_receiver_half_pairs(
       list, p.soil, cache.block, scratch.sums, scratch.momentum_balance,
       [&](std::size_t i, std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
           PairSum& own) {
-        receiver_pairs<kArtificial, kFourth>(in, indices, i, begin, end, partners, own);
+        receiver_pairs<kArtificial, kFourth, kDamping>(in, indices, i, begin, end, partners, own);
       },
       [&](std::size_t i, std::uint32_t count, const PartnerSums& partners, PairSum* own) {
-        group_pairs<kArtificial, kFourth>(in, indices, upper, i, count, partners, own);
+        group_pairs<kArtificial, kFourth, kDamping>(in, indices, upper, i, count, partners, own);
       });
 }
 
@@ -402,15 +431,29 @@ void pack_damping_columns(const Particles& p, const MomentumColumns& columns,
   }
 }
 
+namespace {
+
+template <bool kDamping>
+void momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
+                   const MomentumColumns& columns, const MomentumParameters& m,
+                   PairScratch& scratch, const MomentumColumns* damping) {
+  if (!m.artificial_stress)
+    momentum_half_pairs<false, false, kDamping>(p, list, cache, columns, m, scratch, damping);
+  else if (m.artificial_exponent == 4.0)
+    momentum_half_pairs<true, true, kDamping>(p, list, cache, columns, m, scratch, damping);
+  else
+    momentum_half_pairs<true, false, kDamping>(p, list, cache, columns, m, scratch, damping);
+}
+
+}  // namespace
+
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& m,
-                              PairScratch& scratch) {
-  if (!m.artificial_stress)
-    momentum_half_pairs<false, false>(p, list, cache, columns, m, scratch);
-  else if (m.artificial_exponent == 4.0)
-    momentum_half_pairs<true, true>(p, list, cache, columns, m, scratch);
+                              PairScratch& scratch, const MomentumColumns* damping) {
+  if (damping)
+    momentum_sums<true>(p, list, cache, columns, m, scratch, damping);
   else
-    momentum_half_pairs<true, false>(p, list, cache, columns, m, scratch);
+    momentum_sums<false>(p, list, cache, columns, m, scratch, nullptr);
 }
 
 }  // namespace slopesph

@@ -149,14 +149,12 @@ class SimulationImpl {
   PairScratchPtr scratch_;             // the pair loops' working memory
   MomentumColumns columns_;            // the stress stage's product for the momentum loop
   // The stiffness-proportional damping stress (damping.h): its columns, written by the stress
-  // update while `damping_stress_` (a shaking step with Rayleigh damping and beta > 0), and the
-  // momentum loop's second pass over them (viscosity and artificial stress off).
+  // update while `damping_stress_` (a shaking step with Rayleigh damping and beta > 0), which the
+  // momentum loop sums beside the stress's.
   bool damping_stress_ = false;
   MomentumColumns damping_columns_;
   std::vector<Stress> base_before_;   // the base's stress before the boundary stage
   std::vector<Stress> base_damping_;  // the base's damping stress, beta (sigma - before) / dt
-  PairScratchPtr damping_scratch_;
-  MomentumParameters damping_parameters_;
   LoadBalance stress_balance_;         // the split of the per-particle stress update
   std::vector<Vec2> listed_position_;  // positions at the last neighbour rebuild
   std::vector<double> plastic_work_;   // J/m per particle, cumulative

@@ -30,15 +30,11 @@ SimulationImpl::SimulationImpl(const Scenario& scenario, const RunOptions& optio
       skin_(0.2 * kernel_.h()),
       p_(build_particles(scenario)),
       scratch_(make_pair_scratch()),
-      damping_scratch_(make_pair_scratch()),
       compliant_(scenario, p_) {
   if (compliant_.active() && scenario.ground_motion.motion_at == GroundMotion::RecordedAt::within)
     throw std::invalid_argument(
         "a compliant base needs an outcrop motion: a within motion would need deconvolution");
   momentum_ = momentum_parameters(scenario);
-  damping_parameters_ = momentum_;
-  damping_parameters_.viscosity_alpha = damping_parameters_.viscosity_beta = 0.0;
-  damping_parameters_.artificial_stress = false;
   overburden_ = overburden_per_gravity(p_, scenario.discretization.particle_spacing, soils_,
                                        scenario.water_table);
   plastic_work_.assign(p_.soil, 0.0);
@@ -257,30 +253,20 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   parts_.body = f.body;
   const bool damping_stress = damping_stress_ && f.rayleigh;
   prepare_momentum_sums(p_, *scratch_, threads_);
-  if (damping_stress) prepare_momentum_sums(p_, *damping_scratch_, threads_);
 #pragma omp parallel num_threads(threads_)
   {
     pack_momentum_columns(p_, columns_, p_.soil);  // base and ghosts, after the boundary stage
-    accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_);
-    if (damping_stress) {
-      pack_damping_columns(p_, columns_, base_damping_, damping_columns_);
-      accumulate_momentum_sums(p_, list_, cache_, damping_columns_, damping_parameters_,
-                               *damping_scratch_);
-    }
+    if (damping_stress) pack_damping_columns(p_, columns_, base_damping_, damping_columns_);
+    accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_,
+                             damping_stress ? &damping_columns_ : nullptr);
 #pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const MomentumAccelerations a =
-          momentum_accelerations(*scratch_, i, p_.density[i], momentum_.artificial_stress);
+      const MomentumAccelerations a = momentum_accelerations(
+          *scratch_, i, p_.density[i], momentum_.artificial_stress, damping_stress);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = loading_damping(f.loading_damping, dt, v);
-      if (f.rayleigh) {
-        const Vec2 stiffness =
-            damping_stress
-                ? momentum_accelerations(*damping_scratch_, i, p_.density[i], false).stress
-                : Vec2::Zero();
-        damping += rayleigh_damping(rd, v, stiffness);
-      }
+      if (f.rayleigh) damping += rayleigh_damping(rd, v, a.damping);
       p_.internal_acceleration[i] = a.stress;
       parts_.artificial[i] = a.artificial;
       parts_.viscous[i] = a.viscous;
