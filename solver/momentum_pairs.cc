@@ -62,8 +62,10 @@ struct PairState {
 
 // Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes); with
 // kDamping its damping stress's too.
+// Inlined: a call would return the 14-vector state through memory (the damping's four columns
+// made it too large for gcc to inline on its own).
 template <typename T, bool kDamping = false>
-PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
+[[gnu::always_inline]] inline PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
   if constexpr (std::is_same_v<T, double>) {
     PairState<double> s{in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.volume[j],
                         in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
@@ -199,7 +201,7 @@ void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std:
 // nothing reads then); with either, an 8 x 8 transpose puts the artificial terms in lanes 4-5
 // and the damping terms in 6-7 (zero where off).
 template <bool kArtificial, bool kDamping>
-void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
+[[gnu::always_inline]] inline void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
   if constexpr (kArtificial || kDamping) {
     const Lanes rows[kGroup] = {t.internal_x,   t.internal_y,   t.viscous_x, t.viscous_y,
                                 t.artificial_x, t.artificial_y, t.damping_x, t.damping_y};
