@@ -1,7 +1,7 @@
 // One time step of the SPH solver. Sources: leapfrog (seed eqs. 15-16), CSPH velocity gradient
 // (seed eq. 5), Jaumann stress rate + Mohr-Coulomb (seed eq. 17), continuity, momentum with
 // artificial viscosity (seed eqs. 7, 12-14), Rayleigh damping for SPH (seed eqs. 8-11, read as
-// alpha_R v_rel + beta_R d(f_int)/dt), gravity-loading damping (seed eq. 19).
+// alpha_R v_rel + div(beta_i d(sigma)/dt) / rho, damping.h), gravity-loading damping (seed eq. 19).
 #include <algorithm>
 #include <cmath>
 #include <limits>
