@@ -127,12 +127,10 @@ T load_column(const std::vector<double>& column, std::size_t i) {
   }
 }
 
-// What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
-// values still in registers): rho, V = m / rho, T = sigma C (forces.h), and whether R is not zero.
+// rho, V = m / rho and T = sigma C (forces.h) of these particles into the momentum columns.
 template <typename T>
-void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>& stress,
-                            const StressT<T>& artificial, const T& density, const T& mass,
-                            const CsphInverse<T>& correction) {
+void store_corrected_columns(MomentumColumns& c, std::size_t i, const StressT<T>& stress,
+                             const T& density, const T& mass, const CsphInverse<T>& correction) {
   const CorrectedStress<T> s =
       corrected_stress_of(stress, correction.xx, correction.xy, correction.yy);
   store(c.density.data() + i, density);
@@ -141,6 +139,15 @@ void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>&
   store(c.sxy.data() + i, s.xy);
   store(c.syx.data() + i, s.yx);
   store(c.syy.data() + i, s.yy);
+}
+
+// What the momentum loop will read of these particles (accumulate_momentum_sums' packing, from
+// values still in registers): rho, V = m / rho, T = sigma C (forces.h), and whether R is not zero.
+template <typename T>
+void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>& stress,
+                            const StressT<T>& artificial, const T& density, const T& mass,
+                            const CsphInverse<T>& correction) {
+  store_corrected_columns(c, i, stress, density, mass, correction);
   const MaskOf<T> tensile = is_tensile(artificial) != 0;
   for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = lane_true(tensile, l) ? 1 : 0;
 }
@@ -157,14 +164,8 @@ void write_damping_columns(const DampingStress& d, std::size_t i, const StressT<
   rate.yy = w * (stress.yy - rotated.yy);
   rate.zz = w * (stress.zz - rotated.zz);
   rate.xy = w * (stress.xy - rotated.xy);
-  const CorrectedStress<T> s = corrected_stress_of(rate, correction.xx, correction.xy, correction.yy);
   MomentumColumns& c = d.columns;
-  store(c.density.data() + i, density);
-  store(c.volume.data() + i, mass / density);
-  store(c.sxx.data() + i, s.xx);
-  store(c.sxy.data() + i, s.xy);
-  store(c.syx.data() + i, s.yx);
-  store(c.syy.data() + i, s.yy);
+  store_corrected_columns(c, i, rate, density, mass, correction);
   for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = 0;
 }
 

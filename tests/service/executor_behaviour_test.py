@@ -21,30 +21,15 @@ import tempfile
 import unittest
 
 import service_client
+from executor_cases import long_scenario, log_events, scenario
 import slurm_cluster
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "results"))
 import result_compare  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 SKIPPED = 77
 SLOPESPH = None
 EXECUTOR = None  # Local() or Slurm(), from the command line
-
-
-def scenario(shaking_s=0.4):
-    """The 2 m tiny slope (a second or two of wall time per simulated second on one thread)."""
-    with open(os.path.join(HERE, "scenarios", "tiny-2m.json")) as stream:
-        document = json.load(stream)
-    document["ground_motion"]["duration_s"] = shaking_s
-    return document
-
-
-def long_scenario(shaking_s):
-    """Shaking long enough to be stopped mid-run, with few frames to write."""
-    document = scenario(shaking_s)
-    document["output"]["frame_interval_s"] = shaking_s / 4
-    return document
 
 
 def escaping_scenario():
@@ -55,11 +40,6 @@ def escaping_scenario():
                                 friction_angle_peak_deg=0, friction_angle_residual_deg=0)
     document["ground_motion"].update(amplitude_gal=10000, frequency_hz=0.2)
     return document
-
-
-def log_events(server, job_id, event):
-    with open(os.path.join(server.data_dir, "logs", job_id + ".jsonl")) as stream:
-        return [line for line in map(json.loads, stream) if line["event"] == event]
 
 
 class Local:

@@ -22,12 +22,12 @@ import tempfile
 import unittest
 
 import service_client
+from executor_cases import long_scenario, log_events, scenario
 import slurm_cluster
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "results"))
 import result_compare  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 SKIPPED = 77
 SLOPESPH = None
 CLUSTER = None
@@ -35,31 +35,10 @@ POLL = ("--slurm-poll-s", "0.3")
 MAX_ARRAY_SIZE = 2  # so that a 3-member sweep needs two arrays
 
 
-def scenario(shaking_s=0.4):
-    """The 2 m tiny slope (a second or two of wall time per simulated second on one thread)."""
-    with open(os.path.join(HERE, "scenarios", "tiny-2m.json")) as stream:
-        document = json.load(stream)
-    document["ground_motion"]["duration_s"] = shaking_s
-    return document
-
-
-def long_scenario(shaking_s):
-    """Shaking long enough to be stopped mid-run, with few frames to write."""
-    document = scenario(shaking_s)
-    document["output"]["frame_interval_s"] = shaking_s / 4
-    return document
-
-
 def slurm_jobs(job_id):
     """Slurm's jobs named for the service's job: [(Slurm id, state)], any state."""
     out = CLUSTER.run("squeue", "-h", "-t", "all", "--name", "slopesph-" + job_id, "-o", "%i %T")
     return [tuple(line.split()) for line in out.splitlines()]
-
-
-def log_events(server, job_id, event):
-    path = os.path.join(server.data_dir, "logs", job_id + ".jsonl")
-    with open(path) as stream:
-        return [line for line in map(json.loads, stream) if line["event"] == event]
 
 
 def slurm_server(*extra):
