@@ -107,12 +107,18 @@ void check_compliant_base(const Scenario& s, const json&, std::vector<FieldError
                       "a compliant base needs an outcrop motion: a within motion (the total "
                       "motion at the base's depth) would need deconvolution through the model; "
                       "give an outcrop motion or use base type \"rigid\""});
-  for (const Material& soil : s.materials) {
-    if (stable_under(s.base, soil)) continue;
-    errors.push_back({"/base", "the half-space of a compliant base must not be softer than the "
-                               "soil on it: its impedances rho c_s and rho c_p must be at least "
-                               "those of material \"" + soil.name + "\" (the dashpot balance "
-                               "is explicit and unstable under a softer half-space)"});
+  // Any material may reach the base, dry or (under a water table) saturated: each is checked.
+  for (const Material& dry : s.materials) {
+    Material saturated = dry;
+    saturated.density = saturated_density(dry);
+    const bool wet = !s.water_table.vertices.empty();
+    if (stable_under(s.base, dry) && (!wet || stable_under(s.base, saturated))) continue;
+    errors.push_back({"/base", "the half-space of a compliant base must not be softer than any "
+                               "soil that may stand on it: its impedances rho c_s and rho c_p "
+                               "must be at least those of material \"" + dry.name + "\"" +
+                               (wet ? " (dry and saturated)" : "") +
+                               " (the dashpot balance is explicit and unstable under a softer "
+                               "half-space)"});
     return;
   }
 }

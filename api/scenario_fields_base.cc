@@ -24,7 +24,7 @@ const ObjectSpec& base_spec() {
                  }),
           number("density_kg_m3", "kg_m3", nullptr, open_closed(0, 1.0e5),
                  "Density of the half-space under a compliant base. Absent: the soil's above "
-                 "each base column.",
+                 "each base column (its saturated density below a water table).",
                  [](Scenario& s, double v) { s.base.density = v; }),
           number("youngs_modulus_pa", "pa", nullptr, open_closed(0, 1.0e13),
                  "Young's modulus of the half-space. Absent: the soil's above each base column.",

@@ -8,6 +8,7 @@
 #include "solver/domain.h"
 #include "solver/elasticity.h"
 #include "solver/geometry.h"
+#include "solver/pore_pressure.h"
 
 namespace slopesph {
 
@@ -39,7 +40,11 @@ CompliantBase::CompliantBase(const Scenario& scenario, const Particles& p) {
     column_of_[b - p.soil] = it->second;
     if (!added) continue;
     // Z_c = dp rho_b (c_s, c_p): Lysmer & Kuhlemeyer (1969), per metre out of plane.
-    const Material m = half_space(scenario.base, scenario.materials[p.material[b]]);
+    // The soil as it sits on the base: saturated below a water table, so that a half-space
+    // taking its density is not softer than it (stable_under).
+    Material soil = scenario.materials[p.material[b]];
+    soil.density = density_at_start(soil, scenario.water_table, p.position[b]);
+    const Material m = half_space(scenario.base, soil);
     impedance_.emplace_back(dp * m.density * shear_wave_speed(m),
                             dp * m.density * p_wave_speed(m));
   }

@@ -60,6 +60,24 @@ TEST(BaseContract, ACompliantBaseRefusesAHalfSpaceSofterThanTheSoil) {
   EXPECT_NE(message_at(parsed, "/base").find("softer"), std::string::npos) << describe(parsed);
 }
 
+// Under a water table the soil on the base is saturated, and heavier: a half-space of its dry
+// density is softer than it (a run under it went unstable as soon as the shaking began).
+TEST(BaseContract, ACompliantBaseUnderAWaterTableIsCheckedAgainstTheSaturatedSoil) {
+  const json dry_half_space = json::parse(R"({
+    "base": {"type": "compliant", "density_kg_m3": 1610},
+    "material": {"density_kg_m3": 1610, "saturated_density_kg_m3": 2000}})");
+  EXPECT_TRUE(parse_scenario(dry_half_space).scenario) << "dry ground: as heavy as the soil";
+  json wet = dry_half_space;
+  wet["water_table"] = {{"vertices_m", {{0, 5}, {200, 5}}}};
+  const ParsedScenario refused = parse_scenario(wet);
+  EXPECT_FALSE(refused.scenario);
+  EXPECT_NE(message_at(refused, "/base").find("(dry and saturated)"), std::string::npos)
+      << describe(refused);
+  wet["base"].erase("density_kg_m3");  // the default: the density of the soil on each column
+  const ParsedScenario by_default = parse_scenario(wet);
+  EXPECT_TRUE(by_default.scenario) << describe(by_default);
+}
+
 TEST(BaseContract, BadBaseValuesAreReportedAtTheirPointers) {
   const ParsedScenario parsed = parse_scenario(json::parse(R"({
     "base": {"type": "elastic", "density_kg_m3": -1, "poisson_ratio": 0.5, "shear_wave_speed": 3},
