@@ -51,6 +51,7 @@ add_library(slopesph_service_http
   routes_health.cc
   routes_jobs.cc
   routes_results.cc
+  data_dir_lock.cc
   serve_options.cc
   service_runtime.cc
   submission.cc

@@ -166,6 +166,13 @@ HttpServer::HttpServer(ServiceContext& context, const HttpOptions& options)
   server_->set_keep_alive_timeout(options_.keep_alive_timeout_s);
   server_->set_keep_alive_max_count(static_cast<std::size_t>(options_.keep_alive_max_requests));
   server_->set_payload_max_length(context_.config.max_request_bytes);
+  // cpp-httplib's default sets SO_REUSEPORT, with which a second service binds the same port and
+  // the kernel shares the connections between the two; SO_REUSEADDR alone refuses a port in use
+  // and still allows a restart while old connections linger in TIME_WAIT.
+  server_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   for (Route& route : all_routes(context_)) {
     std::regex pattern(path_regex(route.path));
     routes_.push_back({std::move(route), std::move(pattern)});

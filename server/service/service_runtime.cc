@@ -1,6 +1,7 @@
 #include "server/service/service_runtime.h"
 
 #include "server/service/callback_sender.h"
+#include "server/service/data_dir_lock.h"
 #include "server/service/http_server.h"
 #include "server/service/slurm_commands.h"
 #include "server/service/slurm_executor.h"
@@ -133,6 +134,7 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   refuse_open_bind(options);
   const sigset_t stop_signals = block_stop_signals();  // before any thread starts
   std::filesystem::create_directories(options.data_dir);
+  const DataDirLock only_service(options.data_dir);  // before the store recovers any job
   JobStore store(options.data_dir / "jobs.sqlite3");
   // In Slurm's queue, a job submitted waits as one held back does: both count against
   // --max-queued.

@@ -2,6 +2,7 @@
 one: submission, real progress, cancellation, downloads, every error status, auth, restarts."""
 import json
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -419,6 +420,29 @@ class Lifecycle(unittest.TestCase):
                                 capture_output=True, text=True, timeout=30)
         self.assertEqual(result.returncode, 2)
         self.assertIn("--token-file", result.stderr)
+
+    def test_a_second_service_on_the_same_data_folder_is_refused(self):
+        # It would recover the first one's running jobs as interrupted and run them again.
+        with server_closing(service_client.Server(COMMAND).start()) as first:
+            result = subprocess.run(COMMAND + ["--listen", "127.0.0.1:0", "--data", first.data_dir],
+                                    capture_output=True, text=True, timeout=30)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn("another slopesph serve (process %d) is using --data" % first.process.pid,
+                          result.stderr)
+            self.assertEqual(first.request("GET", "/livez").status, 200)
+
+    def test_a_port_in_use_is_refused(self):
+        # cpp-httplib's SO_REUSEPORT let a second service share the port (and its connections).
+        with server_closing(service_client.Server(COMMAND).start()) as first:
+            other = tempfile.mkdtemp(prefix="slopesph-service-test-")
+            try:
+                result = subprocess.run(
+                    COMMAND + ["--listen", "127.0.0.1:%d" % first.port, "--data", other],
+                    capture_output=True, text=True, timeout=30)
+            finally:
+                shutil.rmtree(other, ignore_errors=True)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn("cannot listen on 127.0.0.1:%d" % first.port, result.stderr)
 
     def restart_after(self, sig, extra=()):
         server = service_client.Server(COMMAND, extra=extra).start()
