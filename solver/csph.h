@@ -42,7 +42,9 @@ long compute_velocity_gradients(Particles& p, const NeighbourList& list, const P
 // The two halves of compute_velocity_gradients, for a caller that fuses the per-particle work
 // after it into the same parallel region. Call prepare_gradient_sums outside the region and
 // accumulate_gradient_sums inside; corrected_gradient(i) is valid after accumulate_gradient_sums
-// returned on every thread (its orphaned loop ends with a barrier).
+// returned on every thread (its orphaned loop ends with a barrier). It packs the particles'
+// states first, in an orphaned loop that ends with a barrier, and only then reads the pair cache:
+// a cache filled earlier in the same region (fill_pair_cache, forces.h) is complete by then.
 void prepare_gradient_sums(const Particles& p, PairScratch& scratch, int threads);
 void accumulate_gradient_sums(const Particles& p, const NeighbourList& list,
                               const PairCache& cache, PairScratch& scratch);

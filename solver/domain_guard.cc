@@ -49,11 +49,14 @@ std::string describe_exit(const DomainExit& exit, const ModelDomain& domain, dou
   return text.str();
 }
 
-void check_particles_inside(const Particles& p, const ModelDomain& domain, long step, double time,
-                            int threads) {
-  const DomainExit exit = find_particle_outside(p, domain, threads);
+void throw_if_outside(const DomainExit& exit, const ModelDomain& domain, long step, double time) {
   if (exit.side == ExitSide::inside) return;
   throw ParticleLeftDomain(describe_exit(exit, domain, time), step, time, exit.particle);
+}
+
+void check_particles_inside(const Particles& p, const ModelDomain& domain, long step, double time,
+                            int threads) {
+  throw_if_outside(find_particle_outside(p, domain, threads), domain, step, time);
 }
 
 }  // namespace slopesph

@@ -38,8 +38,11 @@ DomainExit find_particle_outside(const Particles& p, const ModelDomain& domain, 
 // or "... (beyond the right wall at x = 106 m)".
 std::string describe_exit(const DomainExit& exit, const ModelDomain& domain, double time);
 
-// Throws ParticleLeftDomain (solver/simulation.h) naming `step` and `time` when a soil particle is
-// outside the domain.
+// Throws ParticleLeftDomain (solver/simulation.h) naming `step` and `time` for an exit that is
+// not `inside`. The solver's step finds the exit in its drift pass (simulation_step.cc).
+void throw_if_outside(const DomainExit& exit, const ModelDomain& domain, long step, double time);
+
+// The same from a pass of its own over the soil: throws when a soil particle is outside.
 void check_particles_inside(const Particles& p, const ModelDomain& domain, long step, double time,
                             int threads);
 

@@ -50,34 +50,42 @@ std::size_t after_covering_group(const NeighbourList& list, std::size_t first) {
 
 }  // namespace
 
+void prepare_pair_cache(const Particles& p, const NeighbourList& list, PairCache& cache,
+                        int threads) {
+  cache.gradient_factor.resize(list.pair_count());
+  cache.block = list.span_receivers == p.soil ? list.span : pair_index_span(list, p.soil);
+  cache.kernel_balance.adapt(threads);
+}
+
 // Receiver by receiver, each regular group of the list's schedule as eight lanes. Each factor is a
 // function of its pair alone (the group or one-by-one form fixed by the list), so the split
 // between threads changes no result.
-void compute_pair_cache(const Particles& p, const NeighbourList& list,
-                        const CubicSplineKernel& kernel, PairCache& cache, int threads) {
-  cache.gradient_factor.resize(list.pair_count());
-  cache.block = list.span_receivers == p.soil ? list.span : pair_index_span(list, p.soil);
+void fill_pair_cache(const Particles& p, const NeighbourList& list,
+                     const CubicSplineKernel& kernel, PairCache& cache) {
   const SplinePair spline(kernel);
   const double* x = p.position.data()->data();
   double* factor = cache.gradient_factor.data();
   const std::size_t receivers = std::min(p.soil, list.query_count());
   const bool scheduled = list.groups.size() == receivers;
-  cache.kernel_balance.adapt(threads);
-#pragma omp parallel num_threads(threads)
-  {
-    const double start = omp_get_wtime();
-    const auto [first, end] = cache.kernel_balance.my_range(receivers);
-    for (std::size_t i = scheduled ? after_covering_group(list, first) : first; i < end;) {
-      if (const std::uint32_t count = scheduled ? list.groups[i] : 0) {
-        group_factors(x, list, spline, i, count, factor);
-        i += kGroup;
-      } else {
-        receiver_factors(x, list, spline, i, factor);
-        ++i;
-      }
+  const double start = omp_get_wtime();
+  const auto [first, end] = cache.kernel_balance.my_range(receivers);
+  for (std::size_t i = scheduled ? after_covering_group(list, first) : first; i < end;) {
+    if (const std::uint32_t count = scheduled ? list.groups[i] : 0) {
+      group_factors(x, list, spline, i, count, factor);
+      i += kGroup;
+    } else {
+      receiver_factors(x, list, spline, i, factor);
+      ++i;
     }
-    cache.kernel_balance.record(omp_get_wtime() - start);
   }
+  cache.kernel_balance.record(omp_get_wtime() - start);
+}
+
+void compute_pair_cache(const Particles& p, const NeighbourList& list,
+                        const CubicSplineKernel& kernel, PairCache& cache, int threads) {
+  prepare_pair_cache(p, list, cache, threads);
+#pragma omp parallel num_threads(threads)
+  fill_pair_cache(p, list, kernel, cache);
 }
 
 MomentumParameters momentum_parameters(const Scenario& s) {

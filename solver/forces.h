@@ -67,6 +67,13 @@ struct PairCache {
 // Fills the cache for the current positions (and `block` for the list).
 void compute_pair_cache(const Particles& p, const NeighbourList& list,
                         const CubicSplineKernel& kernel, PairCache& cache, int threads);
+// The same in parts, for a caller that fuses it into a parallel region of its own:
+// prepare_pair_cache outside the region, then fill_pair_cache by every thread of it (no barrier:
+// the caller's next barrier completes the cache).
+void prepare_pair_cache(const Particles& p, const NeighbourList& list, PairCache& cache,
+                        int threads);
+void fill_pair_cache(const Particles& p, const NeighbourList& list,
+                     const CubicSplineKernel& kernel, PairCache& cache);
 
 struct MomentumParameters {
   double smoothing_length;     // h, m
@@ -95,16 +102,19 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 // source's columns), then accumulate_momentum_sums; then momentum_accelerations(scratch, i, ...)
 // gives particle i's parts.
 void size_momentum_columns(const Particles& p, MomentumColumns& columns);
-void pack_momentum_columns(const Particles& p, MomentumColumns& columns, std::size_t from);
-void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads);
 // The stiffness-proportional damping stress's columns (stress_update.h DampingStress) of the base
-// and the ghosts, inside the region after pack_momentum_columns (an orphaned loop): base particle
-// b carries base_damping[b - p.soil] (beta times its stress rate; rho and V from `columns`), a
-// mirror ghost its source's T_d mirrored, a free-field ghost none. accumulate_momentum_sums sums
-// their divergence beside the stress's.
-void pack_damping_columns(const Particles& p, const MomentumColumns& columns,
-                          const std::vector<Stress>& base_damping, MomentumColumns& damping);
-// With `damping` (pack_damping_columns), the same loop also sums the damping stress's divergence
+// and the ghosts: base particle b carries base_rate[b - p.soil] (beta times its stress rate; rho
+// and V from its momentum columns), a mirror ghost its source's T_d mirrored, a free-field ghost
+// none. accumulate_momentum_sums sums their divergence beside the stress's.
+struct BoundaryDamping {
+  const std::vector<Stress>& base_rate;
+  MomentumColumns& columns;
+};
+// With `damping`, its columns are packed in the same loops.
+void pack_momentum_columns(const Particles& p, MomentumColumns& columns, std::size_t from,
+                           const BoundaryDamping* damping = nullptr);
+void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads);
+// With `damping` (pack_momentum_columns with BoundaryDamping), the same loop also sums the damping stress's divergence
 // (the conjugate form of the stress term, on T_d).
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& parameters,

@@ -367,10 +367,50 @@ void pack_own_state(const Particles& p, MomentumColumns& c, std::size_t j) {
 
 }  // namespace
 
-void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from) {
+namespace {
+
+// Base particle b's damping columns: beta times its stress rate (rho and V from its momentum
+// columns, packed first).
+void pack_base_damping(const Particles& p, const MomentumColumns& columns,
+                       const BoundaryDamping& damping, std::size_t b) {
+  MomentumColumns& d = damping.columns;
+  const GradientCorrection& k = p.correction[b];
+  const CorrectedStress<double> s =
+      corrected_stress_of(damping.base_rate[b - p.soil], k.xx, k.xy, k.yy);
+  d.density[b] = columns.density[b];
+  d.volume[b] = columns.volume[b];
+  d.sxx[b] = s.xx;
+  d.sxy[b] = s.xy;
+  d.syx[b] = s.yx;
+  d.syy[b] = s.yy;
+  d.tensile[b] = 0;
+}
+
+// Ghost j's columns from its source's, the shear mirrored on a mirror wall.
+void copy_source_columns(MomentumColumns& c, std::size_t j, std::size_t source, double shear_sign,
+                         bool tensile) {
+  c.density[j] = c.density[source];
+  c.volume[j] = c.volume[source];
+  c.sxx[j] = c.sxx[source];
+  c.sxy[j] = shear_sign * c.sxy[source];
+  c.syx[j] = shear_sign * c.syx[source];
+  c.syy[j] = c.syy[source];
+  c.tensile[j] = tensile ? c.tensile[source] : 0;
+}
+
+}  // namespace
+
+// The base's and the ghosts' columns in two orphaned loops (two barriers, each ~15 us on 2 cores
+// with passive waiting), the damping columns of a particle beside its momentum columns.
+void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from,
+                           const BoundaryDamping* damping) {
   const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
 #pragma omp for schedule(static)
-  for (long q = first; q < real; ++q) pack_own_state(p, c, static_cast<std::size_t>(q));
+  for (long q = first; q < real; ++q) {
+    const auto b = static_cast<std::size_t>(q);
+    pack_own_state(p, c, b);
+    if (damping && b >= p.soil) pack_base_damping(p, c, *damping, b);
+  }
   const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
   const auto ghosts = static_cast<long>(p.ghost_source.size());
 #pragma omp for schedule(static)
@@ -378,58 +418,17 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
     const std::size_t j = p.real + static_cast<std::size_t>(g);
     if (p.free_field_ghosts) {  // the free field's state, not the source's (free_field.h)
       pack_own_state(p, c, j);
+      if (!damping) continue;
+      MomentumColumns& d = damping->columns;  // no damping stress
+      d.density[j] = c.density[j];
+      d.volume[j] = c.volume[j];
+      d.sxx[j] = d.sxy[j] = d.syx[j] = d.syy[j] = 0.0;
+      d.tensile[j] = 0;
       continue;
     }
     const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
-    c.density[j] = c.density[source];
-    c.volume[j] = c.volume[source];
-    c.sxx[j] = c.sxx[source];
-    c.sxy[j] = shear_sign * c.sxy[source];
-    c.syx[j] = shear_sign * c.syx[source];
-    c.syy[j] = c.syy[source];
-    c.tensile[j] = c.tensile[source];
-  }
-}
-
-void pack_damping_columns(const Particles& p, const MomentumColumns& columns,
-                          const std::vector<Stress>& base_damping, MomentumColumns& d) {
-  auto none = [&](std::size_t j) {
-    d.density[j] = columns.density[j];
-    d.volume[j] = columns.volume[j];
-    d.sxx[j] = d.sxy[j] = d.syx[j] = d.syy[j] = 0.0;
-    d.tensile[j] = 0;
-  };
-  const auto first = static_cast<long>(p.soil), real = static_cast<long>(p.real);
-#pragma omp for schedule(static)
-  for (long q = first; q < real; ++q) {
-    const auto b = static_cast<std::size_t>(q);
-    const GradientCorrection& k = p.correction[b];
-    const CorrectedStress<double> s = corrected_stress_of(base_damping[b - p.soil], k.xx, k.xy, k.yy);
-    d.density[b] = columns.density[b];
-    d.volume[b] = columns.volume[b];
-    d.sxx[b] = s.xx;
-    d.sxy[b] = s.xy;
-    d.syx[b] = s.yx;
-    d.syy[b] = s.yy;
-    d.tensile[b] = 0;
-  }
-  const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
-  const auto ghosts = static_cast<long>(p.ghost_source.size());
-#pragma omp for schedule(static)
-  for (long g = 0; g < ghosts; ++g) {
-    const std::size_t j = p.real + static_cast<std::size_t>(g);
-    if (p.free_field_ghosts) {
-      none(j);
-      continue;
-    }
-    const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
-    d.density[j] = d.density[source];
-    d.volume[j] = d.volume[source];
-    d.sxx[j] = d.sxx[source];
-    d.sxy[j] = shear_sign * d.sxy[source];
-    d.syx[j] = shear_sign * d.syx[source];
-    d.syy[j] = d.syy[source];
-    d.tensile[j] = 0;
+    copy_source_columns(c, j, source, shear_sign, true);
+    if (damping) copy_source_columns(damping->columns, j, source, shear_sign, false);
   }
 }
 

@@ -9,6 +9,7 @@
 #include "solver/boundaries.h"
 #include "solver/compliant_base.h"
 #include "solver/domain.h"
+#include "solver/domain_guard.h"
 #include "solver/elasticity.h"
 #include "solver/energy_account.h"
 #include "solver/forces.h"
@@ -116,10 +117,18 @@ class SimulationImpl {
   // Between two steps: a snapshot for the observer when it asks for one (also when the run is
   // cancelled, so that it can be resumed), then the cancellation.
   void pause_point(Observer& observer, const CancelToken& cancel);
-  double kick(double dt);
+  // What kick_and_drift found: the largest soil speed (NaN when any is NaN), the largest squared
+  // distance of a real particle from the last neighbour rebuild (infinite when there was none),
+  // and the first soil particle outside the domain it was checked against.
+  struct Advance {
+    double max_speed = 0.0;
+    double moved2 = 0.0;
+    DomainExit outside;
+    ModelDomain domain;
+  };
+  Advance kick_and_drift(double dt);
   // The base stress and the ghosts: the boundary stage of a force evaluation.
   void apply_boundaries(double dt, const Forcing& forcing);
-  double drift(double dt);
   void refresh_neighbours(double moved2);
   // The ghosts after any change of their sources: mirrors, then the free field's (free_field.h).
   void refresh_ghosts();

@@ -92,12 +92,18 @@ void SimulationImpl::measure_highest_frequency(int iterations) {
                 damping_frequency_, damping_mode_);
 }
 
-// v += a dt, with the side columns held; returns the largest soil speed (NaN when any is NaN).
-// The largest square is taken and its root once: sqrt is monotonic, so the result is the same.
-// Adds each force's work over the kick to works_ (energy_account.h).
-double SimulationImpl::kick(double dt) {
-  double fastest2 = 0.0;
+// One pass over the soil for the leapfrog's kick and drift (seed eqs. 15-16): v += a dt with the
+// side columns held, then x += v dt, and the checks that read the new state: the largest speed,
+// how far a particle has moved since the last neighbour rebuild, and the first soil particle
+// outside the domain (domain_guard.h). One parallel region instead of three: on 2 cores with
+// passive OpenMP waiting each region costs ~15 us of sleeping and waking, 4 % of a 0.5 m step.
+// Adds each force's work over the kick to works_ (energy_account.h). The largest square speed is
+// taken and its root once: sqrt is monotonic, so the result is the same. Per particle the
+// arithmetic is that of a kick followed by a drift, so the state does not depend on the fusion.
+SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
+  double fastest2 = 0.0, moved2 = 0.0;
   bool nan = false;
+  const bool listed = listed_position_.size() == p_.real;
   const std::size_t chunks = (p_.soil + kWorkChunk - 1) / kWorkChunk;
   work_chunks_.assign(chunks, Works{});
   const auto chunk_count = static_cast<long>(chunks);
@@ -105,11 +111,13 @@ double SimulationImpl::kick(double dt) {
     // Before the velocities change: the kick's mean velocity is v + a dt / 2.
     free_field_.add_kick_work(p_, dt, works_[kSideDashpotWork], works_[kSideStressWork]);
     free_field_.kick(dt);
+    free_field_.drift(dt);  // the columns' own state only: the soil's domain moves with them
   }
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max         \
-                                                                          : fastest2) \
-    reduction(|                                                                       \
-              : nan)
+  const ModelDomain domain = free_field_.active() ? free_field_.moving_domain(domain_) : domain_;
+  const long soil = static_cast<long>(p_.soil);
+  long outside = soil;  // the lowest index outside: the same in any order, for any thread count
+#pragma omp parallel for num_threads(threads_) schedule(static) \
+    reduction(max : fastest2, moved2) reduction(| : nan) reduction(min : outside)
   for (long c = 0; c < chunk_count; ++c) {
     const auto first = static_cast<std::size_t>(c) * kWorkChunk;
     const std::size_t end = std::min(first + kWorkChunk, p_.soil);
@@ -128,6 +136,11 @@ double SimulationImpl::kick(double dt) {
       const double speed2 = p_.velocity[i].squaredNorm();
       nan |= std::isnan(speed2);
       fastest2 = std::max(fastest2, speed2);
+      p_.position[i] += p_.velocity[i] * dt;
+      p_.displacement[i] += p_.velocity[i] * dt;
+      if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
+      if (exit_side(p_.position[i], domain) != ExitSide::inside)
+        outside = std::min(outside, static_cast<long>(i));
     }
   }
   const Works kicked = sum_chunks(work_chunks_);
@@ -135,22 +148,6 @@ double SimulationImpl::kick(double dt) {
   if (free_field_.active()) free_field_.keep_base_velocities(p_);
   dashpot_work_ += compliant_.kick(p_, dt, works_);
   if (free_field_.active()) free_field_.add_base_kick_work(p_, dt, works_[kSideStressWork]);
-  return nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
-}
-
-// x += v dt; returns the largest squared distance of a real particle from where it was at the
-// last neighbour rebuild (infinite when there was none).
-double SimulationImpl::drift(double dt) {
-  const bool listed = listed_position_.size() == p_.real;
-  double moved2 = 0.0;
-  const auto soil = static_cast<long>(p_.soil);
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : moved2)
-  for (long q = 0; q < soil; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    p_.position[i] += p_.velocity[i] * dt;
-    p_.displacement[i] += p_.velocity[i] * dt;
-    if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
-  }
   // A rigid base does not move relative to its own frame; a compliant one moves with its columns.
   if (compliant_.moving()) {
     for (std::size_t b = p_.soil; b < p_.real; ++b) {
@@ -159,12 +156,23 @@ double SimulationImpl::drift(double dt) {
       if (listed) moved2 = std::max(moved2, (p_.position[b] - listed_position_[b]).squaredNorm());
     }
   }
-  if (free_field_.active()) free_field_.drift(dt);
-  if (!listed) return std::numeric_limits<double>::infinity();
-  if (!free_field_.active()) return moved2;
-  // A free-field ghost moves with the free field too (free_field.h): its drift counts.
-  const double moved = std::sqrt(moved2) + free_field_.ghost_drift();
-  return moved * moved;
+  Advance a;
+  a.max_speed = nan ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(fastest2);
+  if (!listed) {
+    a.moved2 = std::numeric_limits<double>::infinity();
+  } else if (free_field_.active()) {
+    // A free-field ghost moves with the free field too (free_field.h): its drift counts.
+    const double moved = std::sqrt(moved2) + free_field_.ghost_drift();
+    a.moved2 = moved * moved;
+  } else {
+    a.moved2 = moved2;
+  }
+  if (outside < soil) {
+    const Vec2& x = p_.position[static_cast<std::size_t>(outside)];
+    a.outside = {outside, x, exit_side(x, domain)};
+  }
+  a.domain = domain;
+  return a;
 }
 
 // Verlet list: rebuilt only when some particle moved more than half the skin since the last build.
@@ -183,9 +191,12 @@ void SimulationImpl::refresh_neighbours(double moved2) {
   ++rebuilds_;
 }
 
-// Velocity gradient (CSPH) and, in the same parallel region, each particle's stress update:
-// continuity, Jaumann rotation, Hooke increment, Mohr-Coulomb return, artificial stress.
+// The pair cache for the new positions, the velocity gradient (CSPH) and, in the same parallel
+// region, each particle's stress update: continuity, Jaumann rotation, Hooke increment,
+// Mohr-Coulomb return, artificial stress. The barrier after the gradient states are packed
+// completes the cache before the pair loop reads it.
 void SimulationImpl::update_stress(double dt) {
+  prepare_pair_cache(p_, list_, cache_, threads_);
   prepare_gradient_sums(p_, *scratch_, threads_);
   size_momentum_columns(p_, columns_);
   if (damping_stress_) size_momentum_columns(p_, damping_columns_);
@@ -197,6 +208,7 @@ void SimulationImpl::update_stress(double dt) {
   stress_balance_.adapt(threads_);
 #pragma omp parallel num_threads(threads_)
   {
+    fill_pair_cache(p_, list_, kernel_, cache_);
     accumulate_gradient_sums(p_, list_, cache_, *scratch_);
     // Plastic returns cost several times an elastic update and cluster in the slope: the split
     // follows the measured times, in whole groups (each particle's update is independent of the
@@ -255,13 +267,15 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   parts_.body = f.body;
   const bool damping_stress = damping_stress_ && f.rayleigh;
   prepare_momentum_sums(p_, *scratch_, threads_);
+  const BoundaryDamping boundary_damping{base_damping_, damping_columns_};
 #pragma omp parallel num_threads(threads_)
   {
-    pack_momentum_columns(p_, columns_, p_.soil);  // base and ghosts, after the boundary stage
-    if (damping_stress) pack_damping_columns(p_, columns_, base_damping_, damping_columns_);
+    // The base and the ghosts, after the boundary stage.
+    pack_momentum_columns(p_, columns_, p_.soil, damping_stress ? &boundary_damping : nullptr);
     accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_,
                              damping_stress ? &damping_columns_ : nullptr);
-#pragma omp for schedule(static) reduction(max : max_speed2) reduction(& : finite)
+    // nowait: the region's end is the barrier that completes the loop and its reductions.
+#pragma omp for schedule(static) nowait reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
       const MomentumAccelerations a = momentum_accelerations(
@@ -327,11 +341,13 @@ void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
 }
 
 void SimulationImpl::step(double dt, const Forcing& forcing) {
-  // A runaway acceleration shows in the kicked speeds: stop before any particle moves far.
-  max_speed_ = kick(dt);
+  // A runaway acceleration shows in the kicked speeds: stop after one drift, before any particle
+  // moves far (at most one step at the P-wave speed, a tenth of h).
+  const Advance moved = kick_and_drift(dt);
+  max_speed_ = moved.max_speed;
   check_stability(steps_ + 1, time_ + dt);
-  refresh_neighbours(drift(dt));
-  compute_pair_cache(p_, list_, kernel_, cache_, threads_);
+  throw_if_outside(moved.outside, moved.domain, steps_ + 1, time_ + dt);
+  refresh_neighbours(moved.moved2);
   // The pore pressure at the new positions, under the gravity of the step's end (body = (., -g)).
   assign_pore_pressures(p_, scenario_.water_table, -forcing.body.y(), threads_);
   if (free_field_.active()) free_field_.keep_stress_before(p_);
@@ -343,8 +359,6 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   time_ += dt;
   ++steps_;
   check_stability(steps_, time_);
-  check_particles_inside(p_, free_field_.active() ? free_field_.moving_domain(domain_) : domain_,
-                         steps_, time_, threads_);
 }
 
 }  // namespace slopesph
