@@ -1,7 +1,7 @@
 // Guard against soil that leaves the model (domain.h): a particle below the top of the rigid base
 // or beyond a side wall is no longer held by any boundary and falls or flies on unchecked, and the
-// summary would report its travel as a displacement of the slope. One pass over the soil
-// positions, cheap enough for every step.
+// summary would report its travel as a displacement of the slope. Checked at every step, in the
+// drift's own pass over the soil (simulation_step.cc), right after each particle moves.
 //
 // Tolerance: 0.5 dp past the base's top or a wall. A soil centre starts dp/2 inside (domain.h);
 // one that has passed the boundary line by another dp/2 is level with the base's top row, or with
