@@ -1,5 +1,6 @@
 #include "server/command_line.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -25,7 +26,8 @@ CLI::Validator number_validator(const std::function<bool(double)>& accepts, cons
       [accepts, needs](std::string& text) -> std::string {
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);
-        if (!text.empty() && *end == '\0' && accepts(value)) return "";
+        // Finite only: strtod reads "nan" and "inf", which no option means.
+        if (!text.empty() && *end == '\0' && std::isfinite(value) && accepts(value)) return "";
         return "needs " + needs + ", got '" + text + "'";
       },
       name);
@@ -37,6 +39,13 @@ const CLI::Validator kPositive =
     number_validator([](double value) { return value > 0; }, "POSITIVE", "a number > 0");
 const CLI::Validator kNonNegative =
     number_validator([](double value) { return value >= 0; }, "NONNEGATIVE", "a number >= 0");
+
+CLI::Validator number_in(double low, double high) {
+  const std::string range = "[" + CLI::detail::to_string(low) + ", " +
+                            CLI::detail::to_string(high) + "]";
+  return number_validator([low, high](double value) { return value >= low && value <= high; },
+                          "FLOAT in " + range, "a number in " + range);
+}
 
 int exit_after(const CLI::App& program, const CLI::ParseError& stop) {
   if (stop.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return program.exit(stop);

@@ -13,9 +13,12 @@ constexpr int kExitUsage = 2;  // a command line the program cannot use
 // stderr.
 int exit_after(const CLI::App& program, const CLI::ParseError& stop);
 
-// Numbers with a lower bound only. CLI::PositiveNumber and CLI::NonNegativeNumber check the same,
-// but CLI11 2.1.2's message spells out their upper bound, DBL_MAX, in 309 digits.
+// Finite numbers with a lower bound only. CLI::PositiveNumber and CLI::NonNegativeNumber check
+// the same bound, but CLI11 2.1.2's message spells out their upper bound, DBL_MAX, in 309 digits,
+// and they, like CLI::Range, let "nan" through (every comparison with NaN is false).
 extern const CLI::Validator kPositive;     // > 0
 extern const CLI::Validator kNonNegative;  // >= 0
+// A finite number in [low, high].
+CLI::Validator number_in(double low, double high);
 
 }  // namespace slopesph::cli

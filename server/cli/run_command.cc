@@ -353,7 +353,7 @@ Command add_run_command(CLI::App& slopesph) {
   run->add_option("--checkpoint-interval-s", args->checkpoint_interval_s,
                   "wall time between checkpoints (DIR/checkpoint.h5); 0: only on Ctrl-C or "
                   "SIGTERM")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   // SCENARIO.json and --out are required unless --resume names the run (CLI11 has no "required
   // unless"): the same message and hint as a required option's.

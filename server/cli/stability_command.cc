@@ -58,7 +58,7 @@ Command add_stability_command(CLI::App& slopesph) {
       ->add_option("--kh", options->kh,
                    "horizontal seismic coefficients for pseudo-static factors of safety")
       ->delimiter(',')
-      ->check(CLI::Range(0.0, 2.0))
+      ->check(number_in(0.0, 2.0))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->capture_default_str();
   stability->footer(

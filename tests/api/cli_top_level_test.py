@@ -51,6 +51,13 @@ def main():
     expect_mistake(binary, ("validate",), "SCENARIO.json is required")
     expect_mistake(binary, ("validate", "x.json", "--max-steps", "-3"),
                    "--max-steps: needs a number > 0, got '-3'")
+    for number in ("nan", "inf", "-inf"):  # strtod reads them; no option means them
+        expect_mistake(binary, ("validate", "x.json", "--max-steps", number),
+                       "--max-steps: needs a number > 0, got '%s'" % number)
+        expect_mistake(binary, ("run", "x.json", "--out", "r", "--checkpoint-interval-s", number),
+                       "--checkpoint-interval-s: needs a number >= 0, got '%s'" % number)
+        expect_mistake(binary, ("stability", "x.json", "--kh", "0.1," + number),
+                       "--kh: needs a number in [0, 2], got '%s'" % number)
     expect_mistake(binary, ("bench", "--repeat", "4"), "--repeat: Value 4 not in range 5 to 1000")
     expect_mistake(binary, ("serve", "--listen", "localhost"), "--listen: needs HOST:PORT")
     expect_mistake(binary, ("serve", "--token-file", "/nonexistent/tokens"),

@@ -62,6 +62,8 @@ def main():
         assert code == 2 and json.loads(out)["errors"], (code, out, err)
     for args in (["missing.json", "--ky", "0.3"], [os.path.join(examples, "seed-400gal.json")],
                  [os.path.join(examples, "seed-400gal.json"), "--ky", "0"],
+                 [os.path.join(examples, "seed-400gal.json"), "--ky", "inf"],
+                 [os.path.join(examples, "seed-400gal.json"), "--ky", "nan"],
                  [os.path.join(examples, "seed-400gal.json"), "--ky", "0.3", "--downslope", "up"]):
         code, out, err = newmark(binary, *args)
         assert code == 2 and out == "" and err.strip(), (args, code, out, err)
