@@ -1,6 +1,9 @@
 #include "api/json_text.h"
 
+#include <functional>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace slopesph::api {
 namespace {
@@ -60,6 +63,70 @@ std::string nesting_error(const std::string& text) {
   return {};
 }
 
+// RFC 6901 escaping of one reference token.
+std::string pointer_token(const std::string& key) {
+  std::string token;
+  for (const char c : key) {
+    if (c == '~') token += "~0";
+    else if (c == '/') token += "~1";
+    else token += c;
+  }
+  return token;
+}
+
+// Finds the first key repeated within one object, as the parser meets it. RFC 8259 leaves the
+// meaning of a repeated name open and the parser keeps the last value, so a document that gives
+// `amplitude_gal` twice would run with one of them and say nothing: the contract refuses it.
+class RepeatedKeys {
+ public:
+  bool operator()(int, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        count_element();
+        levels_.push_back({event == Event::array_start, {}, {}, -1});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        levels_.pop_back();
+        break;
+      case Event::key:
+        on_key(parsed.get<std::string>());
+        break;
+      case Event::value:
+        count_element();
+        break;
+    }
+    return true;
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Level {
+    bool array;
+    std::set<std::string> keys;
+    std::string key;  // the member being read
+    long index;       // the element being read
+  };
+  void count_element() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+  }
+  void on_key(const std::string& key) {
+    Level& object = levels_.back();
+    object.key = key;
+    if (object.keys.insert(key).second || !error_.empty()) return;
+    std::string pointer;
+    for (const Level& level : levels_) {
+      pointer += '/';
+      pointer += level.array ? std::to_string(level.index) : pointer_token(level.key);
+    }
+    error_ = "repeated key at " + pointer + ": each key may appear once in an object";
+  }
+  std::vector<Level> levels_;
+  std::string error_;
+};
+
 }  // namespace
 
 std::string valid_utf8(const std::string& text) {
@@ -90,7 +157,13 @@ ParsedText parse_json_text(const std::string& text) {
   parsed.error = nesting_error(text);
   if (!parsed.error.empty()) return parsed;
   try {
-    parsed.document = nlohmann::json::parse(text);
+    RepeatedKeys repeated;
+    nlohmann::json document = nlohmann::json::parse(text, std::ref(repeated));
+    if (!repeated.error().empty()) {
+      parsed.error = valid_utf8(utf8_prefix(repeated.error(), 300));
+      return parsed;
+    }
+    parsed.document = std::move(document);
   } catch (const nlohmann::json::exception& error) {
     // what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..." or
     // "[json.exception.out_of_range.406] number overflow parsing '1e999'"; the id is ours to drop.

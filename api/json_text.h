@@ -1,6 +1,6 @@
 // JSON text from outside (a request body, a file): parsed into a document, or one sentence saying
 // why not, for every way the text can be wrong (syntax, ill-formed UTF-8, a number beyond a
-// double's range, nesting beyond kMaxJsonDepth), and safe to put into a JSON reply whatever bytes the text held.
+// double's range, nesting beyond kMaxJsonDepth, a key repeated within an object), and safe to put into a JSON reply whatever bytes the text held.
 #pragma once
 
 #include <optional>

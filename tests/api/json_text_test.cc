@@ -68,6 +68,31 @@ TEST(JsonText, BracketsInsideStringsAreNotNesting) {
   EXPECT_EQ(parsed.document->at("a").get<std::string>(), brackets + "\"{");
 }
 
+TEST(JsonText, AKeyRepeatedInAnObjectIsAnErrorWithItsPointer) {
+  // The parser would keep the last value and drop the first without a word.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"a": 1, "a": 2})", "/a"},
+      {R"({"ground_motion": {"amplitude_gal": 600, "type": "sine", "amplitude_gal": 60}})",
+       "/ground_motion/amplitude_gal"},
+      {R"({"materials": [{"name": "x"}, {"name": "y", "e/f~": 1, "e/f~": 2}]})",
+       "/materials/1/e~1f~0"},
+      {R"({"m": [[1, {"k": 0}], [2, {"k": 1, "k": 2}]]})", "/m/1/1/k"}};
+  for (const auto& [text, pointer] : cases) {
+    const ParsedText parsed = parse_json_text(text);
+    EXPECT_FALSE(parsed.document) << text;
+    EXPECT_EQ(parsed.error,
+              "repeated key at " + pointer + ": each key may appear once in an object")
+        << text;
+  }
+}
+
+TEST(JsonText, TheSameKeyInDifferentObjectsIsNotRepeated) {
+  const ParsedText parsed =
+      parse_json_text(R"({"a": {"k": 1}, "b": {"k": 2}, "c": [{"k": 3}, {"k": 4}], "k": 5})");
+  ASSERT_TRUE(parsed.document) << parsed.error;
+  EXPECT_EQ(parsed.document->at("c").at(1).at("k").get<int>(), 4);
+}
+
 TEST(JsonText, IllFormedUtf8IsAnErrorInValidUtf8) {
   const std::vector<std::string> texts = {"{\"n\": \"\xff\"}", "{\"n\": \"\xc0\xaf\"}",
                                           "{\"n\": \"\xed\xa0\x80\"}", "\xfe\xff{}"};
