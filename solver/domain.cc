@@ -10,7 +10,10 @@ ModelDomain model_domain(const Polygon& polygon, double spacing) {
 }
 
 ModelDomain model_domain(const Scenario& scenario) {
-  return model_domain(soil_polygon(scenario.geometry), scenario.discretization.particle_spacing);
+  ModelDomain domain =
+      model_domain(soil_polygon(scenario.geometry), scenario.discretization.particle_spacing);
+  domain.sides = scenario.discretization.side_boundary;
+  return domain;
 }
 
 }  // namespace slopesph

@@ -28,7 +28,19 @@ struct ModelDomain {
   SideWalls walls;
   double base_top_y;  // m, top of the rigid base, the bottom edge of the lattice's lowest row
   double spacing;     // m, dp of the lattice
+  // What stands at x = walls.left and walls.right: roller walls, free-field columns, or the seam
+  // of a periodic model (the model repeats with period walls.right - walls.left).
+  SideBoundary sides = SideBoundary::roller;
 };
+
+// A periodic model has no side to leave by: soil that crosses one seam re-enters at the other,
+// as its image does (boundaries.h: make_ghosts). x in [left, right) after the call; y unchanged.
+// One period at most: a step moves a particle by less than h (simulation_step.cc).
+inline void wrap_into_period(Vec2& x, const SideWalls& walls) {
+  const double width = walls.right - walls.left;
+  if (x.x() >= walls.right) x.x() -= width;
+  else if (x.x() < walls.left) x.x() += width;
+}
 
 ModelDomain model_domain(const Polygon& polygon, double spacing);
 ModelDomain model_domain(const Scenario& scenario);

@@ -10,6 +10,7 @@ namespace slopesph {
 ExitSide exit_side(const Vec2& x, const ModelDomain& domain) {
   const double margin = kDomainTolerance * domain.spacing;  // m
   if (x.y() < domain.base_top_y - margin) return ExitSide::below_base;
+  if (domain.sides == SideBoundary::periodic) return ExitSide::inside;
   if (x.x() < domain.walls.left - margin) return ExitSide::left_wall;
   if (x.x() > domain.walls.right + margin) return ExitSide::right_wall;
   return ExitSide::inside;
@@ -23,10 +24,24 @@ DomainExit find_particle_outside(const Particles& p, const ModelDomain& domain, 
     if (exit_side(p.position[static_cast<std::size_t>(i)], domain) != ExitSide::inside)
       first = std::min(first, i);
   }
-  if (first == soil) return {};
+  return exit_of(p, first, domain);
+}
+
+DomainExit exit_of(const Particles& p, long first, const ModelDomain& domain) {
+  if (first >= static_cast<long>(p.soil)) return {};
   const Vec2& x = p.position[static_cast<std::size_t>(first)];
   return {first, x, exit_side(x, domain)};
 }
+
+namespace {
+
+// The side's name in a message: the sides are walls unless they are free-field columns (a
+// periodic model has none to leave by).
+const char* side_name(const ModelDomain& domain) {
+  return domain.sides == SideBoundary::free_field ? "free-field column" : "wall";
+}
+
+}  // namespace
 
 std::string describe_exit(const DomainExit& exit, const ModelDomain& domain, double time) {
   if (exit.side == ExitSide::inside) return "every soil particle is inside the domain";
@@ -38,10 +53,11 @@ std::string describe_exit(const DomainExit& exit, const ModelDomain& domain, dou
       text << "below the rigid base at y = " << domain.base_top_y << " m)";
       break;
     case ExitSide::left_wall:
-      text << "beyond the left wall at x = " << domain.walls.left << " m)";
+      text << "beyond the left " << side_name(domain) << " at x = " << domain.walls.left << " m)";
       break;
     case ExitSide::right_wall:
-      text << "beyond the right wall at x = " << domain.walls.right << " m)";
+      text << "beyond the right " << side_name(domain) << " at x = " << domain.walls.right
+           << " m)";
       break;
     case ExitSide::inside:
       break;

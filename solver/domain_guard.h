@@ -28,14 +28,20 @@ struct DomainExit {
 constexpr double kDomainTolerance = 0.5;  // in dp, see above
 
 // Which boundary `x` has crossed by more than the tolerance (below the base first, then the
-// walls); inside for a NaN position, which the stability guard reports.
+// sides, which a periodic model does not have: wrap_into_period, domain.h); inside for a NaN
+// position, which the stability guard reports.
 ExitSide exit_side(const Vec2& x, const ModelDomain& domain);
+
+// The exit of soil particle `first` (where it is and which boundary it crossed), or no exit when
+// `first` is p.soil, the "none found" of a search for the lowest index outside.
+DomainExit exit_of(const Particles& p, long first, const ModelDomain& domain);
 
 // The lowest-numbered soil particle outside the domain. The result does not depend on `threads`.
 DomainExit find_particle_outside(const Particles& p, const ModelDomain& domain, int threads);
 
 // "particle 51 left the domain at (106.8, -1.4) m at t = 3.2 s (below the rigid base at y = 0 m)",
-// or "... (beyond the right wall at x = 106 m)".
+// "... (beyond the right wall at x = 106 m)" or, with free-field sides, "... (beyond the right
+// free-field column at x = 106 m)".
 std::string describe_exit(const DomainExit& exit, const ModelDomain& domain, double time);
 
 // Throws ParticleLeftDomain (solver/simulation.h) naming `step` and `time` for an exit that is

@@ -95,7 +95,8 @@ void SimulationImpl::measure_highest_frequency(int iterations) {
 // One pass over the soil for the leapfrog's kick and drift (seed eqs. 15-16): v += a dt with the
 // side columns held, then x += v dt, and the checks that read the new state: the largest speed,
 // how far a particle has moved since the last neighbour rebuild, and the first soil particle
-// outside the domain (domain_guard.h). One parallel region instead of three: on 2 cores with
+// outside the domain (domain_guard.h); in a periodic model soil crossing a seam re-enters at the
+// other (domain.h). One parallel region instead of three: on 2 cores with
 // passive OpenMP waiting each region costs ~15 us of sleeping and waking, 4 % of a 0.5 m step.
 // Adds each force's work over the kick to works_ (energy_account.h). The largest square speed is
 // taken and its root once: sqrt is monotonic, so the result is the same. Per particle the
@@ -114,6 +115,7 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
     free_field_.drift(dt);  // the columns' own state only: the soil's domain moves with them
   }
   const ModelDomain domain = free_field_.active() ? free_field_.moving_domain(domain_) : domain_;
+  const bool periodic = domain.sides == SideBoundary::periodic;
   const long soil = static_cast<long>(p_.soil);
   long outside = soil;  // the lowest index outside: the same in any order, for any thread count
 #pragma omp parallel for num_threads(threads_) schedule(static) \
@@ -138,6 +140,8 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
       fastest2 = std::max(fastest2, speed2);
       p_.position[i] += p_.velocity[i] * dt;
       p_.displacement[i] += p_.velocity[i] * dt;
+      // A wrapped particle has moved by a period against its listed position: the list is rebuilt.
+      if (periodic) wrap_into_period(p_.position[i], domain.walls);
       if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
       if (exit_side(p_.position[i], domain) != ExitSide::inside)
         outside = std::min(outside, static_cast<long>(i));
@@ -167,10 +171,7 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
   } else {
     a.moved2 = moved2;
   }
-  if (outside < soil) {
-    const Vec2& x = p_.position[static_cast<std::size_t>(outside)];
-    a.outside = {outside, x, exit_side(x, domain)};
-  }
+  a.outside = exit_of(p_, outside, domain);
   a.domain = domain;
   return a;
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -180,6 +182,34 @@ TEST(DomainMessage, NamesTheWall) {
   EXPECT_EQ(
       describe_exit({2, {-1.5, 3.0}, ExitSide::left_wall}, d, 0.5),
       "particle 2 left the domain at (-1.5, 3) m at t = 0.5 s (beyond the left wall at x = 0 m)");
+}
+
+TEST(DomainMessage, NamesAFreeFieldColumnAsSuch) {
+  ModelDomain d{{0.0, 105.0}, 0.0, 2.0};
+  d.sides = SideBoundary::free_field;
+  EXPECT_EQ(describe_exit({51, {106.8, 3.0}, ExitSide::right_wall}, d, 3.2),
+            "particle 51 left the domain at (106.8, 3) m at t = 3.2 s (beyond the right "
+            "free-field column at x = 105 m)");
+}
+
+TEST_F(DomainGuard, APeriodicModelHasNoSideToLeaveBy) {
+  // Past a seam is not outside (the step wraps it, wrap_into_period); below the base still is.
+  d_.sides = SideBoundary::periodic;
+  p_.position[7].x() = -0.9 * kDp;
+  p_.position[30].x() = 4.0 + 0.9 * kDp;
+  EXPECT_EQ(find_particle_outside(p_, d_, 1).particle, -1);
+  p_.position[12] = {1.25, -0.4};
+  EXPECT_EQ(find_particle_outside(p_, d_, 2).side, ExitSide::below_base);
+}
+
+TEST(Domain, WrapIntoPeriodKeepsXInTheHalfOpenPeriod) {
+  const SideWalls walls{-1.0, 3.0};  // period 4 m
+  for (const auto& [x, wrapped] : std::vector<std::pair<double, double>>{
+           {3.25, -0.75}, {3.0, -1.0}, {-1.0, -1.0}, {-1.5, 2.5}, {0.5, 0.5}}) {
+    Vec2 v(x, 7.0);
+    wrap_into_period(v, walls);
+    EXPECT_EQ(v, Vec2(wrapped, 7.0)) << "x = " << x;  // one add of the period: exact in binary
+  }
 }
 
 }  // namespace

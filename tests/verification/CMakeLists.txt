@@ -26,6 +26,8 @@ slopesph_add_gtest(verification_strength_reduction verification strength_reducti
 slopesph_add_gtest(verification_water_table verification water_table_test.cc LIBS slopesph_solver)
 # Issue 17, item 3: free-field side boundaries (level layer at any width, the seed slope's sides).
 slopesph_add_gtest(verification_free_field verification free_field_test.cc LIBS slopesph_solver)
+# Soil crossing a periodic seam re-enters at the other (domain.h: wrap_into_period).
+slopesph_add_gtest(verification_periodic_wrap verification periodic_wrap_test.cc LIBS slopesph_solver)
 # Issue 17 items 3 and 4 together: free-field sides on a compliant base (a level layer at any width).
 slopesph_add_gtest(verification_free_field_absorbing verification free_field_absorbing_test.cc
                    LIBS slopesph_solver)
