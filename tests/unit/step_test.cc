@@ -2,6 +2,7 @@
 // velocity gradient feeding continuity and Hooke's law, and results independent of the thread
 // count.
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include <Eigen/LU>
@@ -9,6 +10,7 @@
 
 #include "solver/elasticity.h"
 #include "solver/kinematics.h"
+#include "solver/simulation.h"
 #include "solver/simulation_impl.h"
 #include "tests/unit/particle_block.h"
 
@@ -63,6 +65,35 @@ Scenario inviscid_block() {
   Scenario s = testing::elastic_square(20.0);
   s.artificial_viscosity.alpha = s.artificial_viscosity.beta = 0.0;
   return s;
+}
+
+// The step's own guard (the drift pass, simulation_step.cc): a particle moved through the base
+// stops the step that moved it, before its forces, named with that step and time.
+TEST(StepGuard, SoilMovedBelowTheBaseStopsThatStep) {
+  SimulationImpl sim(small_block(), RunOptions{2});
+  const double dt = sim.stable_step(false);
+  const Forcing none;
+  sim.evaluate(dt, none);
+  sim.step(dt, none);
+  Particles& p = sim.particles();
+  // Particles 3 and 5 of the bottom row put just above the guard's line, dp/2 below the base's
+  // top, and moving down at 1 m/s (a P-wave speed would trip the stability guard first): the
+  // next drift takes them past it.
+  for (std::size_t i : {5u, 3u}) {
+    p.position[i].y() = -0.5 + 1e-6;
+    p.velocity[i] = {0.0, -1.0};
+  }
+  try {
+    sim.step(dt, none);
+    FAIL() << "no ParticleLeftDomain";
+  } catch (const ParticleLeftDomain& e) {
+    EXPECT_EQ(e.step, 2);
+    EXPECT_EQ(e.particle, 3);  // the lowest index outside, whatever the threads
+    EXPECT_DOUBLE_EQ(e.time, 2.0 * dt);
+    EXPECT_NE(std::string(e.what()).find("below the rigid base at y = 0 m"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(sim.steps(), 1);  // the failing step did not complete
 }
 
 TEST(StepKinematics, LinearVelocityFieldDrivesContinuityAndHooke) {
