@@ -29,6 +29,7 @@ add_library(slopesph_solver
   simulation_run.cc
   simulation_snapshot.cc
   simulation_step.cc
+  kick_drift.cc
   strength_reduction.cc
   stress_update.cc
   summary.cc

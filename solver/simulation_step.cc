@@ -13,6 +13,7 @@
 #include "solver/domain_guard.h"
 #include "solver/geometry.h"
 #include "solver/highest_frequency.h"
+#include "solver/kick_drift.h"
 #include "solver/pore_pressure.h"
 #include "solver/simulation_impl.h"
 #include "solver/stress_update.h"
@@ -96,11 +97,11 @@ void SimulationImpl::measure_highest_frequency(int iterations) {
 // side columns held, then x += v dt, and the checks that read the new state: the largest speed,
 // how far a particle has moved since the last neighbour rebuild, and the first soil particle
 // outside the domain (domain_guard.h); in a periodic model soil crossing a seam re-enters at the
-// other (domain.h). One parallel region instead of three: on 2 cores with
-// passive OpenMP waiting each region costs ~15 us of sleeping and waking, 4 % of a 0.5 m step.
-// Adds each force's work over the kick to works_ (energy_account.h). The largest square speed is
-// taken and its root once: sqrt is monotonic, so the result is the same. Per particle the
-// arithmetic is that of a kick followed by a drift, so the state does not depend on the fusion.
+// other (domain.h). One parallel region instead of three: on 2 cores with passive OpenMP waiting
+// each region costs ~15 us of sleeping and waking, 4 % of a 0.5 m step. Adds each force's work
+// over the kick to works_ (energy_account.h). The largest square speed is taken and its root
+// once: sqrt is monotonic, so the result is the same. Per particle the arithmetic is that of a
+// kick followed by a drift (kick_drift.h), so the state does not depend on the fusion.
 SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
   double fastest2 = 0.0, moved2 = 0.0;
   bool nan = false;
@@ -115,37 +116,25 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
     free_field_.drift(dt);  // the columns' own state only: the soil's domain moves with them
   }
   const ModelDomain domain = free_field_.active() ? free_field_.moving_domain(domain_) : domain_;
-  const bool periodic = domain.sides == SideBoundary::periodic;
+  const KickDriftArrays arrays{p_.velocity.data(),       p_.acceleration.data(),
+                               p_.position.data(),       p_.displacement.data(),
+                               p_.internal_acceleration.data(), parts_.artificial.data(),
+                               parts_.viscous.data(),    parts_.damping.data(),
+                               listed ? listed_position_.data() : nullptr,
+                               p_.mass.data(),           p_.side_fixed.data()};
   const long soil = static_cast<long>(p_.soil);
   long outside = soil;  // the lowest index outside: the same in any order, for any thread count
 #pragma omp parallel for num_threads(threads_) schedule(static) \
     reduction(max : fastest2, moved2) reduction(| : nan) reduction(min : outside)
   for (long c = 0; c < chunk_count; ++c) {
     const auto first = static_cast<std::size_t>(c) * kWorkChunk;
-    const std::size_t end = std::min(first + kWorkChunk, p_.soil);
-    Works& w = work_chunks_[static_cast<std::size_t>(c)];
-    for (std::size_t i = first; i < end; ++i) {
-      const Vec2 before = p_.velocity[i];
-      p_.velocity[i] += p_.acceleration[i] * dt;
-      hold_on_side_wall(p_, i);
-      const Vec2 mean = 0.5 * (before + p_.velocity[i]) * (p_.mass[i] * dt);  // m v dt
-      w[kStressWork] += mean.dot(p_.internal_acceleration[i]);
-      w[kArtificialWork] += mean.dot(parts_.artificial[i]);
-      w[kViscousWork] += mean.dot(parts_.viscous[i]);
-      w[kDampingWork] += mean.dot(parts_.damping[i]);
-      w[kGravityWork] += mean.y() * parts_.body.y();
-      w[kBaseWork] += mean.x() * parts_.body.x();
-      const double speed2 = p_.velocity[i].squaredNorm();
-      nan |= std::isnan(speed2);
-      fastest2 = std::max(fastest2, speed2);
-      p_.position[i] += p_.velocity[i] * dt;
-      p_.displacement[i] += p_.velocity[i] * dt;
-      // A wrapped particle has moved by a period against its listed position: the list is rebuilt.
-      if (periodic) wrap_into_period(p_.position[i], domain.walls);
-      if (listed) moved2 = std::max(moved2, (p_.position[i] - listed_position_[i]).squaredNorm());
-      if (exit_side(p_.position[i], domain) != ExitSide::inside)
-        outside = std::min(outside, static_cast<long>(i));
-    }
+    const KickDriftChunk run = kick_and_drift_run(
+        arrays, first, std::min(first + kWorkChunk, p_.soil), dt, parts_.body, domain);
+    work_chunks_[static_cast<std::size_t>(c)] = run.works;
+    fastest2 = std::max(fastest2, run.fastest2);
+    moved2 = std::max(moved2, run.moved2);
+    nan |= run.nan;
+    if (run.outside >= 0) outside = std::min(outside, run.outside);
   }
   const Works kicked = sum_chunks(work_chunks_);
   for (std::size_t k = 0; k < kWorkTerms; ++k) works_[k] += kicked[k];
