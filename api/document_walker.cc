@@ -67,6 +67,15 @@ std::string size_message(const spec::Size& size, std::size_t got, const char* wh
 
 bool fits(const spec::Size& size, std::size_t n) { return size.min <= n && n <= size.max; }
 
+// The forms of `variant` that declare `key`.
+std::vector<std::string> forms_with_key(const spec::VariantSpec& variant, const std::string& key) {
+  std::vector<std::string> names;
+  for (const spec::Form& form : variant.forms)
+    for (const Field& f : form.object.fields)
+      if (f.key == key) names.push_back(form.name);
+  return names;
+}
+
 // Errors listed per document: a 5 MB record of bad numbers would otherwise give a million
 // errors, a 126 MB answer and 1.5 GB of memory to build it. Those past the cap are counted, and
 // one last entry says how many were left out.
@@ -87,8 +96,10 @@ class Walker {
   Walker(const Walker&) = delete;
   Walker& operator=(const Walker&) = delete;
 
+  // `variant`: the variant whose form `spec` is, so that a key of another form says so.
   json object(const ObjectSpec& spec, const json& value, const std::string& pointer,
-              const std::string& skip_key = "", const std::string& form_label = "") {
+              const std::string& skip_key = "", const std::string& form_label = "",
+              const spec::VariantSpec* variant = nullptr) {
     json out = json::object();
     for (const Field& f : spec.fields) {
       const auto it = value.find(f.key);
@@ -96,7 +107,7 @@ class Walker {
       if (auto result = field(f, given, pointer + "/" + spec::pointer_token(f.key)))
         out[f.key] = std::move(*result);
     }
-    report_unknown_keys(spec, value, pointer, skip_key, form_label);
+    report_unknown_keys(spec, value, pointer, skip_key, form_label, variant);
     for (const auto& group : spec.exactly_one_of) check_exactly_one(group, value, pointer);
     return out;
   }
@@ -216,7 +227,7 @@ class Walker {
     }
     const std::string label =
         vs.discriminator.empty() ? "" : " for " + vs.discriminator + " '" + form->name + "'";
-    json out = object(form->object, v, pointer, vs.discriminator, label);
+    json out = object(form->object, v, pointer, vs.discriminator, label, &vs);
     if (!vs.discriminator.empty()) out[vs.discriminator] = form->name;
     return out;
   }
@@ -280,12 +291,21 @@ class Walker {
   }
 
   void report_unknown_keys(const ObjectSpec& spec, const json& value, const std::string& pointer,
-                           const std::string& skip_key, const std::string& form_label) {
+                           const std::string& skip_key, const std::string& form_label,
+                           const spec::VariantSpec* variant) {
     std::vector<std::string> known;
     if (!skip_key.empty()) known.push_back(skip_key);
     for (const Field& f : spec.fields) known.push_back(f.key);
     for (const auto& item : value.items()) {
       if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
+      const std::vector<std::string> owners =
+          variant ? forms_with_key(*variant, item.key()) : std::vector<std::string>{};
+      if (!owners.empty() && !variant->discriminator.empty()) {
+        error(pointer + "/" + spec::pointer_token(item.key()),
+              "key '" + item.key() + "' is not used" + form_label + ": it is only meaningful with " +
+                  variant->discriminator + " " + quoted_list(owners));
+        continue;
+      }
       const std::optional<std::string> meant = suggest_key(item.key(), known);
       const std::string hint =
           meant ? "did you mean '" + *meant + "'?" : "expected one of " + quoted_list(known);

@@ -16,7 +16,7 @@ spec::Field materials_field();
 spec::Field material_zones_field();
 spec::Field water_table_field();  // scenario_fields_water.cc
 const spec::ObjectSpec& discretization_spec();
-const spec::ObjectSpec& base_spec();  // scenario_fields_base.cc, with motion_at_field()
+const spec::VariantSpec& base_spec();  // scenario_fields_base.cc, with motion_at_field()
 spec::Field motion_at_field();        // ground_motion.motion_at, in the sine and record forms
 const spec::ObjectSpec& gravity_loading_spec();
 const spec::VariantSpec& ground_motion_spec();

@@ -8,30 +8,42 @@ namespace slopesph::api {
 
 using namespace spec;
 
-const ObjectSpec& base_spec() {
-  static const ObjectSpec spec{
-      .doc = "The base under the soil during shaking. Gravity loading always stands on the rigid "
-             "base; a compliant base then carries its static reactions on dashpots.",
-      .fields = {
-          choice("type", "rigid", {"rigid", "compliant"},
-                 "\"rigid\" (seed Figure 2: the base moves with the ground motion and reflects "
-                 "every wave) or \"compliant\" (an elastic half-space under the model: dashpots "
-                 "rho c_s and rho c_p absorb the waves coming down, and the ground motion, an "
-                 "outcrop motion, enters as the upward incident wave of half its amplitude).",
-                 [](Scenario& s, const std::string& v) {
-                   s.base.type = v == "compliant" ? BaseBoundary::Type::compliant
-                                                  : BaseBoundary::Type::rigid;
-                 }),
-          number("density_kg_m3", "kg_m3", nullptr, open_closed(0, 1.0e5),
-                 "Density of the half-space under a compliant base. Absent: the soil's above "
-                 "each base column (its saturated density below a water table).",
-                 [](Scenario& s, double v) { s.base.density = v; }),
-          number("youngs_modulus_pa", "pa", nullptr, open_closed(0, 1.0e13),
-                 "Young's modulus of the half-space. Absent: the soil's above each base column.",
-                 [](Scenario& s, double v) { s.base.youngs_modulus = v; }),
-          number("poisson_ratio", "", nullptr, open(0, 0.5),
-                 "Poisson's ratio of the half-space. Absent: the soil's above each base column.",
-                 [](Scenario& s, double v) { s.base.poisson_ratio = v; }),
+// A variant on "type", so that the half-space keys belong to the compliant form only: under a
+// rigid base the solver never reads them (compliant_base.cc), and a document that gives them with
+// "rigid" most likely meant "compliant"; the walker refuses them there, naming the form they
+// belong to (the same rule as any key of another form, e.g. amplitude_gal in a record).
+const VariantSpec& base_spec() {
+  static const VariantSpec spec{
+      .discriminator = "type",
+      .forms = {
+          {.name = "rigid",
+           .object = {.doc = "Seed Figure 2: the base moves with the ground motion and reflects "
+                             "every wave (the default)."},
+           .select = [](Scenario& s) { s.base.type = BaseBoundary::Type::rigid; }},
+          {.name = "compliant",
+           .object =
+               {.doc = "An elastic half-space under the model: dashpots rho c_s and rho c_p absorb "
+                       "the waves coming down, and the ground motion, an outcrop motion, enters "
+                       "as the upward incident wave of half its amplitude. Gravity loading always "
+                       "stands on the rigid base; a compliant base then carries its static "
+                       "reactions on dashpots.",
+                .fields =
+                    {
+                        number("density_kg_m3", "kg_m3", nullptr, open_closed(0, 1.0e5),
+                               "Density of the half-space under a compliant base. Absent: the "
+                               "soil's above each base column (its saturated density below a "
+                               "water table).",
+                               [](Scenario& s, double v) { s.base.density = v; }),
+                        number("youngs_modulus_pa", "pa", nullptr, open_closed(0, 1.0e13),
+                               "Young's modulus of the half-space. Absent: the soil's above each "
+                               "base column.",
+                               [](Scenario& s, double v) { s.base.youngs_modulus = v; }),
+                        number("poisson_ratio", "", nullptr, open(0, 0.5),
+                               "Poisson's ratio of the half-space. Absent: the soil's above each "
+                               "base column.",
+                               [](Scenario& s, double v) { s.base.poisson_ratio = v; }),
+                    }},
+           .select = [](Scenario& s) { s.base.type = BaseBoundary::Type::compliant; }},
       }};
   return spec;
 }

@@ -141,7 +141,7 @@ const ObjectSpec& scenario_spec() {
           material_zones_field(),
           water_table_field(),
           object("discretization", discretization_spec(), "Particles."),
-          object("base", base_spec(), "The base during shaking: rigid or compliant."),
+          variant("base", base_spec(), nullptr, "The base during shaking: rigid or compliant."),
           object("gravity_loading", gravity_loading_spec(), "Stage 1: gravity loading."),
           variant("ground_motion", ground_motion_spec(), nullptr,
                   "Stage 2: horizontal acceleration of the rigid base."),

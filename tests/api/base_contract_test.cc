@@ -80,13 +80,59 @@ TEST(BaseContract, ACompliantBaseUnderAWaterTableIsCheckedAgainstTheSaturatedSoi
 
 TEST(BaseContract, BadBaseValuesAreReportedAtTheirPointers) {
   const ParsedScenario parsed = parse_scenario(json::parse(R"({
-    "base": {"type": "elastic", "density_kg_m3": -1, "poisson_ratio": 0.5, "shear_wave_speed": 3},
+    "base": {"type": "compliant", "density_kg_m3": -1, "poisson_ratio": 0.5,
+             "shear_wave_speed": 3},
     "ground_motion": {"type": "sine", "motion_at": "bedrock"}
   })"));
   EXPECT_FALSE(parsed.scenario);
-  for (const char* pointer : {"/base/type", "/base/density_kg_m3", "/base/poisson_ratio",
+  for (const char* pointer : {"/base/density_kg_m3", "/base/poisson_ratio",
                               "/base/shear_wave_speed", "/ground_motion/motion_at"})
     EXPECT_NE(message_at(parsed, pointer), "") << pointer << ": " << describe(parsed);
+}
+
+// `base` is a variant on its type, as geometry and ground_motion are: a type that names no form
+// is reported, and the keys of the unknown form are not walked.
+TEST(BaseContract, AnUnknownBaseTypeIsReportedWithTheOtherErrors) {
+  const ParsedScenario parsed = parse_scenario(json::parse(R"({
+    "base": {"type": "elastic", "density_kg_m3": -1},
+    "ground_motion": {"type": "sine", "motion_at": "bedrock"}
+  })"));
+  EXPECT_FALSE(parsed.scenario);
+  EXPECT_EQ(message_at(parsed, "/base/type"),
+            "must be one of 'rigid', 'compliant', got string \"elastic\"")
+      << describe(parsed);
+  EXPECT_NE(message_at(parsed, "/ground_motion/motion_at"), "") << describe(parsed);
+}
+
+// The half-space keys describe the ground under a compliant base; a rigid base never reads them
+// (solver/compliant_base.cc), so a document giving them with "rigid" is refused at each key.
+TEST(BaseContract, ARigidBaseRefusesTheHalfSpaceKeys) {
+  for (const char* base : {R"({"type": "rigid", "youngs_modulus_pa": 4e9, "poisson_ratio": 0.3,
+                                "density_kg_m3": 2200})",
+                           R"({"youngs_modulus_pa": 4e9, "poisson_ratio": 0.3,
+                               "density_kg_m3": 2200})"}) {
+    json document = json::object();
+    document["base"] = json::parse(base);
+    const ParsedScenario parsed = parse_scenario(document);
+    EXPECT_FALSE(parsed.scenario) << base;
+    for (const char* key : {"youngs_modulus_pa", "poisson_ratio", "density_kg_m3"})
+      EXPECT_EQ(message_at(parsed, std::string("/base/") + key),
+                std::string("key '") + key +
+                    "' is not used for type 'rigid': it is only meaningful with type 'compliant'")
+          << describe(parsed);
+  }
+}
+
+// The same rule for every variant: a key of another form names the form it belongs to.
+TEST(BaseContract, AKeyOfAnotherGroundMotionFormNamesItsForm) {
+  const ParsedScenario parsed = parse_scenario(json::parse(
+      R"({"ground_motion": {"type": "record", "time_step_s": 0.01,
+                            "acceleration_gal": [0, 1], "amplitude_gal": 600}})"));
+  EXPECT_FALSE(parsed.scenario);
+  EXPECT_EQ(message_at(parsed, "/ground_motion/amplitude_gal"),
+            "key 'amplitude_gal' is not used for type 'record': it is only meaningful with "
+            "type 'sine'")
+      << describe(parsed);
 }
 
 }  // namespace
