@@ -13,6 +13,7 @@ add_library(slopesph_api
   scenario_fields_materials.cc
   scenario_fields_water.cc
   water_table_checks.cc
+  side_checks.cc
   scenario_fields_model.cc
   scenario_fields_run.cc
   scenario_fields_base.cc

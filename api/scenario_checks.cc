@@ -10,6 +10,7 @@
 
 #include "api/material_checks.h"
 #include "api/scenario_json.h"
+#include "api/side_checks.h"
 #include "api/water_table_checks.h"
 #include "solver/compliant_base.h"
 #include "solver/damping.h"
@@ -187,6 +188,7 @@ const std::vector<Rule>& rules() {
       {{"/materials", "/material_zones"}, check_material_list},
       {{"/water_table", "/geometry", "/material", "/materials"}, check_water_table},
       {{"/discretization"}, check_support},
+      {{"/geometry", "/discretization"}, check_side_boundary},
       {{"/ground_motion"}, check_ground_motion},
       {{"/damping"}, check_rayleigh},
       {{"/base", "/ground_motion"}, check_compliant_base},

@@ -32,3 +32,5 @@ add_test(NAME api_newmark_cli
          COMMAND ${SLOPESPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/newmark_cli_test.py
                  $<TARGET_FILE:slopesph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(api_newmark_cli PROPERTIES LABELS unit TIMEOUT 60)
+slopesph_add_gtest(api_side_boundary unit side_boundary_test.cc scenario_test_support.cc
+                   LIBS slopesph_api GTest::gmock)
