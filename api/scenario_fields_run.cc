@@ -16,14 +16,31 @@ namespace {
 
 constexpr double kMaxDuration = 1.0e4;  // s
 
+// The largest base acceleration the contract takes, in gal (about 10.2 g), for a sine's amplitude,
+// a record's values and a record's target peak alike. Why this bound: the largest accelerations
+// ever recorded are about 4 g (2008 Iwate-Miyagi Nairiku, station IWTH25: 4022 gal combined, 3866
+// gal vertical; 2011 Tohoku, K-NET Tsukidate: 2933 gal), so 1e4 gal is two and a half times any
+// record on file and far above any design motion; a value beyond it is a unit slip (m/s^2 given as
+// gal twice over, counts instead of gal) or a corrupt file, and 1e30 gal would overflow the energy
+// account (kinetic energy ~ a^2 t^2) to infinity within a step.
+constexpr double kMaxAccelerationGal = 1.0e4;
+
+// The same bound in a record's unit (gal, g or m/s^2).
+Range acceleration_range(const std::string& unit) {
+  const double bound = kMaxAccelerationGal * find_unit("gal").to_si / find_unit(unit).to_si;
+  return closed(-bound, bound);
+}
+
 Field acceleration_list(std::string unit, std::string what) {
   return Field{.key = "acceleration_" + unit,
                .kind = Kind::number_list,
                .unit = unit,
+               .range = acceleration_range(unit),
                .size = {2, 1'000'000},
                .doc = "Recorded horizontal base acceleration in " + what +
-                      ", one value per time_step_s from t = 0; give exactly one of "
-                      "acceleration_gal, acceleration_g, acceleration_m_s2."};
+                      ", one value per time_step_s from t = 0, each within +-1e4 gal (about "
+                      "10 g, two and a half times the largest acceleration ever recorded); give "
+                      "exactly one of acceleration_gal, acceleration_g, acceleration_m_s2."};
 }
 
 // Record: the one acceleration list given, in m/s^2, optionally scaled to a target peak.
@@ -61,7 +78,7 @@ const VariantSpec& ground_motion_spec() {
                                               [](Scenario& s, double v) {
                                                 s.ground_motion.frequency = v;
                                               }),
-                                       number("amplitude_gal", "gal", 600, closed(0, 1.0e4),
+                                       number("amplitude_gal", "gal", 600, closed(0, kMaxAccelerationGal),
                                               "Peak acceleration A (the seed uses 400, 500 and 600 "
                                               "gal).",
                                               [](Scenario& s, double v) {
@@ -90,7 +107,7 @@ const VariantSpec& ground_motion_spec() {
                                     acceleration_list("g", "units of standard gravity"),
                                     acceleration_list("m_s2", "m/s^2"),
                                     number("scale_to_pga_gal", "gal", nullptr,
-                                           open_closed(0, 1.0e4),
+                                           open_closed(0, kMaxAccelerationGal),
                                            "Scale the record so that its peak |a| is this value; "
                                            "omitted: used as given."),
                                     motion_at_field()},

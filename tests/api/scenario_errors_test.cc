@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "api/json_text.h"
 #include "api/scenario_json.h"
 #include "solver/simulation.h"
 #include "tests/api/scenario_test_support.h"
@@ -164,6 +165,40 @@ TEST(ScenarioErrors, RecordNeedsExactlyOneAccelerationList) {
   const ParsedScenario none =
       parse(R"({"ground_motion": {"type": "record", "time_step_s": 0.01}})");
   EXPECT_THAT(message_at(none, "/ground_motion"), HasSubstr("needs exactly one of"));
+}
+
+// A record's values are bounded at 1e4 gal (about 10 g, two and a half times the largest ever
+// recorded: api/scenario_fields_run.cc) in the record's own unit, each out-of-range value at its
+// index; the bound itself is taken.
+TEST(ScenarioErrors, RecordValuesAreBoundedInTheirUnit) {
+  const ParsedScenario gal = parse(R"({"ground_motion": {"type": "record", "time_step_s": 0.01,
+                                       "acceleration_gal": [0, 1e30, -1e4, 10000.5]}})");
+  EXPECT_EQ(pointers(gal), (std::vector<std::string>{"/ground_motion/acceleration_gal/1",
+                                                     "/ground_motion/acceleration_gal/3"}))
+      << describe(gal);
+  EXPECT_EQ(message_at(gal, "/ground_motion/acceleration_gal/1"),
+            "must be in [-10000, 10000], got 1e+30");
+  const ParsedScenario m_s2 = parse(R"({"ground_motion": {"type": "record", "time_step_s": 0.01,
+                                        "acceleration_m_s2": [0, -100, 100.5]}})");
+  EXPECT_EQ(pointers(m_s2), std::vector<std::string>{"/ground_motion/acceleration_m_s2/2"})
+      << describe(m_s2);
+  // 1e4 gal is 10.197 g: 10.19 is taken, 10.2 is not.
+  const ParsedScenario g = parse(R"({"ground_motion": {"type": "record", "time_step_s": 0.01,
+                                     "acceleration_g": [10.19, -10.2]}})");
+  EXPECT_EQ(pointers(g), std::vector<std::string>{"/ground_motion/acceleration_g/1"})
+      << describe(g);
+}
+
+// A number too large for a double is not JSON the parser takes (json_text.cc), and JSON has no
+// NaN nor Infinity: a record cannot carry a non-finite value.
+TEST(ScenarioErrors, RecordValuesCannotBeNonFinite) {
+  for (const char* value : {"1e999", "NaN", "Infinity", "-Infinity"}) {
+    const std::string text = std::string(R"({"ground_motion": {"type": "record",
+        "time_step_s": 0.01, "acceleration_gal": [0, )") + value + "]}}";
+    const ParsedText parsed = parse_json_text(text);
+    EXPECT_FALSE(parsed.document) << value;
+    EXPECT_NE(parsed.error, "") << value;
+  }
 }
 
 TEST(ScenarioErrors, FieldsThatContradictEachOther) {
