@@ -288,6 +288,13 @@ Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<Fiel
     return {};
   }
   const Estimate e = estimate(s);
+  if (e.soil_particles == 0)  // a run of it would report a displacement of 0 m, of nothing
+    errors.push_back({"/discretization/particle_spacing_m",
+                      "places no soil particle: no lattice point at dp = " +
+                          format_number(s.discretization.particle_spacing) +
+                          " m lies inside the outline (" +
+                          format_number(std::abs(signed_area(soil_polygon(s.geometry)))) +
+                          " m^2 of soil); use a smaller spacing"});
   const long particles = e.soil_particles + e.boundary_particles;
   if (particles > limits.max_particles)
     particles_over_budget(static_cast<double>(particles),

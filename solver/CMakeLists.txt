@@ -19,6 +19,7 @@ add_library(slopesph_solver
   highest_frequency.cc
   kernel.cc
   materials.cc
+  model_warnings.cc
   mohr_coulomb.cc
   momentum_pairs.cc
   neighbour_search.cc

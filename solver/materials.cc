@@ -22,20 +22,20 @@ std::vector<SoilModel> soil_models(const Scenario& s) {
   return models;
 }
 
-namespace {
-
 bool zone_contains(const MaterialZone& zone, const Vec2& point) {
   if (!zone.vertices.empty()) return point_in_polygon(point, zone.vertices);
   return zone.bottom <= point.y() && point.y() < zone.top;
 }
 
-}  // namespace
+long zone_at(const Scenario& s, const Vec2& point) {
+  for (std::size_t i = s.material_zones.size(); i-- > 0;)
+    if (zone_contains(s.material_zones[i], point)) return static_cast<long>(i);
+  return -1;
+}
 
 MaterialIndex material_at(const Scenario& s, const Vec2& point) {
-  MaterialIndex index = 0;
-  for (const MaterialZone& zone : s.material_zones)
-    if (zone_contains(zone, point)) index = static_cast<MaterialIndex>(zone.material);
-  return index;
+  const long zone = zone_at(s, point);
+  return zone < 0 ? 0 : s.material_zones[static_cast<std::size_t>(zone)].material;
 }
 
 double fastest_p_wave_speed(const Scenario& s) {

@@ -25,6 +25,13 @@ struct SoilModel {
 SoilModel soil_model(const Material& material);
 std::vector<SoilModel> soil_models(const Scenario& scenario);
 
+// Whether `point` (m) lies in the zone: inside its polygon, or bottom <= y < top.
+bool zone_contains(const MaterialZone& zone, const Vec2& point);
+
+// The index into scenario.material_zones of the zone that decides the material at `point` (m):
+// the last that contains it; -1 where none does.
+long zone_at(const Scenario& scenario, const Vec2& point);
+
 // The index into scenario.materials of the material at `point` (m).
 MaterialIndex material_at(const Scenario& scenario, const Vec2& point);
 

@@ -8,6 +8,7 @@
 
 #include "solver/geometry.h"
 #include "solver/ground_motion.h"
+#include "solver/model_warnings.h"
 #include "solver/simulation_impl.h"
 #include "solver/summary_builder.h"
 
@@ -243,6 +244,8 @@ StrengthReductionResult run_strength_reduction(const Scenario& scenario, const R
     answer.factor_of_safety = 0.5 * (answer.stable_factor + answer.failed_factor);
   }
   finish(result, settings);
+  for (Warning& warning : model_warnings(scenario))
+    result.mechanism.warnings.push_back(std::move(warning));
   return result;
 }
 

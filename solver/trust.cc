@@ -6,6 +6,7 @@
 
 #include "solver/domain.h"
 #include "solver/ground_motion.h"
+#include "solver/model_warnings.h"
 #include "solver/pore_pressure.h"
 
 namespace slopesph {
@@ -166,6 +167,7 @@ std::vector<Warning> trust_warnings(const Summary& s, const Scenario& scenario,
     warnings.push_back({"slip_surface_at_wall", slip_surface_at_wall(s, scenario)});
   if (has_water_table(scenario) && shakes(scenario.ground_motion))
     warnings.push_back({"pore_pressure_drained", drained_under_shaking()});
+  for (Warning& warning : model_warnings(scenario)) warnings.push_back(std::move(warning));
   return warnings;
 }
 

@@ -34,3 +34,5 @@ add_test(NAME api_newmark_cli
 set_tests_properties(api_newmark_cli PROPERTIES LABELS unit TIMEOUT 60)
 slopesph_add_gtest(api_side_boundary unit side_boundary_test.cc scenario_test_support.cc
                    LIBS slopesph_api GTest::gmock)
+slopesph_add_gtest(api_model_warnings unit model_warnings_test.cc scenario_test_support.cc
+                   LIBS slopesph_api GTest::gmock)
