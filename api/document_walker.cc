@@ -302,8 +302,9 @@ class Walker {
           variant ? forms_with_key(*variant, item.key()) : std::vector<std::string>{};
       if (!owners.empty() && !variant->discriminator.empty()) {
         error(pointer + "/" + spec::pointer_token(item.key()),
-              "key '" + item.key() + "' is not used" + form_label + ": it is only meaningful with " +
-                  variant->discriminator + " " + quoted_list(owners));
+              "key '" + item.key() + "' is not used" + form_label +
+                  ": it is only meaningful with " + variant->discriminator + " " +
+                  quoted_list(owners));
         continue;
       }
       const std::optional<std::string> meant = suggest_key(item.key(), known);

@@ -78,7 +78,8 @@ const VariantSpec& ground_motion_spec() {
                                               [](Scenario& s, double v) {
                                                 s.ground_motion.frequency = v;
                                               }),
-                                       number("amplitude_gal", "gal", 600, closed(0, kMaxAccelerationGal),
+                                       number("amplitude_gal", "gal", 600,
+                                              closed(0, kMaxAccelerationGal),
                                               "Peak acceleration A (the seed uses 400, 500 and 600 "
                                               "gal).",
                                               [](Scenario& s, double v) {

@@ -29,7 +29,8 @@ Runs soil_rows(const Polygon& outline, const Lattice& lattice, double x) {
   const double dp = lattice.spacing;
   for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
     // Row j's centre is origin + (j + 1/2) dp; it is soil when strictly between the crossings.
-    const long first = static_cast<long>(std::floor((crossings[k] - lattice.origin.y()) / dp + 0.5));
+    const long first =
+        static_cast<long>(std::floor((crossings[k] - lattice.origin.y()) / dp + 0.5));
     const long last =
         static_cast<long>(std::ceil((crossings[k + 1] - lattice.origin.y()) / dp - 0.5)) - 1;
     if (first <= last) runs.emplace_back(first, last);

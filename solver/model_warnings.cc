@@ -35,15 +35,15 @@ void empty_zones(const Scenario& s, const std::vector<Vec2>& soil, std::vector<W
     const MaterialZone& zone = s.material_zones[i];
     const std::string why =
         held > 0 ? "the " + std::to_string(held) +
-                          " particles it holds all lie in later zones, which decide their material"
-                    : "it holds none of the soil's lattice points at dp = " +
-                          number(s.discretization.particle_spacing) +
-                          " m (it lies outside the soil or above the ground, or is thinner than "
-                          "the spacing)";
-    out.push_back({"material_zone_empty",
-                   "material zone /material_zones/" + std::to_string(i) + " (material \"" +
-                       s.materials.at(zone.material).name + "\") places no particle: " + why +
-                       "; no soil takes its material from it"});
+                       " particles it holds all lie in later zones, which decide their material"
+                 : "it holds none of the soil's lattice points at dp = " +
+                       number(s.discretization.particle_spacing) +
+                       " m (it lies outside the soil or above the ground, or is thinner than "
+                       "the spacing)";
+    out.push_back({"material_zone_empty", "material zone /material_zones/" + std::to_string(i) +
+                                              " (material \"" + s.materials.at(zone.material).name +
+                                              "\") places no particle: " + why +
+                                              "; no soil takes its material from it"});
   }
 }
 
@@ -60,11 +60,10 @@ void empty_water_table(const Scenario& s, const std::vector<Vec2>& soil,
                  "pressure and no saturated density; raise the line or leave water_table out"});
 }
 
-void thin_part(const std::string& what, double size, double least, double dp,
-               std::string& parts) {
+void thin_part(const std::string& what, double size, double least, double dp, std::string& parts) {
   if (!(size < least)) return;
-  parts += (parts.empty() ? "" : "; ") + what + " " + number(size) + " m (" +
-           number(size / dp) + " particle spacings, below " + number(least / dp) + ")";
+  parts += (parts.empty() ? "" : "; ") + what + " " + number(size) + " m (" + number(size / dp) +
+           " particle spacings, below " + number(least / dp) + ")";
 }
 
 void under_resolved(const Scenario& s, std::vector<Warning>& out) {

@@ -17,8 +17,8 @@ namespace slopesph::api {
 namespace {
 
 using nlohmann::json;
-using ::testing::HasSubstr;
 using testing::describe;
+using ::testing::HasSubstr;
 using testing::message_at;
 
 // The default slope at 2 m (40 m face on 10 m of foundation), with the keys given on top.
@@ -49,7 +49,8 @@ json two_soils(const json& zones) {
 TEST(ModelWarnings, TheSeedSlopeAndItsDocumentedLayersGetNone) {
   EXPECT_EQ(codes(model_warnings(bound(json::object()))), std::vector<std::string>{});
   // A clay layer across the foundation, and a water table inside the soil.
-  const Scenario layered = bound(two_soils({{{"material", "clay"}, {"elevation_range_m", {0, 6}}}}));
+  const Scenario layered =
+      bound(two_soils({{{"material", "clay"}, {"elevation_range_m", {0, 6}}}}));
   EXPECT_EQ(codes(model_warnings(layered)), std::vector<std::string>{});
   const Scenario wet = bound({{"water_table", {{"vertices_m", {{0, 5}, {200, 5}}}}}});
   EXPECT_EQ(codes(model_warnings(wet)), std::vector<std::string>{});
@@ -69,10 +70,11 @@ TEST(ModelWarnings, AZoneAboveTheGroundIsNamedByItsPointer) {
 TEST(ModelWarnings, AZoneOutsideTheDomainOrCoveredByLaterZonesIsNamed) {
   const Scenario s = bound(two_soils(
       {{{"material", "clay"}, {"vertices_m", {{-50, 0}, {-10, 0}, {-10, 20}}}},  // left of x = 0
-       {{"material", "clay"}, {"elevation_range_m", {0, 4}}},    // covered by the next one
+       {{"material", "clay"}, {"elevation_range_m", {0, 4}}},  // covered by the next one
        {{"material", "sand"}, {"elevation_range_m", {-1, 10}}}}));
   const std::vector<Warning> warnings = model_warnings(s);
-  ASSERT_EQ(codes(warnings), (std::vector<std::string>{"material_zone_empty", "material_zone_empty"}));
+  ASSERT_EQ(codes(warnings),
+            (std::vector<std::string>{"material_zone_empty", "material_zone_empty"}));
   EXPECT_THAT(warnings[0].message, HasSubstr("/material_zones/0 (material \"clay\")"));
   EXPECT_THAT(warnings[1].message, HasSubstr("/material_zones/1 (material \"clay\")"));
   EXPECT_THAT(warnings[1].message, HasSubstr("particles it holds all lie in later zones"));
@@ -91,9 +93,9 @@ TEST(ModelWarnings, AWaterTableBelowTheBaseIsNamed) {
 
 TEST(ModelWarnings, PartsThinnerThanTheSpacingResolvesAreNamed) {
   // At 2 m: a 1 m foundation (0.5 dp, below 2) and a 3 m face (below 4h = 4.8 dp = 9.6 m).
-  const Scenario s = bound(
-      {{"geometry", {{"type", "slope"}, {"foundation_depth_m", 1}, {"height_m", 3}}},
-       {"output", {{"monitors", json::array()}}}});
+  const Scenario s =
+      bound({{"geometry", {{"type", "slope"}, {"foundation_depth_m", 1}, {"height_m", 3}}},
+             {"output", {{"monitors", json::array()}}}});
   const std::vector<Warning> warnings = model_warnings(s);
   const Warning* w = find(warnings, "geometry_under_resolved");
   ASSERT_NE(w, nullptr);
@@ -103,14 +105,14 @@ TEST(ModelWarnings, PartsThinnerThanTheSpacingResolvesAreNamed) {
                                     "particle spacings, below 2)"));
   EXPECT_THAT(w->message, ::testing::Not(HasSubstr("platform")));
   // At the thresholds: a 4 m foundation (2 dp) under a 10 m face (above 4h = 9.6 m).
-  const Scenario edge = bound(
-      {{"geometry", {{"type", "slope"}, {"foundation_depth_m", 4}, {"height_m", 10}}},
-       {"output", {{"monitors", json::array()}}}});
+  const Scenario edge =
+      bound({{"geometry", {{"type", "slope"}, {"foundation_depth_m", 4}, {"height_m", 10}}},
+             {"output", {{"monitors", json::array()}}}});
   EXPECT_EQ(codes(model_warnings(edge)), std::vector<std::string>{});
   // A polygon one lattice row thick.
-  const Scenario sheet = bound({{"geometry", {{"type", "polygon"},
-                                              {"vertices_m", {{0, 0}, {40, 0}, {40, 3}, {0, 3}}}}},
-                                {"output", {{"monitors", json::array()}}}});
+  const Scenario sheet = bound(
+      {{"geometry", {{"type", "polygon"}, {"vertices_m", {{0, 0}, {40, 0}, {40, 3}, {0, 3}}}}},
+       {"output", {{"monitors", json::array()}}}});
   EXPECT_EQ(codes(model_warnings(sheet)), std::vector<std::string>{"geometry_under_resolved"});
 }
 
@@ -120,7 +122,8 @@ TEST(ModelWarnings, AGeometryThatPlacesNoSoilParticleIsAnError) {
     "discretization": {"particle_spacing_m": 2}, "output": {"monitors": []}})"));
   EXPECT_FALSE(parsed.scenario);
   EXPECT_THAT(message_at(parsed, "/discretization/particle_spacing_m"),
-              HasSubstr("places no soil particle")) << describe(parsed);
+              HasSubstr("places no soil particle"))
+      << describe(parsed);
 }
 
 // A short run at 4 m: the summary a run writes carries the model's warnings with the rest.

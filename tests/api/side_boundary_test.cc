@@ -12,8 +12,8 @@ namespace slopesph::api {
 namespace {
 
 using nlohmann::json;
-using ::testing::HasSubstr;
 using testing::describe;
+using ::testing::HasSubstr;
 using testing::message_at;
 
 constexpr const char* kSide = "/discretization/side_boundary";
@@ -86,11 +86,11 @@ TEST(SideBoundary, FreeFieldSidesRefuseASideThatDoesNotReachTheBase) {
 TEST(SideBoundary, FreeFieldSidesTakeTheSlopeAndSidesVerticalWithinHalfASpacing) {
   EXPECT_TRUE(parse_scenario(with_sides("free_field")).scenario);
   // The left edge leans 1 m over 20 m, half the 2 m spacing: the outer column holds it whole.
-  const ParsedScenario parsed = parse_scenario(with_sides(
-      "free_field", polygon(json::parse("[[0, 0], [60, 0], [60, 20], [1, 20]]"))));
+  const ParsedScenario parsed = parse_scenario(
+      with_sides("free_field", polygon(json::parse("[[0, 0], [60, 0], [60, 20], [1, 20]]"))));
   EXPECT_TRUE(parsed.scenario) << describe(parsed);
-  const ParsedScenario leaning = parse_scenario(with_sides(
-      "free_field", polygon(json::parse("[[0, 0], [60, 0], [60, 20], [1.5, 20]]"))));
+  const ParsedScenario leaning = parse_scenario(
+      with_sides("free_field", polygon(json::parse("[[0, 0], [60, 0], [60, 20], [1.5, 20]]"))));
   EXPECT_THAT(message_at(leaning, kSide), HasSubstr("left side")) << describe(leaning);
 }
 
