@@ -10,6 +10,7 @@
 
 #include "api/material_checks.h"
 #include "api/scenario_json.h"
+#include "api/side_checks.h"
 #include "api/water_table_checks.h"
 #include "solver/compliant_base.h"
 #include "solver/damping.h"
@@ -187,6 +188,7 @@ const std::vector<Rule>& rules() {
       {{"/materials", "/material_zones"}, check_material_list},
       {{"/water_table", "/geometry", "/material", "/materials"}, check_water_table},
       {{"/discretization"}, check_support},
+      {{"/geometry", "/discretization"}, check_side_boundary},
       {{"/ground_motion"}, check_ground_motion},
       {{"/damping"}, check_rayleigh},
       {{"/base", "/ground_motion"}, check_compliant_base},
@@ -286,6 +288,13 @@ Estimate check_budgets(const Scenario& s, const Limits& limits, std::vector<Fiel
     return {};
   }
   const Estimate e = estimate(s);
+  if (e.soil_particles == 0)  // a run of it would report a displacement of 0 m, of nothing
+    errors.push_back({"/discretization/particle_spacing_m",
+                      "places no soil particle: no lattice point at dp = " +
+                          format_number(s.discretization.particle_spacing) +
+                          " m lies inside the outline (" +
+                          format_number(std::abs(signed_area(soil_polygon(s.geometry)))) +
+                          " m^2 of soil); use a smaller spacing"});
   const long particles = e.soil_particles + e.boundary_particles;
   if (particles > limits.max_particles)
     particles_over_budget(static_cast<double>(particles),
