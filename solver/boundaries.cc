@@ -127,10 +127,21 @@ void relax_base_stress(Particles& p, const NeighbourList& list, const CubicSplin
   }
 }
 
-double advance_base_stress(Particles& p, const NeighbourList& list, const CubicSplineKernel& kernel,
-                           const std::vector<SoilModel>& soils, double dt, int threads) {
+namespace {
+
+// V sigma : L for a symmetric sigma (W/m; plane strain: no zz power).
+double stress_power(double volume, double xx, double xy, double yy, const Eigen::Matrix2d& L) {
+  return volume * (xx * L(0, 0) + xy * (L(0, 1) + L(1, 0)) + yy * L(1, 1));
+}
+
+}  // namespace
+
+BaseStressPower advance_base_stress(Particles& p, const NeighbourList& list,
+                                    const CubicSplineKernel& kernel,
+                                    const std::vector<SoilModel>& soils, double dt, int threads,
+                                    double damping_weight) {
   const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
-  std::vector<double> power(p.real - p.soil, 0.0);
+  std::vector<double> power(p.real - p.soil, 0.0), damping(power.size(), 0.0);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long q = first; q < last; ++q) {
     const auto b = static_cast<std::size_t>(q);
@@ -141,13 +152,19 @@ double advance_base_stress(Particles& p, const NeighbourList& list, const CubicS
     // V sigma : L at the step's middle, the stress averaged over it: the total stress, which the
     // momentum equation takes (the base's pore pressure is constant while it shakes).
     const Stress& after = p.stress[b];
-    const double sxy = 0.5 * (before.xy + after.xy), u = p.pore_pressure[b];
-    power[b - p.soil] = p.mass[b] / p.density[b] *
-                        ((0.5 * (before.xx + after.xx) - u) * L(0, 0) + sxy * (L(0, 1) + L(1, 0)) +
-                         (0.5 * (before.yy + after.yy) - u) * L(1, 1));
+    const double u = p.pore_pressure[b], volume = p.mass[b] / p.density[b];
+    power[b - p.soil] = stress_power(volume, 0.5 * (before.xx + after.xx) - u,
+                                     0.5 * (before.xy + after.xy),
+                                     0.5 * (before.yy + after.yy) - u, L);
+    if (damping_weight > 0.0)
+      damping[b - p.soil] =
+          stress_power(volume, damping_weight * (after.xx - before.xx),
+                       damping_weight * (after.xy - before.xy),
+                       damping_weight * (after.yy - before.yy), L);
   }
-  double total = 0.0;  // in particle order: the same for any thread count
-  for (double w : power) total += w;
+  BaseStressPower total;  // in particle order: the same for any thread count
+  for (double w : power) total.stress += w;
+  for (double w : damping) total.damping += w;
   return total;
 }
 

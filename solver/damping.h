@@ -45,20 +45,19 @@ constexpr double kDampingCorrectionBound = 2.0;
 // velocity relative to the base.
 inline Vec2 loading_damping(double xi, double dt, const Vec2& v) { return -(xi / dt) * v; }
 
-// The Rayleigh damping acceleration of seed eq. 11 (from eqs. 8-10) during shaking (m/s^2), the
-// damping force c_R u_dot divided by rho and applied against the motion: the mass part
-// -alpha_R v on the velocity relative to the base (validation.md section 4), and the stiffness
-// part -beta_R K v read through seed eqs. 9-10 as the divergence of a damping stress,
+// The Rayleigh damping of seed eq. 11 (from eqs. 8-10) during shaking: the damping force c_R u_dot
+// divided by rho and applied against the motion. The mass part, returned here (m/s^2), is
+// -alpha_R v on the velocity relative to the base (validation.md section 4). The stiffness part
+// -beta_R K v is read through seed eqs. 9-10 as the divergence of a damping stress,
 // sigma_d = beta_i (d sigma / dt), each particle's constitutive stress rate of the step (Hooke's
 // increment and the Mohr-Coulomb return, without the Jaumann rotation) times its weight beta_i
-// (= beta_R with full support, internal/damping_terms.h), through the same energy-conjugate
-// divergence as the stress (forces.h): `stiffness` = div(sigma_d) / rho. In the elastic range
-// that is -beta_R K v with K the elastic operator where C is bounded, and its power
-// -sum_i V_i sigma_d,i : L_i = -sum_i V_i beta_i L_i : D : L_i <= 0 (dissipative to round-off).
-// Sign convention: tension positive.
-inline Vec2 rayleigh_damping(const RayleighDamping& d, const Vec2& v, const Vec2& stiffness) {
-  return -d.alpha * v + stiffness;
-}
+// (= beta_R with full support, internal/damping_terms.h): it rides in the momentum columns with
+// the stress, T = (sigma + sigma_d) C, through the same energy-conjugate divergence (forces.h,
+// stress_update.h). In the elastic range that is -beta_R K v with K the elastic operator where C
+// is bounded, and its power -sum_i V_i sigma_d,i : L_i = -sum_i V_i beta_i L_i : D : L_i <= 0
+// (dissipative to round-off), which is how the budget takes its work. Sign convention: tension
+// positive.
+inline Vec2 rayleigh_mass_damping(const RayleighDamping& d, const Vec2& v) { return -d.alpha * v; }
 
 // The same with w_max = max_lattice_frequency(scenario).
 double stable_time_step(const Scenario& scenario, double max_speed, bool rayleigh_active);

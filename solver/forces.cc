@@ -108,8 +108,7 @@ void PairScratchDeleter::operator()(PairScratch* scratch) const { delete scratch
 PairScratchPtr make_pair_scratch() { return PairScratchPtr(new PairScratch); }
 
 MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
-                                             double density, bool artificial_stress,
-                                             bool damping) {
+                                             double density, bool artificial_stress) {
   PairSum t;
   scratch.sums.total(i, t);
   // The sums are volume weighted (forces.h): a_i is the sum over rho_i.
@@ -117,11 +116,7 @@ MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::si
   // Lanes 4-5 repeat lanes 0-1 when the artificial stress is off (momentum_pairs.cc).
   const Vec2 artificial =
       artificial_stress ? Vec2(Vec2(t.v[4], t.v[5]) * per_density) : Vec2(Vec2::Zero());
-  // Lanes 6-7: the damping stress's, when the sums took it (they repeat lanes 2-3 otherwise).
-  const Vec2 damping_stress =
-      damping ? Vec2(Vec2(t.v[6], t.v[7]) * per_density) : Vec2(Vec2::Zero());
-  return {Vec2(t.v[0], t.v[1]) * per_density, Vec2(t.v[2], t.v[3]) * per_density, artificial,
-          damping_stress};
+  return {Vec2(t.v[0], t.v[1]) * per_density, Vec2(t.v[2], t.v[3]) * per_density, artificial};
 }
 
 void size_momentum_columns(const Particles& p, MomentumColumns& c) {

@@ -102,34 +102,30 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 // source's columns), then accumulate_momentum_sums; then momentum_accelerations(scratch, i, ...)
 // gives particle i's parts.
 void size_momentum_columns(const Particles& p, MomentumColumns& columns);
-// The stiffness-proportional damping stress's columns (stress_update.h DampingStress) of the base
-// and the ghosts: base particle b carries base_rate[b - p.soil] (beta times its stress rate; rho
-// and V from its momentum columns), a mirror ghost its source's T_d mirrored, a free-field ghost
-// none. accumulate_momentum_sums sums their divergence beside the stress's.
+// The stiffness-proportional damping stress (stress_update.h DampingStress) of the base: base
+// particle b carries base_rate[b - p.soil] (beta times its stress rate) in its columns with its
+// stress, T = (sigma + sigma_d) C, as the soil does; a mirror ghost takes its source's columns,
+// damping stress included; a free-field ghost has none.
 struct BoundaryDamping {
   const std::vector<Stress>& base_rate;
-  MomentumColumns& columns;
 };
-// With `damping`, its columns are packed in the same loops.
+// With `damping`, the base's columns carry it.
 void pack_momentum_columns(const Particles& p, MomentumColumns& columns, std::size_t from,
                            const BoundaryDamping* damping = nullptr);
 void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads);
-// With `damping` (pack_momentum_columns with BoundaryDamping), the same loop also sums the damping stress's divergence
-// (the conjugate form of the stress term, on T_d).
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& parameters,
-                              PairScratch& scratch, const MomentumColumns* damping = nullptr);
+                              PairScratch& scratch);
 
 // Soil particle i's accelerations after accumulate_momentum_sums, m/s^2: from the stresses (seed
-// eq. 7), the artificial viscosity, the artificial stress (zero when it is off) and the damping
-// stress (zero unless `damping`: the sums were taken with its columns).
+// eq. 7; with the damping stress where the columns carry it), the artificial viscosity and the
+// artificial stress (zero when it is off).
 struct MomentumAccelerations {
-  Vec2 stress, viscous, artificial, damping;
+  Vec2 stress, viscous, artificial;
   Vec2 internal() const { return stress + artificial; }  // what the stresses and R exert
 };
 MomentumAccelerations momentum_accelerations(const PairScratch& scratch, std::size_t i,
-                                             double density, bool artificial_stress,
-                                             bool damping = false);
+                                             double density, bool artificial_stress);
 
 // The model's pair forces on each base particle b (N/m, index b - p.soil), from b's full
 // neighbour list with the momentum loop's pair terms: F_b = m_b sum_j m_j (P g - Pi g + R term),

@@ -25,6 +25,11 @@ KickDriftChunk kick_and_drift_run(const KickDriftArrays& a, std::size_t first, s
     artificial += mean.dot(a.artificial[i]);
     viscous += mean.dot(a.viscous[i]);
     damping += mean.dot(a.damping[i]);
+    if (a.stiffness_power) {
+      const double damping_work = -a.stiffness_power[i] * dt;  // J/m
+      stress -= damping_work;
+      damping += damping_work;
+    }
     gravity += mean.y() * body.y();
     base += mean.x() * body.x();
     const double speed2 = v.squaredNorm();

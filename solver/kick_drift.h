@@ -21,6 +21,8 @@ struct KickDriftArrays {
   const Vec2* listed;                                     // positions at the last rebuild, or null
   const double* mass;
   const std::uint8_t* side_fixed;
+  // V sigma_d : L of the stiffness damping stress, W/m, or null (AccelerationParts).
+  const double* stiffness_power;
 };
 
 // What a run of particles found, summed over it in particle order.
@@ -34,6 +36,11 @@ struct KickDriftChunk {
 
 // Particles [first, end): v += a dt with the side columns held (v_x = a_x = 0), then x += v dt,
 // wrapped into the period of a periodic model (domain.h).
+// The work of each force over the kick is m (v + a dt / 2) . a_part dt, except the stiffness
+// damping's, which rides in the stress part (forces.h): its work is taken from its power at the
+// evaluation, -V sigma_d : L dt (the conjugate identity sum m v . a_d = -sum V sigma_d : L, with
+// the velocity of the evaluation rather than the kick's mean; docs/validation.md, "Energy
+// budget"), and the stress part's work is the rest.
 KickDriftChunk kick_and_drift_run(const KickDriftArrays& a, std::size_t first, std::size_t end,
                                   double dt, const Vec2& body, const ModelDomain& domain);
 

@@ -22,7 +22,6 @@ namespace {
 // What a pair reads: the packed columns, positions and velocities (x, y interleaved), volumes, R.
 struct MomentumInputs {
   const double *x, *u, *volume, *density, *sxx, *sxy, *syx, *syy;
-  const double *dxx, *dxy, *dyx, *dyy;  // T_d, the damping stress's columns (or null)
   const Stress* r;
   const std::uint8_t* tensile;
   SplinePair spline;
@@ -30,8 +29,7 @@ struct MomentumInputs {
   double per_kernel_at_spacing;  // m^2
   MomentumParameters parameters;
 
-  MomentumInputs(const Particles& p, const MomentumColumns& c, const MomentumParameters& m,
-                 const MomentumColumns* d = nullptr)
+  MomentumInputs(const Particles& p, const MomentumColumns& c, const MomentumParameters& m)
       : x(p.position.data()->data()),
         u(p.velocity.data()->data()),
         volume(c.volume.data()),
@@ -40,10 +38,6 @@ struct MomentumInputs {
         sxy(c.sxy.data()),
         syx(c.syx.data()),
         syy(c.syy.data()),
-        dxx(d ? d->sxx.data() : nullptr),
-        dxy(d ? d->sxy.data() : nullptr),
-        dyx(d ? d->syx.data() : nullptr),
-        dyy(d ? d->syy.data() : nullptr),
         r(p.artificial_stress.data()),
         tensile(c.tensile.data()),
         spline(CubicSplineKernel(m.smoothing_length)),
@@ -57,20 +51,15 @@ struct MomentumInputs {
 template <typename T>
 struct PairState {
   T x, y, u, v, volume, density, sxx, sxy, syx, syy;
-  T dxx{}, dxy{}, dyx{}, dyy{};  // T_d (kDamping only)
 };
 
-// Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes); with
-// kDamping its damping stress's too.
-// Inlined: a call would return the 14-vector state through memory (the damping's four columns
-// made it too large for gcc to inline on its own).
-template <typename T, bool kDamping = false>
+// Particle j's quantities (T = double), or those of j .. j + 7 in lanes (T = Lanes).
+// Inlined: a call would return the state through memory.
+template <typename T>
 [[gnu::always_inline]] inline PairState<T> state_of(const MomentumInputs& in, std::size_t j) {
   if constexpr (std::is_same_v<T, double>) {
-    PairState<double> s{in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.volume[j],
-                        in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
-    if constexpr (kDamping) s.dxx = in.dxx[j], s.dxy = in.dxy[j], s.dyx = in.dyx[j], s.dyy = in.dyy[j];
-    return s;
+    return {in.x[2 * j], in.x[2 * j + 1], in.u[2 * j], in.u[2 * j + 1], in.volume[j],
+            in.density[j], in.sxx[j], in.sxy[j], in.syx[j], in.syy[j]};
   } else {
     PairState<Lanes> s;
     load_pairs(in.x + 2 * j, s.x, s.y);
@@ -81,12 +70,6 @@ template <typename T, bool kDamping = false>
     s.sxy = load(in.sxy + j);
     s.syx = load(in.syx + j);
     s.syy = load(in.syy + j);
-    if constexpr (kDamping) {
-      s.dxx = load(in.dxx + j);
-      s.dxy = load(in.dxy + j);
-      s.dyx = load(in.dyx + j);
-      s.dyy = load(in.dyy + j);
-    }
     return s;
   }
 }
@@ -117,7 +100,6 @@ ArtificialState<T> artificial_of(const MomentumInputs& in, std::size_t j) {
 template <typename T>
 struct Terms {
   T internal_x, internal_y, viscous_x, viscous_y, artificial_x, artificial_y;
-  T damping_x{}, damping_y{};  // the damping stress's, (T_d,i + T_d,j) g (kDamping only)
 };
 
 // Seed eq. 7 (eq. 14 with the viscosity) for one pair. The seed writes -m_j (sigma_i / rho_i^2 +
@@ -130,7 +112,7 @@ struct Terms {
 // a few vector operations, cheaper than loading it. With R_i + R_j = 0 (compression, most of a
 // slope) the artificial term is exactly zero, so running it for a pair that does not need it
 // changes nothing.
-template <bool kArtificial, bool kFourth, typename T, bool kDamping = false>
+template <bool kArtificial, bool kFourth, typename T>
 [[gnu::always_inline]] inline Terms<T> pair_terms(const PairState<T>& a, const PairState<T>& b,
                                                   const ArtificialState<T>* ra,
                                                   const ArtificialState<T>* rb,
@@ -154,40 +136,36 @@ template <bool kArtificial, bool kFourth, typename T, bool kDamping = false>
     t.artificial_x = gx * rxx + gy * rxy;
     t.artificial_y = gx * rxy + gy * ryy;
   }
-  if constexpr (kDamping) {  // the same conjugate form as the stress term
-    t.damping_x = gx * (a.dxx + b.dxx) + gy * (a.dxy + b.dxy);
-    t.damping_y = gx * (a.dyx + b.dyx) + gy * (a.dyy + b.dyy);
-  }
   return t;
 }
 
-// The sums' lanes (PairSum): stress 0-1, viscosity 2-3, artificial stress 4-5, damping stress
-// 6-7 (momentum_accelerations).
+// The sums' lanes (PairSum): stress 0-1, viscosity 2-3, artificial stress 4-5
+// (momentum_accelerations).
 inline Lanes as_lanes(const Terms<double>& t) {
   return Lanes{t.internal_x,   t.internal_y,   t.viscous_x, t.viscous_y,
-               t.artificial_x, t.artificial_y, t.damping_x, t.damping_y};
+               t.artificial_x, t.artificial_y, 0.0,         0.0};
 }
 
 // One receiver's pairs. Pair (j, i): P is the same, grad_j W = -grad_i W, Pi_ji = Pi_ij. The
 // base and ghosts carry no momentum equation.
-template <bool kArtificial, bool kFourth, bool kDamping>
+template <bool kArtificial, bool kFourth>
 void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std::size_t i,
                     std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
                     PairSum& own) {
-  const PairState<double> a = state_of<double, kDamping>(in, i);
+  const PairState<double> a = state_of<double>(in, i);
   const ArtificialState<double> ra = artificial_of<double>(in, i);
   const bool tensile_i = in.tensile[i] != 0;
   Lanes sum = own.v;
   for (std::uint32_t k = begin; k < end; ++k) {
     const std::uint32_t j = indices[k];
-    const PairState<double> b = state_of<double, kDamping>(in, j);
+    const PairState<double> b = state_of<double>(in, j);
     Terms<double> t;
     // Most of a slope is in compression, where R_i + R_j = 0: skip the term there.
     if (kArtificial && (tensile_i || in.tensile[j] != 0)) {
       const ArtificialState<double> rb = artificial_of<double>(in, j);
-      t = pair_terms<true, kFourth, double, kDamping>(a, b, &ra, &rb, in);
+      t = pair_terms<true, kFourth, double>(a, b, &ra, &rb, in);
     } else {
-      t = pair_terms<false, kFourth, double, kDamping>(a, b, nullptr, nullptr, in);
+      t = pair_terms<false, kFourth, double>(a, b, nullptr, nullptr, in);
     }
     const Lanes terms = as_lanes(t);
     sum += b.volume * terms;
@@ -197,14 +175,13 @@ void receiver_pairs(const MomentumInputs& in, const std::uint32_t* indices, std:
 }
 
 // The lane vectors of a group entry as the eight particles' sums (lane l -> sums[l]). Without the
-// artificial and the damping stress: the four values in lanes 0-3, repeated in lanes 4-7 (which
-// nothing reads then); with either, an 8 x 8 transpose puts the artificial terms in lanes 4-5
-// and the damping terms in 6-7 (zero where off).
-template <bool kArtificial, bool kDamping>
+// artificial stress: the four values in lanes 0-3, repeated in lanes 4-7 (which nothing reads
+// then); with it, an 8 x 8 transpose puts the artificial terms in lanes 4-5.
+template <bool kArtificial>
 [[gnu::always_inline]] inline void transpose(const Terms<Lanes>& t, Lanes (&sums)[kGroup]) {
-  if constexpr (kArtificial || kDamping) {
+  if constexpr (kArtificial) {
     const Lanes rows[kGroup] = {t.internal_x,   t.internal_y,   t.viscous_x, t.viscous_y,
-                                t.artificial_x, t.artificial_y, t.damping_x, t.damping_y};
+                                t.artificial_x, t.artificial_y, Lanes{},     Lanes{}};
     transpose8(rows, sums);
     return;
   }
@@ -223,10 +200,10 @@ template <bool kArtificial, bool kDamping>
 
 // A regular group: receivers i .. i + 7, entry q of receiver i + l being (i + l, j0 + l), all
 // eight pairs of an entry as one vector per quantity.
-template <bool kArtificial, bool kFourth, bool kDamping>
+template <bool kArtificial, bool kFourth>
 void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const std::uint32_t* upper,
                  std::size_t i, std::uint32_t count, const PartnerSums& partners, PairSum* own) {
-  const PairState<Lanes> a = state_of<Lanes, kDamping>(in, i);
+  const PairState<Lanes> a = state_of<Lanes>(in, i);
   std::uint64_t flags_i;  // the eight receivers' tensile flags at once
   std::memcpy(&flags_i, in.tensile + i, sizeof flags_i);
   const bool tensile_i = flags_i != 0;
@@ -235,16 +212,16 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
   Terms<Lanes> sum{};
   for (std::uint32_t q = 0; q < count; ++q) {
     const std::size_t j0 = indices[upper[i] + q];
-    const PairState<Lanes> b = state_of<Lanes, kDamping>(in, j0);
+    const PairState<Lanes> b = state_of<Lanes>(in, j0);
     std::uint64_t flags;  // the eight partners' tensile flags at once
     std::memcpy(&flags, in.tensile + j0, sizeof flags);
     const bool tensile = tensile_i || flags != 0;
     Terms<Lanes> t;
     if (kArtificial && tensile) {
       const ArtificialState<Lanes> rb = artificial_of<Lanes>(in, j0);
-      t = pair_terms<true, kFourth, Lanes, kDamping>(a, b, &ra, &rb, in);
+      t = pair_terms<true, kFourth, Lanes>(a, b, &ra, &rb, in);
     } else {
-      t = pair_terms<false, kFourth, Lanes, kDamping>(a, b, nullptr, nullptr, in);
+      t = pair_terms<false, kFourth, Lanes>(a, b, nullptr, nullptr, in);
     }
     sum.internal_x += b.volume * t.internal_x;
     sum.internal_y += b.volume * t.internal_y;
@@ -254,42 +231,37 @@ void group_pairs(const MomentumInputs& in, const std::uint32_t* indices, const s
       sum.artificial_x += b.volume * t.artificial_x;
       sum.artificial_y += b.volume * t.artificial_y;
     }
-    if constexpr (kDamping) {
-      sum.damping_x += b.volume * t.damping_x;
-      sum.damping_y += b.volume * t.damping_y;
-    }
     PairSum* partner = partners.of(static_cast<std::uint32_t>(j0));
     if (!partner) continue;
     const Terms<Lanes> scaled = {a.volume * t.internal_x,   a.volume * t.internal_y,
                                  a.volume * t.viscous_x,    a.volume * t.viscous_y,
-                                 a.volume * t.artificial_x, a.volume * t.artificial_y,
-                                 a.volume * t.damping_x,    a.volume * t.damping_y};
+                                 a.volume * t.artificial_x, a.volume * t.artificial_y};
     // One cache line per partner sum: consecutive entries' partner runs overlap by whole lines,
     // so a store reaches the next entry's load (with half lines it could not be forwarded).
     Lanes pairs[kGroup];
-    transpose<kArtificial, kDamping>(scaled, pairs);
+    transpose<kArtificial>(scaled, pairs);
     for (std::size_t l = 0; l < kGroup; ++l) partner[l].v = partner[l].v - pairs[l];
   }
   Lanes pairs[kGroup];
-  transpose<kArtificial, kDamping>(sum, pairs);
+  transpose<kArtificial>(sum, pairs);
   for (std::size_t l = 0; l < kGroup; ++l) own[l].v = pairs[l];
 }
 
-template <bool kArtificial, bool kFourth, bool kDamping>
+template <bool kArtificial, bool kFourth>
 void momentum_half_pairs(const Particles& p, const NeighbourList& list, const PairCache& cache,
                          const MomentumColumns& columns, const MomentumParameters& m,
-                         PairScratch& scratch, const MomentumColumns* damping) {
-  const MomentumInputs in(p, columns, m, damping);
+                         PairScratch& scratch) {
+  const MomentumInputs in(p, columns, m);
   const std::uint32_t* indices = list.indices.data();
   const std::uint32_t* upper = list.upper.data();
   for_each_receiver_half_pairs(
       list, p.soil, cache.block, scratch.sums, scratch.momentum_balance,
       [&](std::size_t i, std::uint32_t begin, std::uint32_t end, const PartnerSums& partners,
           PairSum& own) {
-        receiver_pairs<kArtificial, kFourth, kDamping>(in, indices, i, begin, end, partners, own);
+        receiver_pairs<kArtificial, kFourth>(in, indices, i, begin, end, partners, own);
       },
       [&](std::size_t i, std::uint32_t count, const PartnerSums& partners, PairSum* own) {
-        group_pairs<kArtificial, kFourth, kDamping>(in, indices, upper, i, count, partners, own);
+        group_pairs<kArtificial, kFourth>(in, indices, upper, i, count, partners, own);
       });
 }
 
@@ -369,39 +341,35 @@ void pack_own_state(const Particles& p, MomentumColumns& c, std::size_t j) {
 
 namespace {
 
-// Base particle b's damping columns: beta times its stress rate (rho and V from its momentum
-// columns, packed first).
-void pack_base_damping(const Particles& p, const MomentumColumns& columns,
-                       const BoundaryDamping& damping, std::size_t b) {
-  MomentumColumns& d = damping.columns;
+// Base particle b's damping stress, beta times its stress rate, into its columns beside its
+// stress: T = (sigma + sigma_d) C, as the soil's (stress_update.h).
+void add_base_damping(const Particles& p, MomentumColumns& c, const BoundaryDamping& damping,
+                      std::size_t b) {
   const GradientCorrection& k = p.correction[b];
   const CorrectedStress<double> s =
       corrected_stress_of(damping.base_rate[b - p.soil], k.xx, k.xy, k.yy);
-  d.density[b] = columns.density[b];
-  d.volume[b] = columns.volume[b];
-  d.sxx[b] = s.xx;
-  d.sxy[b] = s.xy;
-  d.syx[b] = s.yx;
-  d.syy[b] = s.yy;
-  d.tensile[b] = 0;
+  c.sxx[b] += s.xx;
+  c.sxy[b] += s.xy;
+  c.syx[b] += s.yx;
+  c.syy[b] += s.yy;
 }
 
 // Ghost j's columns from its source's, the shear mirrored on a mirror wall.
-void copy_source_columns(MomentumColumns& c, std::size_t j, std::size_t source, double shear_sign,
-                         bool tensile) {
+void copy_source_columns(MomentumColumns& c, std::size_t j, std::size_t source,
+                         double shear_sign) {
   c.density[j] = c.density[source];
   c.volume[j] = c.volume[source];
   c.sxx[j] = c.sxx[source];
   c.sxy[j] = shear_sign * c.sxy[source];
   c.syx[j] = shear_sign * c.syx[source];
   c.syy[j] = c.syy[source];
-  c.tensile[j] = tensile ? c.tensile[source] : 0;
+  c.tensile[j] = c.tensile[source];
 }
 
 }  // namespace
 
 // The base's and the ghosts' columns in two orphaned loops (two barriers, each ~15 us on 2 cores
-// with passive waiting), the damping columns of a particle beside its momentum columns.
+// with passive waiting), a base particle's damping stress in its own columns.
 void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from,
                            const BoundaryDamping* damping) {
   const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
@@ -409,7 +377,7 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
   for (long q = first; q < real; ++q) {
     const auto b = static_cast<std::size_t>(q);
     pack_own_state(p, c, b);
-    if (damping && b >= p.soil) pack_base_damping(p, c, *damping, b);
+    if (damping && b >= p.soil) add_base_damping(p, c, *damping, b);
   }
   const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
   const auto ghosts = static_cast<long>(p.ghost_source.size());
@@ -418,43 +386,21 @@ void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t f
     const std::size_t j = p.real + static_cast<std::size_t>(g);
     if (p.free_field_ghosts) {  // the free field's state, not the source's (free_field.h)
       pack_own_state(p, c, j);
-      if (!damping) continue;
-      MomentumColumns& d = damping->columns;  // no damping stress
-      d.density[j] = c.density[j];
-      d.volume[j] = c.volume[j];
-      d.sxx[j] = d.sxy[j] = d.syx[j] = d.syy[j] = 0.0;
-      d.tensile[j] = 0;
       continue;
     }
-    const std::size_t source = p.ghost_source[static_cast<std::size_t>(g)];
-    copy_source_columns(c, j, source, shear_sign, true);
-    if (damping) copy_source_columns(damping->columns, j, source, shear_sign, false);
+    copy_source_columns(c, j, p.ghost_source[static_cast<std::size_t>(g)], shear_sign);
   }
 }
 
-namespace {
-
-template <bool kDamping>
-void momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
-                   const MomentumColumns& columns, const MomentumParameters& m,
-                   PairScratch& scratch, const MomentumColumns* damping) {
-  if (!m.artificial_stress)
-    momentum_half_pairs<false, false, kDamping>(p, list, cache, columns, m, scratch, damping);
-  else if (m.artificial_exponent == 4.0)
-    momentum_half_pairs<true, true, kDamping>(p, list, cache, columns, m, scratch, damping);
-  else
-    momentum_half_pairs<true, false, kDamping>(p, list, cache, columns, m, scratch, damping);
-}
-
-}  // namespace
-
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& m,
-                              PairScratch& scratch, const MomentumColumns* damping) {
-  if (damping)
-    momentum_sums<true>(p, list, cache, columns, m, scratch, damping);
+                              PairScratch& scratch) {
+  if (!m.artificial_stress)
+    momentum_half_pairs<false, false>(p, list, cache, columns, m, scratch);
+  else if (m.artificial_exponent == 4.0)
+    momentum_half_pairs<true, true>(p, list, cache, columns, m, scratch);
   else
-    momentum_sums<false>(p, list, cache, columns, m, scratch, nullptr);
+    momentum_half_pairs<true, false>(p, list, cache, columns, m, scratch);
 }
 
 }  // namespace slopesph

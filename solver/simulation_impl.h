@@ -157,11 +157,10 @@ class SimulationImpl {
   PairCache cache_;
   PairScratchPtr scratch_;             // the pair loops' working memory
   MomentumColumns columns_;            // the stress stage's product for the momentum loop
-  // The stiffness-proportional damping stress (damping.h): its columns, written by the stress
-  // update while `damping_stress_` (a shaking step with Rayleigh damping and beta > 0), which the
-  // momentum loop sums beside the stress's.
+  // The stiffness-proportional damping stress (damping.h): added to the momentum columns by the
+  // stress update and the boundary stage while `damping_stress_` (a shaking step with Rayleigh
+  // damping and beta > 0), its power kept in parts_ for the budget.
   bool damping_stress_ = false;
-  MomentumColumns damping_columns_;
   std::vector<Stress> base_before_;   // the base's stress before the boundary stage
   std::vector<Stress> base_damping_;  // the base's damping stress, beta (sigma - before) / dt
   LoadBalance stress_balance_;         // the split of the per-particle stress update

@@ -42,6 +42,8 @@ void SimulationImpl::restore(const RunSnapshot& s) {
                               v.plastic_work.size() == p_.soil &&
                               v.pore_work.size() == p_.soil &&
                               v.parts.artificial.size() == p_.soil &&
+                              (v.parts.stiffness_power.empty() ||
+                               v.parts.stiffness_power.size() == p_.soil) &&
                               v.listed_position.size() == p_.real &&
                               q.velocity.size() == q.size() && q.stress.size() == q.size();
   if (!same_particles) throw std::invalid_argument("the snapshot is not of this scenario's particles");

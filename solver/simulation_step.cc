@@ -121,7 +121,9 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
                                p_.internal_acceleration.data(), parts_.artificial.data(),
                                parts_.viscous.data(),    parts_.damping.data(),
                                listed ? listed_position_.data() : nullptr,
-                               p_.mass.data(),           p_.side_fixed.data()};
+                               p_.mass.data(),           p_.side_fixed.data(),
+                               parts_.stiffness_power.empty() ? nullptr
+                                                              : parts_.stiffness_power.data()};
   const long soil = static_cast<long>(p_.soil);
   long outside = soil;  // the lowest index outside: the same in any order, for any thread count
 #pragma omp parallel for num_threads(threads_) schedule(static) \
@@ -138,6 +140,9 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
   }
   const Works kicked = sum_chunks(work_chunks_);
   for (std::size_t k = 0; k < kWorkTerms; ++k) works_[k] += kicked[k];
+  // The base's term of the damping stress's work (kick_drift.h).
+  works_[kStressWork] += parts_.base_stiffness_power * dt;
+  works_[kDampingWork] -= parts_.base_stiffness_power * dt;
   if (free_field_.active()) free_field_.keep_base_velocities(p_);
   dashpot_work_ += compliant_.kick(p_, dt, works_);
   if (free_field_.active()) free_field_.add_base_kick_work(p_, dt, works_[kSideStressWork]);
@@ -189,8 +194,10 @@ void SimulationImpl::update_stress(double dt) {
   prepare_pair_cache(p_, list_, cache_, threads_);
   prepare_gradient_sums(p_, *scratch_, threads_);
   size_momentum_columns(p_, columns_);
-  if (damping_stress_) size_momentum_columns(p_, damping_columns_);
-  const DampingStress damping{scenario_.damping.beta, damping_columns_};
+  // The damping stress's power, for the next kick's budget (kick_drift.h); none without it.
+  if (damping_stress_) parts_.stiffness_power.resize(p_.soil);
+  else parts_.stiffness_power.clear();
+  const DampingStress damping{scenario_.damping.beta, parts_.stiffness_power};
   const StressModel model{soils_, p_.material, scenario_.artificial_stress.coefficient};
   const bool water = has_water_table(scenario_);
   const std::size_t groups = (p_.soil + kStressGroup - 1) / kStressGroup;
@@ -221,9 +228,13 @@ void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   const bool damping = damping_stress_ && f.rayleigh;
   if (damping) base_before_.assign(p_.stress.begin() + static_cast<long>(p_.soil),
                                    p_.stress.begin() + static_cast<long>(p_.real));
+  parts_.base_stiffness_power = 0.0;
   if (f.elastic_base) {
     // The soil's work on the base's stress is minus the base's stress power (forces.h).
-    boundary_work_ -= advance_base_stress(p_, list_, kernel_, soils_, dt, threads_) * dt;
+    const BaseStressPower power = advance_base_stress(
+        p_, list_, kernel_, soils_, dt, threads_, damping ? scenario_.damping.beta / dt : 0.0);
+    boundary_work_ -= power.stress * dt;
+    parts_.base_stiffness_power = power.damping;
   } else if (f.base_relaxation > 0.0) {
     relax_base_stress(p_, list_, kernel_, f.body, soils_, overburden_, f.gravity_increment, dt,
                       f.base_relaxation, base_target_, threads_);
@@ -233,7 +244,10 @@ void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);
-  if (damping) {  // the base's damping stress: beta times its stress rate (damping.h)
+  // The base's damping stress: beta times its stress rate (damping.h). Its power is counted where
+  // the base follows Hooke (the shaking stage); a base that follows the soil (gravity loading,
+  // which has no Rayleigh damping) has none of its own.
+  if (damping) {
     base_damping_.resize(base_before_.size());
     const double w = scenario_.damping.beta / dt;
     for (std::size_t k = 0; k < base_before_.size(); ++k) {
@@ -257,22 +271,21 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   parts_.body = f.body;
   const bool damping_stress = damping_stress_ && f.rayleigh;
   prepare_momentum_sums(p_, *scratch_, threads_);
-  const BoundaryDamping boundary_damping{base_damping_, damping_columns_};
+  const BoundaryDamping boundary_damping{base_damping_};
 #pragma omp parallel num_threads(threads_)
   {
     // The base and the ghosts, after the boundary stage.
     pack_momentum_columns(p_, columns_, p_.soil, damping_stress ? &boundary_damping : nullptr);
-    accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_,
-                             damping_stress ? &damping_columns_ : nullptr);
+    accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_);
     // nowait: the region's end is the barrier that completes the loop and its reductions.
 #pragma omp for schedule(static) nowait reduction(max : max_speed2) reduction(& : finite)
     for (long q = 0; q < soil; ++q) {
       const auto i = static_cast<std::size_t>(q);
-      const MomentumAccelerations a = momentum_accelerations(
-          *scratch_, i, p_.density[i], momentum_.artificial_stress, damping_stress);
+      const MomentumAccelerations a =
+          momentum_accelerations(*scratch_, i, p_.density[i], momentum_.artificial_stress);
       const Vec2& v = p_.velocity[i];
       Vec2 damping = loading_damping(f.loading_damping, dt, v);
-      if (f.rayleigh) damping += rayleigh_damping(rd, v, a.damping);
+      if (f.rayleigh) damping += rayleigh_mass_damping(rd, v);
       p_.internal_acceleration[i] = a.stress;
       parts_.artificial[i] = a.artificial;
       parts_.viscous[i] = a.viscous;
@@ -321,6 +334,7 @@ void SimulationImpl::check_stability(long step, double time) const {
 void SimulationImpl::evaluate(double dt, const Forcing& forcing) {
   // No stress update precedes it, so no stress rate: no stiffness damping in this evaluation.
   damping_stress_ = false;
+  parts_.stiffness_power.clear();
   compute_pair_cache(p_, list_, kernel_, cache_, threads_);
   assign_pore_pressures(p_, scenario_.water_table, -forcing.body.y(), threads_);
   // No stress update precedes the first evaluation: the soil's columns from its current state.

@@ -25,6 +25,11 @@ namespace slopesph {
 struct AccelerationParts {
   std::vector<Vec2> artificial, viscous, damping;
   Vec2 body = Vec2::Zero();
+  // The stiffness-proportional damping stress rides in the stress part (forces.h); its power at
+  // the evaluation, V sigma_d : L per soil particle (empty when it is off) and the base's sum, W/m,
+  // gives its work over the next kick (simulation_step.cc).
+  std::vector<double> stiffness_power;
+  double base_stiffness_power = 0.0;
 };
 
 // Where the stage loops of Simulation::run stand, and what the run has recorded for its summary.
@@ -145,6 +150,8 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("viscous_acceleration", v.parts.viscous);
   visit("damping_acceleration", v.parts.damping);
   visit("body_acceleration", v.parts.body);
+  visit("stiffness_damping_power", v.parts.stiffness_power);
+  visit("base_stiffness_damping_power", v.parts.base_stiffness_power);
   visit("works", v.works);
   visit("boundary_work", v.boundary_work);
   visit("compliant_base_force", v.compliant_base.force);

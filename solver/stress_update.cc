@@ -153,20 +153,17 @@ void write_momentum_columns(MomentumColumns& c, std::size_t i, const StressT<T>&
 }
 
 // The damping stress sigma_d = beta_i (sigma_new - sigma_rotated) / dt (damping.h) of these
-// particles as momentum columns: rho, V and T_d = sigma_d C; never tensile (no artificial stress).
+// particles (zz included: it is part of the constitutive rate, though no in-plane power).
 template <typename T>
-void write_damping_columns(const DampingStress& d, std::size_t i, const StressT<T>& rotated,
-                           const StressT<T>& stress, const T& density, const T& mass,
-                           const CsphInverse<T>& correction, double dt) {
-  const T w = damping_weight<T>(d.beta, correction.xx, correction.xy, correction.yy) * (1.0 / dt);
+StressT<T> damping_stress_of(double beta, const StressT<T>& rotated, const StressT<T>& stress,
+                             const CsphInverse<T>& correction, double dt) {
+  const T w = damping_weight<T>(beta, correction.xx, correction.xy, correction.yy) * (1.0 / dt);
   StressT<T> rate = stress;
   rate.xx = w * (stress.xx - rotated.xx);
   rate.yy = w * (stress.yy - rotated.yy);
   rate.zz = w * (stress.zz - rotated.zz);
   rate.xy = w * (stress.xy - rotated.xy);
-  MomentumColumns& c = d.columns;
-  store_corrected_columns(c, i, rate, density, mass, correction);
-  for (std::size_t l = 0; l < kWidth<T>; ++l) c.tensile[i + l] = 0;
+  return rate;
 }
 
 // The CSPH loop's sums (csph.cc): moment matrix M (xx, xy = yx, yy) and raw gradient.
@@ -290,11 +287,16 @@ long update_group(Particles& p, const PairScratch& scratch, MomentumColumns& col
   scatter_stress<T>(p.artificial_stress, i, artificial);
   // The momentum equation takes the total stress; the stress update acted on the effective one.
   const T pore_pressure = load_column<T>(p.pore_pressure, i);
-  write_momentum_columns<T>(columns, i, total_stress_of(stress, pore_pressure), artificial, density,
-                            load_column<T>(p.mass, i), correction);
-  if (damping)
-    write_damping_columns<T>(*damping, i, rotated, stress, density, load_column<T>(p.mass, i),
-                             correction, dt);
+  const T mass = load_column<T>(p.mass, i);
+  StressT<T> carried = total_stress_of(stress, pore_pressure);
+  if (damping) {
+    const StressT<T> d = damping_stress_of<T>(damping->beta, rotated, stress, correction, dt);
+    carried = carried + d;
+    // V sigma_d : L, sigma_d symmetric (plane strain: no zz power).
+    const T power = mass / density * (d.xx * L.xx + d.xy * (L.xy + L.yx) + d.yy * L.yy);
+    store(damping->power.data() + i, power);
+  }
+  write_momentum_columns<T>(columns, i, carried, artificial, density, mass, correction);
   if (pore_work) {
     const T work = pore_pressure * (L.xx + L.yy) * dt / density;  // u div(v) dt / rho, J/kg
     for (std::size_t l = 0; l < kWidth<T>; ++l)

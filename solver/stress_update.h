@@ -24,11 +24,14 @@ struct StressModel {
 };
 
 // The stiffness-proportional damping stress of the shaking (damping.h): each particle's
-// constitutive stress rate of the step times its weight beta_i (internal/damping_terms.h),
-// written as momentum columns (T_d = sigma_d C) for a second pass of the momentum loop.
+// constitutive stress rate of the step times its weight beta_i (internal/damping_terms.h). It
+// rides in the particle's momentum columns with its stress, T = (sigma + sigma_d) C, so the one
+// momentum loop gives the divergence of both (forces.h); its power V_i sigma_d,i : L_i goes to
+// `power` (W/m per particle, sized to the soil), from which the budget takes its work (by the
+// conjugate identity, sum_i m_i v_i . a_d,i = -sum_i V_i sigma_d,i : L_i, forces.h).
 struct DampingStress {
-  double beta;               // s, the scenario's stiffness-proportional coefficient
-  MomentumColumns& columns;  // sized by size_momentum_columns
+  double beta;                 // s, the scenario's stiffness-proportional coefficient
+  std::vector<double>& power;  // W/m, V sigma_d : L of each soil particle
 };
 
 // Particles per group of the update. A caller splitting the soil between threads cuts it at
@@ -43,8 +46,8 @@ constexpr std::size_t kStressGroup = 8;
 // multiple of kStressGroup. Returns how many of them had a near-singular CSPH moment matrix
 // (fallbacks).
 // pore_work, when given (a water table), gains each particle's work of the pore pressure over
-// the step, V u div(v) dt (J/m; Energies::pore_pressure_work). damping, when given, gains the
-// soil's damping-stress columns.
+// the step, V u div(v) dt (J/m; Energies::pore_pressure_work). damping, when given, adds the
+// damping stress to the soil's momentum columns and writes its power.
 long update_stresses(Particles& p, const PairScratch& scratch, MomentumColumns& columns,
                      const StressModel& model, double dt,
                      std::size_t begin, std::size_t end, std::vector<double>& plastic_work,

@@ -81,6 +81,14 @@ void ShakingDriver::steps(long count) {
   }
 }
 
+void ShakingDriver::undamped_step() {
+  const double dt = sim_.stable_step(false);
+  Forcing forcing = forcing_at(time_ + dt);
+  forcing.rayleigh = false;
+  sim_.step(dt, forcing);
+  time_ += dt;
+}
+
 std::uint64_t state_checksum(const Particles& p) {
   std::uint64_t hash = 14695981039346656037ull;
   auto mix = [&](const void* data, std::size_t bytes) {

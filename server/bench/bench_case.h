@@ -26,6 +26,9 @@ class ShakingDriver {
   explicit ShakingDriver(SimulationImpl& sim);
   void first_evaluation();
   void steps(long count);
+  // One step with Rayleigh damping off: its stress part is the stresses' alone, which the
+  // validation's reference loop computes (the damping stress rides in it when on, forces.h).
+  void undamped_step();
   double time() const { return time_; }
 
  private:

@@ -2,6 +2,8 @@
 # Part 2 (kernel, neighbour search, CSPH, Mohr-Coulomb element tests) carry the verification label.
 slopesph_add_gtest(unit_kinematics unit kinematics_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_damping unit damping_test.cc LIBS slopesph_solver)
+# The damping stress in the stress part and its power (the budget's term).
+slopesph_add_gtest(unit_damping_stress unit damping_stress_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_ground_motion unit ground_motion_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_geometry unit geometry_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_domain unit domain_test.cc LIBS slopesph_solver)
