@@ -25,6 +25,11 @@ void set_listen_address(const std::string& text, ServeOptions& options) {
   std::string host = text.substr(0, colon);
   if (host.size() > 2 && host.front() == '[' && host.back() == ']') {
     host = host.substr(1, host.size() - 2);
+  } else if (host.find(':') != std::string::npos) {
+    // "::1:8080" reads as the address ::1:8080 as well as ::1 with a port.
+    throw CLI::ValidationError("--listen", "an IPv6 address goes in brackets: [" + host +
+                                               "]:" + text.substr(colon + 1) + ", got '" + text +
+                                               "'");
   }
   options.host = host;
   options.port = port;
@@ -37,7 +42,7 @@ void add_network_options(CLI::App& serve, ServeOptions& options) {
           "the address to serve on; PORT 0 picks a free one, printed as 'listening on "
           "http://HOST:PORT'")
       ->type_name("HOST:PORT")
-      ->default_str(options.host + ":" + std::to_string(options.port));
+      ->default_str(host_and_port(options.host, options.port));
   serve
       .add_option_function<std::string>(
           "--token-file", [&options](const std::string& path) { options.token_file = path; },
@@ -134,6 +139,11 @@ void add_slurm_options(CLI::App& serve, ServeOptions& options) {
 }
 
 }  // namespace
+
+std::string host_and_port(const std::string& host, int port) {
+  const bool ipv6 = host.find(':') != std::string::npos;
+  return (ipv6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
+}
 
 void add_serve_options(CLI::App& serve, ServeOptions& options) {
   add_network_options(serve, options);

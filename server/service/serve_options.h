@@ -48,6 +48,10 @@ struct ServeOptions {
   std::string slurm_slopesph;  // slopesph's path on the compute nodes; "": this one's
 };
 
+// HOST:PORT as the authority of a URL: an IPv6 address in brackets ("[::1]:8080", RFC 3986
+// section 3.2.2), the form --listen takes and the start-up line prints.
+std::string host_and_port(const std::string& host, int port);
+
 // Adds the options of `slopesph serve` to `serve` (also the test servers' parser), which parses
 // them into `options`.
 void add_serve_options(CLI::App& serve, ServeOptions& options);

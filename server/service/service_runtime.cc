@@ -160,10 +160,9 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   HttpServer http(context, {.threads = options.http_threads});
   const int port = http.bind(options.host, options.port);
   if (port < 0)
-    throw std::runtime_error("cannot listen on " + options.host + ":" +
-                             std::to_string(options.port));
+    throw std::runtime_error("cannot listen on " + host_and_port(options.host, options.port));
   ServingThread serving(http);
-  std::printf("listening on http://%s:%d\n", options.host.c_str(), port);
+  std::printf("listening on http://%s\n", host_and_port(options.host, port).c_str());
   std::fflush(stdout);
 
   const auto recovered = pool.recover(store, options.max_attempts);

@@ -421,6 +421,30 @@ class Lifecycle(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn("--token-file", result.stderr)
 
+    def test_an_ipv6_address_is_printed_and_linked_in_brackets(self):
+        try:
+            with socket.socket(socket.AF_INET6) as probe:
+                probe.bind(("::1", 0))
+        except OSError:
+            self.skipTest("no IPv6 loopback here")
+        with server_closing(service_client.Server(COMMAND, host="::1").start()) as server:
+            # RFC 3986 3.2.2: http://::1:PORT is no URL; the address goes in brackets.
+            self.assertRegex(server.start_line, r"^listening on http://\[::1\]:[0-9]+$")
+            self.assertEqual(server.start_line, "listening on " + server.url)
+            landing = server.request("GET", "/", headers={"Host": "[::1]:%d" % server.port})
+            self.assertEqual(landing.status, 200, landing.body)
+            hrefs = [link["href"] for link in landing.json()["links"]]
+            self.assertTrue(hrefs, landing.body)
+            for href in hrefs:
+                self.assertTrue(href.startswith(server.url + "/"), href)
+
+    def test_an_ipv6_address_without_brackets_is_refused(self):
+        # "::1:8080" is an IPv6 address itself as well as ::1 with a port.
+        result = subprocess.run(COMMAND + ["--listen", "::1:0", "--data", tempfile.gettempdir()],
+                                capture_output=True, text=True, timeout=30)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("an IPv6 address goes in brackets: [::1]:0", result.stderr)
+
     def test_a_second_service_on_the_same_data_folder_is_refused(self):
         # It would recover the first one's running jobs as interrupted and run them again.
         with server_closing(service_client.Server(COMMAND).start()) as first:

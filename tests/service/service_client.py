@@ -34,8 +34,9 @@ class Response:
 class Server:
     """One server process. `command` is the executable and its fixed arguments (e.g. [slopesph, serve])."""
 
-    def __init__(self, command, data_dir=None, extra=()):
+    def __init__(self, command, data_dir=None, extra=(), host="127.0.0.1"):
         self.command = list(command)
+        self.host = host  # an IPv6 address without brackets, e.g. "::1"
         self.owns_data = data_dir is None
         self.data_dir = data_dir or tempfile.mkdtemp(prefix="slopesph-service-test-")
         self.extra = list(extra)
@@ -44,11 +45,12 @@ class Server:
         self.log = None
 
     def start(self):
-        args = self.command + ["--listen", "127.0.0.1:0", "--data", self.data_dir] + self.extra
+        args = self.command + ["--listen", self.authority(0), "--data", self.data_dir] + self.extra
         # The log goes to a file: a pipe nobody reads would fill and block the server's writes.
         self.log = tempfile.TemporaryFile(mode="w+", prefix="slopesph-serve-log-")
         self.process = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=self.log, text=True)
         line = self.process.stdout.readline()
+        self.start_line = line.rstrip("\n")
         if not line.startswith("listening on http://"):
             self.process.wait(timeout=10)
             raise RuntimeError("server did not start: %r %s" % (line, self.log_text()))
@@ -79,7 +81,11 @@ class Server:
 
     @property
     def url(self):
-        return "http://127.0.0.1:%d" % self.port
+        return "http://" + self.authority(self.port)
+
+    def authority(self, port):
+        """HOST:PORT as in a URL, an IPv6 address in brackets."""
+        return ("[%s]" % self.host if ":" in self.host else self.host) + ":%d" % port
 
     def target(self, href):
         """The request target of `href`: a path as it is, or the path and query of a link, which
@@ -94,7 +100,7 @@ class Server:
     def request(self, method, path, body=None, headers=None, raw=False, content_type="application/json"):
         """`path` may be a link's href. A body is sent as `content_type` (None: no Content-Type
         header) unless `headers` names one."""
-        connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        connection = http.client.HTTPConnection(self.host, self.port, timeout=30)
         headers = dict(headers or {})
         if body is not None and not raw and not isinstance(body, (bytes, str)):
             body = json.dumps(body)
@@ -108,7 +114,7 @@ class Server:
 
     def send_chunked(self, path, chunks, headers=None):
         """POST with Transfer-Encoding: chunked, written by hand."""
-        connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        connection = http.client.HTTPConnection(self.host, self.port, timeout=30)
         connection.putrequest("POST", path)
         fixed = {"Content-Type": "application/json", **(headers or {}), "Transfer-Encoding": "chunked"}
         for name, value in fixed.items():
