@@ -28,7 +28,7 @@ struct PostResult {
 PostResult post_once(const CallbackDelivery& delivery, double timeout_s) {
   const std::optional<HttpUri> uri = split_http_uri(delivery.uri);
   if (!uri) return {0, "not an http:// URI"};  // validated at submission: an edited store
-  httplib::Client client(uri->scheme_host_port);
+  httplib::Client client(uri->host, uri->port);
   const auto timeout = std::chrono::microseconds(std::llround(timeout_s * 1e6));
   client.set_connection_timeout(timeout);
   client.set_read_timeout(timeout);

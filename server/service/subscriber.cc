@@ -69,18 +69,20 @@ void check_secret(const nlohmann::json& block, Subscriber& subscriber,
   subscriber.secret = secret;
 }
 
-// Why HOST[:PORT] cannot be connected to ("" when it can): a DNS name or IPv4 address, or an
-// [IPv6] address, and a port of 1 to 65535 when one is given.
-std::string authority_problem(const std::string& authority) {
-  static const std::regex form(R"(([A-Za-z0-9.-]+|\[[0-9A-Fa-f:.]+\])(:([0-9]{1,5}))?)");
+// HOST[:PORT] read into `uri`'s host (an [IPv6] address without its brackets) and port, or why
+// it cannot be connected to: a DNS name or IPv4 address, or an [IPv6] address, and a port of 1
+// to 65535 when one is given (80 when none is).
+std::string read_authority(const std::string& authority, HttpUri& uri) {
+  static const std::regex form(R"(([A-Za-z0-9.-]+|\[([0-9A-Fa-f:.]+)\])(:([0-9]{1,5}))?)");
   std::smatch part;
   if (!std::regex_match(authority, part, form)) {
     return "must name a host as HOST or HOST:PORT (a DNS name, an IPv4 address or an [IPv6] "
            "address), got '" + authority.substr(0, 80) + "'";
   }
-  if (part[2].matched) {
-    const int port = part[3].length() > 0 ? std::stoi(part[3].str()) : 0;
-    if (port < 1 || port > 65535) return "must have a port of 1 to 65535";
+  uri.host = part[2].matched ? part[2].str() : part[1].str();
+  if (part[3].matched) {
+    uri.port = part[4].length() > 0 ? std::stoi(part[4].str()) : 0;
+    if (uri.port < 1 || uri.port > 65535) return "must have a port of 1 to 65535";
   }
   return "";
 }
@@ -110,10 +112,11 @@ std::optional<HttpUri> split_http_uri(const std::string& uri, std::string* why) 
   if (authority.find('@') != std::string::npos) {
     return refuse("must not carry user information (user@host): sign with the secret instead");
   }
-  if (const std::string bad = authority_problem(authority); !bad.empty()) return refuse(bad);
-  std::string target = target_at == std::string::npos ? "/" : uri.substr(target_at);
-  if (target.front() == '?') target = "/" + target;
-  return HttpUri{scheme + authority, target};
+  HttpUri split;
+  if (const std::string bad = read_authority(authority, split); !bad.empty()) return refuse(bad);
+  split.target = target_at == std::string::npos ? "/" : uri.substr(target_at);
+  if (split.target.front() == '?') split.target = "/" + split.target;
+  return split;
 }
 
 ParsedSubscriber parse_subscriber(const nlohmann::json& block) {

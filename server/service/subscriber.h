@@ -23,10 +23,13 @@ struct ParsedSubscriber {
 // `block` is the value of the request's "subscriber" key.
 ParsedSubscriber parse_subscriber(const nlohmann::json& block);
 
-// An absolute http:// URI split for the HTTP client: "http://HOST[:PORT]" and the request
-// target (path and query, "/" when the URI has none).
+// An absolute http:// URI split for the HTTP client: host, port and the request target (path
+// and query, "/" when the URI has none). The host of an [IPv6] address is the address without
+// brackets: cpp-httplib 0.11.4's Client("http://[...]") reads only digits and colons between
+// them, so http://[fd00::1a]:8080 would never connect; Client(host, port) takes any address.
 struct HttpUri {
-  std::string scheme_host_port;
+  std::string host;
+  int port = 80;
   std::string target;
 };
 // nullopt, with the reason in `why`, for anything but an absolute http:// URI with a host and

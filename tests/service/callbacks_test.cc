@@ -106,8 +106,14 @@ TEST(Subscriber, TheOpenApiSchemaSaysWhatIsChecked) {
 TEST(HttpUri, SplitsTheAuthorityFromTheTarget) {
   const auto uri = split_http_uri("http://[::1]:8000/a/b?c=d");
   ASSERT_TRUE(uri);
-  EXPECT_EQ(uri->scheme_host_port, "http://[::1]:8000");
+  EXPECT_EQ(uri->host, "::1");
+  EXPECT_EQ(uri->port, 8000);
   EXPECT_EQ(uri->target, "/a/b?c=d");
+  // Letters and a dotted tail in the brackets (cpp-httplib's URL form took neither).
+  EXPECT_EQ(split_http_uri("http://[fd00::1a]:8080/hook")->host, "fd00::1a");
+  EXPECT_EQ(split_http_uri("http://[::ffff:127.0.0.1]/")->host, "::ffff:127.0.0.1");
+  EXPECT_EQ(split_http_uri("http://receiver.example/")->port, 80);
+  EXPECT_EQ(split_http_uri("http://10.0.0.1:1/")->host, "10.0.0.1");
   EXPECT_EQ(split_http_uri("http://host")->target, "/");
   EXPECT_EQ(split_http_uri("http://host?x=1")->target, "/?x=1");
   for (const char* refused : {"http://", "http:///path", "http://user:pw@host/", "http://h/#f",

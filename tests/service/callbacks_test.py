@@ -7,6 +7,7 @@ import hmac
 import http.server
 import json
 import signal
+import socket
 import sys
 import threading
 import time
@@ -38,11 +39,20 @@ class Call:
         return json.loads(self.body)
 
 
+class MappedLoopbackServer(http.server.ThreadingHTTPServer):
+    """Listens on ::ffff:127.0.0.1, loopback reached by an IPv6 address with letters in it."""
+    address_family = socket.AF_INET6
+
+    def server_bind(self):
+        self.socket.setsockopt(socket.IPPROTO_IPV6, socket.IPV6_V6ONLY, 0)
+        super().server_bind()
+
+
 class Receiver:
     """A callback receiver on a loopback port, in threads. `answers` are the statuses it answers
     in turn, the last one repeated; "hang" reads the request and never answers."""
 
-    def __init__(self, answers=(200,), port=0):
+    def __init__(self, answers=(200,), port=0, mapped=False):
         self.answers = list(answers)
         self.calls = []
         self.changed = threading.Condition()
@@ -67,14 +77,18 @@ class Receiver:
             def log_message(self, *args):
                 pass
 
-        self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", port), Handler)
+        self.httpd = (MappedLoopbackServer(("::ffff:127.0.0.1", port), Handler) if mapped
+                      else http.server.ThreadingHTTPServer(("127.0.0.1", port), Handler))
+        self.mapped = mapped
         self.httpd.daemon_threads = True
         self.port = self.httpd.server_address[1]
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
         self.thread.start()
 
     def uri(self, path="/callback"):
-        return "http://127.0.0.1:%d%s" % (self.port, path)
+        # 127.0.0.1 as an IPv4-mapped IPv6 address with hex digits: [::ffff:7f00:1].
+        host = "[::ffff:7f00:1]" if self.mapped else "127.0.0.1"
+        return "http://%s:%d%s" % (host, self.port, path)
 
     def wait_for(self, count):
         with self.changed:
@@ -112,8 +126,8 @@ class CallbackCase(unittest.TestCase):
         self.server = service_client.Server(COMMAND, extra=self.extra).start()
         self.addCleanup(self.server.close)
 
-    def receiver(self, answers=(200,), port=0):
-        receiver = Receiver(answers, port)
+    def receiver(self, answers=(200,), port=0, mapped=False):
+        receiver = Receiver(answers, port, mapped)
         self.addCleanup(receiver.close)
         return receiver
 
@@ -145,6 +159,19 @@ class Delivery(CallbackCase):
                 self.server.request("GET", "/jobs/%s/log" % job_id).body, self.server.log_text().encode()]
         for text in seen:
             self.assertNotIn(SECRET.encode(), text)
+
+    def test_a_receiver_at_an_ipv6_address_with_letters_is_reached(self):
+        # cpp-httplib 0.11.4's Client("http://[...]:PORT") took digits and colons only: every
+        # delivery to such an address failed without connecting.
+        try:
+            receiver = self.receiver(mapped=True)
+        except OSError:
+            self.skipTest("no IPv4-mapped IPv6 loopback here")
+        hook = receiver.uri("/hook")
+        execute(self.server, {"successUri": hook, "secret": SECRET})
+        call = receiver.wait_for(1)[0]
+        self.assertEqual(call.headers["x-slopesph-event"], "success")
+        self.assertEqual(call.headers["host"], "[::ffff:7f00:1]:%d" % receiver.port)
 
     def test_every_member_of_a_sweep_reports_to_the_sweeps_subscriber(self):
         receiver = self.receiver()
