@@ -18,6 +18,19 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// The work of one analyse(): the slices cut so far against options.max_slices, and the searches.
+struct WorkCount {
+  long slices = 0;
+  long max_slices = 0;  // 0: no limit
+  int searches_done = 0, searches = 0;
+  std::function<void(int, int)> on_search_done;
+
+  void search_done() {
+    ++searches_done;
+    if (on_search_done) on_search_done(searches_done, searches);
+  }
+};
+
 // What every search over this scenario shares.
 struct Problem {
   SoilSection section;
@@ -25,9 +38,14 @@ struct Problem {
   Strength strength;
   int slices;
   double minimum_depth;  // m
+  WorkCount* work;       // analyse()'s, counted by every circle of every search
 
   std::vector<SlipMass> masses(const SlipCircle& circle) const {
-    return slip_masses(section, circle, slices, minimum_depth);
+    std::vector<SlipMass> cut = slip_masses(section, circle, slices, minimum_depth);
+    for (const SlipMass& mass : cut) work->slices += static_cast<long>(mass.slices.size());
+    if (work->max_slices > 0 && work->slices > work->max_slices)
+      throw WorkBudgetExceeded(work->max_slices, work->searches_done, work->searches);
+    return cut;
   }
 };
 
@@ -60,8 +78,10 @@ MassObjective yield_coefficient_of(const Problem& problem, const SlipCircle& cir
   };
 }
 
-Problem make_problem(const Scenario& scenario, const LimitEquilibriumOptions& options) {
+Problem make_problem(const Scenario& scenario, const LimitEquilibriumOptions& options,
+                     WorkCount& work) {
   Problem problem;
+  problem.work = &work;
   problem.section = soil_section(scenario.geometry, scenario.water_table);
   problem.region = search_region(problem.section);
   const Material& soil = scenario.materials[0];
@@ -127,6 +147,7 @@ SpencerCritical spencer_critical(const Problem& problem, const SearchOptions& op
       problem.region, options,
       [&](const SlipCircle& c) { return most_critical(problem, c, objective_of(c)).value; });
   trials += search.trials;
+  problem.work->search_done();
   SpencerCritical result;
   const MassChoice choice = most_critical(problem, search.circle, objective_of(search.circle));
   if (!std::isfinite(search.value) || !choice.mass) {
@@ -232,30 +253,40 @@ LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumO
   if (scenario.materials.size() != 1)  // slices of one unit weight and one strength (bishop.h)
     throw std::invalid_argument("limit equilibrium covers one soil; this scenario has " +
                                 std::to_string(scenario.materials.size()) + " materials");
-  const Problem problem = make_problem(scenario, options);
+  const int searches = static_cast<int>(options.seismic_coefficients.size()) + 2 +
+                       (options.spencer ? 2 : 0);
+  WorkCount work{0, options.max_slices, 0, searches, options.on_search_done};
+  const Problem problem = make_problem(scenario, options, work);
   LimitEquilibriumResult result;
   result.slices = options.slices;
   const SearchResult statics = critical_for(problem, options.search, 0.0);
   result.trial_circles += statics.trials;
+  work.search_done();
   result.found = std::isfinite(statics.value);
-  if (!result.found) return result;
+  if (!result.found) {
+    result.slices_cut = work.slices;
+    return result;
+  }
   result.critical =
       describe(problem, statics.circle, factor_of_safety_at(problem, statics.circle, 0.0), 0.0);
   for (const double kh : options.seismic_coefficients) {
     const SearchResult seismic = critical_for(problem, options.search, kh);
     result.trial_circles += seismic.trials;
+    work.search_done();
     result.pseudo_static.push_back(
         {kh, describe(problem, seismic.circle, factor_of_safety_at(problem, seismic.circle, kh),
                       kh)});
   }
   const SearchResult yield = yield_critical(problem, options.search);
   result.trial_circles += yield.trials;
+  work.search_done();
   result.yield_coefficient = yield.value;
   result.yield_critical = describe(problem, yield.circle,
                                    yield_coefficient_of(problem, yield.circle), yield.value);
   if (options.spencer)
     result.spencer = spencer_answers(problem, options.search, statics.circle, result.trial_circles);
   result.warnings = domain_edge_warnings(result);
+  result.slices_cut = work.slices;
   return result;
 }
 

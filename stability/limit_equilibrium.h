@@ -14,6 +14,8 @@
 // could reach further back) the result says so: the warning critical_circle_at_domain_edge.
 #pragma once
 
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,26 @@ struct LimitEquilibriumOptions {
   double minimum_depth_fraction = 0.01;  // of the relief (top minus lowest ground)
   SearchOptions search;
   bool spencer = true;  // Spencer's answers too (two more searches)
+  // The most slices all searches together may cut (0: no limit), a bound on the work that does
+  // not depend on the machine: the cost of one slice varies little, and the count of slices is
+  // what an outline multiplies (a slip mass has a slice boundary at each vertex it spans, and a
+  // circle through a comb of teeth cuts a mass in every tooth). Past it analyse() throws
+  // WorkBudgetExceeded.
+  long max_slices = 0;
+  // Called after each search with the searches done and their total (1 + the seismic
+  // coefficients + 1, and 2 more with Spencer's), so that a long analysis can show progress.
+  std::function<void(int done, int total)> on_search_done;
+};
+
+class WorkBudgetExceeded : public std::runtime_error {
+ public:
+  WorkBudgetExceeded(long budget, int done, int total)
+      : std::runtime_error("the limit-equilibrium searches need more than " +
+                           std::to_string(budget) + " slices (" + std::to_string(done) + " of " +
+                           std::to_string(total) + " searches done)"),
+        max_slices(budget), searches_done(done), searches(total) {}
+  long max_slices;
+  int searches_done, searches;
 };
 
 struct CriticalCircle {
@@ -86,6 +108,7 @@ struct LimitEquilibriumResult {
   CriticalCircle yield_critical;
   SpencerAnswers spencer;
   long trial_circles = 0;  // every circle evaluated, over all searches
+  long slices_cut = 0;     // every slice of every slip mass of those circles
   // critical_circle_at_domain_edge when any critical circle above is at a side wall.
   std::vector<Warning> warnings;
 };
@@ -95,7 +118,8 @@ struct LimitEquilibriumResult {
 // `bishop_factor`), spencer_not_converged naming each absent answer and why; none when neither.
 std::vector<Warning> spencer_warnings(const SpencerAnswers& spencer, double bishop_factor);
 
-// One soil (scenario.materials): throws std::invalid_argument for layered ground.
+// One soil (scenario.materials): throws std::invalid_argument for layered ground, and
+// WorkBudgetExceeded past options.max_slices.
 LimitEquilibriumResult analyse(const Scenario& scenario, const LimitEquilibriumOptions& options);
 
 }  // namespace slopesph::stability

@@ -8,19 +8,48 @@
 
 namespace slopesph::stability {
 
+namespace {
+
+// As many buckets as edges over the outline's width. The bucket of an x is a rounded, clamped
+// (x - x_min) / width, which never decreases with x: an edge crossing x (its x-range holds x) is
+// in x's bucket, so a column finds the very crossings that visiting every edge finds.
+std::size_t bucket_of(const EdgeBuckets& index, double x) {
+  const double k = std::floor((x - index.x_min) / index.width);
+  if (!(k > 0.0)) return 0;  // NaN too
+  return std::min(static_cast<std::size_t>(std::min(k, 1e18)), index.buckets.size() - 1);
+}
+
+EdgeBuckets edge_buckets(const Polygon& p, const BoundingBox& box) {
+  EdgeBuckets index;
+  const double span = box.max.x() - box.min.x();
+  index.x_min = box.min.x();
+  index.width = span > 0.0 ? span / static_cast<double>(p.size()) : 1.0;
+  index.buckets.resize(std::max<std::size_t>(p.size(), 1));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double a = p[i].x(), b = p[(i + 1) % p.size()].x();
+    if (a == b) continue;  // a vertical edge crosses no column
+    for (std::size_t k = bucket_of(index, std::min(a, b)); k <= bucket_of(index, std::max(a, b)); ++k)
+      index.buckets[k].push_back(static_cast<int>(i));
+  }
+  return index;
+}
+
+}  // namespace
+
 SoilSection soil_section(const Geometry& geometry, const WaterTable& water) {
-  SoilSection section{soil_polygon(geometry), true, {}, water};
+  SoilSection section{soil_polygon(geometry), true, {}, water, {}};
   section.counter_clockwise = signed_area(section.outline) > 0.0;
   section.box = bounding_box(section.outline);
+  section.columns = edge_buckets(section.outline, section.box);
   return section;
 }
 
 std::vector<Interval> soil_column(const SoilSection& section, double x) {
   const Polygon& p = section.outline;
   std::vector<double> crossings;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2& a = p[i];
-    const Vec2& b = p[(i + 1) % p.size()];
+  for (const int i : section.columns.buckets[bucket_of(section.columns, x)]) {
+    const Vec2& a = p[static_cast<std::size_t>(i)];
+    const Vec2& b = p[(static_cast<std::size_t>(i) + 1) % p.size()];
     // Half-open in x, so a vertex on the line counts once and a vertical edge not at all.
     if ((a.x() <= x) == (b.x() <= x)) continue;
     crossings.push_back(a.y() + (x - a.x()) * (b.y() - a.y()) / (b.x() - a.x()));

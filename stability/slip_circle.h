@@ -18,11 +18,18 @@ struct SlipCircle {
 // normals that tell the ground surface from the rigid base) and its extent (a vertical edge on
 // its left or right side is a side wall of the model; one inside is a vertical cut).
 // The water table, if any, splits each slice into soil above and below it (solver/pore_pressure.h).
+// `columns` finds the edges over an x without visiting the others: a search cuts some 10^7
+// columns, and a surveyed outline of 1000 vertices made visiting every edge 98 % of the work.
+struct EdgeBuckets {
+  double x_min = 0.0, width = 1.0;        // m: bucket k covers [x_min + k width, + width)
+  std::vector<std::vector<int>> buckets;  // the edges (by first vertex) whose x-range meets each
+};
 struct SoilSection {
   Polygon outline;
   bool counter_clockwise = true;
   BoundingBox box;
   WaterTable water;  // no vertices: dry ground
+  EdgeBuckets columns;
 };
 SoilSection soil_section(const Geometry& geometry, const WaterTable& water = {});
 

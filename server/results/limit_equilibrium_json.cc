@@ -91,14 +91,13 @@ nlohmann::json not_found_to_json(const stability::LimitEquilibriumResult& r) {
 }  // namespace
 
 nlohmann::json limit_equilibrium_json(const Scenario& scenario,
-                                      const std::vector<double>& seismic_coefficients) {
-  stability::LimitEquilibriumOptions options;
-  options.seismic_coefficients = seismic_coefficients;
+                                      const stability::LimitEquilibriumOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const stability::LimitEquilibriumResult result = stability::analyse(scenario, options);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json answer = result.found ? result_to_json(result) : not_found_to_json(result);
+  answer["slices_cut"] = result.slices_cut;
   answer["elapsed_ms"] = elapsed_ms;
   return answer;
 }

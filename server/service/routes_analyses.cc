@@ -20,13 +20,18 @@ void limit_equilibrium(const ServiceContext& context, httplib::Response& respons
   if (!context.contract.limit_equilibrium) {
     throw ProblemError(problem_for_status(503));  // a build (or test) without the analysis
   }
-  // No particle or step budget: no SPH runs here, only circles over the outline.
+  // No particle or step budget: no SPH runs here, only circles over the outline (their budget
+  // is --max-analysis-slices).
   const api::Limits unlimited{std::numeric_limits<long>::max(), std::numeric_limits<long>::max()};
   const api::ParsedScenario parsed = context.contract.parse(parse_body(input.body), unlimited);
   if (!parsed.scenario) throw_invalid(parsed.errors, "");
   if (parsed.scenario->materials.size() != 1)  // stability/limit_equilibrium.h: one soil
     throw_invalid({{"/materials", "limit equilibrium covers one soil; give `material`"}}, "");
-  send_json(response, 200, context.contract.limit_equilibrium(*parsed.scenario));
+  // The searches run in this thread: a budget of work, not of particles, bounds how long.
+  const ScenarioContract::AnalysisAnswer analysis =
+      context.contract.limit_equilibrium(*parsed.scenario, context.config.max_analysis_slices);
+  if (!analysis.refused.empty()) throw_invalid(analysis.refused, "");
+  send_json(response, 200, analysis.answer);
 }
 
 }  // namespace

@@ -73,6 +73,11 @@ void add_job_options(CLI::App& serve, ServeOptions& options) {
   serve.add_option("--threads-per-job", options.threads_per_job, "solver threads of each job")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  serve.add_option("--max-analysis-slices", options.max_analysis_slices,
+                   "the most slices one POST /analyses/limit-equilibrium may cut, its work in the "
+                   "request thread (0.2-0.45 us each: 20 million, 4-9 s of one core)")
+      ->check(CLI::Range(1L, 1'000'000'000'000L))
+      ->capture_default_str();
   serve.add_option("--max-queued", options.max_queued,
                    "queued jobs before a submission gets 503; with --executor slurm, the jobs "
                    "queued or in Slurm")

@@ -32,8 +32,13 @@ struct ScenarioContract {
   // (a strength-reduction run's values too where the members' summaries have them).
   std::function<std::vector<std::string>(const std::vector<sweeps::SweepRow>&)> summary_columns;
   // POST /analyses/limit-equilibrium's answer for a valid scenario (stability/, through
-  // results/limit_equilibrium_json.h); unset where the service has no analysis (a 503).
-  std::function<nlohmann::json(const Scenario&)> limit_equilibrium;
+  // results/limit_equilibrium_json.h), its searches cutting at most `max_slices` slices; unset
+  // where the service has no analysis (a 503).
+  struct AnalysisAnswer {
+    nlohmann::json answer;                // the analysis, when `refused` is empty
+    std::vector<api::FieldError> refused;  // past the budget: why, with the JSON Pointer to blame
+  };
+  std::function<AnalysisAnswer(const Scenario&, long max_slices)> limit_equilibrium;
 };
 
 struct ServiceConfig {
@@ -46,6 +51,9 @@ struct ServiceConfig {
   // every tenant's job counts, so it needs a token unless this is set.
   bool public_metrics = false;
   api::Limits limits;
+  // The work one POST /analyses/limit-equilibrium may do in its request thread, in slices cut
+  // (stability/limit_equilibrium.h: LimitEquilibriumOptions::max_slices; docs/service.md).
+  long max_analysis_slices = 20'000'000;
 };
 
 // HTTP responses by status code, for /metrics. One atomic counter per code, so that counting

@@ -1,6 +1,7 @@
 """POST /analyses/limit-equilibrium on `slopesph serve` over loopback: the default slope's figures
 (validation.md 9, the same as `slopesph stability`), a 422 with JSON Pointers for a bad scenario,
-400 for a body that is not JSON and 415 for one not sent as JSON."""
+400 for a body that is not JSON and 415 for one not sent as JSON, and a 422 at the outline for an
+analysis past --max-analysis-slices, the work its searches may do in the request thread."""
 import sys
 import time
 import unittest
@@ -56,6 +57,9 @@ class LimitEquilibriumService(unittest.TestCase):
         # "Well under a second" is a speed figure, measured outside the tests (docs/validation.md):
         # a loaded test machine stretches both clocks, so they are only reported here.
         self.assertGreater(answer["elapsed_ms"], 0.0, answer["elapsed_ms"])
+        # Within the default budget, which admits a surveyed outline of 1000 vertices (12 million).
+        self.assertGreater(answer["slices_cut"], answer["trial_circles"])
+        self.assertLess(answer["slices_cut"], 20000000)
         print("default slope answered in %.0f ms (analysis %.0f ms)"
               % (1000 * waited_s, answer["elapsed_ms"]))
 
@@ -77,6 +81,49 @@ class LimitEquilibriumService(unittest.TestCase):
 
     def test_only_post_is_allowed(self):
         self.assertEqual(requests.get(self.url, timeout=30).status_code, 405)
+
+
+# The default slope's searches cut about 970,000 slices (tests/stability/work_budget_test.cc).
+SMALL_BUDGET = 500000
+POLYGON = {"geometry": {"type": "polygon", "vertices_m": [
+    [0, 0], [100, 0], [100, 50], [70, 50], [30, 10], [0, 10]]}}
+
+
+class WorkBudget(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.server = service_client.Server(
+            COMMAND, extra=("--workers", "1", "--max-analysis-slices", str(SMALL_BUDGET))).start()
+        cls.url = cls.server.url + ROUTE
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.close()
+
+    def refusal(self, scenario):
+        reply = requests.post(self.url, json=scenario, timeout=60)
+        self.assertEqual(reply.status_code, 422, reply.text)
+        self.assertEqual(reply.headers["Content-Type"], "application/problem+json")
+        problem = reply.json()
+        self.assertEqual(problem["type"], "/problems/invalid-scenario")
+        self.assertEqual(len(problem["errors"]), 1, problem)
+        return problem["errors"][0]
+
+    def test_a_polygon_past_the_budget_is_422_at_its_vertices_with_the_limit(self):
+        error = self.refusal(POLYGON)
+        self.assertEqual(error["pointer"], "/geometry/vertices_m")
+        self.assertIn("more than %d slices" % SMALL_BUDGET, error["message"])
+        self.assertIn("--max-analysis-slices", error["message"])
+        self.assertIn("this outline of 6 vertices", error["message"])
+
+    def test_a_parametric_slope_past_the_budget_is_422_at_the_geometry(self):
+        error = self.refusal({"name": "default-slope"})
+        self.assertEqual(error["pointer"], "/geometry")
+        self.assertIn("more than %d slices" % SMALL_BUDGET, error["message"])
+
+    def test_the_server_answers_after_a_refusal(self):
+        self.refusal(POLYGON)
+        self.assertEqual(requests.get(self.server.url + "/readyz", timeout=30).status_code, 200)
 
 
 if __name__ == "__main__":

@@ -13,3 +13,5 @@ slopesph_add_gtest(verification_stability_spencer verification spencer_test.cc
 # Issue 17 item 2: effective-stress Bishop against the infinite slope with a water table.
 slopesph_add_gtest(verification_stability_water_table verification water_table_test.cc
                    LIBS slopesph_stability)
+# The work of an analysis: the column index against visiting every edge, the slice budget.
+slopesph_add_gtest(stability_work_budget unit work_budget_test.cc LIBS slopesph_stability)

@@ -51,6 +51,19 @@ def main():
     assert len(absent) == 1, report["warnings"]
     assert "no interslice force angle" in absent[0]["message"], absent
 
+    # Progress on stderr, one line a search: static, six k_h, k_y and Spencer's two.
+    code, out, err = stability(binary, example, "--progress")
+    assert code == 0, (code, out, err)
+    lines = err.splitlines()
+    assert len(lines) == 10, err
+    assert lines[0].startswith("slopesph stability: search 1 of 10 done, "), err
+    assert lines[-1].startswith("slopesph stability: search 10 of 10 done, "), err
+    # The default slope cuts about 970,000 slices: past --max-slices, exit 2 and no document.
+    code, out, err = stability(binary, example, "--max-slices", "500000")
+    assert code == 2 and out == "", (code, out, err)
+    assert "need more than 500000 slices" in err and "--max-slices" in err, err
+    assert stability(binary, example, "--max-slices", "0")[0] == 2  # a count, not "none"
+
     code, out, err = stability(binary, example, "--kh", "0.25,0.5")
     assert code == 0, (code, out, err)
     pseudo = json.loads(out)["pseudo_static"]
