@@ -38,6 +38,9 @@ std::string render_metrics(const ServiceContext& context) {
                 "Solver time steps taken since the server started.");
   out << "slopesph_solver_steps_total " << pool.solver_steps_total << '\n';
 
+  metric_header(out, "slopesph_analyses_running", "gauge",
+                "POST /analyses/limit-equilibrium requests being answered now.");
+  out << "slopesph_analyses_running " << context.analyses_running << '\n';
   metric_header(out, "slopesph_http_requests_total", "counter", "HTTP responses, by status code.");
   for (const auto& [code, count] : context.requests.snapshot()) {
     out << "slopesph_http_requests_total{code=\"" << code << "\"} " << count << '\n';

@@ -78,6 +78,10 @@ void add_job_options(CLI::App& serve, ServeOptions& options) {
                    "request thread (0.2-0.45 us each: 20 million, 4-9 s of one core)")
       ->check(CLI::Range(1L, 1'000'000'000'000L))
       ->capture_default_str();
+  serve.add_option("--max-concurrent-analyses", options.max_concurrent_analyses,
+                   "POST /analyses/limit-equilibrium requests answered at once; past it 503 busy")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
   serve.add_option("--max-queued", options.max_queued,
                    "queued jobs before a submission gets 503; with --executor slurm, the jobs "
                    "queued or in Slurm")

@@ -26,6 +26,7 @@ struct ServeOptions {
   std::size_t max_sweep_members = 500;
   // POST /analyses/limit-equilibrium: the most slices its searches may cut (ServiceConfig).
   long max_analysis_slices = 20'000'000;
+  int max_concurrent_analyses = 2;
   std::optional<std::filesystem::path> token_file;
   bool insecure = false;        // allow a non-loopback address without tokens
   bool public_metrics = false;  // /metrics without a token even with --token-file

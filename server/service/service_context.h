@@ -54,6 +54,9 @@ struct ServiceConfig {
   // The work one POST /analyses/limit-equilibrium may do in its request thread, in slices cut
   // (stability/limit_equilibrium.h: LimitEquilibriumOptions::max_slices; docs/service.md).
   long max_analysis_slices = 20'000'000;
+  // And how many may run at once: each holds an HTTP thread and a core for up to seconds, so
+  // past this a request is 503 busy with Retry-After, not queued behind the others.
+  int max_concurrent_analyses = 2;
 };
 
 // HTTP responses by status code, for /metrics. One atomic counter per code, so that counting
@@ -80,6 +83,7 @@ struct ServiceContext {
   RequestCounter requests;
   int workers = 1;
   std::atomic<bool> ready{false};  // start-up recovery done, workers running
+  std::atomic<int> analyses_running{0};  // POST /analyses/limit-equilibrium in progress
 };
 
 }  // namespace slopesph::service

@@ -60,6 +60,7 @@ ServiceConfig service_config(const ServeOptions& options) {
   config.max_sweep_members = options.max_sweep_members;
   config.max_request_bytes = options.max_request_bytes;
   config.max_analysis_slices = options.max_analysis_slices;
+  config.max_concurrent_analyses = options.max_concurrent_analyses;
   config.public_metrics = options.public_metrics;
   return config;
 }

@@ -39,6 +39,7 @@ api::ParsedScenario fake_parse(const nlohmann::json& document, const api::Limits
   }
   if (!parsed.errors.empty()) return parsed;
   parsed.scenario = Scenario{};
+  parsed.scenario->name = document.value("name", "fake");
   parsed.normalized = document;
   parsed.normalized["step_ms"] = document.value("step_ms", 10);
   if (document.contains("tags")) {
@@ -50,6 +51,13 @@ api::ParsedScenario fake_parse(const nlohmann::json& document, const api::Limits
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+ScenarioContract::AnalysisAnswer fake_analysis(const Scenario& scenario, long) {
+  const std::string prefix = "analysis-ms-";
+  if (scenario.name.rfind(prefix, 0) == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::stol(scenario.name.substr(prefix.size()))));
+  return {nlohmann::json{{"fake", true}, {"name", scenario.name}}, {}};
 }
 
 }  // namespace
@@ -66,8 +74,9 @@ ScenarioContract fake_contract() {
               [](const std::vector<sweeps::SweepRow>&) {
                 return std::vector<std::string>{"steps", "step_ms"};
               },
-          // No limit equilibrium in the stand-in: POST /analyses/limit-equilibrium is a 503 here.
-          .limit_equilibrium = {}};
+          // A stand-in analysis that takes the milliseconds its scenario's name gives
+          // ("analysis-ms-3000"), for the concurrency limit of POST /analyses/limit-equilibrium.
+          .limit_equilibrium = fake_analysis};
 }
 
 JobRunner fake_runner(FakeRunLog& log) {

@@ -8,6 +8,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 
@@ -343,6 +344,35 @@ class Busy(ServerTest):
                 holder.close()
         self.server.wait_until(lambda: self.server.request("GET", "/jobs").status == 200,
                                "the threads to be free again")
+
+
+class BusyAnalyses(ServerTest):
+    """--max-concurrent-analyses: the fake analysis of "analysis-ms-N" takes N ms (fake_contract)."""
+    extra = ("--max-concurrent-analyses", "1")
+    ROUTE = "/analyses/limit-equilibrium"
+
+    def analyses_running(self):
+        metrics = self.server.request("GET", "/metrics").body.decode()
+        return int(next(line.split()[1] for line in metrics.splitlines()
+                        if line.startswith("slopesph_analyses_running ")))
+
+    def test_an_analysis_past_the_limit_is_503_busy_and_the_place_frees(self):
+        first = {}
+        slow = threading.Thread(target=lambda: first.update(reply=self.server.request(
+            "POST", self.ROUTE, {"steps": 1, "name": "analysis-ms-4000"})))
+        slow.start()
+        try:
+            self.server.wait_until(lambda: self.analyses_running() == 1, "the first analysis")
+            refused = self.server.request("POST", self.ROUTE, {"steps": 1, "name": "quick"})
+            problem = self.assertProblem(refused, 503)
+            self.assertEqual(problem["type"], "/problems/busy")
+            self.assertIn("--max-concurrent-analyses", problem["detail"])
+            self.assertGreater(int(refused.header("Retry-After")), 0)
+        finally:
+            slow.join(timeout=60)
+        self.assertEqual(first["reply"].status, 200, first["reply"].body)
+        self.assertEqual(self.analyses_running(), 0)
+        self.assertEqual(self.server.request("POST", self.ROUTE, {"steps": 1}).status, 200)
 
 
 class Auth(ServerTest):
