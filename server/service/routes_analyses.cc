@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "api/json_text.h"
 #include "api/scenario_json.h"  // before httplib.h: it brings in Eigen
 #include "server/service/http_routes.h"
 #include "server/service/problem.h"
@@ -37,8 +38,19 @@ class AnalysisPlace {
   std::atomic<int>& running_;
 };
 
-void limit_equilibrium(ServiceContext& context, httplib::Response& response,
-                       const RouteInput& input) {
+// The route takes no query parameter: ?kh=0.3 would otherwise be ignored without a word, and the
+// answer taken for one at k_h 0.3.
+void refuse_query_parameters(const httplib::Request& request) {
+  if (request.params.empty()) return;
+  throw ProblemError({400, problem_type("invalid-parameter"), "Invalid query parameter",
+                      "unknown parameter '" + api::utf8_prefix(request.params.begin()->first, 40) +
+                          "'; POST /analyses/limit-equilibrium takes none: the scenario is the "
+                          "body, and the pseudo-static coefficients are k_h 0.1 to 0.6"});
+}
+
+void limit_equilibrium(ServiceContext& context, const httplib::Request& request,
+                       httplib::Response& response, const RouteInput& input) {
+  refuse_query_parameters(request);
   if (!context.contract.limit_equilibrium) {
     throw ProblemError(problem_for_status(503));  // a build (or test) without the analysis
   }
@@ -63,9 +75,8 @@ void limit_equilibrium(ServiceContext& context, httplib::Response& response,
 std::vector<Route> analysis_routes(ServiceContext& context) {
   ServiceContext* c = &context;
   return {{"POST", "/analyses/limit-equilibrium", true,
-           [c](const httplib::Request&, httplib::Response& response, const RouteInput& input) {
-             limit_equilibrium(*c, response, input);
-           }}};
+           [c](const httplib::Request& request, httplib::Response& response,
+               const RouteInput& input) { limit_equilibrium(*c, request, response, input); }}};
 }
 
 }  // namespace slopesph::service

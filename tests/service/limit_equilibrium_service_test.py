@@ -79,6 +79,42 @@ class LimitEquilibriumService(unittest.TestCase):
                               headers={"Content-Type": "application/x-www-form-urlencoded"})
         self.assertEqual(reply.status_code, 415, reply.text)
 
+    def test_a_query_parameter_is_refused_not_ignored(self):
+        # ?kh=0.3 would otherwise answer at the default coefficients as if it had been read.
+        reply = requests.post(self.url + "?kh=0.3", json={"name": "default-slope"}, timeout=30)
+        self.assertEqual(reply.status_code, 400, reply.text)
+        problem = reply.json()
+        self.assertEqual(problem["type"], "/problems/invalid-parameter")
+        self.assertIn("unknown parameter 'kh'", problem["detail"])
+
+    def test_every_422_names_its_pointer(self):
+        bodies = {
+            "[]": "", "null": "",
+            '{"geometry": {"type": "polygon", "vertices_m": [[0, 0], [1, 1], [1, 0], [0, 1]]}}':
+                "/geometry/vertices_m",
+            '{"water_table": {"vertices_m": [[0, 20]]}}': "/water_table/vertices_m",
+            '{"name": ""}': "/name",
+        }
+        for body, pointer in bodies.items():
+            with self.subTest(body=body[:40]):
+                reply = self.server.request("POST", ROUTE, body, raw=True,
+                                            headers={"Content-Type": "application/json"})
+                self.assertEqual(reply.status, 422, reply.body)
+                self.assertIn(pointer, [e["pointer"] for e in reply.json()["errors"]])
+
+    def test_huge_and_deep_bodies_are_refused_and_the_server_stays(self):
+        # 9 MiB chunked past the 8 MiB default limit (cpp-httplib 0.11.4 does not bound chunked
+        # bodies itself; the server does, docs/service.md "Errors").
+        chunk = b" " * 65536
+        reply = self.server.send_chunked(ROUTE, [b'{"name": "'] + [chunk] * 144 + [b'"}'])
+        self.assertEqual(reply.status, 413, reply.body)
+        deep = '{"geometry": {"vertices_m": ' + "[" * 100000 + "]" * 100000 + "}}"
+        reply = self.server.request("POST", ROUTE, deep, raw=True,
+                                    headers={"Content-Type": "application/json"})
+        self.assertEqual(reply.status, 400, reply.body)
+        self.assertIn("nest deeper than 64", reply.json()["detail"])
+        self.assertEqual(self.server.request("GET", "/livez").status, 200)
+
     def test_only_post_is_allowed(self):
         self.assertEqual(requests.get(self.url, timeout=30).status_code, 405)
 
