@@ -2,8 +2,11 @@
 // /analyses/limit-equilibrium, the limit equilibrium of a scenario's slope (docs/service.md).
 // Not an OGC process: those are asynchronous jobs here, with a stored status and results; this
 // one is a pure function of the document, answered within the request.
+#include <atomic>
 #include <limits>
+#include <string>
 
+#include "api/json_text.h"
 #include "api/scenario_json.h"  // before httplib.h: it brings in Eigen
 #include "server/service/http_routes.h"
 #include "server/service/problem.h"
@@ -15,18 +18,56 @@
 namespace slopesph::service {
 namespace {
 
-void limit_equilibrium(const ServiceContext& context, httplib::Response& response,
-                       const RouteInput& input) {
+// One of config.max_concurrent_analyses places for the length of a request, or 503 busy.
+class AnalysisPlace {
+ public:
+  explicit AnalysisPlace(ServiceContext& context) : running_(context.analyses_running) {
+    const int limit = context.config.max_concurrent_analyses;
+    if (running_.fetch_add(1) < limit) return;
+    running_.fetch_sub(1);
+    throw ProblemError({503, problem_type("busy"), "Server busy",
+                        std::to_string(limit) + " limit-equilibrium analyses are running, this "
+                        "server's limit (--max-concurrent-analyses); retry in a moment",
+                        nlohmann::json::object(), {{"Retry-After", "1"}}});
+  }
+  ~AnalysisPlace() { running_.fetch_sub(1); }
+  AnalysisPlace(const AnalysisPlace&) = delete;
+  AnalysisPlace& operator=(const AnalysisPlace&) = delete;
+
+ private:
+  std::atomic<int>& running_;
+};
+
+// The route takes no query parameter: ?kh=0.3 would otherwise be ignored without a word, and the
+// answer taken for one at k_h 0.3.
+void refuse_query_parameters(const httplib::Request& request) {
+  if (request.params.empty()) return;
+  throw ProblemError({400, problem_type("invalid-parameter"), "Invalid query parameter",
+                      "unknown parameter '" + api::utf8_prefix(request.params.begin()->first, 40) +
+                          "'; POST /analyses/limit-equilibrium takes none: the scenario is the "
+                          "body, and the pseudo-static coefficients are k_h 0.1 to 0.6"});
+}
+
+void limit_equilibrium(ServiceContext& context, const httplib::Request& request,
+                       httplib::Response& response, const RouteInput& input) {
+  refuse_query_parameters(request);
   if (!context.contract.limit_equilibrium) {
     throw ProblemError(problem_for_status(503));  // a build (or test) without the analysis
   }
-  // No particle or step budget: no SPH runs here, only circles over the outline.
+  // No particle or step budget: no SPH runs here, only circles over the outline (their budget
+  // is --max-analysis-slices).
   const api::Limits unlimited{std::numeric_limits<long>::max(), std::numeric_limits<long>::max()};
   const api::ParsedScenario parsed = context.contract.parse(parse_body(input.body), unlimited);
   if (!parsed.scenario) throw_invalid(parsed.errors, "");
   if (parsed.scenario->materials.size() != 1)  // stability/limit_equilibrium.h: one soil
     throw_invalid({{"/materials", "limit equilibrium covers one soil; give `material`"}}, "");
-  send_json(response, 200, context.contract.limit_equilibrium(*parsed.scenario));
+  // The searches run in this thread: a budget of work, not of particles, bounds how long, and
+  // the places how many at once.
+  const AnalysisPlace place(context);
+  const ScenarioContract::AnalysisAnswer analysis =
+      context.contract.limit_equilibrium(*parsed.scenario, context.config.max_analysis_slices);
+  if (!analysis.refused.empty()) throw_invalid(analysis.refused, "");
+  send_json(response, 200, analysis.answer);
 }
 
 }  // namespace
@@ -34,9 +75,8 @@ void limit_equilibrium(const ServiceContext& context, httplib::Response& respons
 std::vector<Route> analysis_routes(ServiceContext& context) {
   ServiceContext* c = &context;
   return {{"POST", "/analyses/limit-equilibrium", true,
-           [c](const httplib::Request&, httplib::Response& response, const RouteInput& input) {
-             limit_equilibrium(*c, response, input);
-           }}};
+           [c](const httplib::Request& request, httplib::Response& response,
+               const RouteInput& input) { limit_equilibrium(*c, request, response, input); }}};
 }
 
 }  // namespace slopesph::service

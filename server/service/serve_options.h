@@ -24,6 +24,9 @@ struct ServeOptions {
   int threads_per_job = 1;
   int max_queued = 100;
   std::size_t max_sweep_members = 500;
+  // POST /analyses/limit-equilibrium: the most slices its searches may cut (ServiceConfig).
+  long max_analysis_slices = 20'000'000;
+  int max_concurrent_analyses = 2;
   std::optional<std::filesystem::path> token_file;
   bool insecure = false;        // allow a non-loopback address without tokens
   bool public_metrics = false;  // /metrics without a token even with --token-file
@@ -47,6 +50,10 @@ struct ServeOptions {
   double slurm_poll_s = 2;
   std::string slurm_slopesph;  // slopesph's path on the compute nodes; "": this one's
 };
+
+// HOST:PORT as the authority of a URL: an IPv6 address in brackets ("[::1]:8080", RFC 3986
+// section 3.2.2), the form --listen takes and the start-up line prints.
+std::string host_and_port(const std::string& host, int port);
 
 // Adds the options of `slopesph serve` to `serve` (also the test servers' parser), which parses
 // them into `options`.

@@ -59,6 +59,8 @@ ServiceConfig service_config(const ServeOptions& options) {
   config.max_queued = options.max_queued;
   config.max_sweep_members = options.max_sweep_members;
   config.max_request_bytes = options.max_request_bytes;
+  config.max_analysis_slices = options.max_analysis_slices;
+  config.max_concurrent_analyses = options.max_concurrent_analyses;
   config.public_metrics = options.public_metrics;
   return config;
 }
@@ -160,10 +162,9 @@ int run_service(const ServeOptions& options, ScenarioContract contract, JobRunne
   HttpServer http(context, {.threads = options.http_threads});
   const int port = http.bind(options.host, options.port);
   if (port < 0)
-    throw std::runtime_error("cannot listen on " + options.host + ":" +
-                             std::to_string(options.port));
+    throw std::runtime_error("cannot listen on " + host_and_port(options.host, options.port));
   ServingThread serving(http);
-  std::printf("listening on http://%s:%d\n", options.host.c_str(), port);
+  std::printf("listening on http://%s\n", host_and_port(options.host, port).c_str());
   std::fflush(stdout);
 
   const auto recovered = pool.recover(store, options.max_attempts);

@@ -8,6 +8,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 
@@ -345,6 +346,35 @@ class Busy(ServerTest):
                                "the threads to be free again")
 
 
+class BusyAnalyses(ServerTest):
+    """--max-concurrent-analyses: the fake analysis of "analysis-ms-N" takes N ms (fake_contract)."""
+    extra = ("--max-concurrent-analyses", "1")
+    ROUTE = "/analyses/limit-equilibrium"
+
+    def analyses_running(self):
+        metrics = self.server.request("GET", "/metrics").body.decode()
+        return int(next(line.split()[1] for line in metrics.splitlines()
+                        if line.startswith("slopesph_analyses_running ")))
+
+    def test_an_analysis_past_the_limit_is_503_busy_and_the_place_frees(self):
+        first = {}
+        slow = threading.Thread(target=lambda: first.update(reply=self.server.request(
+            "POST", self.ROUTE, {"steps": 1, "name": "analysis-ms-4000"})))
+        slow.start()
+        try:
+            self.server.wait_until(lambda: self.analyses_running() == 1, "the first analysis")
+            refused = self.server.request("POST", self.ROUTE, {"steps": 1, "name": "quick"})
+            problem = self.assertProblem(refused, 503)
+            self.assertEqual(problem["type"], "/problems/busy")
+            self.assertIn("--max-concurrent-analyses", problem["detail"])
+            self.assertGreater(int(refused.header("Retry-After")), 0)
+        finally:
+            slow.join(timeout=60)
+        self.assertEqual(first["reply"].status, 200, first["reply"].body)
+        self.assertEqual(self.analyses_running(), 0)
+        self.assertEqual(self.server.request("POST", self.ROUTE, {"steps": 1}).status, 200)
+
+
 class Auth(ServerTest):
     tokens = {"alice": "alice-token-0123456789", "bob": "bob-token-9876543210"}
 
@@ -420,6 +450,30 @@ class Lifecycle(unittest.TestCase):
                                 capture_output=True, text=True, timeout=30)
         self.assertEqual(result.returncode, 2)
         self.assertIn("--token-file", result.stderr)
+
+    def test_an_ipv6_address_is_printed_and_linked_in_brackets(self):
+        try:
+            with socket.socket(socket.AF_INET6) as probe:
+                probe.bind(("::1", 0))
+        except OSError:
+            self.skipTest("no IPv6 loopback here")
+        with server_closing(service_client.Server(COMMAND, host="::1").start()) as server:
+            # RFC 3986 3.2.2: http://::1:PORT is no URL; the address goes in brackets.
+            self.assertRegex(server.start_line, r"^listening on http://\[::1\]:[0-9]+$")
+            self.assertEqual(server.start_line, "listening on " + server.url)
+            landing = server.request("GET", "/", headers={"Host": "[::1]:%d" % server.port})
+            self.assertEqual(landing.status, 200, landing.body)
+            hrefs = [link["href"] for link in landing.json()["links"]]
+            self.assertTrue(hrefs, landing.body)
+            for href in hrefs:
+                self.assertTrue(href.startswith(server.url + "/"), href)
+
+    def test_an_ipv6_address_without_brackets_is_refused(self):
+        # "::1:8080" is an IPv6 address itself as well as ::1 with a port.
+        result = subprocess.run(COMMAND + ["--listen", "::1:0", "--data", tempfile.gettempdir()],
+                                capture_output=True, text=True, timeout=30)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("an IPv6 address goes in brackets: [::1]:0", result.stderr)
 
     def test_a_second_service_on_the_same_data_folder_is_refused(self):
         # It would recover the first one's running jobs as interrupted and run them again.
