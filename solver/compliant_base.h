@@ -24,8 +24,11 @@
 // so each column takes v_c(t + dt/2) = (F_c(t) + R_c) / Z_c from the forces of the last
 // evaluation, the leapfrog's kick. Explicit: a column relaxes against the soil at the rate
 // k / Z ~ (rho_s Vs^2 / dp) / (rho_b c_b), so the soil's CFL step keeps it stable where the
-// half-space is not softer than the soil (stable_under). The base
-// particles move with their column (their stress follows their own strain rate, boundaries.h).
+// half-space is not softer than the soil (stable_under). F_c is the stresses' alone, without the
+// stiffness damping stress the soil's momentum columns carry (simulation_step.cc:
+// base_force_columns): beta D : L of the column's own velocity in F_c is a feedback whose gain
+// beta k / Z no step lowers (the seed soil on its own half-space blew up in the first shaking
+// step). The base particles move with their column (their stress follows their own strain rate, boundaries.h).
 // On roller sides the columns under the side walls hold v_x = 0, as the soil there does.
 #pragma once
 

@@ -14,6 +14,8 @@
 // lies inside the box.
 #pragma once
 
+#include <cmath>
+
 #include "solver/geometry.h"
 #include "solver/scenario.h"
 
@@ -38,8 +40,13 @@ struct ModelDomain {
 // One period at most: a step moves a particle by less than h (simulation_step.cc).
 inline void wrap_into_period(Vec2& x, const SideWalls& walls) {
   const double width = walls.right - walls.left;
-  if (x.x() >= walls.right) x.x() -= width;
-  else if (x.x() < walls.left) x.x() += width;
+  if (x.x() >= walls.right) {
+    x.x() -= width;
+  } else if (x.x() < walls.left) {
+    x.x() += width;
+    // Just left of the left seam, x + width can round up to the right seam itself.
+    if (x.x() >= walls.right) x.x() = std::nextafter(walls.right, walls.left);
+  }
 }
 
 ModelDomain model_domain(const Polygon& polygon, double spacing);

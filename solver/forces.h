@@ -11,9 +11,13 @@
 //     sum_i m_i v_i . a_i = -P to round-off, the pair forces cancel (linear momentum) and, where
 //     every L_i is exact for linear fields, so do their moments (angular momentum). Sign
 //     convention: tension positive, g_ij points from i toward j (dW/dr < 0), so a compressed
-//     pair pushes apart. The base enters as partners with T = sigma (C = I, its
-//     stress extrapolated, boundaries.h) and the wall ghosts with their source's T mirrored:
-//     the identity then includes the base's own term V_b sigma_b : L_b (v_b = 0).
+//     pair pushes apart. The base enters as partners with T = sigma (C = I; its stress
+//     extrapolated in gravity loading, following Hooke in shaking, boundaries.h) and the wall
+//     ghosts with their source's T mirrored: the identity then includes the base's own term
+//     V_b sigma_b : L_b (v_b = 0; a moving compliant base and free-field ghosts, which move with
+//     their own velocities and stresses, add terms of their own, booked as boundary work).
+//     While shaking with stiffness-proportional Rayleigh damping the columns carry the damping
+//     stress too, T = (sigma + sigma_d) C (stress_update.h: DampingStress).
 //     Monaghan (1989) artificial viscosity (seed eqs. 12-14) and the artificial stress of Gray,
 //     Monaghan & Swift (2001) against tensile instability are pair terms on plain g_ij, in their
 //     mass form m_j Pi_ij = V_j rho_i rho_j Pi_ij / rho_i (so symmetric in the pair).
@@ -50,7 +54,7 @@ PairScratchPtr make_pair_scratch();
 struct MomentumColumns {
   std::vector<double> density;             // kg/m^3
   std::vector<double> volume;              // V = m / rho, m^2 (per m of thickness)
-  std::vector<double> sxx, sxy, syx, syy;  // T = sigma C, Pa (sigma at C = I)
+  std::vector<double> sxx, sxy, syx, syy;  // T = sigma C (+ sigma_d C), Pa (sigma at C = I)
   std::vector<std::uint8_t> tensile;       // R_j != 0
 };
 

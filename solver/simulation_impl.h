@@ -174,6 +174,8 @@ class SimulationImpl {
   FreeFieldSides free_field_;          // active while shaking with free-field sides
   CompliantBase compliant_;            // inactive on a rigid base
   BaseForces base_forces_;             // scratch of the compliant base's balance
+  MomentumColumns stress_columns_;     // the stresses' alone, for a compliant base with damping
+  const MomentumColumns& base_force_columns(bool damping_stress);
   double dashpot_work_ = 0.0;          // J/m, of a compliant base's dashpots, cumulative
 
   long steps_ = 0;

@@ -116,14 +116,20 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
     free_field_.drift(dt);  // the columns' own state only: the soil's domain moves with them
   }
   const ModelDomain domain = free_field_.active() ? free_field_.moving_domain(domain_) : domain_;
-  const KickDriftArrays arrays{p_.velocity.data(),       p_.acceleration.data(),
-                               p_.position.data(),       p_.displacement.data(),
-                               p_.internal_acceleration.data(), parts_.artificial.data(),
-                               parts_.viscous.data(),    parts_.damping.data(),
-                               listed ? listed_position_.data() : nullptr,
-                               p_.mass.data(),           p_.side_fixed.data(),
-                               parts_.stiffness_power.empty() ? nullptr
-                                                              : parts_.stiffness_power.data()};
+  const KickDriftArrays arrays{
+      .velocity = p_.velocity.data(),
+      .acceleration = p_.acceleration.data(),
+      .position = p_.position.data(),
+      .displacement = p_.displacement.data(),
+      .internal = p_.internal_acceleration.data(),
+      .artificial = parts_.artificial.data(),
+      .viscous = parts_.viscous.data(),
+      .damping = parts_.damping.data(),
+      .listed = listed ? listed_position_.data() : nullptr,
+      .mass = p_.mass.data(),
+      .side_fixed = p_.side_fixed.data(),
+      .stiffness_power =
+          parts_.stiffness_power.empty() ? nullptr : parts_.stiffness_power.data()};
   const long soil = static_cast<long>(p_.soil);
   long outside = soil;  // the lowest index outside: the same in any order, for any thread count
 #pragma omp parallel for num_threads(threads_) schedule(static) \
@@ -303,9 +309,24 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
     free_field_.measure_ghost_forces(p_, list_, kernel_);
   }
   if (f.compliant_base && compliant_.active()) {
-    base_pair_forces(p_, list_, columns_, momentum_, base_forces_, threads_);
+    base_pair_forces(p_, list_, base_force_columns(damping_stress), momentum_, base_forces_,
+                     threads_);
     compliant_.gather(base_forces_);
   }
+}
+
+// The columns a compliant base's pair forces take: the stresses alone. The damping stress in the
+// step's columns would close a loop through the massless base columns, whose velocity is their
+// force over their impedance (compliant_base.h): beta D : L of that velocity back into the force,
+// with a gain that a smaller step does not lower (measured: the 2 m free-field example on a
+// compliant base blew up in the first shaking step). So the base is held by the stresses, as it
+// was when the damping stress had columns of its own.
+const MomentumColumns& SimulationImpl::base_force_columns(bool damping_stress) {
+  if (!damping_stress) return columns_;
+  size_momentum_columns(p_, stress_columns_);
+#pragma omp parallel num_threads(threads_)
+  pack_momentum_columns(p_, stress_columns_, 0);
+  return stress_columns_;
 }
 
 void SimulationImpl::check_stability(long step, double time) const {

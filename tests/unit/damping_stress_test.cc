@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include "solver/boundaries.h"
+#include "solver/damping.h"
 #include "solver/geometry.h"
+#include "solver/observer.h"
 #include "solver/simulation_impl.h"
 
 namespace slopesph {
@@ -95,6 +97,30 @@ TEST(DampingStress, IsOffWithoutStiffnessDamping) {
   const AccelerationParts parts = sim.snapshot().solver.parts;
   EXPECT_TRUE(parts.stiffness_power.empty());
   EXPECT_EQ(parts.base_stiffness_power, 0.0);
+}
+
+// A compliant base (compliant_base.h) takes its pair forces from the stresses alone: with the
+// damping stress in them, its massless columns' velocity (force over impedance) fed beta D : L back
+// into their force with a gain no step lowers, and a seed-soil layer on a half-space of the same
+// soil blew up in its first shaking step (particle speed past the P-wave speed). 2 m spacing, 20 m
+// x 10 m, 0.5 s of gravity loading, 0.3 s of 600 gal at 1.2 Hz, Rayleigh 5 % at 1 and 10 Hz.
+TEST(DampingStress, ACompliantBaseStaysStableUnderIt) {
+  Scenario s;
+  s.geometry.type = Geometry::Type::polygon;
+  s.geometry.vertices = {{0, 0}, {20, 0}, {20, 10}, {0, 10}};
+  s.discretization.particle_spacing = 2.0;
+  s.materials[0].cohesion_peak = s.materials[0].cohesion_residual = 1e12;  // stays elastic
+  s.base.type = BaseBoundary::Type::compliant;  // the half-space of the soil above
+  s.gravity_loading.duration = 0.5;
+  s.ground_motion.duration = 0.3;
+  s.ground_motion.ramp = 0.1;
+  s.output.frame_interval = 1e3;
+  s.damping = rayleigh_from_ratio(0.05, 1.0, 10.0);
+  SimulationImpl sim(s, {2});
+  Observer quiet;
+  Summary summary;
+  ASSERT_NO_THROW(summary = sim.run(quiet, CancelToken{}));
+  EXPECT_LT(summary.max_displacement, 0.1);  // m: an elastic layer shaken for 0.3 s
 }
 
 }  // namespace

@@ -210,6 +210,11 @@ TEST(Domain, WrapIntoPeriodKeepsXInTheHalfOpenPeriod) {
     wrap_into_period(v, walls);
     EXPECT_EQ(v, Vec2(wrapped, 7.0)) << "x = " << x;  // one add of the period: exact in binary
   }
+  // Just left of the left seam, x + 4 rounds to 3 = the right seam: kept just inside it.
+  Vec2 v(std::nextafter(-1.0, -2.0), 7.0);
+  wrap_into_period(v, walls);
+  EXPECT_LT(v.x(), walls.right);
+  EXPECT_GE(v.x(), walls.left);
 }
 
 }  // namespace
