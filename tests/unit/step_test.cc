@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "solver/elasticity.h"
+#include "solver/energy_account.h"
 #include "solver/kinematics.h"
 #include "solver/simulation.h"
 #include "solver/simulation_impl.h"
@@ -133,23 +134,31 @@ TEST(StepKinematics, LinearVelocityFieldDrivesContinuityAndHooke) {
 }
 
 // Gravity plus a shaking body force with Rayleigh damping, for `steps` steps.
-Particles run_shaken(int threads, int steps) {
+struct Shaken {
+  Particles particles;
+  Works works;
+};
+
+// A shaking run's steps: Rayleigh damping with a stiffness part, the base following Hooke.
+Shaken run_shaken(int threads, int steps) {
   Scenario s = small_block();
   s.damping = {0.5, 1e-4};
   SimulationImpl sim(s, RunOptions{threads});
   Forcing forcing;
   forcing.body = Vec2(-2.0, -9.80665);
   forcing.rayleigh = true;
+  forcing.elastic_base = true;
   const double dt = sim.stable_step(true);
   sim.evaluate(dt, forcing);
   for (int k = 0; k < steps; ++k) sim.step(dt, forcing);
-  return sim.particles();
+  return {sim.particles(), sim.works()};
 }
 
 TEST(StepThreads, OneAndTwoThreadsGiveBitwiseIdenticalStates) {
-  // Every parallel loop writes per particle and reduces only with max: no result may depend on
-  // the thread count (exact equality, no tolerance).
-  const Particles one = run_shaken(1, 40), two = run_shaken(2, 40);
+  // Every parallel loop writes per particle and reduces only with max, and every work sum runs
+  // in particle order: no result may depend on the thread count (exact equality, no tolerance).
+  const Shaken first = run_shaken(1, 40), second = run_shaken(2, 40);
+  const Particles &one = first.particles, &two = second.particles;
   EXPECT_EQ(one.position, two.position);
   EXPECT_EQ(one.velocity, two.velocity);
   EXPECT_EQ(one.density, two.density);
@@ -159,6 +168,8 @@ TEST(StepThreads, OneAndTwoThreadsGiveBitwiseIdenticalStates) {
     EXPECT_EQ(one.stress[i].zz, two.stress[i].zz);
     EXPECT_EQ(one.stress[i].xy, two.stress[i].xy);
   }
+  EXPECT_EQ(first.works, second.works);  // the budget's integrals, the damping's among them
+  EXPECT_LT(first.works[kDampingWork], 0.0);  // the damping did work (dissipated)
   double moved = 0.0;
   for (const Vec2& u : one.displacement) moved = std::max(moved, u.norm());
   EXPECT_GT(moved, 0.0);  // the run did something
