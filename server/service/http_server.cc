@@ -236,6 +236,18 @@ void HttpServer::admit(const httplib::Request& request, const Route& route) cons
                         {{"WWW-Authenticate", "Bearer realm=\"slopesph\""}}});
   }
   if (request.method != "POST") return;
+  // No POST takes a query parameter (the document is the body): ?kh=0.3 or ?async=false would
+  // otherwise be ignored without a word, and the answer taken for one that read it. Refused
+  // before the body is read, so the connection closes with the answer.
+  if (!request.params.empty()) {
+    throw ProblemError({400,
+                        problem_type("invalid-parameter"),
+                        "Invalid query parameter",
+                        "unknown parameter '" + api::utf8_prefix(request.params.begin()->first, 40) +
+                            "'; POST " + route.path + " takes none: the document is the body",
+                        nlohmann::json::object(),
+                        {{"Connection", "close"}}});
+  }
   if (const std::optional<Problem> problem = unsupported_body(request))
     throw ProblemError(*problem);
   if (!request.has_header("Content-Length") && !request.has_header("Transfer-Encoding")) {

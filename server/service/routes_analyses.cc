@@ -38,19 +38,9 @@ class AnalysisPlace {
   std::atomic<int>& running_;
 };
 
-// The route takes no query parameter: ?kh=0.3 would otherwise be ignored without a word, and the
-// answer taken for one at k_h 0.3.
-void refuse_query_parameters(const httplib::Request& request) {
-  if (request.params.empty()) return;
-  throw ProblemError({400, problem_type("invalid-parameter"), "Invalid query parameter",
-                      "unknown parameter '" + api::utf8_prefix(request.params.begin()->first, 40) +
-                          "'; POST /analyses/limit-equilibrium takes none: the scenario is the "
-                          "body, and the pseudo-static coefficients are k_h 0.1 to 0.6"});
-}
-
-void limit_equilibrium(ServiceContext& context, const httplib::Request& request,
-                       httplib::Response& response, const RouteInput& input) {
-  refuse_query_parameters(request);
+void limit_equilibrium(ServiceContext& context, httplib::Response& response,
+                       const RouteInput& input) {
+  // Its query parameters are refused with every POST's (http_server.cc: admit).
   if (!context.contract.limit_equilibrium) {
     throw ProblemError(problem_for_status(503));  // a build (or test) without the analysis
   }
@@ -75,8 +65,8 @@ void limit_equilibrium(ServiceContext& context, const httplib::Request& request,
 std::vector<Route> analysis_routes(ServiceContext& context) {
   ServiceContext* c = &context;
   return {{"POST", "/analyses/limit-equilibrium", true,
-           [c](const httplib::Request& request, httplib::Response& response,
-               const RouteInput& input) { limit_equilibrium(*c, request, response, input); }}};
+           [c](const httplib::Request&, httplib::Response& response,
+               const RouteInput& input) { limit_equilibrium(*c, response, input); }}};
 }
 
 }  // namespace slopesph::service

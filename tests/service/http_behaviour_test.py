@@ -251,6 +251,19 @@ class Errors(ServerTest):
         self.assertProblem(self.server.request("POST", "/jobs", "{\"steps\": "), 400)
         self.assertProblem(self.server.request("GET", "/jobs?limit=zero"), 400)
 
+    def test_a_query_parameter_on_a_post_is_refused_not_ignored(self):
+        # ?async=false or ?priority=high would otherwise be dropped without a word.
+        before = self.server.request("GET", "/jobs").json()["jobs"]
+        for path in ("/jobs?async=false", "/processes/slope-sph/execution?response=raw",
+                     "/validate?strict=1", "/sweeps?x=1"):
+            with self.subTest(path=path):
+                body = {"inputs": {"steps": 1}} if "execution" in path else {"steps": 1}
+                problem = self.assertProblem(self.server.request("POST", path, body), 400)
+                self.assertEqual(problem["type"], "/problems/invalid-parameter")
+                self.assertIn("unknown parameter '" + path.split("?")[1].split("=")[0] + "'",
+                              problem["detail"])
+        self.assertEqual(self.server.request("GET", "/jobs").json()["jobs"], before)
+
     def test_invalid_scenario_is_422_with_pointers(self):
         problem = self.assertProblem(self.server.request("POST", "/jobs", {"steps": 1, "invalid": ["/a/b"]}), 422)
         self.assertEqual([e["pointer"] for e in problem["errors"]], ["/a/b"])
