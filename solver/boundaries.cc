@@ -139,7 +139,7 @@ double stress_power(double volume, double xx, double xy, double yy, const Eigen:
 BaseStressPower advance_base_stress(Particles& p, const NeighbourList& list,
                                     const CubicSplineKernel& kernel,
                                     const std::vector<SoilModel>& soils, double dt, int threads,
-                                    double damping_weight) {
+                                    double damping_weight, std::vector<Stress>* damping_stress) {
   const auto first = static_cast<long>(p.soil), last = static_cast<long>(p.real);
   std::vector<double> power(p.real - p.soil, 0.0), damping(power.size(), 0.0);
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -147,8 +147,8 @@ BaseStressPower advance_base_stress(Particles& p, const NeighbourList& list,
     const auto b = static_cast<std::size_t>(q);
     const Eigen::Matrix2d L = base_velocity_gradient(p, list, kernel, b);
     const Stress before = p.stress[b];
-    p.stress[b] = before + jaumann_rotation(before, spin(L), dt) +
-                  hooke_increment(soils[p.material[b]].elastic, strain_increment(L, dt));
+    const Stress increment = hooke_increment(soils[p.material[b]].elastic, strain_increment(L, dt));
+    p.stress[b] = before + jaumann_rotation(before, spin(L), dt) + increment;
     // V sigma : L at the step's middle, the stress averaged over it: the total stress, which the
     // momentum equation takes (the base's pore pressure is constant while it shakes).
     const Stress& after = p.stress[b];
@@ -156,11 +156,11 @@ BaseStressPower advance_base_stress(Particles& p, const NeighbourList& list,
     power[b - p.soil] = stress_power(volume, 0.5 * (before.xx + after.xx) - u,
                                      0.5 * (before.xy + after.xy),
                                      0.5 * (before.yy + after.yy) - u, L);
-    if (damping_weight > 0.0)
-      damping[b - p.soil] =
-          stress_power(volume, damping_weight * (after.xx - before.xx),
-                       damping_weight * (after.xy - before.xy),
-                       damping_weight * (after.yy - before.yy), L);
+    if (damping_weight > 0.0 && damping_stress) {
+      const Stress d = damping_weight * increment;
+      (*damping_stress)[b - p.soil] = d;
+      damping[b - p.soil] = stress_power(volume, d.xx, d.xy, d.yy, L);
+    }
   }
   BaseStressPower total;  // in particle order: the same for any thread count
   for (double w : power) total.stress += w;

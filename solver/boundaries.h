@@ -81,9 +81,10 @@ Eigen::Matrix2d base_velocity_gradient(const Particles& p, const NeighbourList& 
 // next to the base (unstable after 14 s at 2 m). A stress that follows Hooke stores it as elastic
 // energy and gives it back, so the soil and the base exchange energy and create none. The base
 // starts shaking with the extrapolated geostatic stress of gravity loading.
-// With `damping_weight` w = beta / dt > 0 it also returns the power of the base's damping stress
-// sigma_d = w (sigma_after - sigma_before) (damping.h), sum_b V_b sigma_d,b : L_b, its term of
-// the damping's work (forces.h).
+// With `damping_weight` w = beta / dt > 0 and `damping_stress` (one per base particle) it also
+// writes the base's damping stress sigma_d = w (Hooke's increment), the constitutive rate
+// without the Jaumann rotation as the soil's (damping.h), and returns its power
+// sum_b V_b sigma_d,b : L_b >= 0, its term of the damping's work (forces.h).
 struct BaseStressPower {
   double stress = 0.0;   // W/m
   double damping = 0.0;  // W/m
@@ -91,7 +92,8 @@ struct BaseStressPower {
 BaseStressPower advance_base_stress(Particles& p, const NeighbourList& list,
                                     const CubicSplineKernel& kernel,
                                     const std::vector<SoilModel>& soils, double dt, int threads,
-                                    double damping_weight = 0.0);
+                                    double damping_weight = 0.0,
+                                    std::vector<Stress>* damping_stress = nullptr);
 
 // Holds v_x = 0 (and a_x = 0) on soil particle i when it is on a side column.
 inline void hold_on_side_wall(Particles& p, std::size_t i) {

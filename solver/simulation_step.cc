@@ -232,36 +232,40 @@ void SimulationImpl::update_stress(double dt) {
 
 void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
   const bool damping = damping_stress_ && f.rayleigh;
-  if (damping) base_before_.assign(p_.stress.begin() + static_cast<long>(p_.soil),
-                                   p_.stress.begin() + static_cast<long>(p_.real));
+  const std::size_t base = p_.real - p_.soil;
   parts_.base_stiffness_power = 0.0;
   if (f.elastic_base) {
-    // The soil's work on the base's stress is minus the base's stress power (forces.h).
-    const BaseStressPower power = advance_base_stress(
-        p_, list_, kernel_, soils_, dt, threads_, damping ? scenario_.damping.beta / dt : 0.0);
+    // The soil's work on the base's stress is minus the base's stress power (forces.h). The
+    // base's damping stress: beta times its constitutive rate, Hooke's increment over dt without
+    // the Jaumann rotation, as the soil's (damping.h), with its power.
+    base_damping_.resize(damping ? base : 0);
+    const BaseStressPower power =
+        advance_base_stress(p_, list_, kernel_, soils_, dt, threads_,
+                            damping ? scenario_.damping.beta / dt : 0.0,
+                            damping ? &base_damping_ : nullptr);
     boundary_work_ -= power.stress * dt;
     parts_.base_stiffness_power = power.damping;
-  } else if (f.base_relaxation > 0.0) {
-    relax_base_stress(p_, list_, kernel_, f.body, soils_, overburden_, f.gravity_increment, dt,
-                      f.base_relaxation, base_target_, threads_);
   } else {
-    assign_base_stress(p_, list_, kernel_, f.body, soils_, threads_);
+    // A base that follows the soil (gravity loading, which has no Rayleigh damping; tests that
+    // shake such a base) has no constitutive rate: beta times its stress change, no power.
+    if (damping) base_before_.assign(p_.stress.begin() + static_cast<long>(p_.soil),
+                                     p_.stress.begin() + static_cast<long>(p_.real));
+    if (f.base_relaxation > 0.0) {
+      relax_base_stress(p_, list_, kernel_, f.body, soils_, overburden_, f.gravity_increment, dt,
+                        f.base_relaxation, base_target_, threads_);
+    } else {
+      assign_base_stress(p_, list_, kernel_, f.body, soils_, threads_);
+    }
+    if (damping) {
+      base_damping_.resize(base);
+      const double w = scenario_.damping.beta / dt;
+      for (std::size_t k = 0; k < base; ++k)
+        base_damping_[k] = w * (p_.stress[p_.soil + k] + (-1.0) * base_before_[k]);
+    }
   }
   for (std::size_t b = p_.soil; b < p_.real; ++b)
     p_.artificial_stress[b] =
         artificial_stress(p_.stress[b], p_.density[b], scenario_.artificial_stress.coefficient);
-  // The base's damping stress: beta times its stress rate (damping.h). Its power is counted where
-  // the base follows Hooke (the shaking stage); a base that follows the soil (gravity loading,
-  // which has no Rayleigh damping) has none of its own.
-  if (damping) {
-    base_damping_.resize(base_before_.size());
-    const double w = scenario_.damping.beta / dt;
-    for (std::size_t k = 0; k < base_before_.size(); ++k) {
-      const Stress &now = p_.stress[p_.soil + k], &before = base_before_[k];
-      base_damping_[k] = {w * (now.xx - before.xx), w * (now.yy - before.yy),
-                          w * (now.zz - before.zz), w * (now.xy - before.xy)};
-    }
-  }
   refresh_ghosts();
 }
 
