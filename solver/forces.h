@@ -106,16 +106,12 @@ Stress artificial_stress(const Stress& stress, double density, double coefficien
 // source's columns), then accumulate_momentum_sums; then momentum_accelerations(scratch, i, ...)
 // gives particle i's parts.
 void size_momentum_columns(const Particles& p, MomentumColumns& columns);
-// The stiffness-proportional damping stress (stress_update.h DampingStress) of the base: base
-// particle b carries base_rate[b - p.soil] (beta times its stress rate) in its columns with its
-// stress, T = (sigma + sigma_d) C, as the soil does; a mirror ghost takes its source's columns,
-// damping stress included; a free-field ghost has none.
-struct BoundaryDamping {
-  const std::vector<Stress>& base_rate;
-};
-// With `damping`, the base's columns carry it.
+// With `base_damping`, the stiffness-proportional damping stress of the base (stress_update.h
+// DampingStress): base particle b carries (*base_damping)[b - p.soil] (beta times its
+// constitutive rate) in its columns with its stress, T = (sigma + sigma_d) C, as the soil does; a
+// mirror ghost takes its source's columns, damping stress included; a free-field ghost has none.
 void pack_momentum_columns(const Particles& p, MomentumColumns& columns, std::size_t from,
-                           const BoundaryDamping* damping = nullptr);
+                           const std::vector<Stress>* base_damping = nullptr);
 void prepare_momentum_sums(const Particles& p, PairScratch& scratch, int threads);
 void accumulate_momentum_sums(const Particles& p, const NeighbourList& list, const PairCache& cache,
                               const MomentumColumns& columns, const MomentumParameters& parameters,

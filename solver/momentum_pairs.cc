@@ -343,11 +343,11 @@ namespace {
 
 // Base particle b's damping stress, beta times its stress rate, into its columns beside its
 // stress: T = (sigma + sigma_d) C, as the soil's (stress_update.h).
-void add_base_damping(const Particles& p, MomentumColumns& c, const BoundaryDamping& damping,
-                      std::size_t b) {
+void add_base_damping(const Particles& p, MomentumColumns& c,
+                      const std::vector<Stress>& base_damping, std::size_t b) {
   const GradientCorrection& k = p.correction[b];
   const CorrectedStress<double> s =
-      corrected_stress_of(damping.base_rate[b - p.soil], k.xx, k.xy, k.yy);
+      corrected_stress_of(base_damping[b - p.soil], k.xx, k.xy, k.yy);
   c.sxx[b] += s.xx;
   c.sxy[b] += s.xy;
   c.syx[b] += s.yx;
@@ -371,13 +371,13 @@ void copy_source_columns(MomentumColumns& c, std::size_t j, std::size_t source,
 // The base's and the ghosts' columns in two orphaned loops (two barriers, each ~15 us on 2 cores
 // with passive waiting), a base particle's damping stress in its own columns.
 void pack_momentum_columns(const Particles& p, MomentumColumns& c, std::size_t from,
-                           const BoundaryDamping* damping) {
+                           const std::vector<Stress>* base_damping) {
   const auto first = static_cast<long>(from), real = static_cast<long>(p.real);
 #pragma omp for schedule(static)
   for (long q = first; q < real; ++q) {
     const auto b = static_cast<std::size_t>(q);
     pack_own_state(p, c, b);
-    if (damping && b >= p.soil) add_base_damping(p, c, *damping, b);
+    if (base_damping && b >= p.soil) add_base_damping(p, c, *base_damping, b);
   }
   const double shear_sign = p.mirror_ghosts ? -1.0 : 1.0;
   const auto ghosts = static_cast<long>(p.ghost_source.size());

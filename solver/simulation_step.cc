@@ -107,7 +107,7 @@ SimulationImpl::Advance SimulationImpl::kick_and_drift(double dt) {
   bool nan = false;
   const bool listed = listed_position_.size() == p_.real;
   const std::size_t chunks = (p_.soil + kWorkChunk - 1) / kWorkChunk;
-  work_chunks_.assign(chunks, Works{});
+  work_chunks_.resize(chunks);  // every chunk's sums are written whole
   const auto chunk_count = static_cast<long>(chunks);
   if (free_field_.active()) {
     // Before the velocities change: the kick's mean velocity is v + a dt / 2.
@@ -231,7 +231,7 @@ void SimulationImpl::update_stress(double dt) {
 }
 
 void SimulationImpl::apply_boundaries(double dt, const Forcing& f) {
-  const bool damping = damping_stress_ && f.rayleigh;
+  const bool damping = damping_stress_;  // set by step() for a Rayleigh step with beta > 0
   const std::size_t base = p_.real - p_.soil;
   parts_.base_stiffness_power = 0.0;
   if (f.elastic_base) {
@@ -279,13 +279,11 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
   bool finite = true;
   const auto soil = static_cast<long>(p_.soil);
   parts_.body = f.body;
-  const bool damping_stress = damping_stress_ && f.rayleigh;
   prepare_momentum_sums(p_, *scratch_, threads_);
-  const BoundaryDamping boundary_damping{base_damping_};
 #pragma omp parallel num_threads(threads_)
   {
     // The base and the ghosts, after the boundary stage.
-    pack_momentum_columns(p_, columns_, p_.soil, damping_stress ? &boundary_damping : nullptr);
+    pack_momentum_columns(p_, columns_, p_.soil, damping_stress_ ? &base_damping_ : nullptr);
     accumulate_momentum_sums(p_, list_, cache_, columns_, momentum_, *scratch_);
     // nowait: the region's end is the barrier that completes the loop and its reductions.
 #pragma omp for schedule(static) nowait reduction(max : max_speed2) reduction(& : finite)
@@ -313,7 +311,7 @@ void SimulationImpl::compute_forces(double dt, const Forcing& f) {
     free_field_.measure_ghost_forces(p_, list_, kernel_);
   }
   if (f.compliant_base && compliant_.active()) {
-    base_pair_forces(p_, list_, base_force_columns(damping_stress), momentum_, base_forces_,
+    base_pair_forces(p_, list_, base_force_columns(damping_stress_), momentum_, base_forces_,
                      threads_);
     compliant_.gather(base_forces_);
   }
