@@ -88,6 +88,17 @@ double FreeFieldColumn::largest_displacement() const {
   return largest;
 }
 
+HeightRange FreeFieldColumn::yielded_range() const {
+  HeightRange range;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    if (!(yielded_[c] > 0.0)) continue;
+    const double cell_bottom = bottom_ + static_cast<double>(c) * dz_;
+    if (range.empty()) range.bottom = cell_bottom;  // the lowest: top is still NaN
+    range.top = cell_bottom + dz_;
+  }
+  return range;
+}
+
 double FreeFieldColumn::highest_frequency() const {
   double fastest = 0.0;
   for (const ColumnCell& c : cells_)

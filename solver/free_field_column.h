@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "solver/scenario.h"
+#include "solver/summary.h"
 
 namespace slopesph {
 
@@ -64,6 +65,9 @@ class FreeFieldColumn {
   double displacement_at(double y) const;   // m
   double dynamic_shear_at(double y) const;  // tau (the static part excluded), Pa
   double largest_displacement() const;      // max |u|, m
+  // The extent of the cells that have reached their peak strength (m, from the lowest one's
+  // bottom to the highest one's top); empty while every cell is elastic.
+  HeightRange yielded_range() const;
   double node_displacement(std::size_t j) const { return u_[j]; }  // m, node j = 0..N
 
   double bottom() const { return bottom_; }

@@ -241,6 +241,8 @@ Summary SimulationImpl::finish_summary() {
   summary.simulated_time = run_.stage_time;
   summary.csph_fallbacks = csph_fallbacks_;
   summary.highest_frequency = highest_frequency_;
+  for (int side = 0; side < 2; ++side)
+    summary.free_field_failure[side] = free_field_.side(side).column.yielded_range();
   summary.energy =
       energy_budget(run_.balance.start, at_end, run_.equilibrium.damping_dissipated);
   summary.energy.balance_error = balance.error();

@@ -81,6 +81,13 @@ struct StrengthReductionAnswer {
   std::vector<StrengthTrial> trials;  // in the order run
 };
 
+// A span of heights, m: [bottom, top]; both NaN when empty.
+struct HeightRange {
+  double bottom = std::numeric_limits<double>::quiet_NaN();
+  double top = std::numeric_limits<double>::quiet_NaN();
+  bool empty() const { return !(bottom <= top); }
+};
+
 // Soil whose accumulated plastic shear strain exceeds a threshold.
 struct ShearedSoil {
   long particles = 0;
@@ -115,6 +122,12 @@ struct Summary {
   // particles that reached peak strength at least once (on residual strength since): the seed's
   // drop at first yield, so it counts yielding, not failure; sheared_* say how far it went
   long failed_particles = 0;
+  // With free-field sides, per side (0 left, 1 right): the heights over which the free-field
+  // column, the level ground beside the slope, reached its strength during the shaking (its
+  // cells' extent); empty where it stayed elastic, on a side without a column, and with other
+  // sides. Where it is not empty the ground fails in the free field: the motion exceeds what
+  // level ground of this soil can carry.
+  HeightRange free_field_failure[2];
   GravityEquilibrium gravity;
   LimitEquilibriumAnswers limit_equilibrium;
   // analysis "strength_reduction": its answer; the figures above are then those of the failing

@@ -62,7 +62,8 @@ std::string metres(double length) {
 // roller wall, not the soil, then bounds the sliding mass (issue item 6).
 constexpr double kWallClearanceSpacings = 2.0;
 
-// Says how close the slip surface comes to each wall it nears, and what to widen there.
+// Says how close the slip surface comes to each wall it nears, and what to widen there; empty
+// when it nears none but free-field sides whose level ground fails (free_field_failed says it).
 std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
   const ModelDomain domain = model_domain(scenario);
   double low = INFINITY, high = -INFINITY;
@@ -78,8 +79,10 @@ std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
                         {"right", domain.walls.right, std::max(0.0, domain.walls.right - high),
                          "the crest platform (geometry.crest_width_m)"}};
   std::string where, widen;
-  for (const Side& side : sides) {
+  for (int index = 0; index < 2; ++index) {
+    const Side& side = sides[index];
     if (!(side.clearance < kWallClearanceSpacings * domain.spacing)) continue;
+    if (!s.free_field_failure[index].empty()) continue;  // the band runs on into failed ground
     const std::string wall = std::string(side.name) + " side wall at x = " + metres(side.wall);
     std::ostringstream spacings;
     spacings.precision(2);
@@ -90,12 +93,40 @@ std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
                                    : "runs into the " + wall);
     widen += (widen.empty() ? "widen " : " and ") + std::string(side.platform);
   }
+  if (where.empty()) return where;
   if (scenario.geometry.type != Geometry::Type::slope) widen = "extend the model on that side";
+  const bool rollers = scenario.discretization.side_boundary == SideBoundary::roller;
   return "the slip surface " + where +
          ": the domain, not the soil, may set the failure mechanism and its displacements; " +
-         widen + " and run again; where the band reaches the wall at any width, the ground " +
-         "beside the slope fails too (in the free field) and the figures depend on where the " +
-         "wall is (docs/validation.md, walls and the mechanism)";
+         widen + " and run again" +
+         (rollers ? "; where the band reaches the wall at any width, the ground beside the "
+                    "slope fails too, and on roller walls the figures depend on where the wall "
+                    "is: give the sides free-field boundaries (discretization.side_boundary "
+                    "\"free_field\"), with which they do not"
+                  : "") +
+         " (docs/validation.md, walls and the mechanism)";
+}
+
+// Names each free-field side whose column failed and where: the motion exceeds what level ground
+// of this soil carries (the failure the roller walls of a wider box cannot free the slope of).
+std::string free_field_failed(const Summary& s) {
+  const char* names[] = {"left", "right"};
+  std::string where;
+  for (int side = 0; side < 2; ++side) {
+    const HeightRange& failed = s.free_field_failure[side];
+    if (failed.empty()) continue;
+    std::ostringstream span;
+    span.precision(3);
+    span << "from y = " << failed.bottom << " to " << failed.top << " m";
+    where += (where.empty() ? "the " : " and the ") + std::string(names[side]) + " one " +
+             span.str();
+  }
+  return "the level ground beside the model fails under this motion: the free-field column "
+         "(the ground beyond a free-field side, taken as level) reached its strength, " + where +
+         ". Level ground that fails shears on horizontal planes as far as it extends, so a slip "
+         "surface that reaches that side runs on into it instead of ending against a wall; the "
+         "ground fails well beyond the slope, and the slope's figures are those of a failing "
+         "site (docs/validation.md, walls and the mechanism)";
 }
 
 // Whether the base moves at all during the shaking stage (a stage of no motion, as the
@@ -163,8 +194,12 @@ std::vector<Warning> trust_warnings(const Summary& s, const Scenario& scenario,
                             " of the work of gravity: the initial stress is not in "
                             "equilibrium; lengthen gravity_loading.duration_s"});
   const double dp = scenario.discretization.particle_spacing;
-  if (!s.slip_surface.empty() && s.slip_surface_wall_clearance < kWallClearanceSpacings * dp)
-    warnings.push_back({"slip_surface_at_wall", slip_surface_at_wall(s, scenario)});
+  if (!s.slip_surface.empty() && s.slip_surface_wall_clearance < kWallClearanceSpacings * dp) {
+    std::string at_wall = slip_surface_at_wall(s, scenario);
+    if (!at_wall.empty()) warnings.push_back({"slip_surface_at_wall", std::move(at_wall)});
+  }
+  if (!s.free_field_failure[0].empty() || !s.free_field_failure[1].empty())
+    warnings.push_back({"free_field_failed", free_field_failed(s)});
   if (has_water_table(scenario) && shakes(scenario.ground_motion))
     warnings.push_back({"pore_pressure_drained", drained_under_shaking()});
   for (Warning& warning : model_warnings(scenario)) warnings.push_back(std::move(warning));

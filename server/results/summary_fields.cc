@@ -138,6 +138,14 @@ std::vector<SummaryField> dynamic_fields(const Summary& s) {
       {"sheared_area_10pct_m2", s.sheared_10pct.area, "their area"},
       {"failed_particles", I{s.failed_particles},
        "particles that reached peak strength at least once (on residual strength since)"},
+      {"free_field_left_failure_bottom_m", s.free_field_failure[0].bottom,
+       "with free-field sides: the lowest height at which the left free-field column (the level "
+       "ground beside the model) reached its strength; NaN where it stayed elastic (warning "
+       "free_field_failed)"},
+      {"free_field_left_failure_top_m", s.free_field_failure[0].top, "and the highest"},
+      {"free_field_right_failure_bottom_m", s.free_field_failure[1].bottom,
+       "the same for the right free-field column"},
+      {"free_field_right_failure_top_m", s.free_field_failure[1].top, "and the highest"},
       {"gravity_kinetic_energy_ratio", s.gravity.kinetic_energy_ratio,
        "kinetic energy / work of gravity at the end of gravity loading"},
       {"gravity_kinetic_energy_j_per_m", s.gravity.kinetic_energy,

@@ -19,6 +19,7 @@ slopesph_add_gtest(unit_half_pairs unit half_pairs_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_stress_update unit stress_update_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_materials unit materials_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(unit_pore_pressure unit pore_pressure_test.cc LIBS slopesph_solver)
+slopesph_add_gtest(unit_free_field_column unit free_field_column_test.cc LIBS slopesph_solver)
 
 slopesph_add_gtest(verification_kernel verification kernel_test.cc LIBS slopesph_solver)
 slopesph_add_gtest(verification_neighbour_search verification neighbour_search_test.cc

@@ -285,6 +285,40 @@ TEST(SlipSurface, WarnsBelowTwoSpacingsFromAWall) {
   EXPECT_NE(message.find("crest_width_m"), std::string::npos);
 }
 
+TEST(SlipSurface, ABandIntoASideWhoseLevelGroundFailedWarnsOfThatFailureInstead) {
+  // Free-field sides (the default slope, walls at 0 and 100 m, dp = 2 m): the band runs into the
+  // right side, whose free-field column failed from y = 12 to 36 m; the left side stays elastic.
+  Scenario scenario;
+  scenario.discretization.particle_spacing = 2.0;
+  scenario.discretization.side_boundary = SideBoundary::free_field;
+  Summary s;
+  s.slip_surface = {{30.0, 10.0}, {60.0, 8.0}, {100.0, 20.0}};
+  s.slip_surface_wall_clearance = wall_clearance(s.slip_surface, model_domain(scenario).walls);
+  s.free_field_failure[1] = {12.0, 36.0};
+  std::vector<Warning> warnings = trust_warnings(s, scenario, 100);
+  // The band runs on into ground that fails: not a wall's doing, so no slip_surface_at_wall.
+  EXPECT_FALSE(warns(warnings, "slip_surface_at_wall"));
+  ASSERT_TRUE(warns(warnings, "free_field_failed"));
+  const auto failed = std::find_if(warnings.begin(), warnings.end(),
+                                   [](const Warning& w) { return w.code == "free_field_failed"; });
+  EXPECT_NE(failed->message.find("the right one from y = 12 to 36 m"), std::string::npos)
+      << failed->message;
+  EXPECT_EQ(failed->message.find("left one"), std::string::npos) << failed->message;
+  // The same band near the left side too, whose ground stood: that side still warns, alone.
+  s.slip_surface.front() = {1.0, 10.0};
+  s.slip_surface_wall_clearance = wall_clearance(s.slip_surface, model_domain(scenario).walls);
+  warnings = trust_warnings(s, scenario, 100);
+  ASSERT_TRUE(warns(warnings, "slip_surface_at_wall"));
+  const auto at_wall = std::find_if(warnings.begin(), warnings.end(), [](const Warning& w) {
+    return w.code == "slip_surface_at_wall";
+  });
+  EXPECT_NE(at_wall->message.find("left side wall"), std::string::npos) << at_wall->message;
+  EXPECT_EQ(at_wall->message.find("right side wall"), std::string::npos) << at_wall->message;
+  // Level ground that stood: no such warning.
+  s.free_field_failure[1] = HeightRange{};
+  EXPECT_FALSE(warns(trust_warnings(s, scenario, 100), "free_field_failed"));
+}
+
 TEST(SlipSurface, WallClearanceIsTheNearestVertexToEitherWall) {
   const SideWalls walls{0.0, 100.0};
   EXPECT_EQ(wall_clearance({{30.0, 10.0}, {50.0, 2.0}, {96.5, 50.0}}, walls), 3.5);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -220,6 +221,11 @@ struct WallSlide {
   Summary summary;
 };
 
+bool warns(const std::vector<Warning>& warnings, const std::string& code) {
+  return std::any_of(warnings.begin(), warnings.end(),
+                     [&](const Warning& w) { return w.code == code; });
+}
+
 WallSlide shake_seed_slope(SideBoundary sides) {
   Scenario s;
   s.geometry.slope.toe_width = 60.0;
@@ -291,6 +297,18 @@ TEST(FreeFieldSides, SeedSlopeWallColumnsNoLongerSlideDownTheirWalls) {
   // the crest block it belongs to: the crest settles about as much).
   EXPECT_LT(free_field.right_settlement, 0.5 * rollers.right_settlement);
   EXPECT_LE(free_field.summary.energy.balance_error, 0.03);  // the seed failure case's target
+  // Why the right wall column still shears: the level ground beside the crest fails. The right
+  // free-field column (50 m of the seed soil) reaches its strength under 600 gal, the left one
+  // (20 m under the toe platform, which carries it) does not; the summary says so, and the run
+  // warns free_field_failed, not of a wall. Rollers have no column to fail.
+  const HeightRange& right = free_field.summary.free_field_failure[1];
+  std::printf("[validation] free-field sides: the right column failed from y = %.3g to %.3g m\n",
+              right.bottom, right.top);
+  EXPECT_FALSE(right.empty());
+  EXPECT_TRUE(free_field.summary.free_field_failure[0].empty());
+  EXPECT_TRUE(warns(free_field.summary.warnings, "free_field_failed"));
+  EXPECT_TRUE(rollers.summary.free_field_failure[1].empty());
+  EXPECT_FALSE(warns(rollers.summary.warnings, "free_field_failed"));
 }
 
 }  // namespace
