@@ -145,6 +145,9 @@ void SimulationImpl::begin_shaking() {
   equilibrium.kinetic_energy_ratio =
       gravity_work > 0.0 ? equilibrium.kinetic_energy / gravity_work : 0.0;
   equilibrium.max_velocity = max_speed_;
+  equilibrium.yielded_particles = static_cast<long>(
+      std::count_if(p_.failed.begin(), p_.failed.begin() + static_cast<long>(p_.soil),
+                    [](std::uint8_t failed) { return failed != 0; }));
   equilibrium.steps = steps_;
   equilibrium.damping_dissipated = -works_[kDampingWork];
   reset_after_gravity();

@@ -105,6 +105,7 @@ void visit_snapshot(Snapshot& s, Visit&& visit) {
   visit("gravity_damping_dissipated", r.equilibrium.damping_dissipated);
   visit("gravity_max_velocity", r.equilibrium.max_velocity);
   visit("gravity_steps", r.equilibrium.steps);
+  visit("gravity_yielded_particles", r.equilibrium.yielded_particles);
   visit("shaking_start", r.shaking_start);
   visit("balance_start", r.balance.start);
   visit("balance_largest_residual", r.balance.largest_residual);

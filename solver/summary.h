@@ -14,6 +14,9 @@ struct GravityEquilibrium {
   double kinetic_energy_ratio = 0.0;  // kinetic energy / work of gravity at the end of loading, -
   double damping_dissipated = 0.0;    // J/m dissipated by the loading damping (seed eq. 19)
   double max_velocity = 0.0;          // m/s at the end of loading
+  // soil particles that reached their peak strength during loading: the plastic zone of the
+  // initial state (on residual strength since, the seed's drop; counted in failed_particles too)
+  long yielded_particles = 0;
   long steps = 0;
 };
 

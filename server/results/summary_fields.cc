@@ -153,6 +153,9 @@ std::vector<SummaryField> dynamic_fields(const Summary& s) {
       {"gravity_max_velocity_m_s", s.gravity.max_velocity,
        "largest particle speed at the end of gravity loading"},
       {"gravity_steps", I{s.gravity.steps}, "time steps of gravity loading"},
+      {"gravity_yielded_particles", I{s.gravity.yielded_particles},
+       "soil particles that reached their peak strength during gravity loading, on residual "
+       "strength since (the plastic zone of the initial state; in failed_particles too)"},
       {"steps", I{s.steps}, "time steps, gravity loading and shaking"},
       {"simulated_time_s", s.simulated_time, "shaking time simulated"},
       {"csph_fallbacks", I{s.csph_fallbacks},

@@ -109,6 +109,9 @@ RestRun leave_alone(const std::string& name, const Scenario& s) {
     if (p.failed[i] && !recorder.failed_after_loading[i]) ++r.failed_at_rest;
     r.max_plastic_strain = std::max(r.max_plastic_strain, p.plastic_strain[i]);
   }
+  // The summary's count of the loading's plastic zone is the one the recorder took at the rest's
+  // start (the 60 deg slope's 10, the seed slope's 2).
+  EXPECT_EQ(summary.gravity.yielded_particles, static_cast<long>(r.failed_in_loading)) << name;
   std::printf(
       "[validation] at rest, no damping, %s: %zu soil particles, K_load %.3g J/m, max K %.3g "
       "J/m (%.2f K_load) at %.2f s, max K first / second half %.3g / %.3g J/m, max |u| %.2e m, "
