@@ -1,6 +1,7 @@
 // slopesph validate SCENARIO.json [--max-particles N] [--max-steps N] [--normalized] | --schema
 // Exit 0 with the cost estimate as JSON on stdout; exit 2 with the errors as JSON on stdout; exit 2
-// with one line on stderr when the file is missing, is not JSON, or the options are wrong.
+// with one line on stderr when the file is missing, is not JSON, or the options are wrong. A valid
+// scenario's model warnings (solver/model_warnings.h) go to stderr, one line each, exit 0.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "api/scenario_json.h"
 #include "server/command_line.h"
 #include "server/commands.h"
+#include "solver/model_warnings.h"
 
 namespace slopesph::cli {
 
@@ -44,6 +46,10 @@ int validate_parsed(const Options& options) {
   const nlohmann::json& report =
       options.print_normalized ? parsed.normalized : api::estimate_to_json(parsed.estimate);
   std::cout << report.dump(2) << '\n';
+  // The model's warnings, as `slopesph run` prints them: the input is valid, the run would warn.
+  for (const Warning& warning : model_warnings(*parsed.scenario))
+    std::fprintf(stderr, "slopesph validate: warning [%s]: %s\n", warning.code.c_str(),
+                 warning.message.c_str());
   return 0;
 }
 
@@ -69,7 +75,8 @@ Command add_validate_command(CLI::App& slopesph) {
     if (options->path.empty() && !options->print_schema) throw CLI::RequiredError("SCENARIO.json");
   });
   validate->footer(
-      "Prints the cost estimate as JSON and exits 0, or prints the errors as JSON and exits 2.");
+      "Prints the cost estimate as JSON and exits 0 (the model's warnings, if any, on stderr), or "
+      "prints the errors as JSON and exits 2.");
   return {validate, [options] { return validate_parsed(*options); }};
 }
 

@@ -8,6 +8,7 @@
 #include "server/service/status_document.h"
 #include "server/service/submission.h"
 #include "server/service/subscriber.h"
+#include "solver/model_warnings.h"
 
 #include <httplib.h>
 
@@ -96,9 +97,11 @@ void validate(ServiceContext& context, httplib::Response& response, const std::s
   const api::ParsedScenario parsed =
       context.contract.parse(parse_body(body), context.config.limits);
   if (!parsed.scenario) throw_invalid(parsed.errors, "");
+  // The model's warnings, known before the first step: what the run's status would carry.
   send_json(response, 200,
             {{"valid", true},
              {"estimate", context.contract.estimate_json(parsed.estimate)},
+             {"warnings", warnings_to_json(model_warnings(*parsed.scenario))},
              {"scenario", parsed.normalized}});
 }
 

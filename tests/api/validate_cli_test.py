@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Exit codes and streams of `slopesph validate`: 0 + estimate JSON, 2 + errors JSON, 2 + one line on
-stderr for a missing file, text that is not JSON, or wrong options.
+"""Exit codes and streams of `slopesph validate`: 0 + estimate JSON (and the model's warnings on
+stderr), 2 + errors JSON, 2 + one line on stderr for a missing file, text that is not JSON, or wrong
+options.
 
 usage: validate_cli_test.py SLOPESPH_BINARY SOURCE_DIR
 """
@@ -36,6 +37,22 @@ def main():
     assert estimate["steps"] == estimate["gravity_steps"] + estimate["shaking_steps"] > 0
     for key in ("time_step_s", "memory_bytes", "wall_time_s"):
         assert estimate[key] > 0, (key, estimate)
+    assert err == "", err  # the seed example builds what it means: no model warning
+
+    with tempfile.TemporaryDirectory() as tmp:
+        # Valid, but its 3 m crest platform is one particle across at dp = 2 m: exit 0 with the
+        # estimate on stdout, and the warning the run's summary would carry on stderr.
+        with open(example) as f:
+            thin = json.load(f)
+        thin["geometry"]["crest_width_m"] = 3
+        path = os.path.join(tmp, "thin.json")
+        with open(path, "w") as f:
+            json.dump(thin, f)
+        code, out, err = validate(binary, path)
+        assert code == 0, (code, out, err)
+        assert json.loads(out)["particles"] > 0, out
+        assert err.startswith("slopesph validate: warning [geometry_under_resolved]: "), err
+        assert len(err.splitlines()) == 1, err
 
     # Budgets from the options, with the estimate in the message.
     code, out, _ = validate(binary, example, "--max-particles", "10")

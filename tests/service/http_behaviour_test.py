@@ -232,6 +232,7 @@ class Jobs(ServerTest):
         self.assertEqual(valid.status, 200)
         self.assertTrue(valid.json()["valid"])
         self.assertIn("estimate", valid.json())
+        self.assertEqual(valid.json()["warnings"], [])
         self.assertProblem(self.server.request("POST", "/validate", {"steps": "many"}), 422)
         self.assertEqual(self.server.request("GET", "/jobs").json()["jobs"], before)
 

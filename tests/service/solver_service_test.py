@@ -101,6 +101,16 @@ class SolverService(unittest.TestCase):
         valid = self.server.request("POST", "/validate", scenario("tiny-2m"))
         self.assertEqual(valid.status, 200, valid.body)
         self.assertIn("estimate", valid.json())
+        self.assertEqual(valid.json()["warnings"], [])
+        # A toe platform of 3 m at dp = 2 m is one particle across: valid, and the dry run says
+        # what the run's summary would warn of.
+        thin = scenario("tiny-2m")
+        thin["geometry"]["toe_width_m"] = 3
+        warned = self.server.request("POST", "/validate", thin)
+        self.assertEqual(warned.status, 200, warned.body)
+        codes = [w["code"] for w in warned.json()["warnings"]]
+        self.assertEqual(codes, ["geometry_under_resolved"], warned.body)
+        self.assertIn("toe", warned.json()["warnings"][0]["message"])
 
 
 class Restart(unittest.TestCase):
