@@ -121,8 +121,8 @@ void FreeFieldSides::build_column(const Scenario& scenario, const ModelDomain& d
   side.listed_displacement.assign(n + 1, 0.0);
 }
 
-void FreeFieldSides::start(const Scenario& scenario, const ModelDomain& domain, Particles& p) {
-  active_ = true;
+void FreeFieldSides::build_sides(const Scenario& scenario, const ModelDomain& domain,
+                                 const Particles& p) {
   compliant_base_ = scenario.base.type == BaseBoundary::Type::compliant;
   sides_[0].wall = domain.walls.left;
   sides_[1].wall = domain.walls.right;
@@ -144,10 +144,38 @@ void FreeFieldSides::start(const Scenario& scenario, const ModelDomain& domain, 
       side.profile.push_back(mirrored(p.stress[i]));
     }
     build_column(scenario, domain, side, side.profile_y.back() + 0.5 * domain.spacing);
-    for (std::uint32_t i : side.dashpots) p.side_fixed[i] = 0;
   }
+}
+
+void FreeFieldSides::start(const Scenario& scenario, const ModelDomain& domain, Particles& p) {
+  active_ = true;
+  build_sides(scenario, domain, p);
+  for (const FreeFieldSide& side : sides_)
+    for (std::uint32_t i : side.dashpots) p.side_fixed[i] = 0;
   dashpot_acceleration_.assign(sides_[0].dashpots.size() + sides_[1].dashpots.size(), Vec2::Zero());
   set_dashpot_rates(scenario, p, domain.spacing);
+}
+
+void FreeFieldSides::watch(const Scenario& scenario, const ModelDomain& domain,
+                           const Particles& p) {
+  build_sides(scenario, domain, p);
+  watching_ = sides_[0].active() || sides_[1].active();
+}
+
+void FreeFieldSides::advance_watched(double dt, double body_x, const RayleighDamping& damping,
+                                     bool rayleigh) {
+  // The columns' own damped central-difference limit, damping.h stable_time_step's form with
+  // their highest frequency 2 Vs / dz.
+  const double w = highest_frequency();
+  const double xi = rayleigh ? 0.5 * damping.beta * w : 0.0;
+  const double limit = 0.8 * (2.0 / w) * (std::sqrt(1.0 + xi * xi) - xi);
+  const int steps = std::max(1, static_cast<int>(std::ceil(dt / limit)));
+  const double h = dt / steps;
+  for (int k = 0; k < steps; ++k) {
+    kick(h);
+    drift(h);
+    accelerate(body_x, damping, rayleigh, h);
+  }
 }
 
 void FreeFieldSides::kick(double dt) {
@@ -299,8 +327,9 @@ double FreeFieldSides::highest_frequency() const {
 }
 
 std::vector<double> FreeFieldSides::state() const {
-  std::vector<double> s{active_ ? 1.0 : 0.0};
-  if (!active_) return s;
+  // 0: none; 1: coupled (start); 2: watched (watch), the same layout.
+  std::vector<double> s{active_ ? 1.0 : watching_ ? 2.0 : 0.0};
+  if (!active_ && !watching_) return s;
   for (const FreeFieldSide& side : sides_) {
     append(s, std::vector<double>(side.dashpots.begin(), side.dashpots.end()));
     append(s, side.profile_y);
@@ -324,7 +353,8 @@ void FreeFieldSides::restore(const Scenario& scenario, const ModelDomain& domain
                              const std::vector<double>& s) {
   *this = FreeFieldSides();
   if (s.empty() || s[0] == 0.0) return;
-  active_ = true;
+  active_ = s[0] == 1.0;
+  watching_ = s[0] == 2.0;
   compliant_base_ = scenario.base.type == BaseBoundary::Type::compliant;
   sides_[0].wall = domain.walls.left;
   sides_[1].wall = domain.walls.right;
@@ -348,6 +378,7 @@ void FreeFieldSides::restore(const Scenario& scenario, const ModelDomain& domain
   };
   vectors(ghost_acceleration_);
   vectors(dashpot_acceleration_);
+  if (watching_) return;  // nothing of the columns reaches the model
   set_dashpot_rates(scenario, p, domain.spacing);
   find_receivers(p, list);
 }

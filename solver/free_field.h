@@ -66,6 +66,15 @@ class FreeFieldSides {
   // columns of the sides that have one from their rollers (Particles::side_fixed).
   void start(const Scenario& scenario, const ModelDomain& domain, Particles& p);
   bool active() const { return active_; }
+  // Roller sides: the same columns beside the model, watched, not coupled. They take the base
+  // motion and say where level ground of the side's soil would fail (FreeFieldColumn::
+  // yielded_range, the summary's free_field_failure); the walls stay rollers, and nothing of the
+  // columns reaches the model, its step included: advance_watched sub-steps them at their own
+  // stable step.
+  void watch(const Scenario& scenario, const ModelDomain& domain, const Particles& p);
+  bool watching() const { return watching_; }
+  // Advances the watched columns over dt (kick, drift, accelerate per sub-step).
+  void advance_watched(double dt, double body_x, const RayleighDamping& damping, bool rayleigh);
   // 0 left, 1 right (an inactive side's column is empty).
   const FreeFieldSide& side(int s) const { return sides_[s]; }
 
@@ -117,12 +126,15 @@ class FreeFieldSides {
                const NeighbourList& list, const std::vector<double>& s);
 
  private:
+  // Each side's outer soil column, its static profile and its free-field column (start, watch).
+  void build_sides(const Scenario& scenario, const ModelDomain& domain, const Particles& p);
   void build_column(const Scenario& scenario, const ModelDomain& domain, FreeFieldSide& side,
                     double top);
   void set_dashpot_rates(const Scenario& scenario, const Particles& p, double spacing);
   void find_receivers(const Particles& p, const NeighbourList& list);
 
   bool active_ = false;
+  bool watching_ = false;                   // roller sides with watched columns (watch)
   bool compliant_base_ = false;             // the base moves: its receivers' ghost work counts
   FreeFieldSide sides_[2];                  // left, right
   std::vector<std::uint32_t> receivers_;    // real particles with ghost partners (last rebuild)

@@ -59,6 +59,10 @@ double SimulationImpl::stable_step(bool rayleigh_active) const {
 }
 
 void SimulationImpl::start_free_field() {
+  if (scenario_.discretization.side_boundary == SideBoundary::roller) {
+    free_field_.watch(scenario_, domain_, p_);  // where level ground would fail, for the summary
+    return;
+  }
   if (scenario_.discretization.side_boundary != SideBoundary::free_field) return;
   free_field_.start(scenario_, domain_, p_);
   p_.free_field_ghosts = true;
@@ -381,6 +385,8 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   damping_stress_ = forcing.rayleigh && scenario_.damping.beta > 0.0;
   update_stress(dt);
   compute_forces(dt, forcing);
+  if (free_field_.watching())
+    free_field_.advance_watched(dt, forcing.body.x(), scenario_.damping, forcing.rayleigh);
   if (free_field_.active())
     works_[kSideStressWork] += free_field_.strain_work(p_, list_, kernel_, dt);
   time_ += dt;

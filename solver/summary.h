@@ -125,11 +125,12 @@ struct Summary {
   // particles that reached peak strength at least once (on residual strength since): the seed's
   // drop at first yield, so it counts yielding, not failure; sheared_* say how far it went
   long failed_particles = 0;
-  // With free-field sides, per side (0 left, 1 right): the heights over which the free-field
-  // column, the level ground beside the slope, reached its strength during the shaking (its
-  // cells' extent); empty where it stayed elastic, on a side without a column, and with other
-  // sides. Where it is not empty the ground fails in the free field: the motion exceeds what
-  // level ground of this soil can carry.
+  // Per side (0 left, 1 right): the heights over which the free-field column, the level ground
+  // beside the slope, reached its strength during the shaking (its cells' extent); the coupled
+  // column of free-field sides, the watched one beside rollers (free_field.h watch). Empty where
+  // it stayed elastic, on a side without soil at its wall, and with periodic sides. Where it is
+  // not empty the ground fails in the free field: the motion exceeds what level ground of this
+  // soil can carry.
   HeightRange free_field_failure[2];
   GravityEquilibrium gravity;
   LimitEquilibriumAnswers limit_equilibrium;

@@ -78,11 +78,12 @@ std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
                          "the toe platform (geometry.toe_width_m)"},
                         {"right", domain.walls.right, std::max(0.0, domain.walls.right - high),
                          "the crest platform (geometry.crest_width_m)"}};
+  const bool free_field = scenario.discretization.side_boundary == SideBoundary::free_field;
   std::string where, widen;
   for (int index = 0; index < 2; ++index) {
     const Side& side = sides[index];
     if (!(side.clearance < kWallClearanceSpacings * domain.spacing)) continue;
-    if (!s.free_field_failure[index].empty()) continue;  // the band runs on into failed ground
+    if (free_field && !s.free_field_failure[index].empty()) continue;  // it runs on into it
     const std::string wall = std::string(side.name) + " side wall at x = " + metres(side.wall);
     std::ostringstream spacings;
     spacings.precision(2);
@@ -107,9 +108,11 @@ std::string slip_surface_at_wall(const Summary& s, const Scenario& scenario) {
          " (docs/validation.md, walls and the mechanism)";
 }
 
-// Names each free-field side whose column failed and where: the motion exceeds what level ground
+// Names each side whose free-field column failed and where: the motion exceeds what level ground
 // of this soil carries (the failure the roller walls of a wider box cannot free the slope of).
-std::string free_field_failed(const Summary& s) {
+// With free-field sides the model's ground fails with it; beside rollers the column is watched
+// only (free_field.h), and the walls hold the model's ground up.
+std::string free_field_failed(const Summary& s, const Scenario& scenario) {
   const char* names[] = {"left", "right"};
   std::string where;
   for (int side = 0; side < 2; ++side) {
@@ -121,12 +124,21 @@ std::string free_field_failed(const Summary& s) {
     where += (where.empty() ? "the " : " and the ") + std::string(names[side]) + " one " +
              span.str();
   }
-  return "the level ground beside the model fails under this motion: the free-field column "
-         "(the ground beyond a free-field side, taken as level) reached its strength, " + where +
-         ". Level ground that fails shears on horizontal planes as far as it extends, so a slip "
-         "surface that reaches that side runs on into it instead of ending against a wall; the "
-         "ground fails well beyond the slope, and the slope's figures are those of a failing "
-         "site (docs/validation.md, walls and the mechanism)";
+  const std::string failed = "reached its strength, " + where +
+                             ". Level ground that fails shears on horizontal planes as far as it "
+                             "extends: the ground fails well beyond the slope, ";
+  if (scenario.discretization.side_boundary == SideBoundary::free_field)
+    return "the level ground beside the model fails under this motion: the free-field column "
+           "(the ground beyond a free-field side, taken as level) " + failed +
+           "a slip surface that reaches that side runs on into it instead of ending against a "
+           "wall, and the slope's figures are those of a failing site (docs/validation.md, walls "
+           "and the mechanism)";
+  return "the level ground beside the model would fail under this motion: a free-field column "
+         "of the soil at a side wall, run beside the model under the same base motion, " +
+         failed + "but the roller walls hold the model's ground up, so the displacements near "
+         "that side depend on where the wall is; give the sides free-field boundaries "
+         "(discretization.side_boundary \"free_field\") to let it fail as level ground does "
+         "(docs/validation.md, walls and the mechanism)";
 }
 
 // Whether the base moves at all during the shaking stage (a stage of no motion, as the
@@ -199,7 +211,7 @@ std::vector<Warning> trust_warnings(const Summary& s, const Scenario& scenario,
     if (!at_wall.empty()) warnings.push_back({"slip_surface_at_wall", std::move(at_wall)});
   }
   if (!s.free_field_failure[0].empty() || !s.free_field_failure[1].empty())
-    warnings.push_back({"free_field_failed", free_field_failed(s)});
+    warnings.push_back({"free_field_failed", free_field_failed(s, scenario)});
   if (has_water_table(scenario) && shakes(scenario.ground_motion))
     warnings.push_back({"pore_pressure_drained", drained_under_shaking()});
   for (Warning& warning : model_warnings(scenario)) warnings.push_back(std::move(warning));

@@ -51,7 +51,8 @@ class BalanceTracker {
 
 // The warnings a finished run's summary calls for (codes: energy_balance, artificial_stress_work,
 // csph_fallbacks, gravity_equilibrium, slip_surface_at_wall (not for a free-field side whose
-// column failed: free_field_failed, the level ground beside the model failing, says it),
+// column failed), free_field_failed (the level ground beside the model fails, or beside roller
+// walls would: Summary::free_field_failure),
 // pore_pressure_drained: a water table under shaking, whose pore pressures stay drained; and
 // those of the model the input builds, model_warnings.h).
 std::vector<Warning> trust_warnings(const Summary& summary, const Scenario& scenario,

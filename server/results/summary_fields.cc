@@ -139,9 +139,9 @@ std::vector<SummaryField> dynamic_fields(const Summary& s) {
       {"failed_particles", I{s.failed_particles},
        "particles that reached peak strength at least once (on residual strength since)"},
       {"free_field_left_failure_bottom_m", s.free_field_failure[0].bottom,
-       "with free-field sides: the lowest height at which the left free-field column (the level "
-       "ground beside the model) reached its strength; NaN where it stayed elastic (warning "
-       "free_field_failed)"},
+       "the lowest height at which the left free-field column (the level ground beside the "
+       "model: coupled with free-field sides, watched beside rollers) reached its strength; NaN "
+       "where it stayed elastic (warning free_field_failed)"},
       {"free_field_left_failure_top_m", s.free_field_failure[0].top, "and the highest"},
       {"free_field_right_failure_bottom_m", s.free_field_failure[1].bottom,
        "the same for the right free-field column"},

@@ -98,10 +98,11 @@ void validate(ServiceContext& context, httplib::Response& response, const std::s
       context.contract.parse(parse_body(body), context.config.limits);
   if (!parsed.scenario) throw_invalid(parsed.errors, "");
   // The model's warnings, known before the first step: what the run's status would carry.
+  const nlohmann::json warnings = warnings_to_json(model_warnings(*parsed.scenario));
   send_json(response, 200,
             {{"valid", true},
              {"estimate", context.contract.estimate_json(parsed.estimate)},
-             {"warnings", warnings_to_json(model_warnings(*parsed.scenario))},
+             {"warnings", warnings},
              {"scenario", parsed.normalized}});
 }
 

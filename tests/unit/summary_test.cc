@@ -319,6 +319,26 @@ TEST(SlipSurface, ABandIntoASideWhoseLevelGroundFailedWarnsOfThatFailureInstead)
   EXPECT_FALSE(warns(trust_warnings(s, scenario, 100), "free_field_failed"));
 }
 
+TEST(SlipSurface, BesideRollersAFailedColumnSaysTheGroundWouldFailAndTheWallStillWarns) {
+  // The same band beside roller walls, whose watched column failed: the wall does bound the
+  // model's ground, so slip_surface_at_wall stays, and free_field_failed says what would happen.
+  Scenario scenario;
+  scenario.discretization.particle_spacing = 2.0;
+  Summary s;
+  s.slip_surface = {{30.0, 10.0}, {60.0, 8.0}, {100.0, 20.0}};
+  s.slip_surface_wall_clearance = wall_clearance(s.slip_surface, model_domain(scenario).walls);
+  s.free_field_failure[1] = {-1.0, 18.6};
+  const std::vector<Warning> warnings = trust_warnings(s, scenario, 100);
+  EXPECT_TRUE(warns(warnings, "slip_surface_at_wall"));
+  ASSERT_TRUE(warns(warnings, "free_field_failed"));
+  const auto failed = std::find_if(warnings.begin(), warnings.end(),
+                                   [](const Warning& w) { return w.code == "free_field_failed"; });
+  EXPECT_NE(failed->message.find("would fail"), std::string::npos) << failed->message;
+  EXPECT_NE(failed->message.find("the right one from y = -1 to 18.6 m"), std::string::npos)
+      << failed->message;
+  EXPECT_NE(failed->message.find("\"free_field\""), std::string::npos) << failed->message;
+}
+
 TEST(SlipSurface, WallClearanceIsTheNearestVertexToEitherWall) {
   const SideWalls walls{0.0, 100.0};
   EXPECT_EQ(wall_clearance({{30.0, 10.0}, {50.0, 2.0}, {96.5, 50.0}}, walls), 3.5);

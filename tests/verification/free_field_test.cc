@@ -300,15 +300,24 @@ TEST(FreeFieldSides, SeedSlopeWallColumnsNoLongerSlideDownTheirWalls) {
   // Why the right wall column still shears: the level ground beside the crest fails. The right
   // free-field column (50 m of the seed soil) reaches its strength under 600 gal, the left one
   // (20 m under the toe platform, which carries it) does not; the summary says so, and the run
-  // warns free_field_failed, not of a wall. Rollers have no column to fail.
+  // warns free_field_failed, not of a wall. Beside rollers the same column, watched only, fails
+  // the same way: it is built from the same end of loading and driven by the same base motion,
+  // only its steps differ (its own sub-steps against the coupled model's), so its failed span
+  // agrees to within a cell (dz = 1.96 m here).
   const HeightRange& right = free_field.summary.free_field_failure[1];
-  std::printf("[validation] free-field sides: the right column failed from y = %.3g to %.3g m\n",
-              right.bottom, right.top);
+  const HeightRange& watched = rollers.summary.free_field_failure[1];
+  std::printf(
+      "[validation] the right free-field column failed from y = %.3g to %.3g m (free-field "
+      "sides), from y = %.3g to %.3g m (watched beside rollers)\n",
+      right.bottom, right.top, watched.bottom, watched.top);
   EXPECT_FALSE(right.empty());
   EXPECT_TRUE(free_field.summary.free_field_failure[0].empty());
   EXPECT_TRUE(warns(free_field.summary.warnings, "free_field_failed"));
-  EXPECT_TRUE(rollers.summary.free_field_failure[1].empty());
-  EXPECT_FALSE(warns(rollers.summary.warnings, "free_field_failed"));
+  ASSERT_FALSE(watched.empty());
+  EXPECT_NEAR(watched.bottom, right.bottom, 2.0);
+  EXPECT_NEAR(watched.top, right.top, 2.0);
+  EXPECT_TRUE(rollers.summary.free_field_failure[0].empty());
+  EXPECT_TRUE(warns(rollers.summary.warnings, "free_field_failed"));
 }
 
 }  // namespace
