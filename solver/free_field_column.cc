@@ -92,6 +92,10 @@ HeightRange FreeFieldColumn::yielded_range() const {
   HeightRange range;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     if (!(yielded_[c] > 0.0)) continue;
+    // A cell built at or past its strength (a static profile straddling a material boundary, or
+    // side particles at yield after loading) is clamped at its first step, moved or not: that is
+    // the profile's, not the motion's failure.
+    if (!(std::abs(cells_[c].static_shear) < cells_[c].peak_limit)) continue;
     const double cell_bottom = bottom_ + static_cast<double>(c) * dz_;
     if (range.empty()) range.bottom = cell_bottom;  // the lowest: top is still NaN
     range.top = cell_bottom + dz_;

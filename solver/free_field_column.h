@@ -66,7 +66,8 @@ class FreeFieldColumn {
   double dynamic_shear_at(double y) const;  // tau (the static part excluded), Pa
   double largest_displacement() const;      // max |u|, m
   // The extent of the cells that have reached their peak strength (m, from the lowest one's
-  // bottom to the highest one's top); empty while every cell is elastic.
+  // bottom to the highest one's top), leaving out cells built at or past it (static shear at
+  // least the peak limit: they yield at rest); empty while every other cell is elastic.
   HeightRange yielded_range() const;
   double node_displacement(std::size_t j) const { return u_[j]; }  // m, node j = 0..N
 

@@ -76,5 +76,26 @@ TEST(FreeFieldColumnFailure, AColumnPushedPastItsWeakLayerFailsInItsDeepestCellA
   EXPECT_TRUE(push({}, 5.0).empty());
 }
 
+// A cell whose static shear is already past its peak limit (a static profile across a material
+// boundary) is clamped at its first step with no motion at all: not a failure under the motion,
+// so the range leaves it out, and a column at rest reports none.
+TEST(FreeFieldColumnFailure, ACellBuiltPastItsStrengthIsNotAFailureUnderTheMotion) {
+  std::vector<ColumnCell> built = cells(20, {8});
+  built[8].static_shear = 1.5 * kWeak;
+  FreeFieldColumn column(0.0, 10.0, built);
+  const RayleighDamping damping = rayleigh_from_ratio(0.05, 2.5, 12.5);
+  const double dt = 1e-3;
+  column.accelerate(0.0, damping, true, dt);
+  for (int k = 0; k < 100; ++k) {
+    column.kick(dt);
+    column.drift(dt);
+    column.accelerate(0.0, damping, true, dt);
+  }
+  EXPECT_TRUE(column.yielded_range().empty());
+  // The cell was clamped all the same: its flag is in the state (the last n entries).
+  const std::vector<double> state = column.state();
+  EXPECT_EQ(state[state.size() - 20 + 8], 1.0);
+}
+
 }  // namespace
 }  // namespace slopesph
