@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "solver/compliant_base.h"
+#include "solver/damping.h"
 #include "solver/elasticity.h"
 #include "solver/internal/stress_terms.h"
 #include "solver/internal/tensor_forms.h"
@@ -162,14 +163,13 @@ void FreeFieldSides::watch(const Scenario& scenario, const ModelDomain& domain,
   watching_ = sides_[0].active() || sides_[1].active();
 }
 
-void FreeFieldSides::advance_watched(double dt, double body_x, const RayleighDamping& damping,
+void FreeFieldSides::advance_watched(const Scenario& scenario, double dt, double body_x,
                                      bool rayleigh) {
-  // The columns' own damped central-difference limit, damping.h stable_time_step's form with
-  // their highest frequency 2 Vs / dz.
-  const double w = highest_frequency();
-  const double xi = rayleigh ? 0.5 * damping.beta * w : 0.0;
-  const double limit = 0.8 * (2.0 / w) * (std::sqrt(1.0 + xi * xi) - xi);
+  // The model's stable step at rest with the columns' highest frequency 2 Vs / dz (damping.h):
+  // its CFL part is far below the columns' dz / Vs, its damped part is theirs.
+  const double limit = stable_time_step(scenario, 0.0, rayleigh, highest_frequency());
   const int steps = std::max(1, static_cast<int>(std::ceil(dt / limit)));
+  const RayleighDamping& damping = scenario.damping;
   const double h = dt / steps;
   for (int k = 0; k < steps; ++k) {
     kick(h);

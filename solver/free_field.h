@@ -74,7 +74,7 @@ class FreeFieldSides {
   void watch(const Scenario& scenario, const ModelDomain& domain, const Particles& p);
   bool watching() const { return watching_; }
   // Advances the watched columns over dt (kick, drift, accelerate per sub-step).
-  void advance_watched(double dt, double body_x, const RayleighDamping& damping, bool rayleigh);
+  void advance_watched(const Scenario& scenario, double dt, double body_x, bool rayleigh);
   // 0 left, 1 right (an inactive side's column is empty).
   const FreeFieldSide& side(int s) const { return sides_[s]; }
 

@@ -386,7 +386,7 @@ void SimulationImpl::step(double dt, const Forcing& forcing) {
   update_stress(dt);
   compute_forces(dt, forcing);
   if (free_field_.watching())
-    free_field_.advance_watched(dt, forcing.body.x(), scenario_.damping, forcing.rayleigh);
+    free_field_.advance_watched(scenario_, dt, forcing.body.x(), forcing.rayleigh);
   if (free_field_.active())
     works_[kSideStressWork] += free_field_.strain_work(p_, list_, kernel_, dt);
   time_ += dt;
